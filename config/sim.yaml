@@ -1,0 +1,57 @@
+# The default graph: the simulated robot, one process per service.
+#   ddsbot launch config/sim.yaml            (or ./scripts/run.sh)
+# To drive the real robot instead, change `mode: simulated` to `mode: hardware`,
+# or pass --mode hardware to the launcher.
+mode: simulated
+robot: robot.yaml           # robot constants, relative to this file
+
+dds:
+  domain_id: 17             # DDSBOT_DOMAIN_ID in the environment overrides this
+
+plant:
+  clock: lockstep           # lockstep: as fast as possible, deterministic; realtime: 10 ms wall ticks
+  lockstep_timeout_s: 5.0   # wall seconds a wheel command may be missing before the plant gives up
+  command_timeout_s: 0.05   # realtime: a command older than this (sim time) applies 0 V
+  startup_timeout_s: 20.0
+  ground_truth_substeps: 20
+  noise:
+    enabled: false
+    power: 1.0e-4           # seed 3.4: band-limited white noise power
+    sample_time_s: 0.01
+    seed: 1
+
+controller:
+  kp_v_s_per_rad: 2.0       # K*Kp = 4.4 >= 4: steady state within 20 % of the setpoint
+  ki_v_per_rad: 0.0
+  feedforward: false
+  setpoint_timeout_s: 0.5
+  setpoint_source: any      # any | wheel | body
+  velocity_estimator: difference
+
+odometry:
+  method: exact             # exact | euler
+
+scenario:
+  segments:
+    # Seed 3.5: the closed-loop velocity step, 0 -> 1 rad/s at t = 1 s.
+    - { type: hold, duration_s: 1.0, velocity_rad_s: 0.0 }
+    - { type: step, duration_s: 3.0, velocity_rad_s: 1.0 }
+    - { type: stop, duration_s: 1.0 }
+    # A short path: straight, arc, spin in place.
+    - { type: straight, duration_s: 3.0, speed_m_s: 0.03 }
+    - { type: arc, duration_s: 3.0, speed_m_s: 0.03, angular_rad_s: 0.3 }
+    - { type: spin, duration_s: 2.0, angular_rad_s: 0.5 }
+    - { type: stop, duration_s: 1.0 }
+
+run:
+  duration_s: 14.0
+  trace_dir: ""             # a folder for CSV traces; empty: none
+
+services:
+  - { name: plant, executable: ddsbot-plant, only_in_mode: simulated }
+  - { name: controller_left, executable: ddsbot-wheel-controller, args: [--wheel, left],
+      restart: on-failure, max_restarts: 3, backoff_s: 0.2 }
+  - { name: controller_right, executable: ddsbot-wheel-controller, args: [--wheel, right],
+      restart: on-failure, max_restarts: 3, backoff_s: 0.2 }
+  - { name: odometry, executable: ddsbot-odometry, restart: on-failure }
+  - { name: scenario, executable: ddsbot-scenario }

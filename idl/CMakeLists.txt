@@ -1,0 +1,29 @@
+# Generates C++ types from idl/*.idl with Debian's fastddsgen at build time, into
+# the build tree. Nothing generated is committed.
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+set(DDSBOT_IDL_FILES Header Wheel Body Status)
+set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/msg)
+file(MAKE_DIRECTORY ${gen_dir})
+
+set(idl_paths)
+set(gen_sources)
+foreach(name IN LISTS DDSBOT_IDL_FILES)
+  list(APPEND idl_paths ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl)
+  list(APPEND gen_sources
+    ${gen_dir}/${name}.cxx ${gen_dir}/${name}PubSubTypes.cxx
+    ${gen_dir}/${name}.h ${gen_dir}/${name}PubSubTypes.h)
+endforeach()
+
+add_custom_command(
+  OUTPUT ${gen_sources}
+  COMMAND ${FASTDDSGEN} -replace -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${gen_dir} ${idl_paths}
+  DEPENDS ${idl_paths}
+  COMMENT "fastddsgen: generating DDS types from idl/*.idl"
+  VERBATIM)
+
+add_library(ddsbot_msgs STATIC ${gen_sources})
+# Consumers write #include "msg/Wheel.h".
+target_include_directories(ddsbot_msgs SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(ddsbot_msgs PUBLIC fastrtps fastcdr)
+set_target_properties(ddsbot_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,13 @@
+# What every service shell shares: topic names, IDL <-> core conversion, config
+# -> core parameters, command-line start-up, status reporting, CSV traces.
+add_library(ddsbot_common STATIC
+  src/convert.cpp
+  src/params.cpp
+  src/service_main.cpp
+  src/status_reporter.cpp
+  src/csv_trace.cpp
+  src/log.cpp
+  src/service_roster.cpp)
+target_include_directories(ddsbot_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ddsbot_common PUBLIC ddsbot_core ddsbot_config ddsbot_dds ddsbot_msgs CLI11::CLI11)
+ddsbot_warnings(ddsbot_common)

@@ -1,0 +1,40 @@
+// Which services of the config take part in this mode, and which of them have
+// said READY (or later) on the status topic.
+#pragma once
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "config/config.hpp"
+#include "msg/Status.h"
+
+namespace ddsbot {
+
+// Names of the services that run in the config's mode, in config order.
+std::vector<std::string> active_services(const config::Config& config);
+
+class ServiceRoster {
+ public:
+  explicit ServiceRoster(std::vector<std::string> expected) : expected_(std::move(expected)) {}
+
+  void on_status(const msg::ServiceStatus& status) {
+    if (status.state() != msg::SERVICE_STARTING) ready_.insert(status.service());
+  }
+  std::vector<std::string> missing() const {
+    std::vector<std::string> names;
+    for (const std::string& name : expected_) {
+      if (ready_.count(name) == 0) names.push_back(name);
+    }
+    return names;
+  }
+  bool all_ready() const { return missing().empty(); }
+
+ private:
+  std::vector<std::string> expected_;
+  std::set<std::string> ready_;
+};
+
+std::string join(const std::vector<std::string>& names, const char* separator = ", ");
+
+}  // namespace ddsbot

@@ -1,0 +1,24 @@
+// Topic names: the graph's wiring, written once.
+#pragma once
+
+#include <string>
+
+#include "ddsbot_core/side.hpp"
+
+namespace ddsbot::topics {
+
+inline std::string wheel_state(core::Side side) {
+  return std::string("ddsbot/wheel/") + core::name(side) + "/state";
+}
+inline std::string wheel_command(core::Side side) {
+  return std::string("ddsbot/wheel/") + core::name(side) + "/command";
+}
+inline std::string wheel_setpoint(core::Side side) {
+  return std::string("ddsbot/wheel/") + core::name(side) + "/setpoint";
+}
+inline const char* const kBodyCommand = "ddsbot/body/command";
+inline const char* const kOdometry = "ddsbot/odometry";
+inline const char* const kGroundTruth = "ddsbot/plant/ground_truth";
+inline const char* const kStatus = "ddsbot/status";
+
+}  // namespace ddsbot::topics

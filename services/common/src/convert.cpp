@@ -1,0 +1,50 @@
+#include "ddsbot_common/convert.hpp"
+
+namespace ddsbot::convert {
+
+void set_header(msg::SampleHeader& header, std::uint64_t seq, std::int64_t stamp_ns) {
+  header.seq(seq);
+  header.stamp_ns(stamp_ns);
+}
+
+msg::WheelState to_msg(const core::WheelReading& reading, std::uint64_t seq,
+                       std::int64_t stamp_ns) {
+  msg::WheelState state;
+  set_header(state.header(), seq, stamp_ns);
+  state.counts(reading.counts);
+  state.position_rad(reading.position_rad);
+  state.velocity_rad_s(reading.velocity_rad_s);
+  state.applied_voltage_v(reading.applied_voltage_v);
+  return state;
+}
+
+core::WheelStateSample to_core(const msg::WheelState& state) {
+  return core::WheelStateSample{state.header().seq(), state.header().stamp_ns(),
+                                state.position_rad()};
+}
+
+msg::WheelCommand to_msg(const core::VoltageCommand& command, std::uint64_t seq) {
+  msg::WheelCommand out;
+  set_header(out.header(), seq, command.stamp_ns);
+  out.state_seq(command.state_seq);
+  out.voltage_v(command.voltage_v);
+  return out;
+}
+
+core::BodyTwist to_core(const msg::BodyCommand& command) {
+  return core::BodyTwist{command.linear_m_s(), command.angular_rad_s()};
+}
+
+msg::Pose2D to_msg(const core::Pose2D& pose, double linear_m_s, double angular_rad_s,
+                   std::uint64_t seq, std::int64_t stamp_ns) {
+  msg::Pose2D out;
+  set_header(out.header(), seq, stamp_ns);
+  out.x_m(pose.x_m);
+  out.y_m(pose.y_m);
+  out.phi_rad(pose.phi_rad);
+  out.linear_m_s(linear_m_s);
+  out.angular_rad_s(angular_rad_s);
+  return out;
+}
+
+}  // namespace ddsbot::convert

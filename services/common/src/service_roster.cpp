@@ -1,0 +1,22 @@
+#include "ddsbot_common/service_roster.hpp"
+
+namespace ddsbot {
+
+std::vector<std::string> active_services(const config::Config& config) {
+  std::vector<std::string> names;
+  for (const config::ServiceSpec& spec : config.services) {
+    if (!spec.only_in_mode || *spec.only_in_mode == config.mode) names.push_back(spec.name);
+  }
+  return names;
+}
+
+std::string join(const std::vector<std::string>& names, const char* separator) {
+  std::string text;
+  for (const std::string& name : names) {
+    if (!text.empty()) text += separator;
+    text += name;
+  }
+  return text;
+}
+
+}  // namespace ddsbot

@@ -1,0 +1,126 @@
+// Typed, validating access to a yaml-cpp document. Every read that fails
+// records a ConfigError at the offending node and leaves the target value
+// untouched, so one pass over the file finds every mistake instead of
+// stopping at the first.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/config_loader.hpp"
+
+namespace ddsbot::config {
+
+// The file being read and where its errors go. Must outlive the Values made from it.
+struct Source {
+  std::string file;
+  std::vector<ConfigError>* errors = nullptr;
+};
+
+// Allowed values of a floating-point setting; an unset bound is open.
+struct Range {
+  std::optional<double> low;
+  bool low_inclusive = true;
+  std::optional<double> high;
+  bool high_inclusive = true;
+
+  static Range any() { return {}; }
+  static Range positive(std::optional<double> max = std::nullopt) {
+    return {0.0, false, max, true};
+  }
+  static Range non_negative() { return {0.0, true, std::nullopt, true}; }
+
+  bool contains(double v) const;
+  std::string describe() const;  // e.g. "must be > 0 and <= 1"
+};
+
+// One node plus the key path that leads to it, for error messages.
+class Value {
+ public:
+  Value(YAML::Node node, std::string path, const Source& source);
+
+  const YAML::Node& node() const { return node_; }
+  const std::string& path() const { return path_; }
+  const Source& source() const { return *source_; }
+
+  void error(const std::string& message) const;  // at this node's position
+  void error_at(const YAML::Mark& mark, const std::string& path, const std::string& message) const;
+
+  // A null node (a key with nothing after it) counts as an empty map or
+  // sequence: commenting out a section's contents should not be an error.
+  bool expect_map() const;
+  bool expect_sequence() const;
+  std::vector<Value> items() const;  // sequence elements, paths "path[i]"
+
+  // Each returns nullopt after reporting an error.
+  std::optional<double> number(const Range& range = Range::any()) const;
+  std::optional<long long> integer(long long low, std::optional<long long> high) const;
+  std::optional<bool> flag() const;
+  std::optional<std::string> text(const std::string& expected = "a string") const;
+  std::optional<std::size_t> one_of(const std::vector<std::string>& names) const;
+
+  std::string describe() const;  // what the node is, for "got ...": "'fast'", "a map"
+
+ private:
+  YAML::Node node_;
+  std::string path_;
+  const Source* source_;
+};
+
+// Reads a map's keys by name and, in finish(), reports every key nobody asked
+// for, which is how typos surface instead of being silently ignored.
+class MapReader {
+ public:
+  explicit MapReader(const Value& map);
+
+  bool ok() const { return ok_; }  // it is a map (or null); otherwise an error was reported
+  const Value& value() const { return map_; }
+
+  bool has(const std::string& key) const;
+  std::optional<Value> get(const std::string& key);      // marks the key as known
+  std::optional<Value> require(const std::string& key);  // also reports it missing
+  MapReader map(const std::string& key);                 // missing: an empty map
+  // Marks `key` as known but reports it, at the key, as misplaced.
+  void reject(const std::string& key, const std::string& message);
+
+  void number(const std::string& key, double& out, const Range& range = Range::any());
+  void flag(const std::string& key, bool& out);
+  void text(const std::string& key, std::string& out);
+
+  template <class Int>
+  void integer(const std::string& key, Int& out, long long low, std::optional<long long> high) {
+    if (auto v = get(key)) {
+      if (auto n = v->integer(low, high)) out = static_cast<Int>(*n);
+    }
+  }
+
+  // Enumerations are numbered 0..N-1 in the order of `names`.
+  template <class Enum>
+  void choice(const std::string& key, Enum& out, const std::vector<std::string>& names) {
+    if (auto v = get(key)) {
+      if (auto i = v->one_of(names)) out = static_cast<Enum>(*i);
+    }
+  }
+
+  // Reports unknown keys (with a spelling suggestion) and duplicate keys.
+  void finish();
+
+ private:
+  struct Entry {
+    YAML::Node key;
+    YAML::Node value;
+  };
+  std::optional<Entry> find(const std::string& key) const;  // the first entry named `key`
+  std::string child_path(const std::string& key) const;
+  void mark_known(const std::string& key);
+
+  Value map_;
+  bool ok_;
+  std::vector<std::string> known_;
+};
+
+}  // namespace ddsbot::config

@@ -1,0 +1,47 @@
+// A scenario as a function of simulated time: segments played one after the
+// other. Wheel segments give both wheels' setpoints; path segments give a body
+// twist. After the last segment the robot is told to stop.
+#pragma once
+
+#include <vector>
+
+#include "ddsbot_core/kinematics.hpp"
+
+namespace ddsbot::core {
+
+enum class SegmentKind { hold, step, ramp, square, straight, arc, spin, stop };
+
+struct Segment {
+  SegmentKind kind = SegmentKind::hold;
+  double duration_s = 1.0;
+  double velocity_rad_s = 0.0;  // hold, step
+  double from_rad_s = 0.0;      // ramp
+  double to_rad_s = 0.0;
+  double low_rad_s = 0.0;       // square: high for the first half of each period
+  double high_rad_s = 1.0;
+  double period_s = 1.0;
+  double speed_m_s = 0.0;       // straight, arc
+  double angular_rad_s = 0.0;   // arc, spin
+};
+
+struct ScheduledReference {
+  bool is_body = true;          // body twist, or the same speed for both wheels
+  double wheel_rad_s = 0.0;
+  BodyTwist twist;
+  int segment_index = -1;       // -1 after the end
+};
+
+class Schedule {
+ public:
+  explicit Schedule(std::vector<Segment> segments);
+
+  ScheduledReference at(double t_s) const;
+  double duration_s() const { return duration_s_; }
+
+ private:
+  std::vector<Segment> segments_;
+  std::vector<double> start_s_;
+  double duration_s_ = 0.0;
+};
+
+}  // namespace ddsbot::core

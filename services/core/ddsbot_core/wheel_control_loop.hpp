@@ -1,0 +1,71 @@
+// One wheel's controller, framework-free: wheel states and references in,
+// voltage commands out. Any doubt (no speed estimate, no or stale reference)
+// commands 0 V, never the last value.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+
+#include "ddsbot_core/reference_tracker.hpp"
+#include "ddsbot_core/velocity_controller.hpp"
+#include "ddsbot_core/velocity_estimator.hpp"
+
+namespace ddsbot::core {
+
+struct WheelStateSample {
+  std::uint64_t seq = 0;
+  std::int64_t stamp_ns = 0;
+  double position_rad = 0.0;
+};
+
+enum class CommandReason { control, no_velocity, no_reference, stale_reference };
+const char* describe(CommandReason reason);
+
+struct VoltageCommand {
+  std::uint64_t state_seq = 0;
+  std::int64_t stamp_ns = 0;  // the answered state's stamp
+  double voltage_v = 0.0;
+  CommandReason reason = CommandReason::control;
+  double reference_rad_s = 0.0;
+  double measured_rad_s = 0.0;
+};
+
+struct WheelControlLoopParams {
+  Side side = Side::left;
+  ReferenceSource source = ReferenceSource::any;
+  double reference_timeout_s = 0.5;
+  VelocityControllerParams controller;
+  // Lockstep: answer a state only once a reference stamped at or after it has
+  // arrived, so the outcome does not depend on which message won the race.
+  bool wait_for_reference = false;
+};
+
+class WheelControlLoop {
+ public:
+  WheelControlLoop(const WheelControlLoopParams& params, const DiffDriveKinematics& kinematics,
+                   std::unique_ptr<VelocityEstimator> estimator);
+
+  void on_state(const WheelStateSample& state);
+  void on_wheel_setpoint(std::int64_t stamp_ns, double velocity_rad_s);
+  void on_body_command(std::int64_t stamp_ns, const BodyTwist& twist);
+
+  // The next command that can be computed, in state order.
+  std::optional<VoltageCommand> next_command();
+  std::size_t pending_states() const { return pending_.size(); }
+
+ private:
+  VoltageCommand compute(const WheelStateSample& state);
+
+  static constexpr std::size_t kMaxPending = 1024;
+
+  WheelControlLoopParams params_;
+  ReferenceTracker reference_;
+  VelocityController controller_;
+  std::unique_ptr<VelocityEstimator> estimator_;
+  std::deque<WheelStateSample> pending_;
+  std::optional<std::int64_t> last_stamp_ns_;
+};
+
+}  // namespace ddsbot::core

@@ -1,0 +1,79 @@
+#include "ddsbot_core/wheel_control_loop.hpp"
+
+#include <utility>
+
+namespace ddsbot::core {
+
+const char* describe(CommandReason reason) {
+  switch (reason) {
+    case CommandReason::control: return "control";
+    case CommandReason::no_velocity: return "no velocity estimate (missing state)";
+    case CommandReason::no_reference: return "no setpoint yet";
+    case CommandReason::stale_reference: return "setpoint timed out";
+  }
+  return "?";
+}
+
+WheelControlLoop::WheelControlLoop(const WheelControlLoopParams& params,
+                                   const DiffDriveKinematics& kinematics,
+                                   std::unique_ptr<VelocityEstimator> estimator)
+    : params_(params),
+      reference_(params.side, kinematics, params.source, params.reference_timeout_s),
+      controller_(params.controller),
+      estimator_(std::move(estimator)) {}
+
+void WheelControlLoop::on_state(const WheelStateSample& state) {
+  if (pending_.size() >= kMaxPending) pending_.pop_front();
+  pending_.push_back(state);
+}
+
+void WheelControlLoop::on_wheel_setpoint(std::int64_t stamp_ns, double velocity_rad_s) {
+  reference_.on_wheel_setpoint(stamp_ns, velocity_rad_s);
+}
+
+void WheelControlLoop::on_body_command(std::int64_t stamp_ns, const BodyTwist& twist) {
+  reference_.on_body_command(stamp_ns, twist);
+}
+
+std::optional<VoltageCommand> WheelControlLoop::next_command() {
+  if (pending_.empty()) return std::nullopt;
+  const WheelStateSample state = pending_.front();
+  if (params_.wait_for_reference) {
+    const auto latest = reference_.latest_stamp_ns();
+    if (!latest || *latest < state.stamp_ns) return std::nullopt;
+  }
+  pending_.pop_front();
+  return compute(state);
+}
+
+VoltageCommand WheelControlLoop::compute(const WheelStateSample& state) {
+  VoltageCommand command;
+  command.state_seq = state.seq;
+  command.stamp_ns = state.stamp_ns;
+
+  const std::optional<double> measured =
+      estimator_->update(state.seq, state.stamp_ns, state.position_rad);
+  const double dt_s =
+      last_stamp_ns_ ? static_cast<double>(state.stamp_ns - *last_stamp_ns_) * 1e-9 : 0.0;
+  last_stamp_ns_ = state.stamp_ns;
+  const Reference reference = reference_.at(state.stamp_ns);
+
+  if (reference.status != ReferenceStatus::ok) {
+    // Without a valid goal the integrator's memory is meaningless.
+    controller_.reset();
+    command.reason = reference.status == ReferenceStatus::none ? CommandReason::no_reference
+                                                               : CommandReason::stale_reference;
+    return command;
+  }
+  command.reference_rad_s = reference.velocity_rad_s;
+  if (!measured) {
+    command.reason = CommandReason::no_velocity;
+    return command;
+  }
+  command.measured_rad_s = *measured;
+  command.voltage_v = controller_.update(reference.velocity_rad_s, *measured, dt_s);
+  command.reason = CommandReason::control;
+  return command;
+}
+
+}  // namespace ddsbot::core

@@ -1,0 +1,29 @@
+// Every QoS decision of ddsbot, in one place.
+#pragma once
+
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <string>
+
+namespace ddsbot::dds {
+
+enum class Channel {
+  // Wheel states, commands, setpoints, odometry: reliable, and kept for late
+  // joiners so that a restarted controller catches up from the latest state.
+  stream,
+  // Status and heartbeats: reliable; a late joiner gets each writer's last few.
+  status,
+};
+
+// Participants talk over UDP on the loopback interface only, with unicast
+// discovery: no multicast leaves the machine, and, unlike the shared-memory
+// transport, a killed process leaves no segments behind in /dev/shm.
+eprosima::fastdds::dds::DomainParticipantQos participant_qos(const std::string& name);
+eprosima::fastdds::dds::DataWriterQos writer_qos(Channel channel);
+eprosima::fastdds::dds::DataReaderQos reader_qos(Channel channel);
+
+// Samples of history a stream writer keeps: 1 s at 100 Hz.
+inline constexpr int kStreamDepth = 100;
+
+}  // namespace ddsbot::dds

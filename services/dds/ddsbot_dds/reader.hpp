@@ -1,0 +1,46 @@
+#pragma once
+
+#include <fastdds/dds/core/condition/StatusCondition.hpp>
+#include <fastdds/dds/core/status/StatusMask.hpp>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+namespace ddsbot::dds {
+
+// A typed handle; the Participant that made it owns the entity. Its condition
+// triggers when data is available, for use in a Waiter.
+template <typename PubSubType>
+class Reader {
+ public:
+  using Sample = typename PubSubType::type;
+
+  Reader() = default;
+  explicit Reader(eprosima::fastdds::dds::DataReader* reader) : reader_(reader) {
+    reader_->get_statuscondition().set_enabled_statuses(
+        eprosima::fastdds::dds::StatusMask::data_available());
+  }
+
+  // Takes the next valid sample; false when there is none left.
+  bool take(Sample& sample) {
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader_->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
+      if (info.valid_data) return true;
+    }
+    return false;
+  }
+
+  eprosima::fastdds::dds::StatusCondition& condition() { return reader_->get_statuscondition(); }
+
+  int matched_writers() const {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+    reader_->get_subscription_matched_status(status);
+    return status.current_count;
+  }
+
+ private:
+  using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+};
+
+}  // namespace ddsbot::dds

@@ -1,0 +1,45 @@
+#include "ddsbot_dds/participant.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <stdexcept>
+
+namespace ddsbot::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+Participant::Participant(int domain_id, const std::string& name) : domain_id_(domain_id) {
+  participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
+      static_cast<fdds::DomainId_t>(domain_id), participant_qos(name));
+  if (participant_ == nullptr) {
+    throw std::runtime_error("cannot create a DDS participant on domain " +
+                             std::to_string(domain_id));
+  }
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    throw std::runtime_error("cannot create a DDS publisher or subscriber");
+  }
+}
+
+Participant::~Participant() {
+  if (participant_ == nullptr) return;
+  participant_->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+fdds::Topic* Participant::create_topic(const std::string& name, fdds::TypeSupport type) {
+  const std::string type_name = type.get_type_name();
+  if (participant_->find_type(type_name).empty()) type.register_type(participant_);
+  fdds::Topic* topic = participant_->create_topic(name, type_name, fdds::TOPIC_QOS_DEFAULT);
+  check(topic, "topic", name);
+  topics_.emplace(name, topic);
+  return topic;
+}
+
+void Participant::check(const void* entity, const char* what, const std::string& topic_name) {
+  if (entity == nullptr) {
+    throw std::runtime_error(std::string("cannot create DDS ") + what + " for topic " + topic_name);
+  }
+}
+
+}  // namespace ddsbot::dds

@@ -1,0 +1,76 @@
+#include "ddsbot_dds/qos.hpp"
+
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+#include <memory>
+
+namespace ddsbot::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::rtps::IPLocator;
+using eprosima::fastrtps::rtps::Locator_t;
+
+namespace {
+
+// Enough well-known ports to reach every participant of one graph on one host:
+// each process takes the next free participant id.
+constexpr std::uint32_t kMaxParticipantsPerHost = 32;
+// A late joiner learns each service's latest states, READY among them.
+constexpr int kStatusDepth = 8;
+
+Locator_t loopback_locator() {
+  Locator_t locator;
+  IPLocator::setIPv4(locator, 127, 0, 0, 1);
+  locator.port = 0;  // 0: Fast DDS fills in the well-known port for our participant id
+  return locator;
+}
+
+template <typename Qos>
+void apply_channel(Qos& qos, Channel channel) {
+  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  qos.history().depth = channel == Channel::stream ? kStreamDepth : kStatusDepth;
+}
+
+}  // namespace
+
+fdds::DomainParticipantQos participant_qos(const std::string& name) {
+  fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
+  qos.name(name);
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->interfaceWhiteList.push_back("127.0.0.1");
+  udp->maxInitialPeersRange = kMaxParticipantsPerHost;
+  qos.transport().use_builtin_transports = false;
+  qos.transport().user_transports.push_back(udp);
+
+  auto& builtin = qos.wire_protocol().builtin;
+  builtin.metatrafficUnicastLocatorList.clear();
+  builtin.metatrafficUnicastLocatorList.push_back(loopback_locator());
+  builtin.initialPeersList.clear();
+  builtin.initialPeersList.push_back(loopback_locator());
+  qos.wire_protocol().default_unicast_locator_list.clear();
+  qos.wire_protocol().default_unicast_locator_list.push_back(loopback_locator());
+  // Announce a little faster than the default so a graph matches quickly.
+  builtin.discovery_config.initial_announcements.count = 5;
+  builtin.discovery_config.initial_announcements.period = {0, 50'000'000};
+  return qos;
+}
+
+fdds::DataWriterQos writer_qos(Channel channel) {
+  fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
+  apply_channel(qos, channel);
+  qos.data_sharing().off();  // data sharing would map segments in /dev/shm
+  qos.reliable_writer_qos().times.heartbeatPeriod = {0, 100'000'000};
+  return qos;
+}
+
+fdds::DataReaderQos reader_qos(Channel channel) {
+  fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
+  apply_channel(qos, channel);
+  qos.data_sharing().off();
+  return qos;
+}
+
+}  // namespace ddsbot::dds

@@ -1,0 +1,221 @@
+#include "launcher.hpp"
+
+#include <poll.h>
+#include <signal.h>
+
+#include <cstdarg>
+#include <cstdio>
+#include <stdexcept>
+
+#include "config/config_loader.hpp"
+#include "ddsbot_common/service_main.hpp"
+#include "ddsbot_dds/participant.hpp"
+#include "ddsbot_dds/shutdown_signal.hpp"
+#include "monitor.hpp"
+
+namespace ddsbot::launcher {
+
+namespace {
+constexpr const char* kClockExecutable = "ddsbot-plant";
+constexpr double kStopGraceS = 1.5;  // SIGTERM, then SIGKILL: all gone within 2 s
+
+void say(const char* format, ...) __attribute__((format(printf, 1, 2)));
+void say(const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  std::fputs("[launch] ", stdout);
+  std::vprintf(format, args);
+  std::fputc('\n', stdout);
+  std::fflush(stdout);
+  va_end(args);
+}
+}  // namespace
+
+Launcher::Launcher(const config::Config& config, const LaunchOptions& options)
+    : config_(config), options_(options), started_(std::chrono::steady_clock::now()) {
+  for (std::size_t i = 0; i < config.services.size(); ++i) {
+    const config::ServiceSpec& spec = config.services[i];
+    if (spec.only_in_mode && *spec.only_in_mode != config.mode) continue;
+    const std::optional<std::string> path = find_executable(spec.executable);
+    if (!path) {
+      throw std::invalid_argument(config.path + ": services[" + std::to_string(i) +
+                                  "].executable: program '" + spec.executable +
+                                  "' not found next to the launcher or on PATH");
+    }
+    const bool is_clock = spec.executable == kClockExecutable;
+    services_.push_back(Service{spec, *path, is_clock, nullptr, RestartTracker(spec), {}, {}});
+  }
+  if (services_.empty()) {
+    throw std::invalid_argument(config.path + ": services: none runs in mode '" +
+                                config::to_string(config.mode) + "'");
+  }
+}
+
+Launcher::~Launcher() = default;
+
+double Launcher::now_s() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+}
+
+std::vector<std::string> Launcher::arguments(const Service& service) const {
+  std::vector<std::string> args{"--config", options_.config_path, "--name", service.spec.name,
+                                "--domain", std::to_string(options_.domain_id)};
+  if (!options_.trace_dir.empty()) {
+    args.push_back("--trace-dir");
+    args.push_back(options_.trace_dir);
+  }
+  if (service.is_clock && options_.duration_s && *options_.duration_s > 0.0) {
+    args.push_back("--until");
+    args.push_back(std::to_string(*options_.duration_s));
+  }
+  args.insert(args.end(), service.spec.args.begin(), service.spec.args.end());
+  return args;
+}
+
+void Launcher::start(Service& service) {
+  service.process = std::make_unique<ChildProcess>(service.executable, arguments(service));
+  service.restart_at_s.reset();
+  say("started %s (pid %d)", service.spec.name.c_str(), service.process->pid());
+}
+
+void Launcher::forward_output(Service& service) {
+  if (!service.process) return;
+  std::vector<std::string> lines;
+  service.process->read_output(lines);
+  for (const std::string& line : lines) {
+    std::printf("[%s] %s\n", service.spec.name.c_str(), line.c_str());
+  }
+  if (!lines.empty()) std::fflush(stdout);
+}
+
+void Launcher::stop_all() {
+  for (Service& service : services_) {
+    if (service.process && service.process->running()) service.process->send_signal(SIGTERM);
+  }
+  const double deadline_s = now_s() + kStopGraceS;
+  for (;;) {
+    bool any_running = false;
+    for (Service& service : services_) {
+      forward_output(service);
+      if (service.process && !service.process->poll_exit()) any_running = true;
+    }
+    if (!any_running) break;
+    if (now_s() >= deadline_s) {
+      for (Service& service : services_) {
+        if (service.process && service.process->running()) {
+          say("%s did not stop within %.1f s: killing it", service.spec.name.c_str(), kStopGraceS);
+          service.process->send_signal(SIGKILL);
+        }
+      }
+    }
+    poll(nullptr, 0, 10);
+  }
+  for (Service& service : services_) forward_output(service);
+}
+
+int Launcher::run() {
+  dds::ShutdownSignal shutdown;
+  dds::Participant participant(options_.domain_id, "launcher");
+  auto monitor = std::make_unique<Monitor>(participant, shutdown, config_);
+  const double duration_s = options_.duration_s.value_or(0.0);
+  say("%s: %zu services, mode %s, domain %d, %s", options_.config_path.c_str(), services_.size(),
+      config::to_string(config_.mode), options_.domain_id,
+      duration_s > 0.0 ? ("for " + std::to_string(duration_s) + " simulated s").c_str()
+                       : "until Ctrl-C");
+  for (Service& service : services_) start(service);
+
+  int exit_code = 0;
+  bool finished = false;
+  bool announced_ready = false;
+  double next_memory_s = 0.0;
+  while (!finished && exit_code == 0 && !shutdown.requested()) {
+    std::vector<pollfd> fds;
+    for (Service& service : services_) {
+      if (service.process && service.process->output_fd() >= 0) {
+        fds.push_back(pollfd{service.process->output_fd(), POLLIN, 0});
+      }
+    }
+    poll(fds.data(), fds.size(), 20);
+    for (Service& service : services_) forward_output(service);
+
+    const double t_s = now_s();
+    if (t_s >= next_memory_s) {
+      next_memory_s = t_s + 0.2;
+      for (Service& service : services_) {
+        if (!service.process || !service.process->running()) continue;
+        // A zombie reports no VmRSS: keep the last reading of the live process.
+        if (auto reading = read_memory(service.process->pid()); reading && reading->rss_kib > 0) {
+          service.memory.rss_kib = reading->rss_kib;
+          service.memory.peak_rss_kib = std::max(service.memory.peak_rss_kib, reading->peak_rss_kib);
+        }
+      }
+    }
+    const MonitorSnapshot snap = monitor->snapshot();
+    if (!announced_ready && snap.ready_after_s) {
+      announced_ready = true;
+      say("all services ready after %.0f ms", 1e3 * *snap.ready_after_s);
+    }
+
+    for (Service& service : services_) {
+      if (service.restart_at_s && t_s >= *service.restart_at_s) start(service);
+      if (!service.process || !service.process->running() || !service.process->poll_exit()) continue;
+      forward_output(service);
+      const ExitInfo exit = *service.process->exit_info();
+      if (service.is_clock && !exit.failed()) {
+        finished = true;
+        continue;
+      }
+      say("%s %s", service.spec.name.c_str(), exit.describe().c_str());
+      const RestartDecision decision = service.restarts.on_exit(exit);
+      if (decision.restart) {
+        say("restarting %s in %.2f s (restart %d of %d)", service.spec.name.c_str(),
+            decision.delay_s, service.restarts.restarts(), service.spec.max_restarts);
+        service.restart_at_s = t_s + decision.delay_s;
+      } else {
+        say("%s failed (%s): stopping everything", service.spec.name.c_str(),
+            decision.reason.c_str());
+        exit_code = kExitServiceFailed;
+      }
+    }
+    // Without a simulated clock (hardware), the launcher ends the run itself.
+    const bool has_clock = std::any_of(services_.begin(), services_.end(),
+                                       [](const Service& s) { return s.is_clock; });
+    if (!has_clock && duration_s > 0.0 && snap.sim_s >= duration_s) finished = true;
+  }
+
+  if (finished && exit_code == 0) {
+    const auto last_tick = static_cast<std::uint64_t>(
+        std::llround(duration_s / config_.robot.sample_period_s));
+    if (!monitor->wait_for_tick(last_tick, std::chrono::seconds(2))) {
+      say("warning: the summary misses samples up to tick %llu",
+          static_cast<unsigned long long>(last_tick));
+    }
+  }
+  const int signal_number = shutdown.signal_number();
+  if (signal_number != 0) say("%s: stopping every service", strsignal(signal_number));
+  std::vector<ProcessMemory> memory;
+  for (const Service& service : services_) {
+    memory.push_back(ProcessMemory{service.spec.name, service.memory.rss_kib,
+                                   service.memory.peak_rss_kib});
+  }
+  stop_all();
+  shutdown.request();
+  const MonitorSnapshot snap = monitor->snapshot();
+  std::string table;
+  monitor->with_summary([&](RunSummary& summary) {
+    summary.set_memory(memory);
+    table = summary.format();
+  });
+  monitor.reset();
+  std::fputs(table.c_str(), stdout);
+  for (const std::string& failure : snap.failures) say("reported failure: %s", failure.c_str());
+  if (exit_code != 0) {
+    say("run failed");
+    return exit_code;
+  }
+  if (signal_number != 0) return 128 + signal_number;
+  say("run complete");
+  return 0;
+}
+
+}  // namespace ddsbot::launcher

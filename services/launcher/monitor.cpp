@@ -1,0 +1,92 @@
+#include "monitor.hpp"
+
+#include <algorithm>
+
+#include "ddsbot_common/topics.hpp"
+
+namespace ddsbot::launcher {
+
+using core::Side;
+
+Monitor::Monitor(dds::Participant& participant, dds::ShutdownSignal& shutdown,
+                 const config::Config& config)
+    : status_reader_(participant.make_reader<msg::ServiceStatusPubSubType>(topics::kStatus,
+                                                                           dds::Channel::status)),
+      odometry_reader_(
+          participant.make_reader<msg::Pose2DPubSubType>(topics::kOdometry, dds::Channel::stream)),
+      truth_reader_(participant.make_reader<msg::Pose2DPubSubType>(topics::kGroundTruth,
+                                                                   dds::Channel::stream)),
+      waiter_(shutdown),
+      roster_(active_services(config)),
+      summary_(config) {
+  for (Side side : core::kSides) {
+    state_readers_[side] = participant.make_reader<msg::WheelStatePubSubType>(
+        topics::wheel_state(side), dds::Channel::stream);
+    waiter_.attach(state_readers_[side].condition());
+  }
+  waiter_.attach(status_reader_.condition());
+  waiter_.attach(odometry_reader_.condition());
+  waiter_.attach(truth_reader_.condition());
+  thread_ = std::thread([this] { loop(); });
+}
+
+Monitor::~Monitor() { thread_.join(); }
+
+void Monitor::loop() {
+  while (waiter_.wait(std::chrono::milliseconds(200)) != dds::WaitResult::stop) drain();
+  drain();
+}
+
+void Monitor::drain() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto now = Clock::now();
+  msg::ServiceStatus status;
+  while (status_reader_.take(status)) {
+    roster_.on_status(status);
+    if (status.state() == msg::SERVICE_FAILED) {
+      snapshot_.failures.push_back(status.service() + ": " + status.detail());
+    }
+  }
+  if (!snapshot_.ready_after_s && roster_.all_ready()) {
+    snapshot_.ready_after_s = std::chrono::duration<double>(now - started_).count();
+    summary_.set_ready_after_s(*snapshot_.ready_after_s);
+  }
+  msg::WheelState state;
+  for (Side side : core::kSides) {
+    while (state_readers_[side].take(state)) {
+      if (!first_state_) first_state_ = now;
+      summary_.on_wheel_state(side, state.header().stamp_ns(), state.velocity_rad_s());
+      wheel_seq_[side] = std::max(wheel_seq_[side].value_or(0), state.header().seq());
+      snapshot_.sim_s = std::max(snapshot_.sim_s, static_cast<double>(state.header().stamp_ns()) * 1e-9);
+      snapshot_.wall_s = std::chrono::duration<double>(now - *first_state_).count();
+    }
+  }
+  if (wheel_seq_[Side::left] && wheel_seq_[Side::right]) {
+    snapshot_.last_state_seq = std::min(*wheel_seq_[Side::left], *wheel_seq_[Side::right]);
+  }
+  msg::Pose2D pose;
+  while (odometry_reader_.take(pose)) {
+    summary_.on_odometry(pose.header().seq(), core::Pose2D{pose.x_m(), pose.y_m(), pose.phi_rad()});
+    snapshot_.last_odometry_seq = pose.header().seq();
+  }
+  while (truth_reader_.take(pose)) {
+    summary_.on_ground_truth(pose.header().seq(), core::Pose2D{pose.x_m(), pose.y_m(), pose.phi_rad()});
+  }
+  summary_.set_timing(snapshot_.sim_s, snapshot_.wall_s);
+  changed_.notify_all();
+}
+
+MonitorSnapshot Monitor::snapshot() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return snapshot_;
+}
+
+bool Monitor::wait_for_tick(std::uint64_t seq, std::chrono::milliseconds timeout) const {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return changed_.wait_for(lock, timeout, [&] {
+    return snapshot_.last_state_seq && *snapshot_.last_state_seq >= seq &&
+           snapshot_.last_odometry_seq && *snapshot_.last_odometry_seq >= seq;
+  });
+}
+
+}  // namespace ddsbot::launcher

@@ -1,0 +1,68 @@
+// The launcher's window on the graph: a thread that listens to status, wheel
+// states, odometry and ground truth, and feeds the run summary.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "config/config.hpp"
+#include "ddsbot_common/service_roster.hpp"
+#include "ddsbot_dds/participant.hpp"
+#include "ddsbot_dds/waiter.hpp"
+#include "msg/BodyPubSubTypes.h"
+#include "msg/StatusPubSubTypes.h"
+#include "msg/WheelPubSubTypes.h"
+#include "run_summary.hpp"
+
+namespace ddsbot::launcher {
+
+struct MonitorSnapshot {
+  std::optional<double> ready_after_s;   // since the monitor started
+  std::optional<std::uint64_t> last_state_seq;  // newest tick seen on both wheels
+  std::optional<std::uint64_t> last_odometry_seq;
+  double sim_s = 0.0;                    // stamp of the newest state
+  double wall_s = 0.0;                   // from the first state to the newest
+  std::vector<std::string> failures;     // FAILED statuses, "service: detail"
+};
+
+class Monitor {
+ public:
+  Monitor(dds::Participant& participant, dds::ShutdownSignal& shutdown,
+          const config::Config& config);
+  ~Monitor();
+
+  MonitorSnapshot snapshot() const;
+  // Waits (bounded) until both wheels' tick `seq` and its odometry were seen.
+  bool wait_for_tick(std::uint64_t seq, std::chrono::milliseconds timeout) const;
+  template <typename F>
+  void with_summary(F&& f) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    f(summary_);
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  void loop();
+  void drain();
+
+  dds::Reader<msg::ServiceStatusPubSubType> status_reader_;
+  core::PerWheel<dds::Reader<msg::WheelStatePubSubType>> state_readers_;
+  dds::Reader<msg::Pose2DPubSubType> odometry_reader_;
+  dds::Reader<msg::Pose2DPubSubType> truth_reader_;
+  dds::Waiter waiter_;
+  ServiceRoster roster_;
+  Clock::time_point started_ = Clock::now();
+  std::optional<Clock::time_point> first_state_;
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+  RunSummary summary_;
+  MonitorSnapshot snapshot_;
+  core::PerWheel<std::optional<std::uint64_t>> wheel_seq_;
+  std::thread thread_;
+};
+
+}  // namespace ddsbot::launcher

@@ -1,0 +1,145 @@
+#include "run_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+
+#include "config/config_loader.hpp"
+#include "ddsbot_common/params.hpp"
+#include "ddsbot_core/schedule.hpp"
+
+namespace ddsbot::launcher {
+
+using core::Side;
+
+namespace {
+constexpr std::size_t kPosesKept = 512;
+
+void keep_recent(std::map<std::uint64_t, core::Pose2D>& poses, std::uint64_t seq,
+                 const core::Pose2D& pose) {
+  poses[seq] = pose;
+  while (poses.size() > kPosesKept) poses.erase(poses.begin());
+}
+
+std::string line(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string line(const char* format, ...) {
+  char buffer[256];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(buffer, sizeof buffer, format, args);
+  va_end(args);
+  return std::string(buffer) + "\n";
+}
+}  // namespace
+
+double SettleWindow::mean_rad_s(Side side) const {
+  return samples[side] == 0 ? std::nan("") : sum_rad_s[side] / static_cast<double>(samples[side]);
+}
+
+RunSummary::RunSummary(const config::Config& config)
+    : p_only_(config.controller.ki_v_per_rad == 0.0 && !config.controller.feedforward) {
+  for (Side side : core::kSides) p_fraction_[side] = params::p_steady_state_fraction(config, side);
+  const core::Schedule schedule(params::segments(config.scenario));
+  const core::DiffDriveKinematics kinematics = params::kinematics(config.robot);
+  double start_s = 0.0;
+  for (std::size_t i = 0; i < config.scenario.segments.size(); ++i) {
+    const config::SegmentConfig& segment = config.scenario.segments[i];
+    SettleWindow window;
+    window.segment_number = static_cast<int>(i) + 1;
+    window.kind = config::to_string(segment.type);
+    window.segment_start_s = start_s;
+    window.end_s = start_s + segment.duration_s;
+    window.start_s = window.end_s - std::min(1.0, 0.5 * segment.duration_s);
+    const core::ScheduledReference ref = schedule.at(0.5 * (window.start_s + window.end_s));
+    for (Side side : core::kSides) {
+      window.setpoint_rad_s[side] =
+          ref.is_body ? kinematics.wheel_speed_rad_s(side, ref.twist) : ref.wheel_rad_s;
+    }
+    start_s = window.end_s;
+    // A square wave or a ramp never settles; a window at rest says nothing.
+    const bool settles = segment.type != config::SegmentType::square &&
+                         segment.type != config::SegmentType::ramp;
+    const bool moving = window.setpoint_rad_s[Side::left] != 0.0 ||
+                        window.setpoint_rad_s[Side::right] != 0.0;
+    if (settles && moving) windows_.push_back(window);
+  }
+}
+
+void RunSummary::on_wheel_state(Side side, std::int64_t stamp_ns, double velocity_rad_s) {
+  const double t_s = static_cast<double>(stamp_ns) * 1e-9;
+  for (SettleWindow& window : windows_) {
+    // The velocity stamped t covers (t - dt, t]: half-open on the other side.
+    if (t_s > window.start_s + 1e-9 && t_s <= window.end_s + 1e-9) {
+      window.sum_rad_s[side] += velocity_rad_s;
+      ++window.samples[side];
+    }
+  }
+}
+
+void RunSummary::on_odometry(std::uint64_t seq, const core::Pose2D& pose) {
+  keep_recent(odometry_, seq, pose);
+}
+
+void RunSummary::on_ground_truth(std::uint64_t seq, const core::Pose2D& pose) {
+  keep_recent(truth_, seq, pose);
+}
+
+std::optional<std::pair<core::Pose2D, core::Pose2D>> RunSummary::final_poses() const {
+  for (auto it = odometry_.rbegin(); it != odometry_.rend(); ++it) {
+    auto truth = truth_.find(it->first);
+    if (truth != truth_.end()) return std::make_pair(it->second, truth->second);
+  }
+  return std::nullopt;
+}
+
+std::string RunSummary::format() const {
+  std::string out = "\n== ddsbot run summary ==\n";
+  out += line("%-14s %-13s %-6s %10s %12s %12s", "segment", "window [s]", "wheel",
+              "setpoint", "measured", p_only_ ? "P theory" : "P theory*");
+  out += line("%-14s %-13s %-6s %10s %12s %12s", "", "", "", "[rad/s]", "mean [rad/s]", "[rad/s]");
+  for (const SettleWindow& w : windows_) {
+    if (w.samples[Side::left] == 0 && w.samples[Side::right] == 0) continue;  // not reached
+    for (Side side : core::kSides) {
+      char label[32];
+      char span[32];
+      std::snprintf(label, sizeof label, "%d %s", w.segment_number, w.kind.c_str());
+      std::snprintf(span, sizeof span, "%.2f-%.2f", w.start_s, w.end_s);
+      out += line("%-14s %-13s %-6s %10.3f %12.3f %12.3f", side == Side::left ? label : "",
+                  side == Side::left ? span : "", core::name(side), w.setpoint_rad_s[side],
+                  w.mean_rad_s(side), p_fraction_[side] * w.setpoint_rad_s[side]);
+    }
+  }
+  out += line("P theory: K*Kp/(1+K*Kp)*setpoint = %.4f*setpoint (left), %.4f (right)%s",
+              p_fraction_[Side::left], p_fraction_[Side::right],
+              p_only_ ? "" : "; * the controller has integral or feedforward, so it does not apply");
+
+  if (auto poses = final_poses()) {
+    const core::Pose2D& odo = poses->first;
+    const core::Pose2D& truth = poses->second;
+    out += "\n";
+    out += line("%-13s %10s %10s %12s", "pose", "x [m]", "y [m]", "phi [rad]");
+    out += line("%-13s %10.4f %10.4f %12.5f", "odometry", odo.x_m, odo.y_m, odo.phi_rad);
+    out += line("%-13s %10.4f %10.4f %12.5f", "ground truth", truth.x_m, truth.y_m, truth.phi_rad);
+    out += line("position error %.2f mm, heading error %.3f mrad",
+                1e3 * std::hypot(odo.x_m - truth.x_m, odo.y_m - truth.y_m),
+                1e3 * (odo.phi_rad - truth.phi_rad));
+  } else {
+    out += "\nno odometry and ground truth of the same tick were received\n";
+  }
+
+  out += "\n";
+  out += line("sim time %.2f s, wall time %.2f s, sim/wall %.2f", sim_s_, wall_s_,
+              wall_s_ > 0.0 ? sim_s_ / wall_s_ : 0.0);
+  if (ready_after_s_) out += line("all services ready %.0f ms after launch", 1e3 * *ready_after_s_);
+  if (!memory_.empty()) {
+    out += line("%-18s %12s %12s", "memory", "RSS [MiB]", "peak [MiB]");
+    for (const ProcessMemory& m : memory_) {
+      out += line("%-18s %12.1f %12.1f", m.service.c_str(), static_cast<double>(m.rss_kib) / 1024.0,
+                  static_cast<double>(m.peak_rss_kib) / 1024.0);
+    }
+  }
+  return out;
+}
+
+}  // namespace ddsbot::launcher

@@ -1,0 +1,67 @@
+// The table printed at the end of a run. Pure: it is fed samples and
+// timings, and formats them; the launcher's DDS monitor does the feeding.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/config.hpp"
+#include "ddsbot_core/pose.hpp"
+#include "ddsbot_core/side.hpp"
+
+namespace ddsbot::launcher {
+
+// One scenario segment's last second (or last half, if shorter), where the
+// wheels should have settled.
+struct SettleWindow {
+  int segment_number = 0;  // 1-based, as the scenario logs it
+  std::string kind;
+  double segment_start_s = 0.0;
+  double start_s = 0.0;
+  double end_s = 0.0;
+  core::PerWheel<double> setpoint_rad_s;
+  core::PerWheel<double> sum_rad_s;
+  core::PerWheel<std::size_t> samples;
+
+  double mean_rad_s(core::Side side) const;
+};
+
+struct ProcessMemory {
+  std::string service;
+  long rss_kib = 0;       // resident now
+  long peak_rss_kib = 0;  // high-water mark
+};
+
+class RunSummary {
+ public:
+  explicit RunSummary(const config::Config& config);
+
+  void on_wheel_state(core::Side side, std::int64_t stamp_ns, double velocity_rad_s);
+  void on_odometry(std::uint64_t seq, const core::Pose2D& pose);
+  void on_ground_truth(std::uint64_t seq, const core::Pose2D& pose);
+  void set_timing(double sim_s, double wall_s) { sim_s_ = sim_s; wall_s_ = wall_s; }
+  void set_memory(std::vector<ProcessMemory> memory) { memory_ = std::move(memory); }
+  void set_ready_after_s(double s) { ready_after_s_ = s; }
+
+  const std::vector<SettleWindow>& windows() const { return windows_; }
+  // The newest odometry pose with a ground-truth pose of the same tick.
+  std::optional<std::pair<core::Pose2D, core::Pose2D>> final_poses() const;
+  double p_fraction(core::Side side) const { return p_fraction_[side]; }
+  std::string format() const;
+
+ private:
+  bool p_only_;
+  core::PerWheel<double> p_fraction_;
+  std::vector<SettleWindow> windows_;
+  std::map<std::uint64_t, core::Pose2D> odometry_;
+  std::map<std::uint64_t, core::Pose2D> truth_;
+  double sim_s_ = 0.0;
+  double wall_s_ = 0.0;
+  std::optional<double> ready_after_s_;
+  std::vector<ProcessMemory> memory_;
+};
+
+}  // namespace ddsbot::launcher

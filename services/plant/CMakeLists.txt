@@ -1,0 +1,3 @@
+add_executable(ddsbot-plant main.cpp plant_node.cpp latency_recorder.cpp)
+target_link_libraries(ddsbot-plant PRIVATE ddsbot_common)
+ddsbot_warnings(ddsbot-plant)

@@ -1,0 +1,214 @@
+#include "plant_node.hpp"
+
+#include <cmath>
+#include <thread>
+
+#include "ddsbot_common/convert.hpp"
+#include "ddsbot_common/log.hpp"
+#include "ddsbot_common/params.hpp"
+#include "config/config_loader.hpp"
+#include "ddsbot_common/service_main.hpp"
+#include "ddsbot_common/service_roster.hpp"
+#include "ddsbot_common/topics.hpp"
+
+namespace ddsbot::plant {
+
+using core::Side;
+
+namespace {
+std::chrono::nanoseconds seconds(double s) {
+  return std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(s * 1e9)));
+}
+const char* const kTraceHeader =
+    "tick,t_s,left_requested_v,left_applied_v,left_counts,left_true_rad_s,left_true_rad,"
+    "right_requested_v,right_applied_v,right_counts,right_true_rad_s,right_true_rad,"
+    "x_m,y_m,phi_rad";
+}  // namespace
+
+PlantNode::PlantNode(const config::Config& config, const std::string& name,
+                     dds::Participant& participant, dds::ShutdownSignal& shutdown,
+                     const PlantRunOptions& options)
+    : config_(config),
+      name_(name),
+      shutdown_(shutdown),
+      options_(options),
+      plant_(params::plant(config)),
+      truth_writer_(participant.make_writer<msg::Pose2DPubSubType>(topics::kGroundTruth,
+                                                                   dds::Channel::stream)),
+      status_reader_(participant.make_reader<msg::ServiceStatusPubSubType>(topics::kStatus,
+                                                                           dds::Channel::status)),
+      status_(participant, name),
+      waiter_(shutdown) {
+  status_.report(msg::SERVICE_STARTING);
+  for (Side side : core::kSides) {
+    state_writers_[side] = participant.make_writer<msg::WheelStatePubSubType>(
+        topics::wheel_state(side), dds::Channel::stream);
+    command_readers_[side] = participant.make_reader<msg::WheelCommandPubSubType>(
+        topics::wheel_command(side), dds::Channel::stream);
+    waiter_.attach(command_readers_[side].condition());
+  }
+  waiter_.attach(status_reader_.condition());
+  if (!options_.trace_path.empty()) trace_ = CsvTrace(options_.trace_path, kTraceHeader);
+}
+
+int PlantNode::run() {
+  status_.report(msg::SERVICE_READY);
+  if (!wait_for_services()) {
+    return shutdown_.requested() ? 0 : kExitRuntimeError;
+  }
+  status_.report(msg::SERVICE_RUNNING);
+  const int code =
+      config_.plant.clock == config::PlantClock::lockstep ? run_lockstep() : run_realtime();
+  const std::string latency = latency_.summary();
+  if (!latency.empty()) log::info("%s", latency.c_str());
+  return code;
+}
+
+bool PlantNode::wait_for_services() {
+  std::vector<std::string> others;
+  for (const std::string& service : active_services(config_)) {
+    if (service != name_) others.push_back(service);
+  }
+  ServiceRoster roster(others);
+  const auto deadline = Clock::now() + seconds(config_.plant.startup_timeout_s);
+  msg::ServiceStatus status;
+  while (!roster.all_ready()) {
+    const auto left = deadline - Clock::now();
+    if (left <= Clock::duration::zero()) {
+      fail("startup: no READY within " + std::to_string(config_.plant.startup_timeout_s) +
+           " s from: " + join(roster.missing()));
+      return false;
+    }
+    if (waiter_.wait(left) == dds::WaitResult::stop) return false;
+    while (status_reader_.take(status)) roster.on_status(status);
+    drain_commands();
+  }
+  log::info("all %zu services ready; starting the %s clock", others.size(),
+            config::to_string(config_.plant.clock));
+  return true;
+}
+
+void PlantNode::publish_tick() {
+  const std::uint64_t tick = plant_.tick();
+  const std::int64_t stamp_ns = plant_.stamp_ns();
+  const core::Pose2D& pose = plant_.true_pose();
+  for (Side side : core::kSides) {
+    msg::WheelState state = convert::to_msg(plant_.reading(side), tick, stamp_ns);
+    state_writers_[side].write(state);
+  }
+  latency_.state_published(tick, Clock::now());
+  msg::Pose2D truth = convert::to_msg(pose, 0.0, 0.0, tick, stamp_ns);
+  truth_writer_.write(truth);
+
+  const core::WheelReading& l = plant_.reading(Side::left);
+  const core::WheelReading& r = plant_.reading(Side::right);
+  trace_.row({static_cast<double>(tick), static_cast<double>(stamp_ns) * 1e-9,
+              last_requested_v_[Side::left], l.applied_voltage_v, static_cast<double>(l.counts),
+              l.true_velocity_rad_s, l.true_position_rad, last_requested_v_[Side::right],
+              r.applied_voltage_v, static_cast<double>(r.counts), r.true_velocity_rad_s,
+              r.true_position_rad, pose.x_m, pose.y_m, pose.phi_rad});
+  if (tick > 0 && stamp_ns % 1'000'000'000 == 0) {
+    log::info("t=%.1f s", static_cast<double>(stamp_ns) * 1e-9);
+  }
+}
+
+void PlantNode::drain_commands() {
+  msg::WheelCommand command;
+  const auto now = Clock::now();
+  for (Side side : core::kSides) {
+    while (command_readers_[side].take(command)) {
+      latency_.command_received(side, command.state_seq(), now);
+      barrier_.offer(side, command.state_seq(), command.voltage_v());
+      hold_.offer(side, command.header().stamp_ns(), command.voltage_v());
+    }
+  }
+}
+
+void PlantNode::step(const core::PerWheel<double>& requested_v) {
+  last_requested_v_ = requested_v;
+  plant_.step(requested_v);
+}
+
+bool PlantNode::finished() const {
+  return options_.until_s &&
+         static_cast<double>(plant_.stamp_ns()) * 1e-9 >= *options_.until_s - 1e-9;
+}
+
+int PlantNode::fail(const std::string& why) {
+  log::error("%s", why.c_str());
+  status_.report(msg::SERVICE_FAILED, why);
+  return kExitRuntimeError;
+}
+
+int PlantNode::run_lockstep() {
+  const auto timeout = seconds(config_.plant.lockstep_timeout_s);
+  msg::ServiceStatus ignored;
+  for (;;) {
+    barrier_.expect(plant_.tick());
+    publish_tick();
+    if (finished()) break;
+    auto deadline = Clock::now() + timeout;
+    drain_commands();
+    while (!barrier_.complete()) {
+      const auto left = deadline - Clock::now();
+      if (left <= Clock::duration::zero()) {
+        std::string silent;
+        for (Side side : barrier_.missing()) silent += std::string(silent.empty() ? "" : ", ") + core::name(side);
+        char why[256];
+        std::snprintf(why, sizeof why,
+                      "lockstep: no command from wheel %s for tick %llu (t=%.2f s) within %.1f s",
+                      silent.c_str(), static_cast<unsigned long long>(plant_.tick()),
+                      static_cast<double>(plant_.stamp_ns()) * 1e-9,
+                      config_.plant.lockstep_timeout_s);
+        return fail(why);
+      }
+      if (waiter_.wait(left) == dds::WaitResult::stop) return 0;
+      while (status_reader_.take(ignored)) {
+      }
+      drain_commands();
+    }
+    step(barrier_.voltages());
+    status_.heartbeat();
+  }
+  status_.report(msg::SERVICE_FINISHED);
+  log::info("finished at t=%.2f s", static_cast<double>(plant_.stamp_ns()) * 1e-9);
+  return 0;
+}
+
+int PlantNode::run_realtime() {
+  const std::int64_t timeout_ns = seconds(config_.plant.command_timeout_s).count();
+  const auto period = std::chrono::nanoseconds(plant_.period_ns());
+  auto next_tick = Clock::now();
+  log::Throttle stale_log;
+  msg::ServiceStatus ignored;
+  for (;;) {
+    publish_tick();
+    if (finished()) break;
+    next_tick += period;
+    while (Clock::now() < next_tick) {
+      if (waiter_.wait(next_tick - Clock::now()) == dds::WaitResult::stop) return 0;
+      while (status_reader_.take(ignored)) {
+      }
+      drain_commands();
+    }
+    drain_commands();
+    // The commands that answer the state just published are fresh; anything
+    // older than the timeout is replaced by 0 V.
+    core::PerWheel<double> voltages;
+    for (Side side : core::kSides) {
+      voltages[side] = hold_.voltage_at(side, plant_.stamp_ns(), timeout_ns);
+      if (!hold_.fresh(side, plant_.stamp_ns(), timeout_ns) && plant_.tick() > 0 &&
+          stale_log.allow()) {
+        log::warn("no fresh command from wheel %s at t=%.2f s: applying 0 V", core::name(side),
+                  static_cast<double>(plant_.stamp_ns()) * 1e-9);
+      }
+    }
+    step(voltages);
+    status_.heartbeat();
+  }
+  status_.report(msg::SERVICE_FINISHED);
+  log::info("finished at t=%.2f s", static_cast<double>(plant_.stamp_ns()) * 1e-9);
+  return 0;
+}
+
+}  // namespace ddsbot::plant

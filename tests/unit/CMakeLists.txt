@@ -1,0 +1,3 @@
+add_subdirectory(config)
+add_subdirectory(core)
+add_subdirectory(launcher)
