@@ -1,2 +1,4 @@
-add_subdirectory(unit)
+if(NOT DDSBOT_SKIP_UNIT)
+  add_subdirectory(unit)
+endif()
 add_subdirectory(integration)

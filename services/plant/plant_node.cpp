@@ -16,6 +16,8 @@ namespace ddsbot::plant {
 using core::Side;
 
 namespace {
+constexpr auto kSlowWheelNotice = std::chrono::milliseconds(500);
+
 std::chrono::nanoseconds seconds(double s) {
   return std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(s * 1e9)));
 }
@@ -140,6 +142,15 @@ int PlantNode::fail(const std::string& why) {
   return kExitRuntimeError;
 }
 
+std::string PlantNode::missing_wheels() const {
+  std::string names;
+  for (Side side : barrier_.missing()) {
+    if (!names.empty()) names += " and ";
+    names += core::name(side);
+  }
+  return names;
+}
+
 int PlantNode::run_lockstep() {
   const auto timeout = seconds(config_.plant.lockstep_timeout_s);
   msg::ServiceStatus ignored;
@@ -147,17 +158,24 @@ int PlantNode::run_lockstep() {
     barrier_.expect(plant_.tick());
     publish_tick();
     if (finished()) break;
-    auto deadline = Clock::now() + timeout;
+    const auto waiting_since = Clock::now();
+    const auto deadline = waiting_since + timeout;
+    bool told = false;
     drain_commands();
     while (!barrier_.complete()) {
-      const auto left = deadline - Clock::now();
-      if (left <= Clock::duration::zero()) {
-        std::string silent;
-        for (Side side : barrier_.missing()) silent += std::string(silent.empty() ? "" : ", ") + core::name(side);
+      if (!told && Clock::now() - waiting_since >= kSlowWheelNotice) {
+        told = true;
+        log::warn("lockstep: tick %llu waits for wheel %s; the robot does not move meanwhile",
+                  static_cast<unsigned long long>(plant_.tick()), missing_wheels().c_str());
+      }
+      const auto now = Clock::now();
+      const auto wake_at = told ? deadline : std::min(deadline, waiting_since + kSlowWheelNotice);
+      const auto left = std::max<Clock::duration>(wake_at - now, Clock::duration::zero());
+      if (now >= deadline) {
         char why[256];
         std::snprintf(why, sizeof why,
                       "lockstep: no command from wheel %s for tick %llu (t=%.2f s) within %.1f s",
-                      silent.c_str(), static_cast<unsigned long long>(plant_.tick()),
+                      missing_wheels().c_str(), static_cast<unsigned long long>(plant_.tick()),
                       static_cast<double>(plant_.stamp_ns()) * 1e-9,
                       config_.plant.lockstep_timeout_s);
         return fail(why);

@@ -45,6 +45,7 @@ class PlantNode {
   void drain_commands();
   void step(const core::PerWheel<double>& requested_v);
   bool finished() const;
+  std::string missing_wheels() const;
   int fail(const std::string& why);
 
   const config::Config& config_;

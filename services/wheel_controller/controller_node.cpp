@@ -67,6 +67,9 @@ void ControllerNode::publish_ready_commands() {
     if (!running_reported_) {
       running_reported_ = true;
       status_.report(msg::SERVICE_RUNNING);
+      log::info("wheel %s: first command answers state %llu (t=%.2f s)", core::name(side_),
+                static_cast<unsigned long long>(command->state_seq),
+                static_cast<double>(command->stamp_ns) * 1e-9);
     }
     // The very first state can have no speed estimate: that is not a fault.
     const bool first = command_seq_ == 1;

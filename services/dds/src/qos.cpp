@@ -52,9 +52,15 @@ fdds::DomainParticipantQos participant_qos(const std::string& name) {
   builtin.initialPeersList.push_back(loopback_locator());
   qos.wire_protocol().default_unicast_locator_list.clear();
   qos.wire_protocol().default_unicast_locator_list.push_back(loopback_locator());
-  // Announce a little faster than the default so a graph matches quickly.
+  // Announce a little faster than the default so a graph matches quickly, and
+  // keep announcing every 250 ms (default 3 s): a participant that missed the
+  // first announcements, such as a restarted service on a busy machine, then
+  // matches within a fraction of a second. A killed participant is forgotten
+  // after 2 s instead of 20 s.
   builtin.discovery_config.initial_announcements.count = 5;
   builtin.discovery_config.initial_announcements.period = {0, 50'000'000};
+  builtin.discovery_config.leaseDuration_announcementperiod = {0, 250'000'000};
+  builtin.discovery_config.leaseDuration = {2, 0};
   return qos;
 }
 

@@ -9,7 +9,8 @@ add_executable(test_core
   test_plant.cpp
   test_lockstep_barrier.cpp
   test_schedule.cpp
-  test_seq_pairer.cpp)
+  test_seq_pairer.cpp
+  test_statistics.cpp)
 target_link_libraries(test_core PRIVATE ddsbot_core GTest::gtest_main)
 ddsbot_warnings(test_core)
 gtest_discover_tests(test_core)

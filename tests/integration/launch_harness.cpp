@@ -1,0 +1,177 @@
+#include "launch_harness.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+namespace ddsbot::testing {
+
+bool LaunchResult::has_line(const std::string& fragment) const {
+  for (const std::string& line : lines) {
+    if (line.find(fragment) != std::string::npos) return true;
+  }
+  return false;
+}
+
+std::string LaunchResult::text() const {
+  std::string all;
+  for (const std::string& line : lines) all += line + "\n";
+  return all;
+}
+
+LaunchResult run_program(const std::vector<std::string>& argv, std::chrono::seconds timeout,
+                         const LineHook& hook) {
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");
+  std::vector<std::string> storage = argv;
+  std::vector<char*> args;
+  for (std::string& arg : storage) args.push_back(arg.data());
+  args.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    dup2(fds[1], STDOUT_FILENO);
+    dup2(fds[1], STDERR_FILENO);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  close(fds[1]);
+
+  LaunchResult result;
+  const std::regex started(R"(\[launch\] started (\S+) \(pid (\d+)\))");
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::string partial;
+  char buffer[4096];
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      result.timed_out = true;
+      kill(pid, SIGKILL);
+      break;
+    }
+    pollfd pfd{fds[0], POLLIN, 0};
+    if (poll(&pfd, 1, static_cast<int>(left.count())) <= 0) continue;
+    const ssize_t n = read(fds[0], buffer, sizeof buffer);
+    if (n <= 0) break;
+    partial.append(buffer, static_cast<std::size_t>(n));
+    for (std::size_t newline; (newline = partial.find('\n')) != std::string::npos;) {
+      std::string line = partial.substr(0, newline);
+      partial.erase(0, newline + 1);
+      std::smatch match;
+      if (std::regex_search(line, match, started)) {
+        result.pids[match[1]].push_back(static_cast<pid_t>(std::stol(match[2])));
+      }
+      result.lines.push_back(line);
+      if (hook) hook(line, pid, result.pids);
+    }
+  }
+  if (!partial.empty()) result.lines.push_back(partial);
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return result;
+}
+
+LaunchResult run_launch(const std::string& config_path, int domain_id,
+                        const std::vector<std::string>& extra, std::chrono::seconds timeout,
+                        const LineHook& hook) {
+  std::vector<std::string> argv{bin_path("ddsbot"), "launch", config_path, "--domain",
+                                std::to_string(domain_id)};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return run_program(argv, timeout, hook);
+}
+
+std::string bin_path(const std::string& program) {
+  return std::string(DDSBOT_BIN_DIR) + "/" + program;
+}
+
+std::string source_path(const std::string& relative) {
+  return std::string(DDSBOT_SOURCE_DIR) + "/" + relative;
+}
+
+std::string make_test_dir(const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(::testing::TempDir()) / ("ddsbot_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string default_services(const std::string& controller_restart, double backoff_s) {
+  std::ostringstream s;
+  s << "services:\n"
+    << "  - { name: plant, executable: ddsbot-plant }\n";
+  for (const char* wheel : {"left", "right"}) {
+    s << "  - { name: controller_" << wheel << ", executable: ddsbot-wheel-controller, args: [--wheel, "
+      << wheel << "], restart: " << controller_restart << ", max_restarts: 3, backoff_s: " << backoff_s
+      << " }\n";
+  }
+  s << "  - { name: odometry, executable: ddsbot-odometry }\n"
+    << "  - { name: scenario, executable: ddsbot-scenario }\n";
+  return s.str();
+}
+
+std::string graph_config(const std::string& sections) {
+  return "robot: " + source_path("config/robot.yaml") + "\n" + sections;
+}
+
+std::size_t CsvTable::column(const std::string& name) const {
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (columns[i] == name) return i;
+  }
+  throw std::out_of_range("no column " + name);
+}
+
+CsvTable read_csv(const std::string& path) {
+  CsvTable table;
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error("empty or missing " + path);
+  std::stringstream header(line);
+  for (std::string cell; std::getline(header, cell, ',');) table.columns.push_back(cell);
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+    table.rows.push_back(std::move(row));
+  }
+  return table;
+}
+
+bool process_alive(pid_t pid) {
+  // A zombie waiting for init to reap it is as dead as it gets.
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text;
+  if (!std::getline(stat, text)) return false;
+  const std::size_t close_paren = text.rfind(')');
+  return close_paren == std::string::npos || close_paren + 2 >= text.size() ||
+         text[close_paren + 2] != 'Z';
+}
+
+}  // namespace ddsbot::testing

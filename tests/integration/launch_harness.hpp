@@ -1,0 +1,61 @@
+// Runs the real `ddsbot launch` as a child process for integration tests:
+// each test writes its own config, uses its own DDS domain and trace folder,
+// and waits on the launcher's output lines (never on sleeps), with a timeout.
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace ddsbot::testing {
+
+struct LaunchResult {
+  int exit_code = -1;          // 128 + signal if the launcher was killed
+  bool timed_out = false;
+  std::vector<std::string> lines;
+  std::map<std::string, std::vector<pid_t>> pids;  // service -> every pid it had
+
+  bool has_line(const std::string& fragment) const;
+  std::string text() const;
+};
+
+// Called for each output line; the launcher's pid lets a test signal it.
+using LineHook = std::function<void(const std::string& line, pid_t launcher_pid,
+                                    const std::map<std::string, std::vector<pid_t>>& pids)>;
+
+LaunchResult run_program(const std::vector<std::string>& argv, std::chrono::seconds timeout,
+                         const LineHook& hook = {});
+
+// bin/ddsbot launch CONFIG --domain N [extra...]
+LaunchResult run_launch(const std::string& config_path, int domain_id,
+                        const std::vector<std::string>& extra, std::chrono::seconds timeout,
+                        const LineHook& hook = {});
+
+std::string bin_path(const std::string& program);
+std::string source_path(const std::string& relative);
+
+// A fresh folder for one test's files.
+std::string make_test_dir(const std::string& name);
+void write_file(const std::string& path, const std::string& text);
+std::string read_file(const std::string& path);
+
+// A graph config: the default services and robot, with the given YAML
+// sections (plant:, controller:, scenario:, services: ...) replacing defaults.
+std::string graph_config(const std::string& sections);
+// The default five services; restart policy and backoff for the controllers.
+std::string default_services(const std::string& controller_restart, double backoff_s);
+
+struct CsvTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  std::size_t column(const std::string& name) const;
+};
+CsvTable read_csv(const std::string& path);
+
+bool process_alive(pid_t pid);
+
+}  // namespace ddsbot::testing

@@ -1,0 +1,105 @@
+// The seed's closed-loop velocity step (section 3.5) through the real process
+// graph, in lockstep; and lockstep's promise: two runs, identical outputs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "launch_harness.hpp"
+
+namespace ddsbot::testing {
+namespace {
+
+const char* const kStepSections = R"(
+plant: { clock: lockstep }
+scenario:
+  segments:
+    - { type: hold, duration_s: 1.0, velocity_rad_s: 0.0 }
+    - { type: step, duration_s: 3.0, velocity_rad_s: 1.0 }
+)";
+
+std::string step_config(const std::string& dir) {
+  const std::string path = dir + "/step.yaml";
+  write_file(path, graph_config(std::string(kStepSections) + default_services("never", 0.2)));
+  return path;
+}
+
+TEST(ClosedLoopStep, FollowsTheAnalyticClosedLoopResponse) {
+  const std::string dir = make_test_dir("closed_loop_step");
+  const LaunchResult run = run_launch(step_config(dir), 120, {"--duration", "4", "--trace-dir", dir},
+                                      std::chrono::seconds(60));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  ASSERT_EQ(run.exit_code, 0) << run.text();
+  const CsvTable plant = read_csv(dir + "/plant.csv");
+  ASSERT_EQ(plant.rows.size(), 401u);  // ticks 0..400 at 10 ms
+
+  // Continuous closed loop of w' = sigma*(K*u - w), u = Kp*(r - w):
+  //   w(t) = L/(1+L) * r * (1 - exp(-sigma*(1+L)*(t - 1))),  L = K*Kp = 2.2*2 = 4.4,
+  //   steady state 4.4/5.4 = 0.814815 rad/s, pole sigma*(1+L) = 27 1/s.
+  const double loop_gain = 2.2 * 2.0;
+  const double steady = loop_gain / (1.0 + loop_gain);
+  // Tolerance from quantization: the difference quotient of integer counts is
+  // off by up to one count per tick, q = 2*pi/3200/0.01 = 0.19635 rad/s, and the
+  // closed loop passes a measurement error on with gain L/(1+L): 0.8148 * 0.19635
+  // = 0.16 rad/s. (The one-tick sampling delay of the transient fits within it.)
+  const double tolerance = steady * (2.0 * M_PI / 3200.0 / 0.01);
+  const std::size_t t_col = plant.column("t_s");
+  for (const char* wheel : {"left_true_rad_s", "right_true_rad_s"}) {
+    const std::size_t w_col = plant.column(wheel);
+    double settled_sum = 0.0;
+    int settled_n = 0;
+    for (const auto& row : plant.rows) {
+      const double t = row[t_col];
+      const double expected = t <= 1.0 ? 0.0 : steady * (1.0 - std::exp(-5.0 * (1.0 + loop_gain) * (t - 1.0)));
+      ASSERT_NEAR(row[w_col], expected, tolerance) << wheel << " at t=" << t;
+      if (t > 3.0) {
+        settled_sum += row[w_col];
+        ++settled_n;
+      }
+    }
+    // Over the last second the limit cycle averages out. What is left: the mean
+    // of the quantized measurement is off by at most 2 counts over 100 ticks,
+    // 2*0.0019635/1 s = 0.0039 rad/s, times L/(1+L) -> 0.0032 rad/s; and half a
+    // PWM step, 7.8/255/2 = 0.0153 V, moves the steady state by K/(1+L)*0.0153
+    // = 0.0062 rad/s. Sum: 0.0094 rad/s.
+    EXPECT_NEAR(settled_sum / settled_n, steady, 0.0094) << wheel;
+  }
+  // The launcher's summary reports the same settle window.
+  EXPECT_TRUE(run.has_line("2 step")) << run.text();
+  EXPECT_TRUE(run.has_line("sim/wall")) << run.text();
+}
+
+TEST(Lockstep, TwoRunsProduceIdenticalOutputs) {
+  const std::string dir = make_test_dir("lockstep_twice");
+  // With seeded noise and every kind of reference, so that nothing is trivially equal.
+  const std::string config = dir + "/noisy.yaml";
+  write_file(config, graph_config(R"(
+plant:
+  clock: lockstep
+  noise: { enabled: true, power: 1.0e-4, sample_time_s: 0.01, seed: 7 }
+scenario:
+  segments:
+    - { type: step, duration_s: 1.0, velocity_rad_s: 1.0 }
+    - { type: arc, duration_s: 1.0, speed_m_s: 0.03, angular_rad_s: 0.3 }
+    - { type: spin, duration_s: 1.0, angular_rad_s: 0.5 }
+)" + default_services("never", 0.2)));
+  const char* const traces[] = {"plant", "controller_left", "controller_right", "odometry"};
+  std::string first[4];
+  for (int run_index = 0; run_index < 2; ++run_index) {
+    const std::string trace_dir = dir + "/run" + std::to_string(run_index);
+    const LaunchResult run = run_launch(config, 121, {"--duration", "3", "--trace-dir", trace_dir},
+                                        std::chrono::seconds(60));
+    ASSERT_EQ(run.exit_code, 0) << run.text();
+    for (int i = 0; i < 4; ++i) {
+      const std::string text = read_file(trace_dir + "/" + traces[i] + ".csv");
+      ASSERT_GT(text.size(), 1000u) << traces[i];
+      if (run_index == 0) {
+        first[i] = text;
+      } else {
+        EXPECT_EQ(text, first[i]) << traces[i] << ".csv differs between two lockstep runs";
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ddsbot::testing

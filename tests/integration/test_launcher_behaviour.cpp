@@ -1,0 +1,155 @@
+// The launcher as a user meets it: stopping on signals without orphans or
+// leftovers, refusing bad configs before starting anything, and --help.
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "launch_harness.hpp"
+
+namespace ddsbot::testing {
+namespace {
+
+std::string realtime_graph(const std::string& dir) {
+  const std::string config = dir + "/graph.yaml";
+  write_file(config, graph_config(R"(
+plant: { clock: realtime }
+scenario:
+  segments:
+    - { type: step, duration_s: 600.0, velocity_rad_s: 1.0 }
+)" + default_services("never", 0.2)));
+  return config;
+}
+
+std::vector<std::string> fastdds_shm_entries() {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator("/dev/shm")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find("fastrtps") != std::string::npos || name.find("fast_datasharing") != std::string::npos) {
+      names.push_back(name);
+    }
+  }
+  return names;
+}
+
+// Waits on the process itself (pidfd), bounded: true once it is gone.
+bool wait_until_gone(pid_t pid, std::chrono::milliseconds timeout) {
+  const int fd = static_cast<int>(syscall(SYS_pidfd_open, pid, 0));
+  if (fd < 0) return !process_alive(pid);
+  pollfd pfd{fd, POLLIN, 0};
+  const int ready = poll(&pfd, 1, static_cast<int>(timeout.count()));
+  close(fd);
+  return ready > 0 || !process_alive(pid);
+}
+
+class StopSignal : public ::testing::TestWithParam<int> {};
+
+TEST_P(StopSignal, StopsEveryServiceWithinTwoSecondsAndLeavesNothingBehind) {
+  const int signal_number = GetParam();
+  const std::string dir = make_test_dir("stop_signal_" + std::to_string(signal_number));
+  std::chrono::steady_clock::time_point signalled;
+  const LaunchResult run = run_launch(
+      realtime_graph(dir), 140 + signal_number % 10, {"--duration", "0"}, std::chrono::seconds(60),
+      [&](const std::string& line, pid_t launcher, const std::map<std::string, std::vector<pid_t>>&) {
+        if (line.find("[plant] t=1.0 s") != std::string::npos) {
+          signalled = std::chrono::steady_clock::now();
+          kill(launcher, signal_number);
+        }
+      });
+  const auto stop_time = std::chrono::steady_clock::now() - signalled;
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 128 + signal_number) << run.text();
+  EXPECT_LT(stop_time, std::chrono::seconds(2));
+  EXPECT_TRUE(run.has_line("stopping every service")) << run.text();
+  EXPECT_TRUE(run.has_line("== ddsbot run summary ==")) << run.text();
+  ASSERT_EQ(run.pids.size(), 5u);
+  for (const auto& [service, pids] : run.pids) {
+    for (pid_t pid : pids) EXPECT_FALSE(process_alive(pid)) << service;
+  }
+  EXPECT_EQ(fastdds_shm_entries(), std::vector<std::string>{});
+}
+
+INSTANTIATE_TEST_SUITE_P(IntAndTerm, StopSignal, ::testing::Values(SIGINT, SIGTERM));
+
+TEST(KilledLauncher, TakesItsServicesWithIt) {
+  const std::string dir = make_test_dir("killed_launcher");
+  std::map<std::string, std::vector<pid_t>> children;
+  const LaunchResult run = run_launch(
+      realtime_graph(dir), 143, {"--duration", "0"}, std::chrono::seconds(60),
+      [&](const std::string& line, pid_t launcher, const std::map<std::string, std::vector<pid_t>>& pids) {
+        if (line.find("[plant] t=1.0 s") != std::string::npos) {
+          children = pids;
+          kill(launcher, SIGKILL);
+        }
+      });
+  EXPECT_EQ(run.exit_code, 128 + SIGKILL);
+  ASSERT_EQ(children.size(), 5u);
+  // PR_SET_PDEATHSIG sends each child SIGTERM; they shut down on their own.
+  for (const auto& [service, pids] : children) {
+    for (pid_t pid : pids) EXPECT_TRUE(wait_until_gone(pid, std::chrono::seconds(3))) << service;
+  }
+}
+
+TEST(BadConfig, ExitsTwoNamesTheSpotAndStartsNothing) {
+  const std::string dir = make_test_dir("bad_config");
+  const std::string config = dir + "/bad.yaml";
+  write_file(config, graph_config(R"(
+controller:
+  kp_v_s_per_rd: 2.0
+services:
+  - { name: plant, executable: ddsbot-plant }
+)"));
+  const LaunchResult run = run_launch(config, 144, {}, std::chrono::seconds(30));
+  EXPECT_EQ(run.exit_code, 2) << run.text();
+  // graph_config puts the robot line first, so `controller:` is line 3.
+  EXPECT_TRUE(run.has_line(config +
+                           ":4:3: controller.kp_v_s_per_rd: unknown key 'kp_v_s_per_rd'; did you mean "
+                           "'kp_v_s_per_rad'?"))
+      << run.text();
+  EXPECT_FALSE(run.has_line("[launch] started")) << run.text();
+}
+
+TEST(BadConfig, EachServiceRefusesItToo) {
+  const std::string dir = make_test_dir("bad_config_service");
+  const std::string config = dir + "/bad.yaml";
+  write_file(config, graph_config("plant: { clock: sometimes }\nservices:\n  - { name: plant, executable: ddsbot-plant }\n"));
+  const LaunchResult run =
+      run_program({bin_path("ddsbot-plant"), "--config", config}, std::chrono::seconds(30));
+  EXPECT_EQ(run.exit_code, 2) << run.text();
+  EXPECT_TRUE(run.has_line("plant.clock: expected one of: lockstep, realtime (got 'sometimes')"))
+      << run.text();
+}
+
+TEST(BadConfig, MissingProgramIsReportedBeforeAnythingStarts) {
+  const std::string dir = make_test_dir("missing_program");
+  const std::string config = dir + "/graph.yaml";
+  write_file(config, graph_config(R"(
+services:
+  - { name: plant, executable: ddsbot-plant }
+  - { name: helper, executable: ddsbot-no-such-program }
+)"));
+  const LaunchResult run = run_launch(config, 145, {}, std::chrono::seconds(30));
+  EXPECT_EQ(run.exit_code, 2) << run.text();
+  EXPECT_TRUE(run.has_line("services[1].executable: program 'ddsbot-no-such-program' not found"))
+      << run.text();
+  EXPECT_FALSE(run.has_line("[launch] started")) << run.text();
+}
+
+TEST(CommandLine, HelpAndCheck) {
+  for (const char* program : {"ddsbot", "ddsbot-plant", "ddsbot-wheel-controller", "ddsbot-odometry",
+                              "ddsbot-scenario"}) {
+    const LaunchResult help = run_program({bin_path(program), "--help"}, std::chrono::seconds(10));
+    EXPECT_EQ(help.exit_code, 0) << program << "\n" << help.text();
+    EXPECT_TRUE(help.has_line("--help")) << program;
+  }
+  const LaunchResult check = run_program({bin_path("ddsbot"), "check", source_path("config/sim.yaml")},
+                                         std::chrono::seconds(10));
+  EXPECT_EQ(check.exit_code, 0) << check.text();
+  EXPECT_TRUE(check.has_line("ok (5 services)")) << check.text();
+}
+
+}  // namespace
+}  // namespace ddsbot::testing

@@ -1,0 +1,128 @@
+// A controller killed mid-run: its wheel gets no voltage (the lockstep plant
+// refuses to go on; the realtime plant applies 0 V by timeout), and the
+// launcher follows that service's restart policy.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include "launch_harness.hpp"
+
+namespace ddsbot::testing {
+namespace {
+
+// Kills the newest controller_left once the plant has logged `when`.
+LineHook kill_left_controller_at(const std::string& when) {
+  return [when, done = false](const std::string& line, pid_t,
+                              const std::map<std::string, std::vector<pid_t>>& pids) mutable {
+    if (done || line.find(when) == std::string::npos) return;
+    done = true;
+    kill(pids.at("controller_left").back(), SIGKILL);
+  };
+}
+
+const char* const kLongStep = R"(
+scenario:
+  segments:
+    - { type: step, duration_s: 60.0, velocity_rad_s: 1.0 }
+)";
+
+TEST(KilledController, IsRestartedUnderOnFailureAndTheRunGoesOn) {
+  const std::string dir = make_test_dir("kill_restart");
+  const std::string config = dir + "/graph.yaml";
+  // A 1 s backoff: long enough that the lockstep plant visibly waits.
+  write_file(config, graph_config(std::string("plant: { clock: lockstep, lockstep_timeout_s: 10.0 }\n") +
+                                  kLongStep + default_services("on-failure", 1.0)));
+  const LaunchResult run = run_launch(config, 130, {"--duration", "6", "--trace-dir", dir},
+                                      std::chrono::seconds(60), kill_left_controller_at("[plant] t=2.0 s"));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 0) << run.text();
+  EXPECT_TRUE(run.has_line("[launch] controller_left killed by signal 9")) << run.text();
+  EXPECT_TRUE(run.has_line("[launch] restarting controller_left in 1.00 s (restart 1 of 3)"))
+      << run.text();
+  // The plant does not step while the wheel is silent: no sim time passes unpowered.
+  EXPECT_TRUE(run.has_line("waits for wheel left; the robot does not move meanwhile")) << run.text();
+  EXPECT_EQ(run.pids.at("controller_left").size(), 2u);
+  EXPECT_TRUE(run.has_line("[launch] run complete")) << run.text();
+  // Every tick up to the end was stepped exactly once.
+  const CsvTable plant = read_csv(dir + "/plant.csv");
+  ASSERT_EQ(plant.rows.size(), 601u);
+  for (std::size_t i = 0; i < plant.rows.size(); ++i) {
+    ASSERT_EQ(plant.rows[i][plant.column("tick")], static_cast<double>(i));
+  }
+}
+
+TEST(KilledController, StopsEverythingUnderPolicyNever) {
+  const std::string dir = make_test_dir("kill_never");
+  const std::string config = dir + "/graph.yaml";
+  write_file(config, graph_config(std::string("plant: { clock: lockstep }\n") + kLongStep +
+                                  default_services("never", 0.2)));
+  const LaunchResult run = run_launch(config, 131, {"--duration", "60"}, std::chrono::seconds(60),
+                                      kill_left_controller_at("[plant] t=1.0 s"));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 1) << run.text();
+  EXPECT_TRUE(run.has_line(
+      "[launch] controller_left failed (restart policy is 'never'): stopping everything"))
+      << run.text();
+  EXPECT_TRUE(run.has_line("[launch] run failed")) << run.text();
+  for (const auto& [service, pids] : run.pids) {
+    for (pid_t pid : pids) EXPECT_FALSE(process_alive(pid)) << service << " pid " << pid;
+  }
+}
+
+TEST(KilledController, RealtimePlantAppliesZeroVoltsOnceTheCommandIsStale) {
+  const std::string dir = make_test_dir("kill_realtime");
+  const std::string config = dir + "/graph.yaml";
+  write_file(config, graph_config(std::string("plant: { clock: realtime, command_timeout_s: 0.05 }\n") +
+                                  kLongStep + default_services("on-failure", 0.5)));
+  const LaunchResult run = run_launch(config, 132, {"--duration", "3", "--trace-dir", dir},
+                                      std::chrono::seconds(60), kill_left_controller_at("[plant] t=1.0 s"));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  ASSERT_EQ(run.exit_code, 0) << run.text();
+  EXPECT_TRUE(run.has_line("no fresh command from wheel left")) << run.text();
+
+  // Under P control at 1 rad/s the left wheel is powered (~0.43 V) before the
+  // kill; after it, once the last command is 50 ms old, exactly 0 V, for about
+  // the 0.5 s backoff plus the restart; then powered again.
+  const CsvTable plant = read_csv(dir + "/plant.csv");
+  const std::size_t t_col = plant.column("t_s");
+  const std::size_t v_col = plant.column("left_applied_v");
+  const std::size_t right_col = plant.column("right_applied_v");
+  std::size_t longest_zero_run = 0;
+  std::size_t run_length = 0;
+  bool powered_after_zero_run = false;
+  for (const auto& row : plant.rows) {
+    if (row[t_col] < 0.5) continue;  // past the start transient
+    if (row[v_col] == 0.0) {
+      ++run_length;
+      longest_zero_run = std::max(longest_zero_run, run_length);
+      EXPECT_NE(row[right_col], 0.0) << "the right wheel keeps its controller, t=" << row[t_col];
+    } else {
+      if (longest_zero_run >= 40) powered_after_zero_run = true;
+      run_length = 0;
+    }
+  }
+  // 0.5 s backoff - 0.05 s timeout = 45 ticks at least without voltage.
+  EXPECT_GE(longest_zero_run, 45u);
+  EXPECT_TRUE(powered_after_zero_run) << "the restarted controller drives the wheel again\n"
+                                      << run.text();
+}
+
+TEST(SilentWheel, LockstepPlantNamesItAndTheRunFails) {
+  const std::string dir = make_test_dir("silent_wheel");
+  const std::string config = dir + "/graph.yaml";
+  write_file(config, graph_config(R"(
+plant: { clock: lockstep, lockstep_timeout_s: 0.5 }
+services:
+  - { name: plant, executable: ddsbot-plant }
+  - { name: controller_right, executable: ddsbot-wheel-controller, args: [--wheel, right] }
+  - { name: scenario, executable: ddsbot-scenario }
+)"));
+  const LaunchResult run = run_launch(config, 133, {"--duration", "5"}, std::chrono::seconds(60));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 1) << run.text();
+  EXPECT_TRUE(run.has_line("lockstep: no command from wheel left for tick 0 (t=0.00 s) within 0.5 s"))
+      << run.text();
+  EXPECT_TRUE(run.has_line("[launch] plant exited with code 3")) << run.text();
+}
+
+}  // namespace
+}  // namespace ddsbot::testing

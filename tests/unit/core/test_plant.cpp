@@ -1,0 +1,186 @@
+// DiffDrivePlant: the simulated robot against the analytic step response of
+// omega(s)/V(s) = K*sigma/(s + sigma), its integer encoder, and its true pose.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+
+#include "ddsbot_core/diff_drive_plant.hpp"
+
+namespace {
+
+using ddsbot::core::DiffDrivePlant;
+using ddsbot::core::PerWheel;
+using ddsbot::core::PlantParams;
+using ddsbot::core::Side;
+
+constexpr double kK = 2.2;
+constexpr double kSigma = 5.0;
+constexpr double kBattery = 7.8;
+constexpr int kPwmMax = 255;
+constexpr int kCounts = 3200;
+constexpr double kDt = 0.01;
+constexpr double kRadius = 0.035;
+constexpr double kBase = 0.20;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kCountRad = 2.0 * kPi / kCounts;  // one count: 0.0019634954 rad
+
+PlantParams default_params() {
+  PlantParams p;
+  for (Side side : {Side::left, Side::right}) p.motors[side] = {kK, kSigma};
+  p.pwm = {kBattery, kPwmMax};
+  p.wheel_radius_m = kRadius;
+  p.wheel_base_m = kBase;
+  p.counts_per_rev = kCounts;
+  p.sample_period_s = kDt;
+  p.ground_truth_substeps = 20;
+  p.noise_std_rad_s = 0.0;
+  return p;
+}
+
+PerWheel<double> both(double left, double right) {
+  PerWheel<double> v;
+  v[Side::left] = left;
+  v[Side::right] = right;
+  return v;
+}
+
+// Analytic step response from rest, voltage V applied from t0 (tau = t - t0 >= 0).
+double omega_step(double v, double tau) { return kK * v * (1.0 - std::exp(-kSigma * tau)); }
+double theta_step(double v, double tau) {
+  return kK * v * (tau - (1.0 - std::exp(-kSigma * tau)) / kSigma);
+}
+
+TEST(DiffDrivePlant, StepResponseMatchesAnalyticSolutionAtEveryTick) {
+  // Duty 100 is exactly representable: V = 7.8*100/255 = 3.0588235294 V, so the
+  // PWM passes it unchanged and K*V = 6.7294117647 rad/s.
+  const double v = kBattery * 100.0 / kPwmMax;
+  const double kv = kK * v;
+  DiffDrivePlant plant(default_params());
+  constexpr std::uint64_t kStepTick = 100;  // t0 = 1.00 s
+  std::int64_t previous_counts = 0;
+  double previous_theta = 0.0;
+  for (std::uint64_t k = 0; k < 400; ++k) {
+    // The voltage requested while the plant is at tick k is held over
+    // [k*dt, (k+1)*dt]: a request at tick 100 starts the step at t0 = 1.00 s.
+    const double request = k >= kStepTick ? v : 0.0;
+    plant.step(both(request, request));
+    const std::uint64_t now = k + 1;
+    ASSERT_EQ(plant.tick(), now);
+    // tau counted in ticks, so that t - t0 carries no rounding of t0.
+    const double tau = now > kStepTick ? static_cast<double>(now - kStepTick) * kDt : 0.0;
+    const double omega = omega_step(v, tau);
+    const double theta = theta_step(v, tau);
+    for (Side side : {Side::left, Side::right}) {
+      const auto& r = plant.reading(side);
+      SCOPED_TRACE(testing::Message() << "tick " << now << " side " << static_cast<int>(side));
+      EXPECT_NEAR(r.applied_voltage_v, request, 1e-15);
+      // Exact ZOH composition: only rounding, 1e-9 of K*V (6.7e-9 rad/s) is generous.
+      EXPECT_NEAR(r.true_velocity_rad_s, omega, 1e-9 * kv);
+      EXPECT_NEAR(r.true_position_rad, theta, 1e-9 * kv);
+      // Encoder: floor(theta*3200/(2*pi)). Only when the analytic count lies
+      // within 1e-6 count of an edge may rounding put the plant on the other side.
+      const double exact_counts = theta / kCountRad;
+      const double expected_counts = std::floor(exact_counts);
+      const double edge_distance =
+          std::min(exact_counts - expected_counts, expected_counts + 1.0 - exact_counts);
+      if (edge_distance > 1e-6) {
+        EXPECT_EQ(r.counts, static_cast<std::int64_t>(expected_counts));
+      } else {
+        EXPECT_LE(std::llabs(r.counts - static_cast<std::int64_t>(std::llround(exact_counts))), 1);
+      }
+      EXPECT_DOUBLE_EQ(r.position_rad, static_cast<double>(r.counts) * kCountRad);
+      // Published velocity: counts difference over the tick, in rad/s.
+      EXPECT_NEAR(r.velocity_rad_s,
+                  static_cast<double>(r.counts - previous_counts) * kCountRad / kDt, 1e-9);
+      // It differs from the true mean speed over the tick, (theta_k - theta_{k-1})/dt,
+      // by strictly less than one count per tick: 2*pi/3200/0.01 = 0.196 rad/s.
+      EXPECT_LT(std::fabs(r.velocity_rad_s - (theta - previous_theta) / kDt), kCountRad / kDt);
+    }
+    previous_counts = plant.reading(Side::left).counts;
+    previous_theta = theta;
+  }
+  // After 3 s = 15 time constants the speed is K*V*(1 - e^-15) = 6.72941 (e^-15 = 3e-7).
+  EXPECT_NEAR(plant.reading(Side::left).true_velocity_rad_s, kv, 1e-5);
+  // theta(3 s) = 6.7294117647*(3 - 0.2*(1 - e^-15)) = 6.7294117647*2.80000006 = 18.8423534 rad,
+  // i.e. floor(18.8423534/0.0019634954) = floor(9596.33) = 9596 counts.
+  EXPECT_EQ(plant.reading(Side::left).counts, 9596);
+}
+
+TEST(DiffDrivePlant, AtRestWithZeroVoltage) {
+  DiffDrivePlant plant(default_params());
+  for (int i = 0; i < 50; ++i) plant.step(both(0.0, 0.0));
+  EXPECT_EQ(plant.tick(), 50u);
+  // 50 ticks of 10 ms: stamp = 50*10'000'000 ns.
+  EXPECT_EQ(plant.stamp_ns(), 500'000'000);
+  EXPECT_EQ(plant.period_ns(), 10'000'000);
+  for (Side side : {Side::left, Side::right}) {
+    EXPECT_EQ(plant.reading(side).counts, 0);
+    EXPECT_EQ(plant.reading(side).true_velocity_rad_s, 0.0);
+  }
+  EXPECT_EQ(plant.true_pose().x_m, 0.0);
+  EXPECT_EQ(plant.true_pose().y_m, 0.0);
+  EXPECT_EQ(plant.true_pose().phi_rad, 0.0);
+}
+
+TEST(DiffDrivePlant, AppliesQuantizedAndSaturatedVoltage) {
+  DiffDrivePlant plant(default_params());
+  // 1.0 V -> duty round(255/7.8) = round(32.69) = 33 -> 33*7.8/255 = 1.0094117647 V;
+  // -20 V saturates at duty -255 -> -7.8 V.
+  plant.step(both(1.0, -20.0));
+  EXPECT_NEAR(plant.reading(Side::left).applied_voltage_v, 33.0 * 7.8 / 255.0, 1e-15);
+  EXPECT_NEAR(plant.reading(Side::right).applied_voltage_v, -7.8, 1e-15);
+  // And the motor responds to the applied, not the requested voltage:
+  // omega(dt) = K*V*(1 - e^-0.05) = 2.2*1.0094117647*0.0487705755 = 0.1083051 rad/s.
+  EXPECT_NEAR(plant.reading(Side::left).true_velocity_rad_s,
+              2.2 * (33.0 * 7.8 / 255.0) * 0.048770575499286, 1e-12);
+}
+
+TEST(DiffDrivePlant, EqualWheelsDriveStraightAlongX) {
+  DiffDrivePlant plant(default_params());
+  for (int i = 0; i < 200; ++i) plant.step(both(3.0, 3.0));
+  const double theta = plant.reading(Side::left).true_position_rad;
+  // Both wheels turn the same: ds = r*theta, dphi = 0, so x = r*theta, y = phi = 0.
+  EXPECT_NEAR(plant.true_pose().x_m, kRadius * theta, 1e-12);
+  EXPECT_NEAR(plant.true_pose().y_m, 0.0, 1e-15);
+  EXPECT_NEAR(plant.true_pose().phi_rad, 0.0, 1e-15);
+  // theta(2 s) from rest at 3 V: K*V = 6.6; 6.6*(2 - 0.2*(1 - e^-10)) = 6.6*1.80000908 = 11.88006 rad.
+  EXPECT_NEAR(theta, 6.6 * (2.0 - 0.2 * (1.0 - std::exp(-10.0))), 1e-9);
+}
+
+TEST(DiffDrivePlant, OppositeWheelsSpinInPlaceCounterClockwise) {
+  DiffDrivePlant plant(default_params());
+  // Left backwards, right forwards: counter-clockwise (phi > 0), no translation.
+  for (int i = 0; i < 100; ++i) plant.step(both(-2.0, 2.0));
+  const double theta_right = plant.reading(Side::right).true_position_rad;
+  EXPECT_NEAR(plant.reading(Side::left).true_position_rad, -theta_right, 1e-12);
+  // phi = (dr - dl)/b = 2*r*theta/b.
+  EXPECT_GT(plant.true_pose().phi_rad, 0.0);
+  EXPECT_NEAR(plant.true_pose().phi_rad, 2.0 * kRadius * theta_right / kBase, 1e-12);
+  EXPECT_NEAR(plant.true_pose().x_m, 0.0, 1e-12);
+  EXPECT_NEAR(plant.true_pose().y_m, 0.0, 1e-12);
+}
+
+TEST(DiffDrivePlant, ConstantWheelSpeedsTraceACircle) {
+  // Both wheels have the same dynamics and start at rest, so voltages in the
+  // ratio 1:3 keep the wheel speeds in the ratio 1:3 at every instant: the
+  // path has constant curvature, R = b/2*(wr + wl)/(wr - wl) = 0.1*(1+3)/(3-1) = 0.2 m,
+  // even while the wheels accelerate.
+  DiffDrivePlant plant(default_params());
+  const double vl = kBattery * 25.0 / kPwmMax;  // duty 25 and 75: exact, ratio 1:3
+  const double vr = kBattery * 75.0 / kPwmMax;
+  for (int i = 0; i < 300; ++i) plant.step(both(vl, vr));
+  const double dl = kRadius * plant.reading(Side::left).true_position_rad;
+  const double dr = kRadius * plant.reading(Side::right).true_position_rad;
+  const double phi = (dr - dl) / kBase;
+  const double radius = 0.5 * kBase * (dr + dl) / (dr - dl);
+  EXPECT_NEAR(radius, 0.2, 1e-12);
+  EXPECT_NEAR(plant.true_pose().phi_rad, phi, 1e-12);
+  // Exact arc integration: x = R*sin(phi), y = R*(1 - cos(phi)).
+  EXPECT_NEAR(plant.true_pose().x_m, radius * std::sin(phi), 1e-12);
+  EXPECT_NEAR(plant.true_pose().y_m, radius * (1.0 - std::cos(phi)), 1e-12);
+}
+
+}  // namespace
