@@ -55,3 +55,6 @@ services:
       restart: on-failure, max_restarts: 3, backoff_s: 0.2 }
   - { name: odometry, executable: ddsbot-odometry, restart: on-failure }
   - { name: scenario, executable: ddsbot-scenario }
+  # Hardware mode: the serial gateway to the Arduino takes the plant's place.
+  - { name: gateway, executable: ddsbot-serial-gateway, args: [--port, /dev/ttyACM0],
+      only_in_mode: hardware, restart: on-failure }

@@ -148,7 +148,18 @@ TEST(CommandLine, HelpAndCheck) {
   const LaunchResult check = run_program({bin_path("ddsbot"), "check", source_path("config/sim.yaml")},
                                          std::chrono::seconds(10));
   EXPECT_EQ(check.exit_code, 0) << check.text();
-  EXPECT_TRUE(check.has_line("ok (5 services)")) << check.text();
+  EXPECT_TRUE(check.has_line("ok (6 services)")) << check.text();
+}
+
+TEST(CommandLine, HardwareModeIsOneFlagAway) {
+  // The default config names the serial gateway for hardware mode. Until that
+  // program is installed, the launcher says so and starts nothing.
+  const LaunchResult run = run_launch(source_path("config/sim.yaml"), 146, {"--mode", "hardware"},
+                                      std::chrono::seconds(30));
+  EXPECT_EQ(run.exit_code, 2) << run.text();
+  EXPECT_TRUE(run.has_line("services[5].executable: program 'ddsbot-serial-gateway' not found"))
+      << run.text();
+  EXPECT_FALSE(run.has_line("[launch] started")) << run.text();
 }
 
 }  // namespace

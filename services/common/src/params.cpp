@@ -44,7 +44,9 @@ core::WheelControlLoopParams wheel_loop(const config::Config& config, core::Side
   p.controller.feedforward_v_s_per_rad =
       c.feedforward ? 1.0 / motor(config.robot, side).gain_rad_per_v_s : 0.0;
   p.controller.limit_v = config.robot.battery_v;
-  p.wait_for_reference = config.plant.clock == config::PlantClock::lockstep;
+  // Only the lockstep plant waits for every answer; real hardware never does.
+  p.wait_for_reference = config.mode == config::Mode::simulated &&
+                         config.plant.clock == config::PlantClock::lockstep;
   return p;
 }
 
@@ -59,11 +61,27 @@ core::OdometryParams odometry(const config::Config& config) {
   return p;
 }
 
+namespace {
+core::SegmentKind segment_kind(config::SegmentType type) {
+  switch (type) {
+    case config::SegmentType::hold: return core::SegmentKind::hold;
+    case config::SegmentType::step: return core::SegmentKind::step;
+    case config::SegmentType::ramp: return core::SegmentKind::ramp;
+    case config::SegmentType::square: return core::SegmentKind::square;
+    case config::SegmentType::straight: return core::SegmentKind::straight;
+    case config::SegmentType::arc: return core::SegmentKind::arc;
+    case config::SegmentType::spin: return core::SegmentKind::spin;
+    case config::SegmentType::stop: return core::SegmentKind::stop;
+  }
+  return core::SegmentKind::stop;
+}
+}  // namespace
+
 std::vector<core::Segment> segments(const config::ScenarioConfig& scenario) {
   std::vector<core::Segment> out;
   for (const config::SegmentConfig& s : scenario.segments) {
     core::Segment seg;
-    seg.kind = static_cast<core::SegmentKind>(static_cast<int>(s.type));
+    seg.kind = segment_kind(s.type);
     seg.duration_s = s.duration_s;
     seg.velocity_rad_s = s.velocity_rad_s;
     seg.from_rad_s = s.from_rad_s;

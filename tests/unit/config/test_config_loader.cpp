@@ -111,7 +111,7 @@ TEST_F(ConfigLoaderTest, RealSimYamlLoads) {
   EXPECT_DOUBLE_EQ(c.run.duration_s, 14.0);
   EXPECT_EQ(c.run.trace_dir, "");
 
-  ASSERT_EQ(c.services.size(), 5u);
+  ASSERT_EQ(c.services.size(), 6u);
   EXPECT_EQ(c.services[0].name, "plant");
   EXPECT_EQ(c.services[0].executable, "ddsbot-plant");
   EXPECT_EQ(c.services[0].restart, cfg::RestartPolicy::never);
@@ -124,6 +124,9 @@ TEST_F(ConfigLoaderTest, RealSimYamlLoads) {
   EXPECT_FALSE(c.services[1].only_in_mode.has_value());
   EXPECT_EQ(c.services[2].args, (std::vector<std::string>{"--wheel", "right"}));
   EXPECT_EQ(c.services[4].executable, "ddsbot-scenario");
+  // Hardware mode swaps the plant for the serial gateway.
+  EXPECT_EQ(c.services[5].name, "gateway");
+  EXPECT_EQ(c.services[5].only_in_mode, cfg::Mode::hardware);
 }
 
 TEST_F(ConfigLoaderTest, MissingKeysAndEmptySectionsKeepDefaults) {

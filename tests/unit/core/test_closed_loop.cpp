@@ -98,11 +98,15 @@ TEST(ClosedLoop, PControlFollowsTheDiscreteRecurrenceTickByTick) {
     ASSERT_NEAR(plant.reading(Side::left).true_velocity_rad_s, w, 2e-6) << "tick " << k + 1;
   }
   // First tick by hand: u = 2 V, w_1 = (1 - a)*K*2 = 0.048770575499*4.4 = 0.214590532 rad/s.
+  // 2 V itself becomes duty round(1e6*2/7.8) = round(256410.26) = 256410, i.e.
+  // 7.8*256410/1e6 = 1.999998 V: 2.0e-6 V low, w_1 lower by 0.0488*2.2*2.0e-6 = 2.2e-7:
+  // tolerance 3e-7 (one PWM step would be 0.0488*2.2*7.8e-6 = 8.4e-7).
   DiffDrivePlant fresh(fine_pwm_plant());
   PerWheel<double> two_volts;
   two_volts[Side::left] = 2.0;
   fresh.step(two_volts);
-  EXPECT_NEAR(fresh.reading(Side::left).true_velocity_rad_s, 0.214590532197, 1e-9);
+  EXPECT_NEAR(fresh.reading(Side::left).true_velocity_rad_s, 0.214590532197, 3e-7);
+  EXPECT_NEAR(fresh.reading(Side::left).applied_voltage_v, 7.8 * 256410.0 / 1e6, 1e-15);
 }
 
 TEST(ClosedLoop, FeedforwardOneOverKRemovesTheSteadyStateError) {

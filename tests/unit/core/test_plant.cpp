@@ -140,14 +140,18 @@ TEST(DiffDrivePlant, AppliesQuantizedAndSaturatedVoltage) {
 
 TEST(DiffDrivePlant, EqualWheelsDriveStraightAlongX) {
   DiffDrivePlant plant(default_params());
-  for (int i = 0; i < 200; ++i) plant.step(both(3.0, 3.0));
+  // Duty 98 (exact): V = 7.8*98/255 = 2.9976470588 V, K*V = 6.5948235294 rad/s.
+  const double v = kBattery * 98.0 / kPwmMax;
+  for (int i = 0; i < 200; ++i) plant.step(both(v, v));
   const double theta = plant.reading(Side::left).true_position_rad;
   // Both wheels turn the same: ds = r*theta, dphi = 0, so x = r*theta, y = phi = 0.
   EXPECT_NEAR(plant.true_pose().x_m, kRadius * theta, 1e-12);
   EXPECT_NEAR(plant.true_pose().y_m, 0.0, 1e-15);
   EXPECT_NEAR(plant.true_pose().phi_rad, 0.0, 1e-15);
-  // theta(2 s) from rest at 3 V: K*V = 6.6; 6.6*(2 - 0.2*(1 - e^-10)) = 6.6*1.80000908 = 11.88006 rad.
-  EXPECT_NEAR(theta, 6.6 * (2.0 - 0.2 * (1.0 - std::exp(-10.0))), 1e-9);
+  // theta(2 s) from rest: 6.5948235294*(2 - 0.2*(1 - e^-10)) = 6.5948235294*1.80000908
+  // = 11.870742 rad. Tolerance: rounding of 200*20 exact substeps, 1e-9.
+  EXPECT_NEAR(theta, kK * v * (2.0 - 0.2 * (1.0 - std::exp(-10.0))), 1e-9);
+  EXPECT_NEAR(theta, 11.870742234, 1e-8);
 }
 
 TEST(DiffDrivePlant, OppositeWheelsSpinInPlaceCounterClockwise) {
