@@ -1,6 +1,4 @@
-if(NOT DDSBOT_SKIP_UNIT)
-  add_subdirectory(unit)
-endif()
+add_subdirectory(unit)
 add_subdirectory(integration)
 if(DDSBOT_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -2,6 +2,8 @@
 // +/- the battery voltage, with conditional integration against windup.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "ddsbot_core/velocity_controller.hpp"
 
 namespace {
@@ -127,17 +129,38 @@ TEST(VelocityController, IntegralDoesNotWindUpNegatively) {
   EXPECT_LE(c.integral_v(), -1.5 + 1e-9);
 }
 
-TEST(VelocityController, PositiveErrorIntegratesWhileSaturatedLow) {
+TEST(VelocityController, IntegratesWhileSaturatedIfTheErrorPullsBack) {
+  VelocityControllerParams p = p_only();
+  p.ki_v_per_rad = 10.0;
+  p.feedforward_v_s_per_rad = 1.0 / 2.2;
+  VelocityController c(p);
+  // Saturated low with a positive error: setpoint -30, measured -31, e = +1:
+  // ff = -30/2.2 = -13.636 V, P = +2 V, sum -11.636 V -> output -7.8 V. The
+  // candidate integral +10*1*0.01 = +0.1 V pulls away from -7.8, so it is taken.
+  EXPECT_DOUBLE_EQ(c.update(-30.0, -31.0, kDt), -7.8);
+  EXPECT_NEAR(c.integral_v(), 0.1, 1e-12);
+  EXPECT_DOUBLE_EQ(c.update(-30.0, -31.0, kDt), -7.8);
+  EXPECT_NEAR(c.integral_v(), 0.2, 1e-12);
+  // Saturated low with a negative error (measured -29, e = -1) is refused.
+  EXPECT_DOUBLE_EQ(c.update(-30.0, -29.0, kDt), -7.8);
+  EXPECT_NEAR(c.integral_v(), 0.2, 1e-12);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(VelocityController, NonFiniteInputCommandsZeroAndLeavesTheIntegralClean) {
   VelocityControllerParams p = p_only();
   p.ki_v_per_rad = 10.0;
   VelocityController c(p);
-  // Saturated low (e = -5: P = -10 V) the integral may not grow downwards...
-  EXPECT_DOUBLE_EQ(c.update(0.0, 5.0, kDt), -7.8);
-  EXPECT_EQ(c.integral_v(), 0.0);
-  // ...but it integrates as soon as the error's sign pulls back from the limit:
-  // e = +1 -> integral 10*1*0.01 = 0.1 V, u = 2 + 0.1 = 2.1 V.
+  // One normal step: e = 1, integral = 10*1*0.01 = 0.1 V, u = 2*1 + 0.1 = 2.1 V.
   EXPECT_NEAR(c.update(1.0, 0.0, kDt), 2.1, 1e-12);
+  EXPECT_EQ(c.update(1.0, std::nan(""), kDt), 0.0);
+  EXPECT_EQ(c.update(HUGE_VAL, 0.0, kDt), 0.0);
   EXPECT_NEAR(c.integral_v(), 0.1, 1e-12);
+  // And it goes on from where it was: integral 0.2 V, u = 2 + 0.2 = 2.2 V.
+  EXPECT_NEAR(c.update(1.0, 0.0, kDt), 2.2, 1e-12);
 }
 
 }  // namespace

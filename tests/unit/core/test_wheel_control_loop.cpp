@@ -220,6 +220,24 @@ TEST(WheelControlLoop, WithoutWaitingStatesAreAnsweredInOrderImmediately) {
   EXPECT_FALSE(loop.next_command().has_value());
 }
 
+TEST(WheelControlLoop, LosingTheReferenceClearsTheIntegrator) {
+  WheelControlLoopParams p = loop_params(Side::left);
+  p.controller.ki_v_per_rad = 10.0;
+  WheelControlLoop loop = make_loop(p);
+  loop.on_wheel_setpoint(0, 1.0);
+  command_for(loop, state(1, 0.0));  // no estimate yet
+  // Stalled wheel, e = 1: integral +10*1*0.01 = 0.1 V per state; after states
+  // 2..50 (49 of them) u = 2 + 4.9 = 6.9 V.
+  VoltageCommand c;
+  for (std::uint64_t seq = 2; seq <= 50; ++seq) c = command_for(loop, state(seq, 0.0));
+  EXPECT_NEAR(c.voltage_v, 6.9, 1e-9);
+  // State 51 (510 ms) finds the setpoint stale: 0 V, and the integral is dropped.
+  EXPECT_EQ(command_for(loop, state(51, 0.0)).reason, CommandReason::stale_reference);
+  loop.on_wheel_setpoint(51 * kTick, 1.0);
+  // Fresh again: u = 2*1 + 0.1 = 2.1 V, not 2 + 4.9 + 0.1 = 7.0 V.
+  EXPECT_NEAR(command_for(loop, state(52, 0.0)).voltage_v, 2.1, 1e-9);
+}
+
 TEST(WheelControlLoop, DescribesReasons) {
   EXPECT_STREQ(ddsbot::core::describe(CommandReason::control), "control");
   EXPECT_STREQ(ddsbot::core::describe(CommandReason::no_reference), "no setpoint yet");
