@@ -21,7 +21,7 @@ echo
 echo "== lockstep, default graph, $sim_s simulated s, 3 runs (domain 201)"
 for i in 1 2 3; do
   DDSBOT_DOMAIN_ID=201 "$bin/ddsbot" launch "$root/config/sim.yaml" --duration "$sim_s" >"$work/lockstep$i.log"
-  grep -E 'sim/wall|ready .* after launch' "$work/lockstep$i.log" | tr '\n' ' '
+  grep -E "sim/wall|after launch" "$work/lockstep$i.log" | tr '\n' ' '
   echo
 done
 echo "memory (last run):"

@@ -118,10 +118,10 @@ int Launcher::run() {
   dds::Participant participant(options_.domain_id, "launcher");
   auto monitor = std::make_unique<Monitor>(participant, shutdown, config_);
   const double duration_s = options_.duration_s.value_or(0.0);
+  char span[64] = "until Ctrl-C";
+  if (duration_s > 0.0) std::snprintf(span, sizeof span, "for %.2f simulated s", duration_s);
   say("%s: %zu services, mode %s, domain %d, %s", options_.config_path.c_str(), services_.size(),
-      config::to_string(config_.mode), options_.domain_id,
-      duration_s > 0.0 ? ("for " + std::to_string(duration_s) + " simulated s").c_str()
-                       : "until Ctrl-C");
+      config::to_string(config_.mode), options_.domain_id, span);
   for (Service& service : services_) start(service);
 
   int exit_code = 0;

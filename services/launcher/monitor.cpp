@@ -63,6 +63,11 @@ void Monitor::drain() {
   }
   if (wheel_seq_[Side::left] && wheel_seq_[Side::right]) {
     snapshot_.last_state_seq = std::min(*wheel_seq_[Side::left], *wheel_seq_[Side::right]);
+    // Tick 1 exists only once the plant heard both controllers: the graph is matched.
+    if (!snapshot_.first_step_after_s && *snapshot_.last_state_seq >= 1) {
+      snapshot_.first_step_after_s = std::chrono::duration<double>(now - started_).count();
+      summary_.set_first_step_after_s(*snapshot_.first_step_after_s);
+    }
   }
   msg::Pose2D pose;
   while (odometry_reader_.take(pose)) {

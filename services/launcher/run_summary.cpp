@@ -131,7 +131,12 @@ std::string RunSummary::format() const {
   out += "\n";
   out += line("sim time %.2f s, wall time %.2f s, sim/wall %.2f", sim_s_, wall_s_,
               wall_s_ > 0.0 ? sim_s_ / wall_s_ : 0.0);
-  if (ready_after_s_) out += line("all services ready %.0f ms after launch", 1e3 * *ready_after_s_);
+  if (ready_after_s_) {
+    out += line("all services ready %.0f ms after launch", 1e3 * *ready_after_s_);
+  }
+  if (first_step_after_s_) {
+    out += line("graph matched (first tick stepped) %.0f ms after launch", 1e3 * *first_step_after_s_);
+  }
   if (!memory_.empty()) {
     out += line("%-18s %12s %12s", "memory", "RSS [MiB]", "peak [MiB]");
     for (const ProcessMemory& m : memory_) {

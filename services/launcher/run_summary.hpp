@@ -45,6 +45,7 @@ class RunSummary {
   void set_timing(double sim_s, double wall_s) { sim_s_ = sim_s; wall_s_ = wall_s; }
   void set_memory(std::vector<ProcessMemory> memory) { memory_ = std::move(memory); }
   void set_ready_after_s(double s) { ready_after_s_ = s; }
+  void set_first_step_after_s(double s) { first_step_after_s_ = s; }
 
   const std::vector<SettleWindow>& windows() const { return windows_; }
   // The newest odometry pose with a ground-truth pose of the same tick.
@@ -61,6 +62,7 @@ class RunSummary {
   double sim_s_ = 0.0;
   double wall_s_ = 0.0;
   std::optional<double> ready_after_s_;
+  std::optional<double> first_step_after_s_;
   std::vector<ProcessMemory> memory_;
 };
 

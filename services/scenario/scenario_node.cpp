@@ -1,5 +1,7 @@
 #include "scenario_node.hpp"
 
+#include <cmath>
+
 #include "ddsbot_common/convert.hpp"
 #include "ddsbot_common/log.hpp"
 #include "ddsbot_common/params.hpp"
@@ -12,6 +14,7 @@ using core::Side;
 ScenarioNode::ScenarioNode(const config::Config& config, const std::string& name,
                            dds::Participant& participant, dds::ShutdownSignal& shutdown)
     : schedule_(params::segments(config.scenario)),
+      period_ns_(std::llround(config.robot.sample_period_s * 1e9)),
       clock_reader_(participant.make_reader<msg::WheelStatePubSubType>(
           topics::wheel_state(Side::left), dds::Channel::stream)),
       body_writer_(participant.make_writer<msg::BodyCommandPubSubType>(topics::kBodyCommand,
@@ -24,16 +27,17 @@ ScenarioNode::ScenarioNode(const config::Config& config, const std::string& name
         topics::wheel_setpoint(side), dds::Channel::stream);
   }
   waiter_.attach(clock_reader_.condition());
-  log::info("scenario: %zu segments, %.2f s", config.scenario.segments.size(),
+  log::info("scenario: %zu segment(s), %.2f s", config.scenario.segments.size(),
             schedule_.duration_s());
 }
 
 int ScenarioNode::run() {
+  publish_for(0);
   status_.report(msg::SERVICE_READY);
   msg::WheelState state;
   for (;;) {
     if (waiter_.wait(std::chrono::milliseconds(500)) == dds::WaitResult::stop) break;
-    while (clock_reader_.take(state)) publish_for(state.header().stamp_ns());
+    while (clock_reader_.take(state)) publish_for(state.header().stamp_ns() + period_ns_);
     status_.heartbeat();
   }
   status_.report(msg::SERVICE_STOPPING);

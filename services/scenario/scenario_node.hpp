@@ -1,6 +1,9 @@
-// Plays the config's scenario. Its clock is the left wheel's state stream: for
-// every state it publishes the reference stamped with that state's time, so the
-// schedule follows simulated (or hardware) time, never the wall clock.
+// Plays the config's scenario. Its clock is the left wheel's state stream, so
+// the schedule follows simulated (or hardware) time, never the wall clock. It
+// publishes one tick ahead: on state k it sends the reference that takes effect
+// at tick k+1 (stamped with that time), so in lockstep the controllers already
+// hold it when state k+1 arrives, and the critical path is plant -> controller
+// -> plant. The reference for tick 0 goes out at start.
 #pragma once
 
 #include <string>
@@ -25,6 +28,7 @@ class ScenarioNode {
   void publish_for(std::int64_t stamp_ns);
 
   core::Schedule schedule_;
+  std::int64_t period_ns_;
   dds::Reader<msg::WheelStatePubSubType> clock_reader_;
   core::PerWheel<dds::Writer<msg::WheelSetpointPubSubType>> setpoint_writers_;
   dds::Writer<msg::BodyCommandPubSubType> body_writer_;

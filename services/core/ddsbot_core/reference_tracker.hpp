@@ -1,9 +1,14 @@
-// Which wheel speed a controller should follow right now: the newest of its
-// wheel setpoint and the body command (through diff-drive kinematics), judged
-// by message stamps, never by wall time.
+// Which wheel speed a controller should follow at a given instant: the newest
+// of its wheel setpoints and body commands (through diff-drive kinematics)
+// stamped at or before that instant, judged by message stamps, never by wall
+// time. References may arrive ahead of time: the scenario publishes the one for
+// the next tick as soon as it sees the current one, which takes it off the
+// lockstep critical path.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <optional>
 
 #include "ddsbot_core/kinematics.hpp"
@@ -28,19 +33,27 @@ class ReferenceTracker {
   void on_wheel_setpoint(std::int64_t stamp_ns, double velocity_rad_s);
   void on_body_command(std::int64_t stamp_ns, const BodyTwist& twist);
 
-  // The reference for a state stamped now_ns: stale when older than the timeout.
+  // The reference in force at now_ns: stale when older than the timeout.
   Reference at(std::int64_t now_ns) const;
-  // Stamp of the newest accepted reference, if any.
+  // Stamp of the newest reference received, if any (it may lie ahead of now).
   std::optional<std::int64_t> latest_stamp_ns() const;
 
  private:
+  struct Entry {
+    std::int64_t stamp_ns;
+    double velocity_rad_s;
+  };
+  void insert(std::int64_t stamp_ns, double velocity_rad_s);
+
+  // A few ticks of references, oldest first; enough for a lead of one tick
+  // plus samples that arrive out of order between the two topics.
+  static constexpr std::size_t kHistory = 16;
+
   Side side_;
   DiffDriveKinematics kinematics_;
   ReferenceSource source_;
   std::int64_t timeout_ns_;
-  bool has_value_ = false;
-  std::int64_t stamp_ns_ = 0;
-  double velocity_rad_s_ = 0.0;
+  std::deque<Entry> history_;
 };
 
 }  // namespace ddsbot::core

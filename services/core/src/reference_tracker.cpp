@@ -1,6 +1,7 @@
 #include "ddsbot_core/reference_tracker.hpp"
 
 #include <cmath>
+#include <iterator>
 
 namespace ddsbot::core {
 
@@ -12,31 +13,40 @@ ReferenceTracker::ReferenceTracker(Side side, const DiffDriveKinematics& kinemat
       timeout_ns_(static_cast<std::int64_t>(std::llround(timeout_s * 1e9))) {}
 
 void ReferenceTracker::on_wheel_setpoint(std::int64_t stamp_ns, double velocity_rad_s) {
-  if (source_ == ReferenceSource::body) return;
-  // Samples arrive in order per writer; between writers, the newer stamp wins.
-  if (has_value_ && stamp_ns < stamp_ns_) return;
-  has_value_ = true;
-  stamp_ns_ = stamp_ns;
-  velocity_rad_s_ = velocity_rad_s;
+  if (source_ != ReferenceSource::body) insert(stamp_ns, velocity_rad_s);
 }
 
 void ReferenceTracker::on_body_command(std::int64_t stamp_ns, const BodyTwist& twist) {
-  if (source_ == ReferenceSource::wheel) return;
-  if (has_value_ && stamp_ns < stamp_ns_) return;
-  has_value_ = true;
-  stamp_ns_ = stamp_ns;
-  velocity_rad_s_ = kinematics_.wheel_speed_rad_s(side_, twist);
+  if (source_ != ReferenceSource::wheel) {
+    insert(stamp_ns, kinematics_.wheel_speed_rad_s(side_, twist));
+  }
+}
+
+void ReferenceTracker::insert(std::int64_t stamp_ns, double velocity_rad_s) {
+  // Kept sorted by stamp; the same stamp again replaces the earlier value.
+  auto it = history_.end();
+  while (it != history_.begin() && std::prev(it)->stamp_ns > stamp_ns) --it;
+  if (it != history_.begin() && std::prev(it)->stamp_ns == stamp_ns) {
+    std::prev(it)->velocity_rad_s = velocity_rad_s;
+    return;
+  }
+  history_.insert(it, Entry{stamp_ns, velocity_rad_s});
+  while (history_.size() > kHistory) history_.pop_front();
 }
 
 Reference ReferenceTracker::at(std::int64_t now_ns) const {
-  if (!has_value_ || !std::isfinite(velocity_rad_s_)) return Reference{ReferenceStatus::none, 0.0};
-  if (now_ns - stamp_ns_ > timeout_ns_) return Reference{ReferenceStatus::stale, 0.0};
-  return Reference{ReferenceStatus::ok, velocity_rad_s_};
+  for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
+    if (it->stamp_ns > now_ns) continue;
+    if (!std::isfinite(it->velocity_rad_s)) return Reference{ReferenceStatus::none, 0.0};
+    if (now_ns - it->stamp_ns > timeout_ns_) return Reference{ReferenceStatus::stale, 0.0};
+    return Reference{ReferenceStatus::ok, it->velocity_rad_s};
+  }
+  return Reference{ReferenceStatus::none, 0.0};
 }
 
 std::optional<std::int64_t> ReferenceTracker::latest_stamp_ns() const {
-  if (!has_value_) return std::nullopt;
-  return stamp_ns_;
+  if (history_.empty()) return std::nullopt;
+  return history_.back().stamp_ns;
 }
 
 }  // namespace ddsbot::core

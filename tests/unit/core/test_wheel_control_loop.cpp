@@ -247,3 +247,37 @@ TEST(WheelControlLoop, DescribesReasons) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(WheelControlLoop, AReferenceAheadOfTheStateWaitsForItsTick) {
+  // The scenario publishes the reference for tick k+1 as soon as it sees tick k,
+  // so it can arrive before the controller has answered tick k.
+  WheelControlLoop loop = make_loop(loop_params(Side::left, ReferenceSource::any, true));
+  loop.on_wheel_setpoint(10 * kMs, 1.0);   // for tick 1
+  loop.on_wheel_setpoint(20 * kMs, 3.0);   // for tick 2, early
+  command_for(loop, state(1, 0.0));        // no estimate yet
+  // Tick 1 hereafter would still use 1.0; tick 2 uses 3.0 with measured
+  // (0.004 - 0)/0.01 = 0.4 rad/s: u = 2*(3 - 0.4) = 5.2 V.
+  const VoltageCommand second = command_for(loop, state(2, 0.004));
+  EXPECT_DOUBLE_EQ(second.reference_rad_s, 3.0);
+  EXPECT_NEAR(second.voltage_v, 5.2, 1e-12);
+
+  WheelControlLoop other = make_loop(loop_params(Side::left, ReferenceSource::any, true));
+  other.on_wheel_setpoint(10 * kMs, 1.0);
+  other.on_wheel_setpoint(20 * kMs, 3.0);
+  other.on_state(state(1, 0.0));
+  const auto first = other.next_command();
+  ASSERT_TRUE(first.has_value());
+  EXPECT_DOUBLE_EQ(first->reference_rad_s, 1.0);  // not the later 3.0
+}
+
+TEST(WheelControlLoop, OnlyAReferenceAheadIsNoReferenceYet) {
+  WheelControlLoop loop = make_loop(loop_params(Side::left));
+  loop.on_wheel_setpoint(50 * kMs, 1.0);
+  const VoltageCommand c = command_for(loop, state(1, 0.0));  // stamped 10 ms
+  EXPECT_EQ(c.reason, CommandReason::no_reference);
+  EXPECT_EQ(c.voltage_v, 0.0);
+}
+
+}  // namespace
