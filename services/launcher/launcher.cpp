@@ -93,14 +93,21 @@ void Launcher::stop_all() {
     if (service.process && service.process->running()) service.process->send_signal(SIGTERM);
   }
   const double deadline_s = now_s() + kStopGraceS;
+  bool killed = false;
   for (;;) {
+    std::vector<pollfd> fds;
     bool any_running = false;
     for (Service& service : services_) {
       forward_output(service);
-      if (service.process && !service.process->poll_exit()) any_running = true;
+      if (!service.process || service.process->poll_exit()) continue;
+      any_running = true;
+      if (service.process->output_fd() >= 0) {
+        fds.push_back(pollfd{service.process->output_fd(), POLLIN, 0});
+      }
     }
     if (!any_running) break;
-    if (now_s() >= deadline_s) {
+    if (!killed && now_s() >= deadline_s) {
+      killed = true;
       for (Service& service : services_) {
         if (service.process && service.process->running()) {
           say("%s did not stop within %.1f s: killing it", service.spec.name.c_str(), kStopGraceS);
@@ -108,7 +115,9 @@ void Launcher::stop_all() {
         }
       }
     }
-    poll(nullptr, 0, 10);
+    // A child's pipe closes as it exits; the short timeout covers the moment
+    // between the pipe closing and the process becoming reapable.
+    poll(fds.data(), fds.size(), fds.empty() ? 5 : 50);
   }
   for (Service& service : services_) forward_output(service);
 }
