@@ -17,6 +17,7 @@ using core::Side;
 
 namespace {
 constexpr auto kSlowWheelNotice = std::chrono::milliseconds(500);
+constexpr auto kFinalDeliveryTimeout = std::chrono::milliseconds(1000);
 
 std::chrono::nanoseconds seconds(double s) {
   return std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(s * 1e9)));
@@ -136,6 +137,19 @@ bool PlantNode::finished() const {
          static_cast<double>(plant_.stamp_ns()) * 1e-9 >= *options_.until_s - 1e-9;
 }
 
+int PlantNode::finish() {
+  // The last ticks must reach every reader before this process, which alone
+  // could retransmit them, goes away.
+  bool delivered = truth_writer_.wait_for_acknowledgments(kFinalDeliveryTimeout);
+  for (Side side : core::kSides) {
+    delivered = state_writers_[side].wait_for_acknowledgments(kFinalDeliveryTimeout) && delivered;
+  }
+  if (!delivered) log::warn("some readers did not acknowledge the last ticks");
+  status_.report(msg::SERVICE_FINISHED);
+  log::info("finished at t=%.2f s", static_cast<double>(plant_.stamp_ns()) * 1e-9);
+  return 0;
+}
+
 int PlantNode::fail(const std::string& why) {
   log::error("%s", why.c_str());
   status_.report(msg::SERVICE_FAILED, why);
@@ -157,7 +171,8 @@ int PlantNode::run_lockstep() {
   for (;;) {
     barrier_.expect(plant_.tick());
     publish_tick();
-    if (finished()) break;
+    // The last tick is answered too, so that every service's output ends at
+    // the same tick in every run.
     const auto waiting_since = Clock::now();
     const auto deadline = waiting_since + timeout;
     bool told = false;
@@ -185,12 +200,11 @@ int PlantNode::run_lockstep() {
       }
       drain_commands();
     }
+    if (finished()) break;
     step(barrier_.voltages());
     status_.heartbeat();
   }
-  status_.report(msg::SERVICE_FINISHED);
-  log::info("finished at t=%.2f s", static_cast<double>(plant_.stamp_ns()) * 1e-9);
-  return 0;
+  return finish();
 }
 
 int PlantNode::run_realtime() {
@@ -224,9 +238,7 @@ int PlantNode::run_realtime() {
     step(voltages);
     status_.heartbeat();
   }
-  status_.report(msg::SERVICE_FINISHED);
-  log::info("finished at t=%.2f s", static_cast<double>(plant_.stamp_ns()) * 1e-9);
-  return 0;
+  return finish();
 }
 
 }  // namespace ddsbot::plant

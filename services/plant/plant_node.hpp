@@ -46,6 +46,7 @@ class PlantNode {
   void step(const core::PerWheel<double>& requested_v);
   bool finished() const;
   std::string missing_wheels() const;
+  int finish();
   int fail(const std::string& why);
 
   const config::Config& config_;

@@ -2,6 +2,8 @@
 
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <chrono>
+#include <cstdint>
 
 namespace ddsbot::dds {
 
@@ -17,6 +19,17 @@ class Writer {
   // False if the middleware refused the sample (the caller throttles its log).
   bool write(Sample& sample) { return writer_ != nullptr && writer_->write(&sample); }
 
+  // Blocks until every matched reader has acknowledged every sample, or the
+  // timeout passes; false on timeout. For a writer about to go away.
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+    const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(timeout);
+    const auto nanos = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout - seconds);
+    return writer_ != nullptr &&
+           writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+               static_cast<std::int32_t>(seconds.count()),
+               static_cast<std::uint32_t>(nanos.count()))) == ReturnCode::RETCODE_OK;
+  }
+
   int matched_readers() const {
     eprosima::fastdds::dds::PublicationMatchedStatus status;
     writer_->get_publication_matched_status(status);
@@ -24,6 +37,7 @@ class Writer {
   }
 
  private:
+  using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
 };
 
