@@ -17,8 +17,8 @@
 namespace ddsbot::launcher {
 
 std::string ExitInfo::describe() const {
-  if (signaled) return std::string("killed by signal ") + std::to_string(code) + " (" +
-                       strsignal(code) + ")";
+  if (signaled)
+    return std::string("killed by signal ") + std::to_string(code) + " (" + strsignal(code) + ")";
   return "exited with code " + std::to_string(code);
 }
 
@@ -122,8 +122,10 @@ std::optional<MemoryReading> read_memory(pid_t pid) {
   MemoryReading reading;
   std::string key;
   while (status >> key) {
-    if (key == "VmRSS:") status >> reading.rss_kib;
-    else if (key == "VmHWM:") status >> reading.peak_rss_kib;
+    if (key == "VmRSS:")
+      status >> reading.rss_kib;
+    else if (key == "VmHWM:")
+      status >> reading.peak_rss_kib;
     status.ignore(1 << 12, '\n');
   }
   return reading;

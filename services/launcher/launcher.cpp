@@ -43,7 +43,8 @@ Launcher::Launcher(const config::Config& config, const LaunchOptions& options)
                                   "' not found next to the launcher or on PATH");
     }
     const bool is_clock = spec.executable == kClockExecutable;
-    services_.push_back(Service{spec, *path, is_clock, nullptr, RestartTracker(spec), {}, {}});
+    services_.push_back(
+        Service{spec, *path, is_clock, nullptr, RestartTracker(spec), {}, {}, false});
   }
   if (services_.empty()) {
     throw std::invalid_argument(config.path + ": services: none runs in mode '" +
@@ -58,7 +59,8 @@ double Launcher::now_s() const {
 }
 
 std::vector<std::string> Launcher::arguments(const Service& service) const {
-  std::vector<std::string> args{"--config", options_.config_path, "--name", service.spec.name,
+  std::vector<std::string> args{"--config", options_.config_path,
+                                "--name",   service.spec.name,
                                 "--domain", std::to_string(options_.domain_id)};
   if (!options_.trace_dir.empty()) {
     args.push_back("--trace-dir");
@@ -75,6 +77,7 @@ std::vector<std::string> Launcher::arguments(const Service& service) const {
 void Launcher::start(Service& service) {
   service.process = std::make_unique<ChildProcess>(service.executable, arguments(service));
   service.restart_at_s.reset();
+  service.reported_exit = false;
   say("started %s (pid %d)", service.spec.name.c_str(), service.process->pid());
 }
 
@@ -119,7 +122,14 @@ void Launcher::stop_all() {
     // between the pipe closing and the process becoming reapable.
     poll(fds.data(), fds.size(), fds.empty() ? 5 : 50);
   }
-  for (Service& service : services_) forward_output(service);
+  for (Service& service : services_) {
+    forward_output(service);
+    if (service.process && service.process->exit_info() && service.process->exit_info()->failed() &&
+        !service.reported_exit) {
+      say("%s %s while stopping", service.spec.name.c_str(),
+          service.process->exit_info()->describe().c_str());
+    }
+  }
 }
 
 int Launcher::run() {
@@ -155,7 +165,8 @@ int Launcher::run() {
         // A zombie reports no VmRSS: keep the last reading of the live process.
         if (auto reading = read_memory(service.process->pid()); reading && reading->rss_kib > 0) {
           service.memory.rss_kib = reading->rss_kib;
-          service.memory.peak_rss_kib = std::max(service.memory.peak_rss_kib, reading->peak_rss_kib);
+          service.memory.peak_rss_kib =
+              std::max(service.memory.peak_rss_kib, reading->peak_rss_kib);
         }
       }
     }
@@ -167,8 +178,10 @@ int Launcher::run() {
 
     for (Service& service : services_) {
       if (service.restart_at_s && t_s >= *service.restart_at_s) start(service);
-      if (!service.process || !service.process->running() || !service.process->poll_exit()) continue;
+      if (!service.process || !service.process->running() || !service.process->poll_exit())
+        continue;
       forward_output(service);
+      service.reported_exit = true;
       const ExitInfo exit = *service.process->exit_info();
       if (service.is_clock && !exit.failed()) {
         finished = true;
@@ -193,8 +206,8 @@ int Launcher::run() {
   }
 
   if (finished && exit_code == 0) {
-    const auto last_tick = static_cast<std::uint64_t>(
-        std::llround(duration_s / config_.robot.sample_period_s));
+    const auto last_tick =
+        static_cast<std::uint64_t>(std::llround(duration_s / config_.robot.sample_period_s));
     if (!monitor->wait_for_tick(last_tick, std::chrono::seconds(2))) {
       say("warning: the summary misses samples up to tick %llu",
           static_cast<unsigned long long>(last_tick));
@@ -204,8 +217,8 @@ int Launcher::run() {
   if (signal_number != 0) say("%s: stopping every service", strsignal(signal_number));
   std::vector<ProcessMemory> memory;
   for (const Service& service : services_) {
-    memory.push_back(ProcessMemory{service.spec.name, service.memory.rss_kib,
-                                   service.memory.peak_rss_kib});
+    memory.push_back(
+        ProcessMemory{service.spec.name, service.memory.rss_kib, service.memory.peak_rss_kib});
   }
   stop_all();
   shutdown.request();

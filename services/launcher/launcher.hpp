@@ -42,6 +42,7 @@ class Launcher {
     RestartTracker restarts;
     std::optional<double> restart_at_s;
     MemoryReading memory;
+    bool reported_exit = false;  // its exit was already said during the run
   };
 
   std::vector<std::string> arguments(const Service& service) const;

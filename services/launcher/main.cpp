@@ -56,13 +56,15 @@ int main(int argc, char** argv) {
   launch_cmd->add_option("config", config_path, "graph config, e.g. config/sim.yaml")
       ->required()
       ->check(CLI::ExistingFile);
-  launch_cmd->add_option("-d,--duration", duration_s,
-                         "simulated seconds to run, then print the summary and exit "
-                         "(default: run.duration_s; 0: until Ctrl-C)")
+  launch_cmd
+      ->add_option("-d,--duration", duration_s,
+                   "simulated seconds to run, then print the summary and exit "
+                   "(default: run.duration_s; 0: until Ctrl-C)")
       ->check(CLI::NonNegativeNumber);
   launch_cmd->add_option("--mode", mode, "override the config's mode")
       ->check(CLI::IsMember({"simulated", "hardware"}));
-  launch_cmd->add_option("--domain", domain, "DDS domain id (default: DDSBOT_DOMAIN_ID, else config)")
+  launch_cmd
+      ->add_option("--domain", domain, "DDS domain id (default: DDSBOT_DOMAIN_ID, else config)")
       ->check(CLI::Range(0, 232));
   launch_cmd->add_option("--trace-dir", trace_dir, "services write CSV traces into this folder");
 

@@ -57,7 +57,8 @@ void Monitor::drain() {
       if (!first_state_) first_state_ = now;
       summary_.on_wheel_state(side, state.header().stamp_ns(), state.velocity_rad_s());
       wheel_seq_[side] = std::max(wheel_seq_[side].value_or(0), state.header().seq());
-      snapshot_.sim_s = std::max(snapshot_.sim_s, static_cast<double>(state.header().stamp_ns()) * 1e-9);
+      snapshot_.sim_s =
+          std::max(snapshot_.sim_s, static_cast<double>(state.header().stamp_ns()) * 1e-9);
       snapshot_.wall_s = std::chrono::duration<double>(now - *first_state_).count();
     }
   }
@@ -75,7 +76,8 @@ void Monitor::drain() {
     snapshot_.last_odometry_seq = pose.header().seq();
   }
   while (truth_reader_.take(pose)) {
-    summary_.on_ground_truth(pose.header().seq(), core::Pose2D{pose.x_m(), pose.y_m(), pose.phi_rad()});
+    summary_.on_ground_truth(pose.header().seq(),
+                             core::Pose2D{pose.x_m(), pose.y_m(), pose.phi_rad()});
   }
   summary_.set_timing(snapshot_.sim_s, snapshot_.wall_s);
   changed_.notify_all();

@@ -21,13 +21,13 @@
 namespace ddsbot::launcher {
 
 struct MonitorSnapshot {
-  std::optional<double> ready_after_s;   // since the monitor started
-  std::optional<double> first_step_after_s;  // until tick 1: every endpoint matched
+  std::optional<double> ready_after_s;          // since the monitor started
+  std::optional<double> first_step_after_s;     // until tick 1: every endpoint matched
   std::optional<std::uint64_t> last_state_seq;  // newest tick seen on both wheels
   std::optional<std::uint64_t> last_odometry_seq;
-  double sim_s = 0.0;                    // stamp of the newest state
-  double wall_s = 0.0;                   // from the first state to the newest
-  std::vector<std::string> failures;     // FAILED statuses, "service: detail"
+  double sim_s = 0.0;                 // stamp of the newest state
+  double wall_s = 0.0;                // from the first state to the newest
+  std::vector<std::string> failures;  // FAILED statuses, "service: detail"
 };
 
 class Monitor {

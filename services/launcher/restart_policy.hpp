@@ -11,7 +11,7 @@ namespace ddsbot::launcher {
 
 struct ExitInfo {
   bool signaled = false;
-  int code = 0;    // exit code, or the signal number when signaled
+  int code = 0;  // exit code, or the signal number when signaled
   std::string describe() const;
   bool failed() const { return signaled || code != 0; }
 };

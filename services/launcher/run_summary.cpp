@@ -58,10 +58,10 @@ RunSummary::RunSummary(const config::Config& config)
     }
     start_s = window.end_s;
     // A square wave or a ramp never settles; a window at rest says nothing.
-    const bool settles = segment.type != config::SegmentType::square &&
-                         segment.type != config::SegmentType::ramp;
-    const bool moving = window.setpoint_rad_s[Side::left] != 0.0 ||
-                        window.setpoint_rad_s[Side::right] != 0.0;
+    const bool settles =
+        segment.type != config::SegmentType::square && segment.type != config::SegmentType::ramp;
+    const bool moving =
+        window.setpoint_rad_s[Side::left] != 0.0 || window.setpoint_rad_s[Side::right] != 0.0;
     if (settles && moving) windows_.push_back(window);
   }
 }
@@ -95,8 +95,8 @@ std::optional<std::pair<core::Pose2D, core::Pose2D>> RunSummary::final_poses() c
 
 std::string RunSummary::format() const {
   std::string out = "\n== ddsbot run summary ==\n";
-  out += line("%-14s %-13s %-6s %10s %12s %12s", "segment", "window [s]", "wheel",
-              "setpoint", "measured", p_only_ ? "P theory" : "P theory*");
+  out += line("%-14s %-13s %-6s %10s %12s %12s", "segment", "window [s]", "wheel", "setpoint",
+              "measured", p_only_ ? "P theory" : "P theory*");
   out += line("%-14s %-13s %-6s %10s %12s %12s", "", "", "", "[rad/s]", "mean [rad/s]", "[rad/s]");
   for (const SettleWindow& w : windows_) {
     if (w.samples[Side::left] == 0 && w.samples[Side::right] == 0) continue;  // not reached
@@ -110,9 +110,10 @@ std::string RunSummary::format() const {
                   w.mean_rad_s(side), p_fraction_[side] * w.setpoint_rad_s[side]);
     }
   }
-  out += line("P theory: K*Kp/(1+K*Kp)*setpoint = %.4f*setpoint (left), %.4f (right)%s",
-              p_fraction_[Side::left], p_fraction_[Side::right],
-              p_only_ ? "" : "; * the controller has integral or feedforward, so it does not apply");
+  out +=
+      line("P theory: K*Kp/(1+K*Kp)*setpoint = %.4f*setpoint (left), %.4f (right)%s",
+           p_fraction_[Side::left], p_fraction_[Side::right],
+           p_only_ ? "" : "; * the controller has integral or feedforward, so it does not apply");
 
   if (auto poses = final_poses()) {
     const core::Pose2D& odo = poses->first;
@@ -135,7 +136,8 @@ std::string RunSummary::format() const {
     out += line("all services ready %.0f ms after launch", 1e3 * *ready_after_s_);
   }
   if (first_step_after_s_) {
-    out += line("graph matched (first tick stepped) %.0f ms after launch", 1e3 * *first_step_after_s_);
+    out +=
+        line("graph matched (first tick stepped) %.0f ms after launch", 1e3 * *first_step_after_s_);
   }
   if (!memory_.empty()) {
     out += line("%-18s %12s %12s", "memory", "RSS [MiB]", "peak [MiB]");

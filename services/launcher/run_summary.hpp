@@ -42,7 +42,10 @@ class RunSummary {
   void on_wheel_state(core::Side side, std::int64_t stamp_ns, double velocity_rad_s);
   void on_odometry(std::uint64_t seq, const core::Pose2D& pose);
   void on_ground_truth(std::uint64_t seq, const core::Pose2D& pose);
-  void set_timing(double sim_s, double wall_s) { sim_s_ = sim_s; wall_s_ = wall_s; }
+  void set_timing(double sim_s, double wall_s) {
+    sim_s_ = sim_s;
+    wall_s_ = wall_s;
+  }
   void set_memory(std::vector<ProcessMemory> memory) { memory_ = std::move(memory); }
   void set_ready_after_s(double s) { ready_after_s_ = s; }
   void set_first_step_after_s(double s) { first_step_after_s_ = s; }

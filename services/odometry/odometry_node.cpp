@@ -34,7 +34,8 @@ int OdometryNode::run() {
     if (waiter_.wait(std::chrono::milliseconds(500)) == dds::WaitResult::stop) break;
     for (Side side : core::kSides) {
       while (state_readers_[side].take(state)) {
-        pairer_.offer(side, state.header().seq(), Counts{state.counts(), state.header().stamp_ns()});
+        pairer_.offer(side, state.header().seq(),
+                      Counts{state.counts(), state.header().stamp_ns()});
       }
     }
     process_pairs();
@@ -47,7 +48,8 @@ int OdometryNode::run() {
 void OdometryNode::process_pairs() {
   while (auto pair = pairer_.next()) {
     const std::int64_t stamp_ns = pair->left.stamp_ns;
-    const double dt_s = last_stamp_ns_ ? static_cast<double>(stamp_ns - *last_stamp_ns_) * 1e-9 : 0.0;
+    const double dt_s =
+        last_stamp_ns_ ? static_cast<double>(stamp_ns - *last_stamp_ns_) * 1e-9 : 0.0;
     last_stamp_ns_ = stamp_ns;
     odometry_.update(pair->left.counts, pair->right.counts, dt_s);
     const core::Pose2D& pose = odometry_.pose();

@@ -19,9 +19,8 @@ namespace ddsbot::odometry {
 
 class OdometryNode {
  public:
-  OdometryNode(const config::Config& config, const std::string& name,
-               dds::Participant& participant, dds::ShutdownSignal& shutdown,
-               const std::string& trace_path);
+  OdometryNode(const config::Config& config, const std::string& name, dds::Participant& participant,
+               dds::ShutdownSignal& shutdown, const std::string& trace_path);
   int run();
 
  private:

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <thread>
 
+#include "config/config_loader.hpp"
 #include "ddsbot_common/convert.hpp"
 #include "ddsbot_common/log.hpp"
 #include "ddsbot_common/params.hpp"
-#include "config/config_loader.hpp"
 #include "ddsbot_common/service_main.hpp"
 #include "ddsbot_common/service_roster.hpp"
 #include "ddsbot_common/topics.hpp"

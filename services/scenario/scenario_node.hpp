@@ -20,8 +20,8 @@ namespace ddsbot::scenario {
 
 class ScenarioNode {
  public:
-  ScenarioNode(const config::Config& config, const std::string& name,
-               dds::Participant& participant, dds::ShutdownSignal& shutdown);
+  ScenarioNode(const config::Config& config, const std::string& name, dds::Participant& participant,
+               dds::ShutdownSignal& shutdown);
   int run();
 
  private:

@@ -61,9 +61,9 @@ void ControllerNode::publish_ready_commands() {
   while (auto command = loop_.next_command()) {
     msg::WheelCommand out = convert::to_msg(*command, command_seq_++);
     command_writer_.write(out);
-    trace_.row({static_cast<double>(command->state_seq), static_cast<double>(command->stamp_ns) * 1e-9,
-                command->reference_rad_s, command->measured_rad_s, command->voltage_v,
-                static_cast<double>(command->reason)});
+    trace_.row({static_cast<double>(command->state_seq),
+                static_cast<double>(command->stamp_ns) * 1e-9, command->reference_rad_s,
+                command->measured_rad_s, command->voltage_v, static_cast<double>(command->reason)});
     if (!running_reported_) {
       running_reported_ = true;
       status_.report(msg::SERVICE_RUNNING);

@@ -20,9 +20,9 @@ int main(int argc, char** argv) {
   const auto side = wheel == "left" ? ddsbot::core::Side::left : ddsbot::core::Side::right;
   try {
     ddsbot::dds::Participant participant(service.domain_id(), service.name());
-    ddsbot::controller::ControllerNode node(service.config(), side, service.name(), participant,
-                                            shutdown,
-                                            ddsbot::trace_path(service.trace_dir(), service.name()));
+    ddsbot::controller::ControllerNode node(
+        service.config(), side, service.name(), participant, shutdown,
+        ddsbot::trace_path(service.trace_dir(), service.name()));
     return node.run();
   } catch (const std::exception& e) {
     ddsbot::log::error("%s", e.what());

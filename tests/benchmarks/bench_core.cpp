@@ -29,8 +29,9 @@ BENCHMARK(BM_PlantStep)->Arg(1)->Arg(20);
 void BM_WheelControlLoop(benchmark::State& state) {
   ddsbot::core::WheelControlLoopParams params;
   params.controller.ki_v_per_rad = 1.0;
-  ddsbot::core::WheelControlLoop loop(params, ddsbot::core::DiffDriveKinematics(0.035, 0.2),
-                                      std::make_unique<ddsbot::core::DifferenceQuotientEstimator>());
+  ddsbot::core::WheelControlLoop loop(
+      params, ddsbot::core::DiffDriveKinematics(0.035, 0.2),
+      std::make_unique<ddsbot::core::DifferenceQuotientEstimator>());
   std::uint64_t seq = 0;
   for (auto _ : state) {
     const std::int64_t stamp_ns = static_cast<std::int64_t>(seq) * 10'000'000;

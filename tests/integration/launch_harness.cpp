@@ -1,12 +1,11 @@
 #include "launch_harness.hpp"
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <cerrno>
 #include <cstdlib>
@@ -128,8 +127,9 @@ std::string default_services(const std::string& controller_restart, double backo
   s << "services:\n"
     << "  - { name: plant, executable: ddsbot-plant }\n";
   for (const char* wheel : {"left", "right"}) {
-    s << "  - { name: controller_" << wheel << ", executable: ddsbot-wheel-controller, args: [--wheel, "
-      << wheel << "], restart: " << controller_restart << ", max_restarts: 3, backoff_s: " << backoff_s
+    s << "  - { name: controller_" << wheel
+      << ", executable: ddsbot-wheel-controller, args: [--wheel, " << wheel
+      << "], restart: " << controller_restart << ", max_restarts: 3, backoff_s: " << backoff_s
       << " }\n";
   }
   s << "  - { name: odometry, executable: ddsbot-odometry }\n"

@@ -14,7 +14,7 @@
 namespace ddsbot::testing {
 
 struct LaunchResult {
-  int exit_code = -1;          // 128 + signal if the launcher was killed
+  int exit_code = -1;  // 128 + signal if the launcher was killed
   bool timed_out = false;
   std::vector<std::string> lines;
   std::map<std::string, std::vector<pid_t>> pids;  // service -> every pid it had

@@ -25,8 +25,8 @@ std::string step_config(const std::string& dir) {
 
 TEST(ClosedLoopStep, FollowsTheAnalyticClosedLoopResponse) {
   const std::string dir = make_test_dir("closed_loop_step");
-  const LaunchResult run = run_launch(step_config(dir), 120, {"--duration", "4", "--trace-dir", dir},
-                                      std::chrono::seconds(60));
+  const LaunchResult run = run_launch(
+      step_config(dir), 120, {"--duration", "4", "--trace-dir", dir}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
   const CsvTable plant = read_csv(dir + "/plant.csv");
@@ -49,7 +49,8 @@ TEST(ClosedLoopStep, FollowsTheAnalyticClosedLoopResponse) {
     int settled_n = 0;
     for (const auto& row : plant.rows) {
       const double t = row[t_col];
-      const double expected = t <= 1.0 ? 0.0 : steady * (1.0 - std::exp(-5.0 * (1.0 + loop_gain) * (t - 1.0)));
+      const double expected =
+          t <= 1.0 ? 0.0 : steady * (1.0 - std::exp(-5.0 * (1.0 + loop_gain) * (t - 1.0)));
       ASSERT_NEAR(row[w_col], expected, tolerance) << wheel << " at t=" << t;
       if (t > 3.0) {
         settled_sum += row[w_col];

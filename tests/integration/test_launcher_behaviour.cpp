@@ -28,7 +28,8 @@ std::vector<std::string> fastdds_shm_entries() {
   std::vector<std::string> names;
   for (const auto& entry : std::filesystem::directory_iterator("/dev/shm")) {
     const std::string name = entry.path().filename().string();
-    if (name.find("fastrtps") != std::string::npos || name.find("fast_datasharing") != std::string::npos) {
+    if (name.find("fastrtps") != std::string::npos ||
+        name.find("fast_datasharing") != std::string::npos) {
       names.push_back(name);
     }
   }
@@ -51,19 +52,23 @@ TEST_P(StopSignal, StopsEveryServiceWithinTwoSecondsAndLeavesNothingBehind) {
   const int signal_number = GetParam();
   const std::string dir = make_test_dir("stop_signal_" + std::to_string(signal_number));
   std::chrono::steady_clock::time_point signalled;
-  const LaunchResult run = run_launch(
-      realtime_graph(dir), 140 + signal_number % 10, {"--duration", "0"}, std::chrono::seconds(60),
-      [&](const std::string& line, pid_t launcher, const std::map<std::string, std::vector<pid_t>>&) {
-        if (line.find("[plant] t=1.0 s") != std::string::npos) {
-          signalled = std::chrono::steady_clock::now();
-          kill(launcher, signal_number);
-        }
-      });
+  const LaunchResult run = run_launch(realtime_graph(dir), 140 + signal_number % 10,
+                                      {"--duration", "0"}, std::chrono::seconds(60),
+                                      [&](const std::string& line, pid_t launcher,
+                                          const std::map<std::string, std::vector<pid_t>>&) {
+                                        if (line.find("[plant] t=1.0 s") != std::string::npos) {
+                                          signalled = std::chrono::steady_clock::now();
+                                          kill(launcher, signal_number);
+                                        }
+                                      });
   const auto stop_time = std::chrono::steady_clock::now() - signalled;
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 128 + signal_number) << run.text();
   EXPECT_LT(stop_time, std::chrono::seconds(2));
   EXPECT_TRUE(run.has_line("stopping every service")) << run.text();
+  // Each service stopped on its own, cleanly: none had to be killed, none failed.
+  EXPECT_FALSE(run.has_line("did not stop within")) << run.text();
+  EXPECT_FALSE(run.has_line("while stopping")) << run.text();
   EXPECT_TRUE(run.has_line("== ddsbot run summary ==")) << run.text();
   ASSERT_EQ(run.pids.size(), 5u);
   for (const auto& [service, pids] : run.pids) {
@@ -77,14 +82,15 @@ INSTANTIATE_TEST_SUITE_P(IntAndTerm, StopSignal, ::testing::Values(SIGINT, SIGTE
 TEST(KilledLauncher, TakesItsServicesWithIt) {
   const std::string dir = make_test_dir("killed_launcher");
   std::map<std::string, std::vector<pid_t>> children;
-  const LaunchResult run = run_launch(
-      realtime_graph(dir), 143, {"--duration", "0"}, std::chrono::seconds(60),
-      [&](const std::string& line, pid_t launcher, const std::map<std::string, std::vector<pid_t>>& pids) {
-        if (line.find("[plant] t=1.0 s") != std::string::npos) {
-          children = pids;
-          kill(launcher, SIGKILL);
-        }
-      });
+  const LaunchResult run =
+      run_launch(realtime_graph(dir), 143, {"--duration", "0"}, std::chrono::seconds(60),
+                 [&](const std::string& line, pid_t launcher,
+                     const std::map<std::string, std::vector<pid_t>>& pids) {
+                   if (line.find("[plant] t=1.0 s") != std::string::npos) {
+                     children = pids;
+                     kill(launcher, SIGKILL);
+                   }
+                 });
   EXPECT_EQ(run.exit_code, 128 + SIGKILL);
   ASSERT_EQ(children.size(), 5u);
   // PR_SET_PDEATHSIG sends each child SIGTERM; they shut down on their own.
@@ -105,9 +111,10 @@ services:
   const LaunchResult run = run_launch(config, 144, {}, std::chrono::seconds(30));
   EXPECT_EQ(run.exit_code, 2) << run.text();
   // graph_config puts the robot line first, so `controller:` is line 3.
-  EXPECT_TRUE(run.has_line(config +
-                           ":4:3: controller.kp_v_s_per_rd: unknown key 'kp_v_s_per_rd'; did you mean "
-                           "'kp_v_s_per_rad'?"))
+  EXPECT_TRUE(
+      run.has_line(config +
+                   ":4:3: controller.kp_v_s_per_rd: unknown key 'kp_v_s_per_rd'; did you mean "
+                   "'kp_v_s_per_rad'?"))
       << run.text();
   EXPECT_FALSE(run.has_line("[launch] started")) << run.text();
 }
@@ -115,7 +122,8 @@ services:
 TEST(BadConfig, EachServiceRefusesItToo) {
   const std::string dir = make_test_dir("bad_config_service");
   const std::string config = dir + "/bad.yaml";
-  write_file(config, graph_config("plant: { clock: sometimes }\nservices:\n  - { name: plant, executable: ddsbot-plant }\n"));
+  write_file(config, graph_config("plant: { clock: sometimes }\nservices:\n  - { name: plant, "
+                                  "executable: ddsbot-plant }\n"));
   const LaunchResult run =
       run_program({bin_path("ddsbot-plant"), "--config", config}, std::chrono::seconds(30));
   EXPECT_EQ(run.exit_code, 2) << run.text();
@@ -139,14 +147,14 @@ services:
 }
 
 TEST(CommandLine, HelpAndCheck) {
-  for (const char* program : {"ddsbot", "ddsbot-plant", "ddsbot-wheel-controller", "ddsbot-odometry",
-                              "ddsbot-scenario"}) {
+  for (const char* program : {"ddsbot", "ddsbot-plant", "ddsbot-wheel-controller",
+                              "ddsbot-odometry", "ddsbot-scenario"}) {
     const LaunchResult help = run_program({bin_path(program), "--help"}, std::chrono::seconds(10));
     EXPECT_EQ(help.exit_code, 0) << program << "\n" << help.text();
     EXPECT_TRUE(help.has_line("--help")) << program;
   }
-  const LaunchResult check = run_program({bin_path("ddsbot"), "check", source_path("config/sim.yaml")},
-                                         std::chrono::seconds(10));
+  const LaunchResult check = run_program(
+      {bin_path("ddsbot"), "check", source_path("config/sim.yaml")}, std::chrono::seconds(10));
   EXPECT_EQ(check.exit_code, 0) << check.text();
   EXPECT_TRUE(check.has_line("ok (6 services)")) << check.text();
 }

@@ -54,8 +54,9 @@ scenario:
       turning_rad += std::fabs(truth[plant.column("phi_rad")] - before[plant.column("phi_rad")]);
     }
     const double position_bound = length_m * heading_bound + r * q * (1.0 + turning_rad);
-    const double position_error = std::hypot(odo[odometry.column("x_m")] - truth[plant.column("x_m")],
-                                             odo[odometry.column("y_m")] - truth[plant.column("y_m")]);
+    const double position_error =
+        std::hypot(odo[odometry.column("x_m")] - truth[plant.column("x_m")],
+                   odo[odometry.column("y_m")] - truth[plant.column("y_m")]);
     const double heading_error = odo[odometry.column("phi_rad")] - truth[plant.column("phi_rad")];
     ASSERT_LE(std::fabs(heading_error), heading_bound) << "tick " << i;
     ASSERT_LE(position_error, position_bound) << "tick " << i;

@@ -29,17 +29,20 @@ TEST(KilledController, IsRestartedUnderOnFailureAndTheRunGoesOn) {
   const std::string dir = make_test_dir("kill_restart");
   const std::string config = dir + "/graph.yaml";
   // A 1 s backoff: long enough that the lockstep plant visibly waits.
-  write_file(config, graph_config(std::string("plant: { clock: lockstep, lockstep_timeout_s: 10.0 }\n") +
-                                  kLongStep + default_services("on-failure", 1.0)));
-  const LaunchResult run = run_launch(config, 130, {"--duration", "6", "--trace-dir", dir},
-                                      std::chrono::seconds(60), kill_left_controller_at("[plant] t=2.0 s"));
+  write_file(config,
+             graph_config(std::string("plant: { clock: lockstep, lockstep_timeout_s: 10.0 }\n") +
+                          kLongStep + default_services("on-failure", 1.0)));
+  const LaunchResult run =
+      run_launch(config, 130, {"--duration", "6", "--trace-dir", dir}, std::chrono::seconds(60),
+                 kill_left_controller_at("[plant] t=2.0 s"));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 0) << run.text();
   EXPECT_TRUE(run.has_line("[launch] controller_left killed by signal 9")) << run.text();
   EXPECT_TRUE(run.has_line("[launch] restarting controller_left in 1.00 s (restart 1 of 3)"))
       << run.text();
   // The plant does not step while the wheel is silent: no sim time passes unpowered.
-  EXPECT_TRUE(run.has_line("waits for wheel left; the robot does not move meanwhile")) << run.text();
+  EXPECT_TRUE(run.has_line("waits for wheel left; the robot does not move meanwhile"))
+      << run.text();
   EXPECT_EQ(run.pids.at("controller_left").size(), 2u);
   EXPECT_TRUE(run.has_line("[launch] run complete")) << run.text();
   // Every tick up to the end was stepped exactly once.
@@ -71,10 +74,12 @@ TEST(KilledController, StopsEverythingUnderPolicyNever) {
 TEST(KilledController, RealtimePlantAppliesZeroVoltsOnceTheCommandIsStale) {
   const std::string dir = make_test_dir("kill_realtime");
   const std::string config = dir + "/graph.yaml";
-  write_file(config, graph_config(std::string("plant: { clock: realtime, command_timeout_s: 0.05 }\n") +
-                                  kLongStep + default_services("on-failure", 0.5)));
-  const LaunchResult run = run_launch(config, 132, {"--duration", "3", "--trace-dir", dir},
-                                      std::chrono::seconds(60), kill_left_controller_at("[plant] t=1.0 s"));
+  write_file(config,
+             graph_config(std::string("plant: { clock: realtime, command_timeout_s: 0.05 }\n") +
+                          kLongStep + default_services("on-failure", 0.5)));
+  const LaunchResult run =
+      run_launch(config, 132, {"--duration", "3", "--trace-dir", dir}, std::chrono::seconds(60),
+                 kill_left_controller_at("[plant] t=1.0 s"));
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
   EXPECT_TRUE(run.has_line("no fresh command from wheel left")) << run.text();
@@ -119,7 +124,8 @@ services:
   const LaunchResult run = run_launch(config, 133, {"--duration", "5"}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
-  EXPECT_TRUE(run.has_line("lockstep: no command from wheel left for tick 0 (t=0.00 s) within 0.5 s"))
+  EXPECT_TRUE(
+      run.has_line("lockstep: no command from wheel left for tick 0 (t=0.00 s) within 0.5 s"))
       << run.text();
   EXPECT_TRUE(run.has_line("[launch] plant exited with code 3")) << run.text();
 }

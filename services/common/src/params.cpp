@@ -34,9 +34,15 @@ core::WheelControlLoopParams wheel_loop(const config::Config& config, core::Side
   core::WheelControlLoopParams p;
   p.side = side;
   switch (c.setpoint_source) {
-    case config::SetpointSource::any: p.source = core::ReferenceSource::any; break;
-    case config::SetpointSource::wheel: p.source = core::ReferenceSource::wheel; break;
-    case config::SetpointSource::body: p.source = core::ReferenceSource::body; break;
+    case config::SetpointSource::any:
+      p.source = core::ReferenceSource::any;
+      break;
+    case config::SetpointSource::wheel:
+      p.source = core::ReferenceSource::wheel;
+      break;
+    case config::SetpointSource::body:
+      p.source = core::ReferenceSource::body;
+      break;
   }
   p.reference_timeout_s = c.setpoint_timeout_s;
   p.controller.kp_v_s_per_rad = c.kp_v_s_per_rad;
@@ -45,8 +51,8 @@ core::WheelControlLoopParams wheel_loop(const config::Config& config, core::Side
       c.feedforward ? 1.0 / motor(config.robot, side).gain_rad_per_v_s : 0.0;
   p.controller.limit_v = config.robot.battery_v;
   // Only the lockstep plant waits for every answer; real hardware never does.
-  p.wait_for_reference = config.mode == config::Mode::simulated &&
-                         config.plant.clock == config::PlantClock::lockstep;
+  p.wait_for_reference =
+      config.mode == config::Mode::simulated && config.plant.clock == config::PlantClock::lockstep;
   return p;
 }
 
@@ -64,14 +70,22 @@ core::OdometryParams odometry(const config::Config& config) {
 namespace {
 core::SegmentKind segment_kind(config::SegmentType type) {
   switch (type) {
-    case config::SegmentType::hold: return core::SegmentKind::hold;
-    case config::SegmentType::step: return core::SegmentKind::step;
-    case config::SegmentType::ramp: return core::SegmentKind::ramp;
-    case config::SegmentType::square: return core::SegmentKind::square;
-    case config::SegmentType::straight: return core::SegmentKind::straight;
-    case config::SegmentType::arc: return core::SegmentKind::arc;
-    case config::SegmentType::spin: return core::SegmentKind::spin;
-    case config::SegmentType::stop: return core::SegmentKind::stop;
+    case config::SegmentType::hold:
+      return core::SegmentKind::hold;
+    case config::SegmentType::step:
+      return core::SegmentKind::step;
+    case config::SegmentType::ramp:
+      return core::SegmentKind::ramp;
+    case config::SegmentType::square:
+      return core::SegmentKind::square;
+    case config::SegmentType::straight:
+      return core::SegmentKind::straight;
+    case config::SegmentType::arc:
+      return core::SegmentKind::arc;
+    case config::SegmentType::spin:
+      return core::SegmentKind::spin;
+    case config::SegmentType::stop:
+      return core::SegmentKind::stop;
   }
   return core::SegmentKind::stop;
 }

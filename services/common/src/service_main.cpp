@@ -44,7 +44,9 @@ std::optional<int> ServiceMain::start(int argc, char** argv) {
   try {
     config_ = config::load_config(config_path_);
     const std::optional<int> env_domain = domain_id_from_environment();
-    domain_id_ = domain_override_ ? *domain_override_ : env_domain ? *env_domain : config_.domain_id;
+    domain_id_ = domain_override_ ? *domain_override_
+                 : env_domain     ? *env_domain
+                                  : config_.domain_id;
   } catch (const config::ConfigErrors& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitConfigError;

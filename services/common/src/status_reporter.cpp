@@ -8,7 +8,7 @@ namespace ddsbot {
 
 StatusReporter::StatusReporter(dds::Participant& participant, std::string service)
     : writer_(participant.make_writer<msg::ServiceStatusPubSubType>(topics::kStatus,
-                                                                   dds::Channel::status)) {
+                                                                    dds::Channel::status)) {
   status_.service(std::move(service));
 }
 

@@ -29,9 +29,9 @@ struct PlantParams {
 
 struct WheelReading {
   std::int64_t counts = 0;
-  double position_rad = 0.0;         // from counts
-  double velocity_rad_s = 0.0;       // difference quotient of counts over the tick
-  double applied_voltage_v = 0.0;    // after PWM quantization and saturation
+  double position_rad = 0.0;       // from counts
+  double velocity_rad_s = 0.0;     // difference quotient of counts over the tick
+  double applied_voltage_v = 0.0;  // after PWM quantization and saturation
   double true_velocity_rad_s = 0.0;
   double true_position_rad = 0.0;
 };

@@ -17,18 +17,18 @@ struct Segment {
   double velocity_rad_s = 0.0;  // hold, step
   double from_rad_s = 0.0;      // ramp
   double to_rad_s = 0.0;
-  double low_rad_s = 0.0;       // square: high for the first half of each period
+  double low_rad_s = 0.0;  // square: high for the first half of each period
   double high_rad_s = 1.0;
   double period_s = 1.0;
-  double speed_m_s = 0.0;       // straight, arc
-  double angular_rad_s = 0.0;   // arc, spin
+  double speed_m_s = 0.0;      // straight, arc
+  double angular_rad_s = 0.0;  // arc, spin
 };
 
 struct ScheduledReference {
-  bool is_body = true;          // body twist, or the same speed for both wheels
+  bool is_body = true;  // body twist, or the same speed for both wheels
   double wheel_rad_s = 0.0;
   BodyTwist twist;
-  int segment_index = -1;       // -1 after the end
+  int segment_index = -1;  // -1 after the end
 };
 
 class Schedule {

@@ -6,9 +6,9 @@ namespace ddsbot::core {
 
 struct VelocityControllerParams {
   double kp_v_s_per_rad = 2.0;
-  double ki_v_per_rad = 0.0;     // 0: pure P, as in the seed
+  double ki_v_per_rad = 0.0;             // 0: pure P, as in the seed
   double feedforward_v_s_per_rad = 0.0;  // 1/K to add u_ff = setpoint/K; 0 for none
-  double limit_v = 7.8;          // saturation, the battery voltage
+  double limit_v = 7.8;                  // saturation, the battery voltage
 };
 
 class VelocityController {

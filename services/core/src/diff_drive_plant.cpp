@@ -35,8 +35,8 @@ void DiffDrivePlant::step(const PerWheel<double>& requested_v) {
       motors_[side].position_rad += noise_rad_s[side] * sub_dt_s;
       travel_m[side] = (motors_[side].position_rad - before.position_rad) * params_.wheel_radius_m;
     }
-    const BodyDelta delta = body_delta(travel_m[Side::left], travel_m[Side::right],
-                                       params_.wheel_base_m);
+    const BodyDelta delta =
+        body_delta(travel_m[Side::left], travel_m[Side::right], params_.wheel_base_m);
     pose_ = integrate_pose(pose_, delta.ds_m, delta.dphi_rad, IntegrationMethod::exact);
   }
 
@@ -44,8 +44,7 @@ void DiffDrivePlant::step(const PerWheel<double>& requested_v) {
   for (Side side : kSides) {
     WheelReading& reading = readings_[side];
     const std::int64_t counts = encoder_counts(motors_[side].position_rad, params_.counts_per_rev);
-    reading.velocity_rad_s =
-        counts_to_rad(counts - reading.counts, params_.counts_per_rev) / dt_s;
+    reading.velocity_rad_s = counts_to_rad(counts - reading.counts, params_.counts_per_rev) / dt_s;
     reading.counts = counts;
     reading.position_rad = counts_to_rad(counts, params_.counts_per_rev);
     reading.applied_voltage_v = applied_v[side];

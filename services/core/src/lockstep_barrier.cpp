@@ -17,9 +17,7 @@ bool LockstepBarrier::offer(Side side, std::uint64_t state_seq, double voltage_v
   return true;
 }
 
-bool LockstepBarrier::complete() const {
-  return received_[Side::left] && received_[Side::right];
-}
+bool LockstepBarrier::complete() const { return received_[Side::left] && received_[Side::right]; }
 
 std::vector<Side> LockstepBarrier::missing() const {
   std::vector<Side> sides;

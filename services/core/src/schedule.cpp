@@ -30,17 +30,22 @@ ScheduledReference body(double linear_m_s, double angular_rad_s) {
 ScheduledReference evaluate(const Segment& s, double local_s) {
   switch (s.kind) {
     case SegmentKind::hold:
-    case SegmentKind::step: return wheels(s.velocity_rad_s);
+    case SegmentKind::step:
+      return wheels(s.velocity_rad_s);
     case SegmentKind::ramp:
       return wheels(s.from_rad_s + (s.to_rad_s - s.from_rad_s) * local_s / s.duration_s);
     case SegmentKind::square: {
       const double phase_s = std::fmod(local_s, s.period_s);
       return wheels(phase_s < 0.5 * s.period_s ? s.high_rad_s : s.low_rad_s);
     }
-    case SegmentKind::straight: return body(s.speed_m_s, 0.0);
-    case SegmentKind::arc: return body(s.speed_m_s, s.angular_rad_s);
-    case SegmentKind::spin: return body(0.0, s.angular_rad_s);
-    case SegmentKind::stop: return body(0.0, 0.0);
+    case SegmentKind::straight:
+      return body(s.speed_m_s, 0.0);
+    case SegmentKind::arc:
+      return body(s.speed_m_s, s.angular_rad_s);
+    case SegmentKind::spin:
+      return body(0.0, s.angular_rad_s);
+    case SegmentKind::stop:
+      return body(0.0, 0.0);
   }
   return body(0.0, 0.0);
 }

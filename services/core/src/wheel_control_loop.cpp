@@ -6,10 +6,14 @@ namespace ddsbot::core {
 
 const char* describe(CommandReason reason) {
   switch (reason) {
-    case CommandReason::control: return "control";
-    case CommandReason::no_velocity: return "no velocity estimate (missing state)";
-    case CommandReason::no_reference: return "no setpoint yet";
-    case CommandReason::stale_reference: return "setpoint timed out";
+    case CommandReason::control:
+      return "control";
+    case CommandReason::no_velocity:
+      return "no velocity estimate (missing state)";
+    case CommandReason::no_reference:
+      return "no setpoint yet";
+    case CommandReason::stale_reference:
+      return "setpoint timed out";
   }
   return "?";
 }

@@ -28,7 +28,8 @@ class Participant {
 
   template <typename PubSubType>
   Writer<PubSubType> make_writer(const std::string& topic_name, Channel channel) {
-    auto* writer = publisher_->create_datawriter(topic<PubSubType>(topic_name), writer_qos(channel));
+    auto* writer =
+        publisher_->create_datawriter(topic<PubSubType>(topic_name), writer_qos(channel));
     check(writer, "writer", topic_name);
     return Writer<PubSubType>(writer);
   }

@@ -4,8 +4,8 @@
 // DDS call ever runs inside a signal handler.
 #pragma once
 
-#include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <atomic>
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <thread>
 
 namespace ddsbot::dds {

@@ -1,8 +1,8 @@
 // A WaitSet that always includes the shutdown guard.
 #pragma once
 
-#include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <chrono>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
 
 #include "ddsbot_dds/shutdown_signal.hpp"
 

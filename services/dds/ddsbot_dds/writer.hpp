@@ -1,9 +1,9 @@
 #pragma once
 
-#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
-#include <fastdds/dds/publisher/DataWriter.hpp>
 #include <chrono>
 #include <cstdint>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
 
 namespace ddsbot::dds {
 

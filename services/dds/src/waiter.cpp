@@ -25,7 +25,8 @@ WaitResult Waiter::wait(std::chrono::nanoseconds timeout) {
       active, eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(seconds.count()),
                                              static_cast<std::uint32_t>(nanos.count())));
   if (shutdown_.requested()) return WaitResult::stop;
-  return result == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK ? WaitResult::triggered : WaitResult::timeout;
+  return result == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK ? WaitResult::triggered
+                                                                       : WaitResult::timeout;
 }
 
 }  // namespace ddsbot::dds

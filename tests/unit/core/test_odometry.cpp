@@ -12,8 +12,8 @@
 namespace {
 
 using ddsbot::core::body_delta;
-using ddsbot::core::IntegrationMethod;
 using ddsbot::core::integrate_pose;
+using ddsbot::core::IntegrationMethod;
 using ddsbot::core::Odometry;
 using ddsbot::core::OdometryParams;
 using ddsbot::core::Pose2D;

@@ -38,7 +38,7 @@ TEST(Pwm, KeepsTheSign) {
 
 TEST(Pwm, SaturatesAtTheBattery) {
   EXPECT_EQ(pwm_duty(7.8, kPwm), 255);
-  EXPECT_EQ(pwm_duty(10.0, kPwm), 255);   // 255*10/7.8 = 326.9 -> capped at 255
+  EXPECT_EQ(pwm_duty(10.0, kPwm), 255);  // 255*10/7.8 = 326.9 -> capped at 255
   EXPECT_EQ(pwm_duty(-100.0, kPwm), -255);
   EXPECT_DOUBLE_EQ(applied_voltage(10.0, kPwm), 7.8);
   EXPECT_DOUBLE_EQ(applied_voltage(-100.0, kPwm), -7.8);

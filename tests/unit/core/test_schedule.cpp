@@ -83,31 +83,31 @@ TEST(Schedule, HoldAndStepAreConstantWheelSetpoints) {
 
 TEST(Schedule, RampInterpolatesLinearly) {
   const Schedule s = make_schedule();
-  expect_wheels(s.at(3.0), 2, 0.0);   // start: from
-  expect_wheels(s.at(4.0), 2, 1.0);   // midpoint: 0 + (2 - 0)*1/2 = 1
-  expect_wheels(s.at(3.5), 2, 0.5);   // quarter: 2*0.5/2 = 0.5
+  expect_wheels(s.at(3.0), 2, 0.0);  // start: from
+  expect_wheels(s.at(4.0), 2, 1.0);  // midpoint: 0 + (2 - 0)*1/2 = 1
+  expect_wheels(s.at(3.5), 2, 0.5);  // quarter: 2*0.5/2 = 0.5
   // Just before the end: 2*(4.999 - 3)/2 = 1.999 (4.999 - 3 carries ~1e-15 rounding).
   expect_wheels(s.at(4.999), 2, 1.999);
 }
 
 TEST(Schedule, SquareWaveIsHighForTheFirstHalfOfEachPeriod) {
   const Schedule s = make_schedule();
-  expect_wheels(s.at(5.0), 3, 1.5);    // local 0: high
-  expect_wheels(s.at(5.25), 3, 1.5);   // local 0.25 < 0.5: high
-  expect_wheels(s.at(5.5), 3, -0.5);   // local 0.5: second half, low
+  expect_wheels(s.at(5.0), 3, 1.5);   // local 0: high
+  expect_wheels(s.at(5.25), 3, 1.5);  // local 0.25 < 0.5: high
+  expect_wheels(s.at(5.5), 3, -0.5);  // local 0.5: second half, low
   expect_wheels(s.at(5.75), 3, -0.5);
-  expect_wheels(s.at(6.0), 3, 1.5);    // second period, local phase 0: high
+  expect_wheels(s.at(6.0), 3, 1.5);  // second period, local phase 0: high
   expect_wheels(s.at(6.25), 3, 1.5);
   expect_wheels(s.at(6.75), 3, -0.5);
 }
 
 TEST(Schedule, PathSegmentsGiveBodyTwists) {
   const Schedule s = make_schedule();
-  expect_body(s.at(7.0), 4, 0.03, 0.0);   // straight
+  expect_body(s.at(7.0), 4, 0.03, 0.0);  // straight
   expect_body(s.at(7.5), 4, 0.03, 0.0);
-  expect_body(s.at(8.5), 5, 0.03, 0.3);   // arc
-  expect_body(s.at(9.5), 6, 0.0, 0.5);    // spin: no forward speed, even if one is set
-  expect_body(s.at(10.5), 7, 0.0, 0.0);   // stop
+  expect_body(s.at(8.5), 5, 0.03, 0.3);  // arc
+  expect_body(s.at(9.5), 6, 0.0, 0.5);   // spin: no forward speed, even if one is set
+  expect_body(s.at(10.5), 7, 0.0, 0.0);  // stop
 }
 
 TEST(Schedule, AfterTheEndTheRobotIsToldToStop) {

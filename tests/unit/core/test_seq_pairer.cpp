@@ -49,7 +49,7 @@ TEST(SeqPairer, ReturnsPairsInSeqOrder) {
 
 TEST(SeqPairer, DropsUnmatchedOlderSamplesOnceANewerPairCompletes) {
   SeqPairer<int> p;
-  p.offer(Side::left, 1, 10);   // right 1 lost
+  p.offer(Side::left, 1, 10);  // right 1 lost
   p.offer(Side::left, 2, 20);
   p.offer(Side::right, 3, 31);  // its left partner comes later
   p.offer(Side::right, 2, 21);
@@ -73,9 +73,9 @@ TEST(SeqPairer, IgnoresReplaysOfAlreadyPairedSeqs) {
   p.offer(Side::left, 5, 50);
   p.offer(Side::right, 5, 51);
   ASSERT_TRUE(p.next().has_value());
-  p.offer(Side::left, 5, 500);   // replay
+  p.offer(Side::left, 5, 500);  // replay
   p.offer(Side::right, 5, 510);
-  p.offer(Side::left, 4, 40);    // late
+  p.offer(Side::left, 4, 40);  // late
   p.offer(Side::right, 4, 41);
   EXPECT_FALSE(p.next().has_value());
   EXPECT_EQ(p.last_paired(), 5u);

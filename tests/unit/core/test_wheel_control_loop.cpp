@@ -41,7 +41,8 @@ WheelControlLoopParams loop_params(Side side, ReferenceSource source = Reference
 }
 
 WheelControlLoop make_loop(const WheelControlLoopParams& p) {
-  return WheelControlLoop(p, DiffDriveKinematics(0.035, 0.20), make_velocity_estimator("difference"));
+  return WheelControlLoop(p, DiffDriveKinematics(0.035, 0.20),
+                          make_velocity_estimator("difference"));
 }
 
 WheelStateSample state(std::uint64_t seq, double position_rad) {
@@ -175,7 +176,7 @@ TEST(WheelControlLoop, SourceFilterIgnoresTheOtherKind) {
 
 TEST(WheelControlLoop, WaitForReferenceHoldsTheStateUntilAReferenceAtOrAfterIt) {
   WheelControlLoop loop = make_loop(loop_params(Side::left, ReferenceSource::any, true));
-  loop.on_state(state(1, 0.0));  // stamp 10 ms
+  loop.on_state(state(1, 0.0));                   // stamp 10 ms
   EXPECT_FALSE(loop.next_command().has_value());  // no reference at all
   loop.on_wheel_setpoint(5 * kMs, 1.0);           // older than the state
   EXPECT_FALSE(loop.next_command().has_value());
@@ -254,9 +255,9 @@ TEST(WheelControlLoop, AReferenceAheadOfTheStateWaitsForItsTick) {
   // The scenario publishes the reference for tick k+1 as soon as it sees tick k,
   // so it can arrive before the controller has answered tick k.
   WheelControlLoop loop = make_loop(loop_params(Side::left, ReferenceSource::any, true));
-  loop.on_wheel_setpoint(10 * kMs, 1.0);   // for tick 1
-  loop.on_wheel_setpoint(20 * kMs, 3.0);   // for tick 2, early
-  command_for(loop, state(1, 0.0));        // no estimate yet
+  loop.on_wheel_setpoint(10 * kMs, 1.0);  // for tick 1
+  loop.on_wheel_setpoint(20 * kMs, 3.0);  // for tick 2, early
+  command_for(loop, state(1, 0.0));       // no estimate yet
   // Tick 1 hereafter would still use 1.0; tick 2 uses 3.0 with measured
   // (0.004 - 0)/0.01 = 0.4 rad/s: u = 2*(3 - 0.4) = 5.2 V.
   const VoltageCommand second = command_for(loop, state(2, 0.004));

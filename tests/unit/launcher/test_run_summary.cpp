@@ -168,10 +168,13 @@ TEST(RunSummary, FormatHasTheKeyLines) {
 
   EXPECT_TRUE(contains(text, "== ddsbot run summary =="));
   // "%-14s %-13s %-6s %10.3f %12.3f %12.3f": setpoint 1, mean 0.75, P theory 0.815*1.
-  EXPECT_TRUE(contains(text, "2 step         3.00-4.00     left        1.000        0.750        0.815\n"));
-  EXPECT_TRUE(contains(text, "                             right       1.000        0.800        0.815\n"));
+  EXPECT_TRUE(
+      contains(text, "2 step         3.00-4.00     left        1.000        0.750        0.815\n"));
+  EXPECT_TRUE(
+      contains(text, "                             right       1.000        0.800        0.815\n"));
   EXPECT_FALSE(contains(text, "straight"));  // a window without samples is not printed
-  EXPECT_TRUE(contains(text, "P theory: K*Kp/(1+K*Kp)*setpoint = 0.8148*setpoint (left), 0.8148 (right)\n"));
+  EXPECT_TRUE(contains(
+      text, "P theory: K*Kp/(1+K*Kp)*setpoint = 0.8148*setpoint (left), 0.8148 (right)\n"));
   EXPECT_FALSE(contains(text, "P theory*"));
   // Pose error: hypot(3, 4) mm = 5.00 mm, heading (0.5 - 0.501) rad = -1.000 mrad.
   EXPECT_TRUE(contains(text, "position error 5.00 mm, heading error -1.000 mrad"));
