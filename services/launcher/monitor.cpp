@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "ddsbot_common/convert.hpp"
 #include "ddsbot_common/topics.hpp"
 
 namespace ddsbot::launcher {
@@ -72,12 +73,11 @@ void Monitor::drain() {
   }
   msg::Pose2D pose;
   while (odometry_reader_.take(pose)) {
-    summary_.on_odometry(pose.header().seq(), core::Pose2D{pose.x_m(), pose.y_m(), pose.phi_rad()});
+    summary_.on_odometry(pose.header().seq(), convert::to_core(pose));
     snapshot_.last_odometry_seq = pose.header().seq();
   }
   while (truth_reader_.take(pose)) {
-    summary_.on_ground_truth(pose.header().seq(),
-                             core::Pose2D{pose.x_m(), pose.y_m(), pose.phi_rad()});
+    summary_.on_ground_truth(pose.header().seq(), convert::to_core(pose));
   }
   summary_.set_timing(snapshot_.sim_s, snapshot_.wall_s);
   changed_.notify_all();

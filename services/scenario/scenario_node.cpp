@@ -47,16 +47,11 @@ int ScenarioNode::run() {
 void ScenarioNode::publish_for(std::int64_t stamp_ns) {
   const core::ScheduledReference ref = schedule_.at(static_cast<double>(stamp_ns) * 1e-9);
   if (ref.is_body) {
-    msg::BodyCommand command;
-    convert::set_header(command.header(), seq_, stamp_ns);
-    command.linear_m_s(ref.twist.linear_m_s);
-    command.angular_rad_s(ref.twist.angular_rad_s);
+    msg::BodyCommand command = convert::to_msg(ref.twist, seq_, stamp_ns);
     body_writer_.write(command);
   } else {
     for (Side side : core::kSides) {
-      msg::WheelSetpoint setpoint;
-      convert::set_header(setpoint.header(), seq_, stamp_ns);
-      setpoint.velocity_rad_s(ref.wheel_rad_s);
+      msg::WheelSetpoint setpoint = convert::setpoint_msg(ref.wheel_rad_s, seq_, stamp_ns);
       setpoint_writers_[side].write(setpoint);
     }
   }

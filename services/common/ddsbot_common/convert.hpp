@@ -20,8 +20,12 @@ core::WheelStateSample to_core(const msg::WheelState& state);
 msg::WheelCommand to_msg(const core::VoltageCommand& command, std::uint64_t seq);
 
 core::BodyTwist to_core(const msg::BodyCommand& command);
+msg::BodyCommand to_msg(const core::BodyTwist& twist, std::uint64_t seq, std::int64_t stamp_ns);
+
+msg::WheelSetpoint setpoint_msg(double velocity_rad_s, std::uint64_t seq, std::int64_t stamp_ns);
 
 msg::Pose2D to_msg(const core::Pose2D& pose, double linear_m_s, double angular_rad_s,
                    std::uint64_t seq, std::int64_t stamp_ns);
+core::Pose2D to_core(const msg::Pose2D& pose);
 
 }  // namespace ddsbot::convert

@@ -35,6 +35,25 @@ core::BodyTwist to_core(const msg::BodyCommand& command) {
   return core::BodyTwist{command.linear_m_s(), command.angular_rad_s()};
 }
 
+msg::BodyCommand to_msg(const core::BodyTwist& twist, std::uint64_t seq, std::int64_t stamp_ns) {
+  msg::BodyCommand out;
+  set_header(out.header(), seq, stamp_ns);
+  out.linear_m_s(twist.linear_m_s);
+  out.angular_rad_s(twist.angular_rad_s);
+  return out;
+}
+
+msg::WheelSetpoint setpoint_msg(double velocity_rad_s, std::uint64_t seq, std::int64_t stamp_ns) {
+  msg::WheelSetpoint out;
+  set_header(out.header(), seq, stamp_ns);
+  out.velocity_rad_s(velocity_rad_s);
+  return out;
+}
+
+core::Pose2D to_core(const msg::Pose2D& pose) {
+  return core::Pose2D{pose.x_m(), pose.y_m(), pose.phi_rad()};
+}
+
 msg::Pose2D to_msg(const core::Pose2D& pose, double linear_m_s, double angular_rad_s,
                    std::uint64_t seq, std::int64_t stamp_ns) {
   msg::Pose2D out;
