@@ -13,7 +13,8 @@
 namespace {
 
 int launch(const std::string& config_path, std::optional<double> duration_s,
-           std::optional<std::string> mode, std::optional<int> domain, std::string trace_dir) {
+           const std::optional<std::string>& mode, std::optional<int> domain,
+           const std::string& trace_dir) {
   using namespace ddsbot;
   config::Config config;
   try {

@@ -53,7 +53,7 @@ class Participant {
     return create_topic(name, type);
   }
   eprosima::fastdds::dds::Topic* create_topic(const std::string& name,
-                                              eprosima::fastdds::dds::TypeSupport type);
+                                              const eprosima::fastdds::dds::TypeSupport& type);
   static void check(const void* entity, const char* what, const std::string& topic_name);
 
   int domain_id_;

@@ -27,8 +27,8 @@ Participant::~Participant() {
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
-fdds::Topic* Participant::create_topic(const std::string& name, fdds::TypeSupport type) {
-  const std::string type_name = type.get_type_name();
+fdds::Topic* Participant::create_topic(const std::string& name, const fdds::TypeSupport& type) {
+  const std::string& type_name = type.get_type_name();
   if (participant_->find_type(type_name).empty()) type.register_type(participant_);
   fdds::Topic* topic = participant_->create_topic(name, type_name, fdds::TOPIC_QOS_DEFAULT);
   check(topic, "topic", name);
