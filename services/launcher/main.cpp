@@ -18,12 +18,10 @@ int launch(const std::string& config_path, std::optional<double> duration_s,
   using namespace ddsbot;
   config::Config config;
   try {
-    config = config::load_config(config_path);
-    if (mode) config.mode = *mode == "hardware" ? config::Mode::hardware : config::Mode::simulated;
-    const std::optional<int> env_domain = domain_id_from_environment();
+    config = load_effective_config(config_path, mode, domain);
     launcher::LaunchOptions options;
     options.config_path = config_path;
-    options.domain_id = domain ? *domain : env_domain ? *env_domain : config.domain_id;
+    options.domain_id = config.domain_id;
     options.duration_s = duration_s ? duration_s : std::optional<double>(config.run.duration_s);
     options.trace_dir = trace_dir.empty() ? config.run.trace_dir : trace_dir;
     launcher::Launcher launcher(config, options);

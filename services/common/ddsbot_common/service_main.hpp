@@ -32,6 +32,7 @@ class ServiceMain {
   std::string config_path_;
   std::string name_;
   std::optional<int> domain_override_;
+  std::optional<std::string> mode_override_;
   std::string trace_dir_;
   config::Config config_;
   int domain_id_ = 0;
@@ -39,5 +40,12 @@ class ServiceMain {
 
 // DDSBOT_DOMAIN_ID if set; nullopt if unset; throws std::invalid_argument if malformed.
 std::optional<int> domain_id_from_environment();
+
+// The config as every process of a graph must see it: the file, then the
+// command line's --mode, and the domain from --domain, else DDSBOT_DOMAIN_ID,
+// else the file. Throws config::ConfigErrors or std::invalid_argument.
+config::Config load_effective_config(const std::string& path,
+                                     const std::optional<std::string>& mode_override,
+                                     std::optional<int> domain_override);
 
 }  // namespace ddsbot

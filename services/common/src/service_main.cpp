@@ -21,6 +21,20 @@ std::optional<int> domain_id_from_environment() {
   return static_cast<int>(value);
 }
 
+config::Config load_effective_config(const std::string& path,
+                                     const std::optional<std::string>& mode_override,
+                                     std::optional<int> domain_override) {
+  config::Config config = config::load_config(path);
+  if (mode_override) {
+    config.mode = *mode_override == "hardware" ? config::Mode::hardware : config::Mode::simulated;
+  }
+  const std::optional<int> env_domain = domain_id_from_environment();
+  config.domain_id = domain_override ? *domain_override
+                     : env_domain    ? *env_domain
+                                     : config.domain_id;
+  return config;
+}
+
 ServiceMain::ServiceMain(const std::string& description, const std::string& default_name)
     : app_(description), name_(default_name) {
   app_.add_option("-c,--config", config_path_, "graph config file (YAML)")->required();
@@ -28,6 +42,8 @@ ServiceMain::ServiceMain(const std::string& description, const std::string& defa
       ->capture_default_str();
   app_.add_option("--domain", domain_override_,
                   "DDS domain id (default: DDSBOT_DOMAIN_ID, else the config's dds.domain_id)");
+  app_.add_option("--mode", mode_override_, "override the config's mode")
+      ->check(CLI::IsMember({"simulated", "hardware"}));
   app_.add_option("--trace-dir", trace_dir_, "write a CSV trace into this folder");
 }
 
@@ -42,11 +58,8 @@ std::optional<int> ServiceMain::start(int argc, char** argv) {
   }
   log::set_service_name(name_);
   try {
-    config_ = config::load_config(config_path_);
-    const std::optional<int> env_domain = domain_id_from_environment();
-    domain_id_ = domain_override_ ? *domain_override_
-                 : env_domain     ? *env_domain
-                                  : config_.domain_id;
+    config_ = load_effective_config(config_path_, mode_override_, domain_override_);
+    domain_id_ = config_.domain_id;
   } catch (const config::ConfigErrors& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitConfigError;

@@ -62,3 +62,35 @@ TEST(Params, SegmentsKeepTheirKindAndValues) {
 }
 
 }  // namespace
+
+#include <cstdlib>
+
+#include "ddsbot_common/service_main.hpp"
+
+namespace {
+
+TEST(EffectiveConfig, DomainComesFromTheFlagThenTheEnvironmentThenTheFile) {
+  const std::string path = std::string(DDSBOT_SOURCE_DIR) + "/config/sim.yaml";
+  unsetenv("DDSBOT_DOMAIN_ID");
+  EXPECT_EQ(ddsbot::load_effective_config(path, std::nullopt, std::nullopt).domain_id, 17);
+  setenv("DDSBOT_DOMAIN_ID", "42", 1);
+  EXPECT_EQ(ddsbot::load_effective_config(path, std::nullopt, std::nullopt).domain_id, 42);
+  EXPECT_EQ(ddsbot::load_effective_config(path, std::nullopt, 7).domain_id, 7);
+  setenv("DDSBOT_DOMAIN_ID", "forty-two", 1);
+  EXPECT_THROW(ddsbot::load_effective_config(path, std::nullopt, std::nullopt),
+               std::invalid_argument);
+  setenv("DDSBOT_DOMAIN_ID", "233", 1);  // DDS domain ids stop at 232 for UDP ports
+  EXPECT_THROW(ddsbot::load_effective_config(path, std::nullopt, std::nullopt),
+               std::invalid_argument);
+  unsetenv("DDSBOT_DOMAIN_ID");
+}
+
+TEST(EffectiveConfig, ModeFlagOverridesTheFile) {
+  const std::string path = std::string(DDSBOT_SOURCE_DIR) + "/config/sim.yaml";
+  EXPECT_EQ(ddsbot::load_effective_config(path, std::nullopt, 1).mode,
+            ddsbot::config::Mode::simulated);
+  EXPECT_EQ(ddsbot::load_effective_config(path, std::string("hardware"), 1).mode,
+            ddsbot::config::Mode::hardware);
+}
+
+}  // namespace
