@@ -91,8 +91,9 @@ MonitorSnapshot Monitor::snapshot() const {
 bool Monitor::wait_for_tick(std::uint64_t seq, std::chrono::milliseconds timeout) const {
   std::unique_lock<std::mutex> lock(mutex_);
   return changed_.wait_for(lock, timeout, [&] {
-    return snapshot_.last_state_seq && *snapshot_.last_state_seq >= seq &&
-           snapshot_.last_odometry_seq && *snapshot_.last_odometry_seq >= seq;
+    // A graph without an odometry service has no odometry to wait for.
+    const bool odometry_done = !snapshot_.last_odometry_seq || *snapshot_.last_odometry_seq >= seq;
+    return snapshot_.last_state_seq && *snapshot_.last_state_seq >= seq && odometry_done;
   });
 }
 

@@ -37,7 +37,8 @@ class Monitor {
   ~Monitor();
 
   MonitorSnapshot snapshot() const;
-  // Waits (bounded) until both wheels' tick `seq` and its odometry were seen.
+  // Waits (bounded) until both wheels' tick `seq`, and its odometry if there
+  // is any, were seen.
   bool wait_for_tick(std::uint64_t seq, std::chrono::milliseconds timeout) const;
   template <typename F>
   void with_summary(F&& f) {

@@ -132,3 +132,51 @@ services:
 
 }  // namespace
 }  // namespace ddsbot::testing
+
+namespace ddsbot::testing {
+namespace {
+
+TEST(KilledScenario, ControllersCommandZeroOnceTheSetpointIsHalfASecondOld) {
+  const std::string dir = make_test_dir("kill_scenario");
+  const std::string config = dir + "/graph.yaml";
+  write_file(config, graph_config(std::string(R"(
+plant: { clock: realtime }
+controller: { setpoint_timeout_s: 0.5 }
+)") + kLongStep + R"(
+services:
+  - { name: plant, executable: ddsbot-plant }
+  - { name: controller_left, executable: ddsbot-wheel-controller, args: [--wheel, left] }
+  - { name: controller_right, executable: ddsbot-wheel-controller, args: [--wheel, right] }
+  - { name: scenario, executable: ddsbot-scenario, restart: on-failure, backoff_s: 2.0 }
+)"));
+  const LaunchResult run =
+      run_launch(config, 134, {"--duration", "4", "--trace-dir", dir}, std::chrono::seconds(60),
+                 [done = false](const std::string& line, pid_t,
+                                const std::map<std::string, std::vector<pid_t>>& pids) mutable {
+                   if (done || line.find("[plant] t=1.0 s") == std::string::npos) return;
+                   done = true;
+                   kill(pids.at("scenario").back(), SIGKILL);
+                 });
+  ASSERT_FALSE(run.timed_out) << run.text();
+  ASSERT_EQ(run.exit_code, 0) << run.text();
+  EXPECT_TRUE(run.has_line("setpoint timed out")) << run.text();
+
+  // The last setpoint keeps the wheels under control for 0.5 s of message
+  // time, then both get exactly 0 V until the restarted scenario (2 s backoff)
+  // speaks again: at least 2.0 - 0.5 = 1.5 s, 150 ticks, minus scheduling slack.
+  const CsvTable plant = read_csv(dir + "/plant.csv");
+  const std::size_t left = plant.column("left_applied_v");
+  const std::size_t right = plant.column("right_applied_v");
+  std::size_t longest = 0;
+  std::size_t current = 0;
+  for (const auto& row : plant.rows) {
+    if (row[plant.column("t_s")] < 0.5) continue;  // past the start transient
+    current = row[left] == 0.0 && row[right] == 0.0 ? current + 1 : 0;
+    longest = std::max(longest, current);
+  }
+  EXPECT_GE(longest, 140u);
+  EXPECT_LE(longest, 250u) << "the restarted scenario brings control back";
+}
+
+}  // namespace
+}  // namespace ddsbot::testing
