@@ -66,9 +66,13 @@ std::vector<std::string> Launcher::arguments(const Service& service) const {
     args.push_back("--trace-dir");
     args.push_back(options_.trace_dir);
   }
-  if (service.is_clock && options_.duration_s && *options_.duration_s > 0.0) {
-    args.push_back("--until");
-    args.push_back(std::to_string(*options_.duration_s));
+  if (service.is_clock) {
+    args.push_back("--wait-for");
+    args.push_back("launcher");
+    if (options_.duration_s && *options_.duration_s > 0.0) {
+      args.push_back("--until");
+      args.push_back(std::to_string(*options_.duration_s));
+    }
   }
   args.insert(args.end(), service.spec.args.begin(), service.spec.args.end());
   return args;

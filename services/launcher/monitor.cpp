@@ -18,6 +18,7 @@ Monitor::Monitor(dds::Participant& participant, dds::ShutdownSignal& shutdown,
       truth_reader_(participant.make_reader<msg::Pose2DPubSubType>(topics::kGroundTruth,
                                                                    dds::Channel::stream)),
       waiter_(shutdown),
+      status_(participant, "launcher"),
       roster_(active_services(config)),
       summary_(config) {
   for (Side side : core::kSides) {
@@ -28,6 +29,8 @@ Monitor::Monitor(dds::Participant& participant, dds::ShutdownSignal& shutdown,
   waiter_.attach(status_reader_.condition());
   waiter_.attach(odometry_reader_.condition());
   waiter_.attach(truth_reader_.condition());
+  // The plant starts its clock only after this, so no tick escapes the summary.
+  status_.report(msg::SERVICE_READY);
   thread_ = std::thread([this] { loop(); });
 }
 
@@ -53,14 +56,18 @@ void Monitor::drain() {
     summary_.set_ready_after_s(*snapshot_.ready_after_s);
   }
   msg::WheelState state;
+  std::int64_t written_ns = 0;
   for (Side side : core::kSides) {
-    while (state_readers_[side].take(state)) {
-      if (!first_state_) first_state_ = now;
+    while (state_readers_[side].take(state, &written_ns)) {
+      // Wall time by the plant's own write stamps: the same whether this
+      // monitor took the samples at once or a little later.
+      if (!first_written_ns_ || written_ns < *first_written_ns_) first_written_ns_ = written_ns;
+      last_written_ns_ = std::max(last_written_ns_, written_ns);
       summary_.on_wheel_state(side, state.header().stamp_ns(), state.velocity_rad_s());
       wheel_seq_[side] = std::max(wheel_seq_[side].value_or(0), state.header().seq());
       snapshot_.sim_s =
           std::max(snapshot_.sim_s, static_cast<double>(state.header().stamp_ns()) * 1e-9);
-      snapshot_.wall_s = std::chrono::duration<double>(now - *first_state_).count();
+      snapshot_.wall_s = static_cast<double>(last_written_ns_ - *first_written_ns_) * 1e-9;
     }
   }
   if (wheel_seq_[Side::left] && wheel_seq_[Side::right]) {

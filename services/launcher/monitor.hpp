@@ -11,6 +11,7 @@
 
 #include "config/config.hpp"
 #include "ddsbot_common/service_roster.hpp"
+#include "ddsbot_common/status_reporter.hpp"
 #include "ddsbot_dds/participant.hpp"
 #include "ddsbot_dds/waiter.hpp"
 #include "msg/BodyPubSubTypes.h"
@@ -56,9 +57,11 @@ class Monitor {
   dds::Reader<msg::Pose2DPubSubType> odometry_reader_;
   dds::Reader<msg::Pose2DPubSubType> truth_reader_;
   dds::Waiter waiter_;
+  StatusReporter status_;
   ServiceRoster roster_;
   Clock::time_point started_ = Clock::now();
-  std::optional<Clock::time_point> first_state_;
+  std::optional<std::int64_t> first_written_ns_;
+  std::int64_t last_written_ns_ = 0;
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
   RunSummary summary_;

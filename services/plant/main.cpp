@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   ddsbot::plant::PlantRunOptions options;
   service.cli().add_option("--until", options.until_s,
                            "stop after this many simulated seconds (default: run until stopped)");
+  service.cli().add_option("--wait-for", options.wait_for,
+                           "also wait for READY from this service (the launcher passes itself)");
   if (auto code = service.start(argc, argv)) return *code;
   try {
     options.trace_path = ddsbot::trace_path(service.trace_dir(), service.name());

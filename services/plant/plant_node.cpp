@@ -68,7 +68,7 @@ int PlantNode::run() {
 }
 
 bool PlantNode::wait_for_services() {
-  std::vector<std::string> others;
+  std::vector<std::string> others = options_.wait_for;
   for (const std::string& service : active_services(config_)) {
     if (service != name_) others.push_back(service);
   }
@@ -86,7 +86,7 @@ bool PlantNode::wait_for_services() {
     while (status_reader_.take(status)) roster.on_status(status);
     drain_commands();
   }
-  log::info("all %zu services ready; starting the %s clock", others.size(),
+  log::info("all %zu others ready; starting the %s clock", others.size(),
             config::to_string(config_.plant.clock));
   return true;
 }

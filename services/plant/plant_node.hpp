@@ -7,6 +7,7 @@
 #include <chrono>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "config/config.hpp"
 #include "ddsbot_common/csv_trace.hpp"
@@ -23,8 +24,9 @@
 namespace ddsbot::plant {
 
 struct PlantRunOptions {
-  std::optional<double> until_s;  // stop after this much simulated time
-  std::string trace_path;         // "" for no trace
+  std::optional<double> until_s;      // stop after this much simulated time
+  std::string trace_path;             // "" for no trace
+  std::vector<std::string> wait_for;  // more services to hear READY from, e.g. "launcher"
 };
 
 class PlantNode {

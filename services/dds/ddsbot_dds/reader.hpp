@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/core/status/StatusMask.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
@@ -21,11 +22,14 @@ class Reader {
         eprosima::fastdds::dds::StatusMask::data_available());
   }
 
-  // Takes the next valid sample; false when there is none left.
-  bool take(Sample& sample) {
+  // Takes the next valid sample; false when there is none left. If asked, also
+  // tells when the writer wrote it (wall clock, ns since the epoch).
+  bool take(Sample& sample, std::int64_t* written_ns = nullptr) {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
-      if (info.valid_data) return true;
+      if (!info.valid_data) continue;
+      if (written_ns != nullptr) *written_ns = info.source_timestamp.to_ns();
+      return true;
     }
     return false;
   }
