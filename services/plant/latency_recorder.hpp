@@ -1,9 +1,11 @@
 // State -> command round trip, measured in wall time by the plant: from
-// publishing state k to receiving a wheel's command that answers k.
+// publishing state k to receiving a wheel's command that answers k. Answers
+// that come after later ticks were published still count, up to kWindow ticks.
 #pragma once
 
 #include <chrono>
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -21,10 +23,16 @@ class LatencyRecorder {
   std::string summary() const;
 
  private:
-  std::uint64_t tick_ = 0;
-  Clock::time_point published_{};
-  core::PerWheel<bool> answered_;
+  struct Published {
+    std::uint64_t tick;
+    Clock::time_point when;
+    core::PerWheel<bool> answered;
+  };
+  static constexpr std::size_t kWindow = 64;
+
+  std::deque<Published> published_;
   std::vector<double> samples_us_;
+  std::uint64_t unanswered_ = 0;  // ticks that fell out of the window without both answers
 };
 
 }  // namespace ddsbot::plant
