@@ -136,6 +136,79 @@ void Launcher::stop_all() {
   }
 }
 
+void Launcher::wait_for_output(int timeout_ms) {
+  std::vector<pollfd> fds;
+  for (Service& service : services_) {
+    if (service.process && service.process->output_fd() >= 0) {
+      fds.push_back(pollfd{service.process->output_fd(), POLLIN, 0});
+    }
+  }
+  poll(fds.data(), fds.size(), timeout_ms);
+  for (Service& service : services_) forward_output(service);
+}
+
+void Launcher::sample_memory() {
+  for (Service& service : services_) {
+    if (!service.process || !service.process->running()) continue;
+    // A zombie reports no VmRSS: keep the last reading of the live process.
+    if (auto reading = read_memory(service.process->pid()); reading && reading->rss_kib > 0) {
+      service.memory.rss_kib = reading->rss_kib;
+      service.memory.peak_rss_kib = std::max(service.memory.peak_rss_kib, reading->peak_rss_kib);
+    }
+  }
+}
+
+Launcher::Outcome Launcher::handle_exit(Service& service, double t_s) {
+  forward_output(service);
+  service.reported_exit = true;
+  const ExitInfo exit = *service.process->exit_info();
+  if (service.is_clock && !exit.failed()) return Outcome::finished;
+  say("%s %s", service.spec.name.c_str(), exit.describe().c_str());
+  const RestartDecision decision = service.restarts.on_exit(exit);
+  if (!decision.restart) {
+    say("%s failed (%s): stopping everything", service.spec.name.c_str(), decision.reason.c_str());
+    return Outcome::failed;
+  }
+  say("restarting %s in %.2f s (restart %d of %d)", service.spec.name.c_str(), decision.delay_s,
+      service.restarts.restarts(), service.spec.max_restarts);
+  service.restart_at_s = t_s + decision.delay_s;
+  return Outcome::running;
+}
+
+Launcher::Outcome Launcher::supervise(const Monitor& monitor, const dds::ShutdownSignal& shutdown) {
+  const double duration_s = options_.duration_s.value_or(0.0);
+  const bool has_clock =
+      std::any_of(services_.begin(), services_.end(), [](const Service& s) { return s.is_clock; });
+  bool announced_ready = false;
+  double next_memory_s = 0.0;
+  while (!shutdown.requested()) {
+    wait_for_output(20);
+    const double t_s = now_s();
+    if (t_s >= next_memory_s) {
+      next_memory_s = t_s + 0.2;
+      sample_memory();
+    }
+    const MonitorSnapshot snap = monitor.snapshot();
+    if (!announced_ready && snap.ready_after_s) {
+      announced_ready = true;
+      say("all services ready after %.0f ms", 1e3 * *snap.ready_after_s);
+    }
+    Outcome outcome = Outcome::running;
+    for (Service& service : services_) {
+      if (service.restart_at_s && t_s >= *service.restart_at_s) start(service);
+      if (!service.process || !service.process->running() || !service.process->poll_exit()) {
+        continue;
+      }
+      const Outcome exit_outcome = handle_exit(service, t_s);
+      if (exit_outcome != Outcome::running && outcome != Outcome::failed) outcome = exit_outcome;
+    }
+    // Without a simulated clock (hardware), the launcher ends the run itself.
+    if (!has_clock && duration_s > 0.0 && snap.sim_s >= duration_s) outcome = Outcome::finished;
+    if (outcome != Outcome::running) return outcome;
+  }
+  return Outcome::interrupted;
+}
+
 int Launcher::run() {
   dds::ShutdownSignal shutdown;
   dds::Participant participant(options_.domain_id, "launcher");
@@ -147,69 +220,8 @@ int Launcher::run() {
       config::to_string(config_.mode), options_.domain_id, span);
   for (Service& service : services_) start(service);
 
-  int exit_code = 0;
-  bool finished = false;
-  bool announced_ready = false;
-  double next_memory_s = 0.0;
-  while (!finished && exit_code == 0 && !shutdown.requested()) {
-    std::vector<pollfd> fds;
-    for (Service& service : services_) {
-      if (service.process && service.process->output_fd() >= 0) {
-        fds.push_back(pollfd{service.process->output_fd(), POLLIN, 0});
-      }
-    }
-    poll(fds.data(), fds.size(), 20);
-    for (Service& service : services_) forward_output(service);
-
-    const double t_s = now_s();
-    if (t_s >= next_memory_s) {
-      next_memory_s = t_s + 0.2;
-      for (Service& service : services_) {
-        if (!service.process || !service.process->running()) continue;
-        // A zombie reports no VmRSS: keep the last reading of the live process.
-        if (auto reading = read_memory(service.process->pid()); reading && reading->rss_kib > 0) {
-          service.memory.rss_kib = reading->rss_kib;
-          service.memory.peak_rss_kib =
-              std::max(service.memory.peak_rss_kib, reading->peak_rss_kib);
-        }
-      }
-    }
-    const MonitorSnapshot snap = monitor->snapshot();
-    if (!announced_ready && snap.ready_after_s) {
-      announced_ready = true;
-      say("all services ready after %.0f ms", 1e3 * *snap.ready_after_s);
-    }
-
-    for (Service& service : services_) {
-      if (service.restart_at_s && t_s >= *service.restart_at_s) start(service);
-      if (!service.process || !service.process->running() || !service.process->poll_exit())
-        continue;
-      forward_output(service);
-      service.reported_exit = true;
-      const ExitInfo exit = *service.process->exit_info();
-      if (service.is_clock && !exit.failed()) {
-        finished = true;
-        continue;
-      }
-      say("%s %s", service.spec.name.c_str(), exit.describe().c_str());
-      const RestartDecision decision = service.restarts.on_exit(exit);
-      if (decision.restart) {
-        say("restarting %s in %.2f s (restart %d of %d)", service.spec.name.c_str(),
-            decision.delay_s, service.restarts.restarts(), service.spec.max_restarts);
-        service.restart_at_s = t_s + decision.delay_s;
-      } else {
-        say("%s failed (%s): stopping everything", service.spec.name.c_str(),
-            decision.reason.c_str());
-        exit_code = kExitServiceFailed;
-      }
-    }
-    // Without a simulated clock (hardware), the launcher ends the run itself.
-    const bool has_clock = std::any_of(services_.begin(), services_.end(),
-                                       [](const Service& s) { return s.is_clock; });
-    if (!has_clock && duration_s > 0.0 && snap.sim_s >= duration_s) finished = true;
-  }
-
-  if (finished && exit_code == 0) {
+  const Outcome outcome = supervise(*monitor, shutdown);
+  if (outcome == Outcome::finished) {
     const auto last_tick =
         static_cast<std::uint64_t>(std::llround(duration_s / config_.robot.sample_period_s));
     if (!monitor->wait_for_tick(last_tick, std::chrono::seconds(2))) {
@@ -235,9 +247,9 @@ int Launcher::run() {
   monitor.reset();
   std::fputs(table.c_str(), stdout);
   for (const std::string& failure : snap.failures) say("reported failure: %s", failure.c_str());
-  if (exit_code != 0) {
+  if (outcome == Outcome::failed) {
     say("run failed");
-    return exit_code;
+    return kExitServiceFailed;
   }
   if (signal_number != 0) return 128 + signal_number;
   say("run complete");

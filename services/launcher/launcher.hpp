@@ -11,6 +11,8 @@
 
 #include "child_process.hpp"
 #include "config/config.hpp"
+#include "ddsbot_dds/shutdown_signal.hpp"
+#include "monitor.hpp"
 #include "restart_policy.hpp"
 
 namespace ddsbot::launcher {
@@ -45,7 +47,14 @@ class Launcher {
     bool reported_exit = false;  // its exit was already said during the run
   };
 
+  enum class Outcome { running, finished, failed, interrupted };
+
   std::vector<std::string> arguments(const Service& service) const;
+  // Runs until the clock finishes, a service fails for good, or a signal.
+  Outcome supervise(const Monitor& monitor, const dds::ShutdownSignal& shutdown);
+  Outcome handle_exit(Service& service, double t_s);
+  void wait_for_output(int timeout_ms);
+  void sample_memory();
   void start(Service& service);
   void forward_output(Service& service);
   void stop_all();
