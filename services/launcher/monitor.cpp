@@ -37,7 +37,12 @@ Monitor::Monitor(dds::Participant& participant, dds::ShutdownSignal& shutdown,
 Monitor::~Monitor() { thread_.join(); }
 
 void Monitor::loop() {
-  while (waiter_.wait(std::chrono::milliseconds(200)) != dds::WaitResult::stop) drain();
+  while (waiter_.wait(std::chrono::milliseconds(200)) != dds::WaitResult::stop) {
+    drain();
+    // Repeated every second like every service's: a READY that a late-joining
+    // plant missed is not lost for good.
+    status_.heartbeat();
+  }
   drain();
 }
 

@@ -74,14 +74,20 @@ bool PlantNode::wait_for_services() {
   }
   ServiceRoster roster(others);
   const auto deadline = Clock::now() + seconds(config_.plant.startup_timeout_s);
+  log::Throttle progress(std::chrono::seconds(2));
+  progress.allow();  // the first notice only after two seconds of waiting
   msg::ServiceStatus status;
   while (!roster.all_ready()) {
-    const auto left = deadline - Clock::now();
-    if (left <= Clock::duration::zero()) {
-      fail("startup: no READY within " + std::to_string(config_.plant.startup_timeout_s) +
-           " s from: " + join(roster.missing()));
+    const auto now = Clock::now();
+    if (now >= deadline) {
+      char why[256];
+      std::snprintf(why, sizeof why, "startup: no READY within %.1f s from: %s",
+                    config_.plant.startup_timeout_s, join(roster.missing()).c_str());
+      fail(why);
       return false;
     }
+    if (progress.allow()) log::info("waiting for READY from: %s", join(roster.missing()).c_str());
+    const auto left = std::min<Clock::duration>(deadline - now, std::chrono::milliseconds(500));
     if (waiter_.wait(left) == dds::WaitResult::stop) return false;
     while (status_reader_.take(status)) roster.on_status(status);
     drain_commands();
