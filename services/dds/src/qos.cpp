@@ -17,7 +17,11 @@ namespace {
 // each process takes the next free participant id.
 constexpr std::uint32_t kMaxParticipantsPerHost = 32;
 // A late joiner learns each service's latest states, READY among them.
-constexpr int kStatusDepth = 8;
+constexpr int kStatusWriterDepth = 8;
+// Keep-last counts per instance, and the status topic has one instance for all
+// its writers: the reader must hold a burst from every service at once, or a
+// joiner's backlog pushes an earlier READY out before it is taken.
+constexpr int kStatusReaderDepth = 256;  // within the default 400 samples per instance
 
 Locator_t loopback_locator() {
   Locator_t locator;
@@ -27,11 +31,11 @@ Locator_t loopback_locator() {
 }
 
 template <typename Qos>
-void apply_channel(Qos& qos, Channel channel) {
+void apply_channel(Qos& qos, Channel channel, int status_depth) {
   qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
-  qos.history().depth = channel == Channel::stream ? kStreamDepth : kStatusDepth;
+  qos.history().depth = channel == Channel::stream ? kStreamDepth : status_depth;
 }
 
 }  // namespace
@@ -66,7 +70,7 @@ fdds::DomainParticipantQos participant_qos(const std::string& name) {
 
 fdds::DataWriterQos writer_qos(Channel channel) {
   fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
-  apply_channel(qos, channel);
+  apply_channel(qos, channel, kStatusWriterDepth);
   qos.data_sharing().off();  // data sharing would map segments in /dev/shm
   qos.reliable_writer_qos().times.heartbeatPeriod = {0, 100'000'000};
   return qos;
@@ -74,7 +78,7 @@ fdds::DataWriterQos writer_qos(Channel channel) {
 
 fdds::DataReaderQos reader_qos(Channel channel) {
   fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
-  apply_channel(qos, channel);
+  apply_channel(qos, channel, kStatusReaderDepth);
   qos.data_sharing().off();
   return qos;
 }
