@@ -9,6 +9,7 @@
 
 #include "config/config_loader.hpp"
 #include "ddsbot_common/service_main.hpp"
+#include "ddsbot_common/service_roster.hpp"
 #include "ddsbot_dds/participant.hpp"
 #include "ddsbot_dds/shutdown_signal.hpp"
 #include "monitor.hpp"
@@ -35,7 +36,7 @@ Launcher::Launcher(const config::Config& config, const LaunchOptions& options)
     : config_(config), options_(options), started_(std::chrono::steady_clock::now()) {
   for (std::size_t i = 0; i < config.services.size(); ++i) {
     const config::ServiceSpec& spec = config.services[i];
-    if (spec.only_in_mode && *spec.only_in_mode != config.mode) continue;
+    if (!runs_in_mode(spec, config.mode)) continue;
     const std::optional<std::string> path = find_executable(spec.executable);
     if (!path) {
       throw std::invalid_argument(config.path + ": services[" + std::to_string(i) +

@@ -4,6 +4,7 @@
 
 #include "ddsbot_common/convert.hpp"
 #include "ddsbot_common/topics.hpp"
+#include "ddsbot_core/stamp.hpp"
 
 namespace ddsbot::launcher {
 
@@ -70,9 +71,8 @@ void Monitor::drain() {
       last_written_ns_ = std::max(last_written_ns_, written_ns);
       summary_.on_wheel_state(side, state.header().stamp_ns(), state.velocity_rad_s());
       wheel_seq_[side] = std::max(wheel_seq_[side].value_or(0), state.header().seq());
-      snapshot_.sim_s =
-          std::max(snapshot_.sim_s, static_cast<double>(state.header().stamp_ns()) * 1e-9);
-      snapshot_.wall_s = static_cast<double>(last_written_ns_ - *first_written_ns_) * 1e-9;
+      snapshot_.sim_s = std::max(snapshot_.sim_s, core::to_s(state.header().stamp_ns()));
+      snapshot_.wall_s = core::to_s(last_written_ns_ - *first_written_ns_);
     }
   }
   if (wheel_seq_[Side::left] && wheel_seq_[Side::right]) {

@@ -8,6 +8,7 @@
 #include "config/config_loader.hpp"
 #include "ddsbot_common/params.hpp"
 #include "ddsbot_core/schedule.hpp"
+#include "ddsbot_core/stamp.hpp"
 
 namespace ddsbot::launcher {
 
@@ -67,7 +68,7 @@ RunSummary::RunSummary(const config::Config& config)
 }
 
 void RunSummary::on_wheel_state(Side side, std::int64_t stamp_ns, double velocity_rad_s) {
-  const double t_s = static_cast<double>(stamp_ns) * 1e-9;
+  const double t_s = core::to_s(stamp_ns);
   for (SettleWindow& window : windows_) {
     // The velocity stamped t covers (t - dt, t]: half-open on the other side.
     if (t_s > window.start_s + 1e-9 && t_s <= window.end_s + 1e-9) {

@@ -3,6 +3,7 @@
 #include "ddsbot_common/convert.hpp"
 #include "ddsbot_common/params.hpp"
 #include "ddsbot_common/topics.hpp"
+#include "ddsbot_core/stamp.hpp"
 
 namespace ddsbot::odometry {
 
@@ -48,16 +49,15 @@ int OdometryNode::run() {
 void OdometryNode::process_pairs() {
   while (auto pair = pairer_.next()) {
     const std::int64_t stamp_ns = pair->left.stamp_ns;
-    const double dt_s =
-        last_stamp_ns_ ? static_cast<double>(stamp_ns - *last_stamp_ns_) * 1e-9 : 0.0;
+    const double dt_s = last_stamp_ns_ ? core::to_s(stamp_ns - *last_stamp_ns_) : 0.0;
     last_stamp_ns_ = stamp_ns;
     odometry_.update(pair->left.counts, pair->right.counts, dt_s);
     const core::Pose2D& pose = odometry_.pose();
     msg::Pose2D out = convert::to_msg(pose, odometry_.linear_m_s(), odometry_.angular_rad_s(),
                                       pair->seq, stamp_ns);
     odometry_writer_.write(out);
-    trace_.row({static_cast<double>(pair->seq), static_cast<double>(stamp_ns) * 1e-9, pose.x_m,
-                pose.y_m, pose.phi_rad, odometry_.linear_m_s(), odometry_.angular_rad_s()});
+    trace_.row({static_cast<double>(pair->seq), core::to_s(stamp_ns), pose.x_m, pose.y_m,
+                pose.phi_rad, odometry_.linear_m_s(), odometry_.angular_rad_s()});
     if (!running_reported_) {
       running_reported_ = true;
       status_.report(msg::SERVICE_RUNNING);

@@ -10,6 +10,7 @@
 #include "ddsbot_common/service_main.hpp"
 #include "ddsbot_common/service_roster.hpp"
 #include "ddsbot_common/topics.hpp"
+#include "ddsbot_core/stamp.hpp"
 
 namespace ddsbot::plant {
 
@@ -19,9 +20,7 @@ namespace {
 constexpr auto kSlowWheelNotice = std::chrono::milliseconds(500);
 constexpr auto kFinalDeliveryTimeout = std::chrono::milliseconds(1000);
 
-std::chrono::nanoseconds seconds(double s) {
-  return std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(s * 1e9)));
-}
+std::chrono::nanoseconds seconds(double s) { return std::chrono::nanoseconds(core::to_ns(s)); }
 const char* const kTraceHeader =
     "tick,t_s,left_requested_v,left_applied_v,left_counts,left_true_rad_s,left_true_rad,"
     "right_requested_v,right_applied_v,right_counts,right_true_rad_s,right_true_rad,"
@@ -92,6 +91,8 @@ bool PlantNode::wait_for_services() {
     while (status_reader_.take(status)) roster.on_status(status);
     drain_commands();
   }
+  // From here on statuses do not concern the plant: they must not wake the clock loop.
+  waiter_.detach(status_reader_.condition());
   log::info("all %zu others ready; starting the %s clock", others.size(),
             config::to_string(config_.plant.clock));
   return true;
@@ -111,13 +112,13 @@ void PlantNode::publish_tick() {
 
   const core::WheelReading& l = plant_.reading(Side::left);
   const core::WheelReading& r = plant_.reading(Side::right);
-  trace_.row({static_cast<double>(tick), static_cast<double>(stamp_ns) * 1e-9,
-              last_requested_v_[Side::left], l.applied_voltage_v, static_cast<double>(l.counts),
-              l.true_velocity_rad_s, l.true_position_rad, last_requested_v_[Side::right],
-              r.applied_voltage_v, static_cast<double>(r.counts), r.true_velocity_rad_s,
-              r.true_position_rad, pose.x_m, pose.y_m, pose.phi_rad});
+  trace_.row({static_cast<double>(tick), core::to_s(stamp_ns), last_requested_v_[Side::left],
+              l.applied_voltage_v, static_cast<double>(l.counts), l.true_velocity_rad_s,
+              l.true_position_rad, last_requested_v_[Side::right], r.applied_voltage_v,
+              static_cast<double>(r.counts), r.true_velocity_rad_s, r.true_position_rad, pose.x_m,
+              pose.y_m, pose.phi_rad});
   if (tick > 0 && stamp_ns % 1'000'000'000 == 0) {
-    log::info("t=%.1f s", static_cast<double>(stamp_ns) * 1e-9);
+    log::info("t=%.1f s", core::to_s(stamp_ns));
   }
 }
 
@@ -139,8 +140,7 @@ void PlantNode::step(const core::PerWheel<double>& requested_v) {
 }
 
 bool PlantNode::finished() const {
-  return options_.until_s &&
-         static_cast<double>(plant_.stamp_ns()) * 1e-9 >= *options_.until_s - 1e-9;
+  return options_.until_s && core::to_s(plant_.stamp_ns()) >= *options_.until_s - 1e-9;
 }
 
 int PlantNode::finish() {
@@ -152,7 +152,7 @@ int PlantNode::finish() {
   }
   if (!delivered) log::warn("some readers did not acknowledge the last ticks");
   status_.report(msg::SERVICE_FINISHED);
-  log::info("finished at t=%.2f s", static_cast<double>(plant_.stamp_ns()) * 1e-9);
+  log::info("finished at t=%.2f s", core::to_s(plant_.stamp_ns()));
   return 0;
 }
 
@@ -173,7 +173,6 @@ std::string PlantNode::missing_wheels() const {
 
 int PlantNode::run_lockstep() {
   const auto timeout = seconds(config_.plant.lockstep_timeout_s);
-  msg::ServiceStatus ignored;
   for (;;) {
     barrier_.expect(plant_.tick());
     publish_tick();
@@ -197,13 +196,10 @@ int PlantNode::run_lockstep() {
         std::snprintf(why, sizeof why,
                       "lockstep: no command from wheel %s for tick %llu (t=%.2f s) within %.1f s",
                       missing_wheels().c_str(), static_cast<unsigned long long>(plant_.tick()),
-                      static_cast<double>(plant_.stamp_ns()) * 1e-9,
-                      config_.plant.lockstep_timeout_s);
+                      core::to_s(plant_.stamp_ns()), config_.plant.lockstep_timeout_s);
         return fail(why);
       }
       if (waiter_.wait(left) == dds::WaitResult::stop) return 0;
-      while (status_reader_.take(ignored)) {
-      }
       drain_commands();
     }
     if (finished()) break;
@@ -218,15 +214,12 @@ int PlantNode::run_realtime() {
   const auto period = std::chrono::nanoseconds(plant_.period_ns());
   auto next_tick = Clock::now();
   log::Throttle stale_log;
-  msg::ServiceStatus ignored;
   for (;;) {
     publish_tick();
     if (finished()) break;
     next_tick += period;
     while (Clock::now() < next_tick) {
       if (waiter_.wait(next_tick - Clock::now()) == dds::WaitResult::stop) return 0;
-      while (status_reader_.take(ignored)) {
-      }
       drain_commands();
     }
     drain_commands();
@@ -238,7 +231,7 @@ int PlantNode::run_realtime() {
       if (!hold_.fresh(side, plant_.stamp_ns(), timeout_ns) && plant_.tick() > 0 &&
           stale_log.allow()) {
         log::warn("no fresh command from wheel %s at t=%.2f s: applying 0 V", core::name(side),
-                  static_cast<double>(plant_.stamp_ns()) * 1e-9);
+                  core::to_s(plant_.stamp_ns()));
       }
     }
     step(voltages);

@@ -6,6 +6,7 @@
 #include "ddsbot_common/log.hpp"
 #include "ddsbot_common/params.hpp"
 #include "ddsbot_common/topics.hpp"
+#include "ddsbot_core/stamp.hpp"
 
 namespace ddsbot::scenario {
 
@@ -14,7 +15,7 @@ using core::Side;
 ScenarioNode::ScenarioNode(const config::Config& config, const std::string& name,
                            dds::Participant& participant, dds::ShutdownSignal& shutdown)
     : schedule_(params::segments(config.scenario)),
-      period_ns_(std::llround(config.robot.sample_period_s * 1e9)),
+      period_ns_(core::to_ns(config.robot.sample_period_s)),
       clock_reader_(participant.make_reader<msg::WheelStatePubSubType>(
           topics::wheel_state(Side::left), dds::Channel::stream)),
       body_writer_(participant.make_writer<msg::BodyCommandPubSubType>(topics::kBodyCommand,
@@ -45,7 +46,7 @@ int ScenarioNode::run() {
 }
 
 void ScenarioNode::publish_for(std::int64_t stamp_ns) {
-  const core::ScheduledReference ref = schedule_.at(static_cast<double>(stamp_ns) * 1e-9);
+  const core::ScheduledReference ref = schedule_.at(core::to_s(stamp_ns));
   if (ref.is_body) {
     msg::BodyCommand command = convert::to_msg(ref.twist, seq_, stamp_ns);
     body_writer_.write(command);
@@ -59,9 +60,9 @@ void ScenarioNode::publish_for(std::int64_t stamp_ns) {
   if (ref.segment_index != segment_) {
     segment_ = ref.segment_index;
     if (segment_ >= 0) {
-      log::info("t=%.2f s: segment %d", static_cast<double>(stamp_ns) * 1e-9, segment_ + 1);
+      log::info("t=%.2f s: segment %d", core::to_s(stamp_ns), segment_ + 1);
     } else {
-      log::info("t=%.2f s: scenario over, holding still", static_cast<double>(stamp_ns) * 1e-9);
+      log::info("t=%.2f s: scenario over, holding still", core::to_s(stamp_ns));
     }
   }
   if (!running_reported_) {

@@ -3,6 +3,7 @@
 #include "ddsbot_common/convert.hpp"
 #include "ddsbot_common/params.hpp"
 #include "ddsbot_common/topics.hpp"
+#include "ddsbot_core/stamp.hpp"
 
 namespace ddsbot::controller {
 
@@ -61,22 +62,20 @@ void ControllerNode::publish_ready_commands() {
   while (auto command = loop_.next_command()) {
     msg::WheelCommand out = convert::to_msg(*command, command_seq_++);
     command_writer_.write(out);
-    trace_.row({static_cast<double>(command->state_seq),
-                static_cast<double>(command->stamp_ns) * 1e-9, command->reference_rad_s,
-                command->measured_rad_s, command->voltage_v, static_cast<double>(command->reason)});
-    if (!running_reported_) {
-      running_reported_ = true;
+    trace_.row({static_cast<double>(command->state_seq), core::to_s(command->stamp_ns),
+                command->reference_rad_s, command->measured_rad_s, command->voltage_v,
+                static_cast<double>(command->reason)});
+    const bool first = command_seq_ == 1;
+    if (first) {
       status_.report(msg::SERVICE_RUNNING);
       log::info("wheel %s: first command answers state %llu (t=%.2f s)", core::name(side_),
-                static_cast<unsigned long long>(command->state_seq),
-                static_cast<double>(command->stamp_ns) * 1e-9);
+                static_cast<unsigned long long>(command->state_seq), core::to_s(command->stamp_ns));
     }
     // The very first state can have no speed estimate: that is not a fault.
-    const bool first = command_seq_ == 1;
     if (!first && command->reason != core::CommandReason::control &&
         command->reason != core::CommandReason::no_reference && zero_log_.allow()) {
-      log::warn("wheel %s: 0 V at t=%.2f s: %s", core::name(side_),
-                static_cast<double>(command->stamp_ns) * 1e-9, core::describe(command->reason));
+      log::warn("wheel %s: 0 V at t=%.2f s: %s", core::name(side_), core::to_s(command->stamp_ns),
+                core::describe(command->reason));
     }
   }
 }

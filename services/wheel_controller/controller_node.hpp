@@ -36,7 +36,6 @@ class ControllerNode {
   dds::Waiter waiter_;
   CsvTrace trace_;
   std::uint64_t command_seq_ = 0;
-  bool running_reported_ = false;
   log::Throttle zero_log_;
 };
 

@@ -141,6 +141,22 @@ std::string graph_config(const std::string& sections) {
   return "robot: " + source_path("config/robot.yaml") + "\n" + sections;
 }
 
+std::string write_graph(const std::string& dir, const std::string& sections) {
+  const std::string path = dir + "/graph.yaml";
+  write_file(path, graph_config(sections));
+  return path;
+}
+
+LineHook kill_service_at(const std::string& service, const std::string& when) {
+  return
+      [service, when, done = false](const std::string& line, pid_t,
+                                    const std::map<std::string, std::vector<pid_t>>& pids) mutable {
+        if (done || line.find(when) == std::string::npos) return;
+        done = true;
+        kill(pids.at(service).back(), SIGKILL);
+      };
+}
+
 std::size_t CsvTable::column(const std::string& name) const {
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (columns[i] == name) return i;

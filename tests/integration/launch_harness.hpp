@@ -48,6 +48,12 @@ std::string read_file(const std::string& path);
 std::string graph_config(const std::string& sections);
 // The default five services; restart policy and backoff for the controllers.
 std::string default_services(const std::string& controller_restart, double backoff_s);
+// Writes graph_config(sections) to dir/graph.yaml and returns that path.
+std::string write_graph(const std::string& dir, const std::string& sections);
+
+// A hook that SIGKILLs the newest process of `service` once a line containing
+// `when` appears (once).
+LineHook kill_service_at(const std::string& service, const std::string& when);
 
 struct CsvTable {
   std::vector<std::string> columns;

@@ -14,13 +14,12 @@ namespace ddsbot::testing {
 namespace {
 
 std::string realtime_graph(const std::string& dir) {
-  const std::string config = dir + "/graph.yaml";
-  write_file(config, graph_config(R"(
+  const std::string config = write_graph(dir, R"(
 plant: { clock: realtime }
 scenario:
   segments:
     - { type: step, duration_s: 600.0, velocity_rad_s: 1.0 }
-)" + default_services("never", 0.2)));
+)" + default_services("never", 0.2));
   return config;
 }
 
@@ -101,13 +100,12 @@ TEST(KilledLauncher, TakesItsServicesWithIt) {
 
 TEST(BadConfig, ExitsTwoNamesTheSpotAndStartsNothing) {
   const std::string dir = make_test_dir("bad_config");
-  const std::string config = dir + "/bad.yaml";
-  write_file(config, graph_config(R"(
+  const std::string config = write_graph(dir, R"(
 controller:
   kp_v_s_per_rd: 2.0
 services:
   - { name: plant, executable: ddsbot-plant }
-)"));
+)");
   const LaunchResult run = run_launch(config, 144, {}, std::chrono::seconds(30));
   EXPECT_EQ(run.exit_code, 2) << run.text();
   // graph_config puts the robot line first, so `controller:` is line 3.
@@ -121,9 +119,10 @@ services:
 
 TEST(BadConfig, EachServiceRefusesItToo) {
   const std::string dir = make_test_dir("bad_config_service");
-  const std::string config = dir + "/bad.yaml";
-  write_file(config, graph_config("plant: { clock: sometimes }\nservices:\n  - { name: plant, "
-                                  "executable: ddsbot-plant }\n"));
+  const std::string config =
+      write_graph(dir,
+                  "plant: { clock: sometimes }\nservices:\n  - { name: plant, "
+                  "executable: ddsbot-plant }\n");
   const LaunchResult run =
       run_program({bin_path("ddsbot-plant"), "--config", config}, std::chrono::seconds(30));
   EXPECT_EQ(run.exit_code, 2) << run.text();
@@ -133,12 +132,11 @@ TEST(BadConfig, EachServiceRefusesItToo) {
 
 TEST(BadConfig, MissingProgramIsReportedBeforeAnythingStarts) {
   const std::string dir = make_test_dir("missing_program");
-  const std::string config = dir + "/graph.yaml";
-  write_file(config, graph_config(R"(
+  const std::string config = write_graph(dir, R"(
 services:
   - { name: plant, executable: ddsbot-plant }
   - { name: helper, executable: ddsbot-no-such-program }
-)"));
+)");
   const LaunchResult run = run_launch(config, 145, {}, std::chrono::seconds(30));
   EXPECT_EQ(run.exit_code, 2) << run.text();
   EXPECT_TRUE(run.has_line("services[1].executable: program 'ddsbot-no-such-program' not found"))

@@ -11,8 +11,7 @@ namespace {
 
 TEST(PathOdometry, MatchesGroundTruthWithinTheQuantizationBound) {
   const std::string dir = make_test_dir("path_odometry");
-  const std::string config = dir + "/path.yaml";
-  write_file(config, graph_config(R"(
+  const std::string config = write_graph(dir, R"(
 plant: { clock: lockstep }
 scenario:
   segments:
@@ -20,7 +19,7 @@ scenario:
     - { type: arc, duration_s: 3.0, speed_m_s: 0.04, angular_rad_s: 0.4 }
     - { type: spin, duration_s: 2.0, angular_rad_s: 0.8 }
     - { type: stop, duration_s: 1.0 }
-)" + default_services("never", 0.2)));
+)" + default_services("never", 0.2));
   const LaunchResult run =
       run_launch(config, 122, {"--duration", "9", "--trace-dir", dir}, std::chrono::seconds(60));
   ASSERT_EQ(run.exit_code, 0) << run.text();

@@ -9,16 +9,6 @@
 namespace ddsbot::testing {
 namespace {
 
-// Kills the newest controller_left once the plant has logged `when`.
-LineHook kill_left_controller_at(const std::string& when) {
-  return [when, done = false](const std::string& line, pid_t,
-                              const std::map<std::string, std::vector<pid_t>>& pids) mutable {
-    if (done || line.find(when) == std::string::npos) return;
-    done = true;
-    kill(pids.at("controller_left").back(), SIGKILL);
-  };
-}
-
 const char* const kLongStep = R"(
 scenario:
   segments:
@@ -27,14 +17,12 @@ scenario:
 
 TEST(KilledController, IsRestartedUnderOnFailureAndTheRunGoesOn) {
   const std::string dir = make_test_dir("kill_restart");
-  const std::string config = dir + "/graph.yaml";
-  // A 1 s backoff: long enough that the lockstep plant visibly waits.
-  write_file(config,
-             graph_config(std::string("plant: { clock: lockstep, lockstep_timeout_s: 10.0 }\n") +
-                          kLongStep + default_services("on-failure", 1.0)));
+  const std::string config =
+      write_graph(dir, std::string("plant: { clock: lockstep, lockstep_timeout_s: 10.0 }\n") +
+                           kLongStep + default_services("on-failure", 1.0));
   const LaunchResult run =
       run_launch(config, 130, {"--duration", "6", "--trace-dir", dir}, std::chrono::seconds(60),
-                 kill_left_controller_at("[plant] t=2.0 s"));
+                 kill_service_at("controller_left", "[plant] t=2.0 s"));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 0) << run.text();
   EXPECT_TRUE(run.has_line("[launch] controller_left killed by signal 9")) << run.text();
@@ -55,11 +43,10 @@ TEST(KilledController, IsRestartedUnderOnFailureAndTheRunGoesOn) {
 
 TEST(KilledController, StopsEverythingUnderPolicyNever) {
   const std::string dir = make_test_dir("kill_never");
-  const std::string config = dir + "/graph.yaml";
-  write_file(config, graph_config(std::string("plant: { clock: lockstep }\n") + kLongStep +
-                                  default_services("never", 0.2)));
+  const std::string config = write_graph(dir, std::string("plant: { clock: lockstep }\n") +
+                                                  kLongStep + default_services("never", 0.2));
   const LaunchResult run = run_launch(config, 131, {"--duration", "60"}, std::chrono::seconds(60),
-                                      kill_left_controller_at("[plant] t=1.0 s"));
+                                      kill_service_at("controller_left", "[plant] t=1.0 s"));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
   EXPECT_TRUE(run.has_line(
@@ -73,13 +60,12 @@ TEST(KilledController, StopsEverythingUnderPolicyNever) {
 
 TEST(KilledController, RealtimePlantAppliesZeroVoltsOnceTheCommandIsStale) {
   const std::string dir = make_test_dir("kill_realtime");
-  const std::string config = dir + "/graph.yaml";
-  write_file(config,
-             graph_config(std::string("plant: { clock: realtime, command_timeout_s: 0.05 }\n") +
-                          kLongStep + default_services("on-failure", 0.5)));
+  const std::string config =
+      write_graph(dir, std::string("plant: { clock: realtime, command_timeout_s: 0.05 }\n") +
+                           kLongStep + default_services("on-failure", 0.5));
   const LaunchResult run =
       run_launch(config, 132, {"--duration", "3", "--trace-dir", dir}, std::chrono::seconds(60),
-                 kill_left_controller_at("[plant] t=1.0 s"));
+                 kill_service_at("controller_left", "[plant] t=1.0 s"));
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
   EXPECT_TRUE(run.has_line("no fresh command from wheel left")) << run.text();
@@ -113,14 +99,13 @@ TEST(KilledController, RealtimePlantAppliesZeroVoltsOnceTheCommandIsStale) {
 
 TEST(SilentWheel, LockstepPlantNamesItAndTheRunFails) {
   const std::string dir = make_test_dir("silent_wheel");
-  const std::string config = dir + "/graph.yaml";
-  write_file(config, graph_config(R"(
+  const std::string config = write_graph(dir, R"(
 plant: { clock: lockstep, lockstep_timeout_s: 0.5 }
 services:
   - { name: plant, executable: ddsbot-plant }
   - { name: controller_right, executable: ddsbot-wheel-controller, args: [--wheel, right] }
   - { name: scenario, executable: ddsbot-scenario }
-)"));
+)");
   const LaunchResult run = run_launch(config, 133, {"--duration", "5"}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
@@ -138,8 +123,7 @@ namespace {
 
 TEST(KilledScenario, ControllersCommandZeroOnceTheSetpointIsHalfASecondOld) {
   const std::string dir = make_test_dir("kill_scenario");
-  const std::string config = dir + "/graph.yaml";
-  write_file(config, graph_config(std::string(R"(
+  const std::string config = write_graph(dir, std::string(R"(
 plant: { clock: realtime }
 controller: { setpoint_timeout_s: 0.5 }
 )") + kLongStep + R"(
@@ -148,15 +132,10 @@ services:
   - { name: controller_left, executable: ddsbot-wheel-controller, args: [--wheel, left] }
   - { name: controller_right, executable: ddsbot-wheel-controller, args: [--wheel, right] }
   - { name: scenario, executable: ddsbot-scenario, restart: on-failure, backoff_s: 2.0 }
-)"));
+)");
   const LaunchResult run =
       run_launch(config, 134, {"--duration", "4", "--trace-dir", dir}, std::chrono::seconds(60),
-                 [done = false](const std::string& line, pid_t,
-                                const std::map<std::string, std::vector<pid_t>>& pids) mutable {
-                   if (done || line.find("[plant] t=1.0 s") == std::string::npos) return;
-                   done = true;
-                   kill(pids.at("scenario").back(), SIGKILL);
-                 });
+                 kill_service_at("scenario", "[plant] t=1.0 s"));
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
   EXPECT_TRUE(run.has_line("setpoint timed out")) << run.text();

@@ -3,12 +3,13 @@
 #include <cmath>
 
 #include "ddsbot_core/encoder.hpp"
+#include "ddsbot_core/stamp.hpp"
 
 namespace ddsbot::core {
 
 DiffDrivePlant::DiffDrivePlant(const PlantParams& params)
     : params_(params),
-      period_ns_(static_cast<std::int64_t>(std::llround(params.sample_period_s * 1e9))),
+      period_ns_(to_ns(params.sample_period_s)),
       rng_(params.noise_seed),
       noise_(0.0, 1.0) {}
 

@@ -3,14 +3,13 @@
 #include <cmath>
 #include <iterator>
 
+#include "ddsbot_core/stamp.hpp"
+
 namespace ddsbot::core {
 
 ReferenceTracker::ReferenceTracker(Side side, const DiffDriveKinematics& kinematics,
                                    ReferenceSource source, double timeout_s)
-    : side_(side),
-      kinematics_(kinematics),
-      source_(source),
-      timeout_ns_(static_cast<std::int64_t>(std::llround(timeout_s * 1e9))) {}
+    : side_(side), kinematics_(kinematics), source_(source), timeout_ns_(to_ns(timeout_s)) {}
 
 void ReferenceTracker::on_wheel_setpoint(std::int64_t stamp_ns, double velocity_rad_s) {
   if (source_ != ReferenceSource::body) insert(stamp_ns, velocity_rad_s);

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "ddsbot_core/stamp.hpp"
+
 namespace ddsbot::core {
 
 const char* describe(CommandReason reason) {
@@ -57,8 +59,7 @@ VoltageCommand WheelControlLoop::compute(const WheelStateSample& state) {
 
   const std::optional<double> measured =
       estimator_->update(state.seq, state.stamp_ns, state.position_rad);
-  const double dt_s =
-      last_stamp_ns_ ? static_cast<double>(state.stamp_ns - *last_stamp_ns_) * 1e-9 : 0.0;
+  const double dt_s = last_stamp_ns_ ? to_s(state.stamp_ns - *last_stamp_ns_) : 0.0;
   last_stamp_ns_ = state.stamp_ns;
   const Reference reference = reference_.at(state.stamp_ns);
 

@@ -18,6 +18,7 @@ class Waiter {
   Waiter& operator=(const Waiter&) = delete;
 
   void attach(eprosima::fastdds::dds::Condition& condition);
+  void detach(eprosima::fastdds::dds::Condition& condition);
   WaitResult wait(std::chrono::nanoseconds timeout);
 
  private:

@@ -1,9 +1,10 @@
 #pragma once
 
 #include <chrono>
-#include <cstdint>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+
+#include "ddsbot_dds/duration.hpp"
 
 namespace ddsbot::dds {
 
@@ -22,12 +23,8 @@ class Writer {
   // Blocks until every matched reader has acknowledged every sample, or the
   // timeout passes; false on timeout. For a writer about to go away.
   bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
-    const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(timeout);
-    const auto nanos = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout - seconds);
     return writer_ != nullptr &&
-           writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
-               static_cast<std::int32_t>(seconds.count()),
-               static_cast<std::uint32_t>(nanos.count()))) == ReturnCode::RETCODE_OK;
+           writer_->wait_for_acknowledgments(to_duration(timeout)) == ReturnCode::RETCODE_OK;
   }
 
   int matched_readers() const {

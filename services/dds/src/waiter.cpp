@@ -1,5 +1,7 @@
 #include "ddsbot_dds/waiter.hpp"
 
+#include "ddsbot_dds/duration.hpp"
+
 namespace ddsbot::dds {
 
 namespace fdds = eprosima::fastdds::dds;
@@ -16,14 +18,12 @@ Waiter::~Waiter() {
 
 void Waiter::attach(fdds::Condition& condition) { wait_set_.attach_condition(condition); }
 
+void Waiter::detach(fdds::Condition& condition) { wait_set_.detach_condition(condition); }
+
 WaitResult Waiter::wait(std::chrono::nanoseconds timeout) {
   if (shutdown_.requested()) return WaitResult::stop;
-  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(timeout);
-  const auto nanos = timeout - seconds;
   fdds::ConditionSeq active;
-  const auto result = wait_set_.wait(
-      active, eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(seconds.count()),
-                                             static_cast<std::uint32_t>(nanos.count())));
+  const auto result = wait_set_.wait(active, to_duration(timeout));
   if (shutdown_.requested()) return WaitResult::stop;
   return result == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK ? WaitResult::triggered
                                                                        : WaitResult::timeout;
