@@ -1,5 +1,6 @@
-# Robot constants, written once and read by every service (sim.yaml and
-# hardware.yaml both point here with `robot: robot.yaml`).
+# Robot constants, written once and read by every service: graph configs
+# point here with `robot: robot.yaml`. Every key is required (none has a
+# default); `ddsbot params` lists them with units and ranges.
 #
 # wheel_radius_m and wheel_base_m are placeholders: measure your robot.
 #   wheel_radius_m: half the tyre's outer diameter.

@@ -10,9 +10,8 @@ dds:
 
 plant:
   clock: lockstep           # lockstep: as fast as possible, deterministic; realtime: 10 ms wall ticks
-  lockstep_timeout_s: 5.0   # wall seconds a wheel command may be missing before the plant gives up
+  lockstep_timeout_s: 5.0   # seconds a wheel may leave a tick unanswered (a paused graph does not count)
   command_timeout_s: 0.05   # realtime: a command older than this (sim time) applies 0 V
-  startup_timeout_s: 20.0
   ground_truth_substeps: 20
   noise:
     enabled: false
@@ -45,10 +44,12 @@ scenario:
 
 run:
   duration_s: 14.0
+  startup_timeout_s: 20.0   # wall seconds for every service to say READY
   trace_dir: ""             # a folder for CSV traces; empty: none
 
+# Each mode needs exactly one clock: the service whose end is the run's end.
 services:
-  - { name: plant, executable: ddsbot-plant, only_in_mode: simulated }
+  - { name: plant, executable: ddsbot-plant, only_in_mode: simulated, clock: true }
   - { name: controller_left, executable: ddsbot-wheel-controller, args: [--wheel, left],
       restart: on-failure, max_restarts: 3, backoff_s: 0.2 }
   - { name: controller_right, executable: ddsbot-wheel-controller, args: [--wheel, right],
@@ -57,4 +58,4 @@ services:
   - { name: scenario, executable: ddsbot-scenario }
   # Hardware mode: the serial gateway to the Arduino takes the plant's place.
   - { name: gateway, executable: ddsbot-serial-gateway, args: [--port, /dev/ttyACM0],
-      only_in_mode: hardware, restart: on-failure }
+      only_in_mode: hardware, clock: true }

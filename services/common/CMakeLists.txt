@@ -1,12 +1,13 @@
-# What every service shell shares: topic names, IDL <-> core conversion, config
-# -> core parameters, command-line start-up, status reporting, CSV traces.
+# What every service shell shares: topic names, IDL <-> core conversion, the
+# service lifecycle and its command line, status reporting, CSV traces.
 add_library(ddsbot_common STATIC
   src/convert.cpp
-  src/params.cpp
+  src/lifecycle.cpp
   src/service_main.cpp
   src/status_reporter.cpp
   src/csv_trace.cpp
   src/log.cpp
+  src/run_id.cpp
   src/service_roster.cpp)
 target_include_directories(ddsbot_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ddsbot_common PUBLIC ddsbot_core ddsbot_config ddsbot_dds ddsbot_msgs CLI11::CLI11)

@@ -1,5 +1,5 @@
-// The file spellings of the configuration enumerations, shared by the parser
-// and the public to_string() functions so the two cannot drift apart.
+// The file spellings of the enumerations the config uses, shared by the
+// parser, the reference and to_string(), so that they cannot drift apart.
 #pragma once
 
 #include <string>
@@ -20,10 +20,20 @@ const std::vector<std::string>& enum_names<PlantClock>();
 template <>
 const std::vector<std::string>& enum_names<RestartPolicy>();
 template <>
-const std::vector<std::string>& enum_names<OdometryMethod>();
+const std::vector<std::string>& enum_names<core::IntegrationMethod>();
 template <>
-const std::vector<std::string>& enum_names<SegmentType>();
+const std::vector<std::string>& enum_names<core::SegmentKind>();
 template <>
-const std::vector<std::string>& enum_names<SetpointSource>();
+const std::vector<std::string>& enum_names<core::ReferenceSource>();
+template <>
+const std::vector<std::string>& enum_names<core::VelocityEstimatorKind>();
+
+// The spelling used in the configuration file, e.g. "on-failure".
+template <class Enum>
+const char* to_string(Enum value) {
+  const auto& names = enum_names<Enum>();
+  const auto index = static_cast<std::size_t>(value);
+  return index < names.size() ? names[index].c_str() : "?";
+}
 
 }  // namespace ddsbot::config

@@ -5,14 +5,13 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <optional>
 #include <sstream>
 #include <system_error>
 #include <tuple>
 #include <utility>
 
 #include "config/config_enums.hpp"
-#include "config/section_readers.hpp"
+#include "config/tables.hpp"
 #include "config/yaml_reader.hpp"
 
 namespace ddsbot::config {
@@ -22,21 +21,38 @@ namespace {
 
 std::string join_lines(const std::vector<ConfigError>& errors) {
   std::string out;
-  for (const ConfigError& e : errors) out += (out.empty() ? "" : "\n") + e.to_string();
+  const std::size_t listed = std::min(errors.size(), kMaxListedErrors);
+  for (std::size_t i = 0; i < listed; ++i) out += (out.empty() ? "" : "\n") + errors[i].to_string();
+  if (errors.size() > listed) {
+    out += "\n... and " + std::to_string(errors.size() - listed) + " more errors";
+  }
   return out;
 }
 
-// nullopt when the file cannot be read; checked apart from parsing because
-// yaml-cpp reads a directory as an empty document instead of failing.
-std::optional<std::string> read_file(const std::string& path) {
+// The text of a config file, or why it cannot be had. Regular files only:
+// a device such as /dev/zero would never end, and yaml-cpp reads a
+// directory as an empty document instead of failing.
+struct FileText {
+  std::optional<std::string> text;
+  std::string problem;
+};
+
+FileText read_config_file(const std::string& path) {
   std::error_code ec;
-  if (fs::is_directory(path, ec)) return std::nullopt;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) return {std::nullopt, "does not exist"};
+  if (!fs::is_regular_file(status)) return {std::nullopt, "is not a regular file"};
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > kMaxConfigBytes) {
+    return {std::nullopt, "is " + std::to_string(size) + " bytes; a config may have at most " +
+                              std::to_string(kMaxConfigBytes)};
+  }
   std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
+  if (!in) return {std::nullopt, "cannot be read"};
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) return std::nullopt;
-  return text.str();
+  if (in.bad()) return {std::nullopt, "cannot be read"};
+  return {text.str(), ""};
 }
 
 // Parses `text`; a syntax error is reported at its position and yields nullopt.
@@ -57,38 +73,26 @@ std::string absolute_path(const fs::path& p) {
   return ec ? p.string() : absolute.lexically_normal().string();
 }
 
-// `robot` is the value of the main file's `robot:` key; problems opening the
-// robot file are reported there, problems inside it at their place in it.
-void read_robot_file(const Value& robot, const std::string& main_path, RobotConfig& out) {
-  const auto relative = robot.text("a path to the robot constants file");
+// Problems opening the robot file are reported at the `robot:` key, problems
+// inside it at their place in it.
+void read_robot(const Value& robot, core::RobotParams& out) {
+  if (robot.node().IsMap()) {
+    robot_table().read(MapReader(robot), out);
+    return;
+  }
+  const auto relative = robot.text("a path to the robot constants file, or a map of them");
   if (!relative) return;
-  if (relative->empty()) {
-    robot.error("must not be empty");
-    return;
+  if (relative->empty()) return robot.error("must not be empty");
+  const fs::path path = fs::path(robot.source().file).parent_path() / *relative;
+  const FileText file = read_config_file(path.string());
+  if (!file.text) {
+    return robot.error("robot constants file '" + absolute_path(path) + "' " + file.problem);
   }
-  const fs::path path = fs::path(main_path).parent_path() / *relative;
-  const auto text = read_file(path.string());
-  if (!text) {
-    robot.error("cannot open robot constants file '" + absolute_path(path) + "'");
-    return;
-  }
+  // The robot file's errors join the main file's list.
   const Source source{path.string(), robot.source().errors};
-  if (const auto root = parse(*text, source)) read_robot(MapReader(Value(*root, "", source)), out);
-}
-
-void read_main(const YAML::Node& root, const Source& source, Config& config) {
-  MapReader top(Value(root, "", source));
-  if (!top.ok()) return;
-  top.choice("mode", config.mode, enum_names<Mode>());
-  if (auto robot = top.require("robot")) read_robot_file(*robot, config.path, config.robot);
-  read_dds(top.map("dds"), config.domain_id);
-  read_plant(top.map("plant"), config.plant);
-  read_controller(top.map("controller"), config.controller);
-  read_odometry(top.map("odometry"), config.odometry);
-  read_scenario(top.map("scenario"), config.scenario);
-  read_run(top.map("run"), config.run);
-  if (auto services = top.require("services")) read_services(*services, config.services);
-  top.finish();
+  if (const auto root = parse(*file.text, source)) {
+    robot_table().read(MapReader(Value(*root, "", source)), out);
+  }
 }
 
 // Errors are found section by section (unknown keys last); listing them in
@@ -106,6 +110,36 @@ void sort_errors(const std::string& main_path, std::vector<ConfigError>& errors)
   });
 }
 
+// A graph needs exactly one clock in its mode (the service whose end is the
+// run's end), and a clock cannot be restarted: its time would start from 0.
+void check_graph(const Config& config, std::vector<ConfigError>& errors) {
+  std::vector<const ServiceSpec*> clocks;
+  for (const ServiceSpec& spec : config.services) {
+    if (!runs_in_mode(spec, config.mode)) continue;
+    if (spec.clock) clocks.push_back(&spec);
+    if (spec.clock && spec.restart != RestartPolicy::never) {
+      errors.push_back(ConfigError{config.path, spec.line, spec.column, "services",
+                                   "service '" + spec.name +
+                                       "' is the clock and cannot be restarted (its time would "
+                                       "start again from 0): use restart: never"});
+    }
+  }
+  if (clocks.size() == 1) return;
+  const int line = config.services.empty() ? 0 : config.services.front().line;
+  const int column = config.services.empty() ? 0 : config.services.front().column;
+  std::string found = "none";
+  if (!clocks.empty()) {
+    found.clear();
+    for (const ServiceSpec* spec : clocks) found += (found.empty() ? "" : ", ") + spec->name;
+  }
+  errors.push_back(ConfigError{
+      config.path, clocks.empty() ? line : clocks[1]->line,
+      clocks.empty() ? column : clocks[1]->column, "services",
+      std::string("mode '") + to_string(config.mode) +
+          "' needs exactly one service with 'clock: true' (the one whose end ends the run, "
+          "such as the plant); found " + found});
+}
+
 }  // namespace
 
 std::string ConfigError::to_string() const {
@@ -119,16 +153,35 @@ ConfigErrors::ConfigErrors(std::vector<ConfigError> errors)
 
 const std::vector<ConfigError>& ConfigErrors::errors() const { return errors_; }
 
-Config load_config(const std::string& path) {
-  Config config;
+Param<Config> robot_param() {
+  Param<Config> p;
+  p.key = "robot";
+  p.doc.path = "robot";
+  p.doc.type = "path or map";
+  p.doc.required = true;
+  p.doc.description =
+      "the robot constants file, relative to this file (below), or the constants inline";
+  p.read = [](const Value& v, Config& c) { read_robot(v, c.robot); };
+  p.write = [](const Config& c, YAML::Emitter& out) {
+    out << YAML::Key << "robot" << YAML::Value;
+    robot_table().write(c.robot, out);
+  };
+  return p;
+}
+
+Config load_config(const std::string& path, const Overrides& overrides) {
+  Config config = graph_table().defaults();
   config.path = path;
   std::vector<ConfigError> errors;
   const Source source{path, &errors};
   try {
-    if (const auto text = read_file(path)) {
-      if (const auto root = parse(*text, source)) read_main(*root, source, config);
-    } else {
-      errors.push_back(ConfigError{path, 0, 0, "", "cannot open config file '" + path + "'"});
+    const FileText file = read_config_file(path);
+    if (!file.text) {
+      errors.push_back(ConfigError{path, 0, 0, "", "config file '" + path + "' " + file.problem});
+    } else if (const auto root = parse(*file.text, source)) {
+      graph_table().read(MapReader(Value(*root, "", source)), config);
+      if (overrides.mode) config.mode = *overrides.mode;
+      if (errors.empty()) check_graph(config, errors);
     }
   } catch (const YAML::Exception& e) {
     // Not expected (every node access is checked), but a yaml-cpp exception
@@ -140,6 +193,13 @@ Config load_config(const std::string& path) {
     throw ConfigErrors(std::move(errors));
   }
   return config;
+}
+
+std::string to_yaml(const Config& config) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  graph_table().write(config, out);
+  return std::string(out.c_str()) + "\n";
 }
 
 }  // namespace ddsbot::config

@@ -1,9 +1,11 @@
 // Loading and validating the ddsbot YAML configuration (config/sim.yaml and
-// the robot constants file it names). Every service calls load_config() at
-// start-up, so a mistake in the file is reported the same way everywhere,
-// with all problems listed at once rather than one per run.
+// the robot constants file it names). Every process of a graph loads it at
+// start-up, so a mistake is reported the same way everywhere, with all
+// problems listed at once rather than one per run.
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -25,7 +27,8 @@ struct ConfigError {
   std::string to_string() const;
 };
 
-// Thrown by load_config(); what() has one to_string() line per error.
+// Thrown by load_config(); what() has one to_string() line per error, up to
+// kMaxListedErrors of them and then how many more there are.
 class ConfigErrors : public std::runtime_error {
  public:
   explicit ConfigErrors(std::vector<ConfigError> errors);
@@ -34,18 +37,27 @@ class ConfigErrors : public std::runtime_error {
  private:
   std::vector<ConfigError> errors_;
 };
+inline constexpr std::size_t kMaxListedErrors = 50;
+
+// Configs are small: anything bigger is a mistake (a wrong path, a log file)
+// and is refused before it costs time and memory.
+inline constexpr std::size_t kMaxConfigBytes = 1 << 20;
+
+// What the command line sets over the file; checked with the graph.
+struct Overrides {
+  std::optional<Mode> mode;
+};
 
 // Loads `path` and the robot constants file its `robot:` key names (relative
-// to the directory of `path`). Keys left out keep the defaults in config.hpp.
-// Throws ConfigErrors, and nothing else, if anything is wrong.
-Config load_config(const std::string& path);
+// to the directory of `path`). Keys left out take their declared defaults.
+// With the mode settled, checks the graph: exactly one clock service in that
+// mode, and no clock that would be restarted. Throws ConfigErrors, and
+// nothing else, if anything is wrong.
+Config load_config(const std::string& path, const Overrides& overrides = {});
 
-// The spelling used in the configuration file, e.g. "on-failure".
-const char* to_string(Mode mode);
-const char* to_string(PlantClock clock);
-const char* to_string(RestartPolicy policy);
-const char* to_string(OdometryMethod method);
-const char* to_string(SegmentType type);
-const char* to_string(SetpointSource source);
+// The whole effective config as one YAML document, robot constants inline:
+// loading it gives the same Config. The launcher hands it to every service,
+// restarts included, so the file on disk is read once per run.
+std::string to_yaml(const Config& config);
 
 }  // namespace ddsbot::config

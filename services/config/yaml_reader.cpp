@@ -31,10 +31,6 @@ std::string join(const std::vector<std::string>& names) {
   return out;
 }
 
-bool contains_name(const std::vector<std::string>& names, const std::string& name) {
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
-
 }  // namespace
 
 bool Range::contains(double v) const {
@@ -43,13 +39,16 @@ bool Range::contains(double v) const {
   return above && below;
 }
 
-std::string Range::describe() const {
-  std::string out = "must be";
-  if (low) out += std::string(low_inclusive ? " >= " : " > ") + format_bound(*low);
-  if (low && high) out += " and";
-  if (high) out += std::string(high_inclusive ? " <= " : " < ") + format_bound(*high);
+std::string Range::bounds_text() const {
+  if (!low && !high) return "any";
+  std::string out;
+  if (low) out += std::string(low_inclusive ? ">= " : "> ") + format_bound(*low);
+  if (low && high) out += " and ";
+  if (high) out += std::string(high_inclusive ? "<= " : "< ") + format_bound(*high);
   return out;
 }
+
+std::string Range::describe() const { return "must be " + bounds_text(); }
 
 Value::Value(YAML::Node node, std::string path, const Source& source)
     : node_(std::move(node)), path_(std::move(path)), source_(&source) {}
@@ -169,18 +168,20 @@ std::optional<std::size_t> Value::one_of(const std::vector<std::string>& names) 
   return std::nullopt;
 }
 
-MapReader::MapReader(const Value& map) : map_(map), ok_(map.expect_map()) {}
-
-std::optional<MapReader::Entry> MapReader::find(const std::string& key) const {
+MapReader::MapReader(const Value& map) : map_(map), ok_(map.expect_map()) {
   const YAML::Node& node = map_.node();
-  if (!node.IsMap()) return std::nullopt;
+  if (!node.IsMap()) return;
   // Entries by value: yaml-cpp's iterator-> returns a temporary proxy, so a
   // reference into it dangles at the end of the statement.
   for (const auto entry : node) {
-    if (entry.first.IsScalar() && entry.first.Scalar() == key)
-      return Entry{entry.first, entry.second};
+    entries_.push_back(Entry{entry.first, entry.second});
+    if (entry.first.IsScalar()) first_.emplace(entry.first.Scalar(), entries_.size() - 1);
   }
-  return std::nullopt;
+}
+
+const MapReader::Entry* MapReader::find(const std::string& key) const {
+  const auto it = first_.find(key);
+  return it == first_.end() ? nullptr : &entries_[it->second];
 }
 
 std::string MapReader::child_path(const std::string& key) const {
@@ -188,14 +189,14 @@ std::string MapReader::child_path(const std::string& key) const {
 }
 
 void MapReader::mark_known(const std::string& key) {
-  if (!contains_name(known_, key)) known_.push_back(key);
+  if (known_set_.insert(key).second) known_.push_back(key);
 }
 
-bool MapReader::has(const std::string& key) const { return find(key).has_value(); }
+bool MapReader::has(const std::string& key) const { return find(key) != nullptr; }
 
 std::optional<Value> MapReader::get(const std::string& key) {
   mark_known(key);
-  auto entry = find(key);
+  const Entry* entry = find(key);
   if (!entry) return std::nullopt;
   return Value(entry->value, child_path(key), map_.source());
 }
@@ -214,47 +215,26 @@ MapReader MapReader::map(const std::string& key) {
 
 void MapReader::reject(const std::string& key, const std::string& message) {
   mark_known(key);
-  if (auto entry = find(key)) map_.error_at(entry->key.Mark(), child_path(key), message);
-}
-
-void MapReader::number(const std::string& key, double& out, const Range& range) {
-  if (auto v = get(key)) {
-    if (auto n = v->number(range)) out = *n;
-  }
-}
-
-void MapReader::flag(const std::string& key, bool& out) {
-  if (auto v = get(key)) {
-    if (auto b = v->flag()) out = *b;
-  }
-}
-
-void MapReader::text(const std::string& key, std::string& out) {
-  if (auto v = get(key)) {
-    if (auto s = v->text()) out = *s;
-  }
+  if (const Entry* entry = find(key)) map_.error_at(entry->key.Mark(), child_path(key), message);
 }
 
 void MapReader::finish() {
-  const YAML::Node& node = map_.node();
-  if (!node.IsMap()) return;
-  std::vector<std::string> seen;
-  for (const auto entry : node) {
-    const YAML::Node key = entry.first;
+  std::unordered_set<std::string> seen;
+  for (const Entry& entry : entries_) {
+    const YAML::Node& key = entry.key;
     if (!key.IsScalar()) {
       map_.error_at(key.Mark(), map_.path(), "expected a key name, got a complex key");
       continue;
     }
     const std::string& name = key.Scalar();
-    if (contains_name(seen, name)) {
+    if (!seen.insert(name).second) {
       map_.error_at(key.Mark(), child_path(name), "duplicate key '" + name + "'");
-    } else if (!contains_name(known_, name)) {
+    } else if (known_set_.count(name) == 0) {
       std::string message = "unknown key '" + name + "'";
       if (auto suggestion = closest_key(name, known_))
         message += "; did you mean '" + *suggestion + "'?";
       map_.error_at(key.Mark(), child_path(name), message);
     }
-    seen.push_back(name);
   }
 }
 

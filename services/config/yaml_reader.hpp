@@ -9,6 +9,8 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "config/config_loader.hpp"
@@ -34,8 +36,12 @@ struct Range {
   }
   static Range non_negative() { return {0.0, true, std::nullopt, true}; }
 
+  static Range between(double low, double high) { return {low, true, high, true}; }
+  static Range above(double low, double high) { return {low, false, high, true}; }
+
   bool contains(double v) const;
-  std::string describe() const;  // e.g. "must be > 0 and <= 1"
+  std::string bounds_text() const;  // e.g. "> 0 and <= 1"; "any" when open
+  std::string describe() const;     // e.g. "must be > 0 and <= 1"
 };
 
 // One node plus the key path that leads to it, for error messages.
@@ -72,7 +78,8 @@ class Value {
 };
 
 // Reads a map's keys by name and, in finish(), reports every key nobody asked
-// for, which is how typos surface instead of being silently ignored.
+// for, which is how typos surface instead of being silently ignored. The map
+// is indexed once, so a file with many keys costs time linear in their number.
 class MapReader {
  public:
   explicit MapReader(const Value& map);
@@ -87,25 +94,6 @@ class MapReader {
   // Marks `key` as known but reports it, at the key, as misplaced.
   void reject(const std::string& key, const std::string& message);
 
-  void number(const std::string& key, double& out, const Range& range = Range::any());
-  void flag(const std::string& key, bool& out);
-  void text(const std::string& key, std::string& out);
-
-  template <class Int>
-  void integer(const std::string& key, Int& out, long long low, std::optional<long long> high) {
-    if (auto v = get(key)) {
-      if (auto n = v->integer(low, high)) out = static_cast<Int>(*n);
-    }
-  }
-
-  // Enumerations are numbered 0..N-1 in the order of `names`.
-  template <class Enum>
-  void choice(const std::string& key, Enum& out, const std::vector<std::string>& names) {
-    if (auto v = get(key)) {
-      if (auto i = v->one_of(names)) out = static_cast<Enum>(*i);
-    }
-  }
-
   // Reports unknown keys (with a spelling suggestion) and duplicate keys.
   void finish();
 
@@ -114,13 +102,16 @@ class MapReader {
     YAML::Node key;
     YAML::Node value;
   };
-  std::optional<Entry> find(const std::string& key) const;  // the first entry named `key`
+  const Entry* find(const std::string& key) const;  // the first entry named `key`
   std::string child_path(const std::string& key) const;
   void mark_known(const std::string& key);
 
   Value map_;
   bool ok_;
-  std::vector<std::string> known_;
+  std::vector<Entry> entries_;                      // in file order
+  std::unordered_map<std::string, std::size_t> first_;  // key -> its first entry
+  std::vector<std::string> known_;                  // in the order asked, for suggestions
+  std::unordered_set<std::string> known_set_;
 };
 
 }  // namespace ddsbot::config

@@ -19,6 +19,10 @@ namespace ddsbot::launcher {
 std::string ExitInfo::describe() const {
   if (signaled)
     return std::string("killed by signal ") + std::to_string(code) + " (" + strsignal(code) + ")";
+  if (code > 128 && code < 128 + 65) {
+    return "stopped on signal " + std::to_string(code - 128) + " (" + strsignal(code - 128) +
+           "), exit code " + std::to_string(code);
+  }
   return "exited with code " + std::to_string(code);
 }
 

@@ -7,9 +7,10 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "config/config_loader.hpp"
-#include "ddsbot_common/service_main.hpp"
+#include "config/config_enums.hpp"
+#include "ddsbot_common/run_id.hpp"
 #include "ddsbot_common/service_roster.hpp"
+#include "ddsbot_core/stamp.hpp"
 #include "ddsbot_dds/participant.hpp"
 #include "ddsbot_dds/shutdown_signal.hpp"
 #include "monitor.hpp"
@@ -17,8 +18,10 @@
 namespace ddsbot::launcher {
 
 namespace {
-constexpr const char* kClockExecutable = "ddsbot-plant";
 constexpr double kStopGraceS = 1.5;  // SIGTERM, then SIGKILL: all gone within 2 s
+// The clock gives up on a silent service after run.startup_timeout_s and
+// says why; the launcher waits a little longer, then names them itself.
+constexpr double kStartupGraceS = 1.0;
 
 void say(const char* format, ...) __attribute__((format(printf, 1, 2)));
 void say(const char* format, ...) {
@@ -32,24 +35,18 @@ void say(const char* format, ...) {
 }
 }  // namespace
 
-Launcher::Launcher(const config::Config& config, const LaunchOptions& options)
-    : config_(config), options_(options), started_(std::chrono::steady_clock::now()) {
-  for (std::size_t i = 0; i < config.services.size(); ++i) {
-    const config::ServiceSpec& spec = config.services[i];
-    if (!runs_in_mode(spec, config.mode)) continue;
-    const std::optional<std::string> path = find_executable(spec.executable);
-    if (!path) {
-      throw std::invalid_argument(config.path + ": services[" + std::to_string(i) +
-                                  "].executable: program '" + spec.executable +
-                                  "' not found next to the launcher or on PATH");
-    }
-    const bool is_clock = spec.executable == kClockExecutable;
-    services_.push_back(
-        Service{spec, *path, is_clock, nullptr, RestartTracker(spec), {}, {}, false});
+Launcher::Launcher(PreparedGraph graph, std::string run_id)
+    : config_(std::move(graph.config)),
+      run_id_(std::move(run_id)),
+      handoff_(config_),
+      started_(std::chrono::steady_clock::now()) {
+  for (PreparedService& prepared : graph.services) {
+    services_.push_back(Service{prepared.spec, prepared.executable, nullptr,
+                                RestartTracker(prepared.spec), {}, {}, 0, false});
   }
   if (services_.empty()) {
-    throw std::invalid_argument(config.path + ": services: none runs in mode '" +
-                                config::to_string(config.mode) + "'");
+    throw std::invalid_argument(config_.path + ": services: none runs in mode '" +
+                                config::to_string(config_.mode) + "'");
   }
 }
 
@@ -60,20 +57,19 @@ double Launcher::now_s() const {
 }
 
 std::vector<std::string> Launcher::arguments(const Service& service) const {
-  std::vector<std::string> args{"--config", options_.config_path,
+  // The handed-off config already holds the mode, the duration and the trace
+  // folder; the domain goes explicitly, so no environment can change it.
+  std::vector<std::string> args{"--config", handoff_.path(),
                                 "--name",   service.spec.name,
-                                "--domain", std::to_string(options_.domain_id)};
-  if (!options_.trace_dir.empty()) {
-    args.push_back("--trace-dir");
-    args.push_back(options_.trace_dir);
+                                "--domain", std::to_string(config_.dds.domain_id),
+                                "--run-id", run_id_};
+  if (service.restarts.restarts() > 0) {
+    args.push_back("--restart");
+    args.push_back(std::to_string(service.restarts.restarts()));
   }
-  if (service.is_clock) {
+  if (service.spec.clock) {
     args.push_back("--wait-for");
     args.push_back("launcher");
-    if (options_.duration_s && *options_.duration_s > 0.0) {
-      args.push_back("--until");
-      args.push_back(std::to_string(*options_.duration_s));
-    }
   }
   args.insert(args.end(), service.spec.args.begin(), service.spec.args.end());
   return args;
@@ -129,10 +125,11 @@ void Launcher::stop_all() {
   }
   for (Service& service : services_) {
     forward_output(service);
-    if (service.process && service.process->exit_info() && service.process->exit_info()->failed() &&
-        !service.reported_exit) {
-      say("%s %s while stopping", service.spec.name.c_str(),
-          service.process->exit_info()->describe().c_str());
+    if (!service.process || !service.process->exit_info() || service.reported_exit) continue;
+    const ExitInfo& exit = *service.process->exit_info();
+    // Stopping on the launcher's SIGTERM is the clean answer to it.
+    if (exit.failed() && !exit.stopped_by(SIGTERM)) {
+      say("%s %s while stopping", service.spec.name.c_str(), exit.describe().c_str());
     }
   }
 }
@@ -148,23 +145,43 @@ void Launcher::wait_for_output(int timeout_ms) {
   for (Service& service : services_) forward_output(service);
 }
 
-void Launcher::sample_memory() {
+void Launcher::sample_memory(double sim_s) {
+  const bool tenth_passed = config_.run.duration_s > 0.0 && sim_s >= 0.1 * config_.run.duration_s;
   for (Service& service : services_) {
     if (!service.process || !service.process->running()) continue;
     // A zombie reports no VmRSS: keep the last reading of the live process.
     if (auto reading = read_memory(service.process->pid()); reading && reading->rss_kib > 0) {
       service.memory.rss_kib = reading->rss_kib;
       service.memory.peak_rss_kib = std::max(service.memory.peak_rss_kib, reading->peak_rss_kib);
+      if (tenth_passed && service.early_rss_kib == 0) service.early_rss_kib = reading->rss_kib;
     }
   }
 }
 
-Launcher::Outcome Launcher::handle_exit(Service& service, double t_s) {
+Launcher::Outcome Launcher::check_startup(const MonitorSnapshot& snap, double t_s) {
+  if (snap.ready_after_s || told_not_ready_) return Outcome::running;
+  if (t_s < config_.run.startup_timeout_s + kStartupGraceS) return Outcome::running;
+  told_not_ready_ = true;
+  say("no READY within %.1f s from: %s", config_.run.startup_timeout_s,
+      join(snap.not_ready).c_str());
+  return Outcome::failed;
+}
+
+Launcher::Outcome Launcher::handle_exit(Service& service, double t_s,
+                                        const MonitorSnapshot& snap) {
   forward_output(service);
   service.reported_exit = true;
   const ExitInfo exit = *service.process->exit_info();
-  if (service.is_clock && !exit.failed()) return Outcome::finished;
+  // The clock exits 0 only once it has reached the run's end.
+  if (service.spec.clock && !exit.failed()) return Outcome::finished;
   say("%s %s", service.spec.name.c_str(), exit.describe().c_str());
+  if (exit.stopped_by(SIGTERM) || exit.stopped_by(SIGINT)) {
+    say("%s was stopped by a signal the launcher did not send", service.spec.name.c_str());
+  }
+  if (service.spec.clock) {
+    say("the clock stopped at sim time %.2f s of %.2f s: the run did not reach its end", snap.sim_s,
+        config_.run.duration_s);
+  }
   const RestartDecision decision = service.restarts.on_exit(exit);
   if (!decision.restart) {
     say("%s failed (%s): stopping everything", service.spec.name.c_str(), decision.reason.c_str());
@@ -172,82 +189,104 @@ Launcher::Outcome Launcher::handle_exit(Service& service, double t_s) {
   }
   say("restarting %s in %.2f s (restart %d of %d)", service.spec.name.c_str(), decision.delay_s,
       service.restarts.restarts(), service.spec.max_restarts);
+  restart_log_.push_back(RestartRecord{service.spec.name, t_s, exit.describe()});
   service.restart_at_s = t_s + decision.delay_s;
   return Outcome::running;
 }
 
-Launcher::Outcome Launcher::supervise(const Monitor& monitor, const dds::ShutdownSignal& shutdown) {
-  const double duration_s = options_.duration_s.value_or(0.0);
-  const bool has_clock =
-      std::any_of(services_.begin(), services_.end(), [](const Service& s) { return s.is_clock; });
+Launcher::Outcome Launcher::supervise(Monitor& monitor, const dds::ShutdownSignal& shutdown) {
   bool announced_ready = false;
   double next_memory_s = 0.0;
   while (!shutdown.requested()) {
     wait_for_output(20);
     const double t_s = now_s();
+    const MonitorSnapshot snap = monitor.snapshot();
     if (t_s >= next_memory_s) {
       next_memory_s = t_s + 0.2;
-      sample_memory();
+      sample_memory(snap.sim_s);
     }
-    const MonitorSnapshot snap = monitor.snapshot();
     if (!announced_ready && snap.ready_after_s) {
       announced_ready = true;
       say("all services ready after %.0f ms", 1e3 * *snap.ready_after_s);
     }
-    Outcome outcome = Outcome::running;
+    Outcome outcome = check_startup(snap, t_s);
     for (Service& service : services_) {
-      if (service.restart_at_s && t_s >= *service.restart_at_s) start(service);
+      if (service.restart_at_s && t_s >= *service.restart_at_s) {
+        // Whoever resumes from it finds the graph's last estimate waiting.
+        monitor.offer_resume();
+        start(service);
+      }
       if (!service.process || !service.process->running() || !service.process->poll_exit()) {
         continue;
       }
-      const Outcome exit_outcome = handle_exit(service, t_s);
+      const Outcome exit_outcome = handle_exit(service, t_s, snap);
       if (exit_outcome != Outcome::running && outcome != Outcome::failed) outcome = exit_outcome;
     }
-    // Without a simulated clock (hardware), the launcher ends the run itself.
-    if (!has_clock && duration_s > 0.0 && snap.sim_s >= duration_s) outcome = Outcome::finished;
     if (outcome != Outcome::running) return outcome;
   }
   return Outcome::interrupted;
 }
 
+Launcher::Outcome Launcher::check_summary(Monitor& monitor, Outcome outcome) {
+  if (outcome != Outcome::finished) return outcome;
+  // The clock finished: the summary must hold every tick up to the last.
+  const std::uint64_t last_tick =
+      core::ticks_in(config_.run.duration_s, config_.robot.sample_period_ns());
+  if (!monitor.wait_for_tick(last_tick, std::chrono::seconds(2))) {
+    say("the summary misses samples up to tick %llu", static_cast<unsigned long long>(last_tick));
+    return Outcome::failed;
+  }
+  const MonitorSnapshot snap = monitor.snapshot();
+  if (snap.missed_states > 0) {
+    say("the launcher missed %llu wheel states: the summary's means are incomplete",
+        static_cast<unsigned long long>(snap.missed_states));
+    return Outcome::failed;
+  }
+  return outcome;
+}
+
 int Launcher::run() {
   dds::ShutdownSignal shutdown;
-  dds::Participant participant(options_.domain_id, "launcher");
+  dds::Participant participant(config_.dds.domain_id, "launcher", partition_of(run_id_));
   auto monitor = std::make_unique<Monitor>(participant, shutdown, config_);
-  const double duration_s = options_.duration_s.value_or(0.0);
+  const double duration_s = config_.run.duration_s;
   char span[64] = "until Ctrl-C";
   if (duration_s > 0.0) std::snprintf(span, sizeof span, "for %.2f simulated s", duration_s);
-  say("%s: %zu services, mode %s, domain %d, %s", options_.config_path.c_str(), services_.size(),
-      config::to_string(config_.mode), options_.domain_id, span);
+  say("run %s: DDS domain %d, partition %s", run_id_.c_str(), config_.dds.domain_id,
+      partition_of(run_id_).c_str());
+  say("%s: %zu services, mode %s, %s", config_.path.c_str(), services_.size(),
+      config::to_string(config_.mode), span);
   for (Service& service : services_) start(service);
 
-  const Outcome outcome = supervise(*monitor, shutdown);
-  if (outcome == Outcome::finished) {
-    const auto last_tick =
-        static_cast<std::uint64_t>(std::llround(duration_s / config_.robot.sample_period_s));
-    if (!monitor->wait_for_tick(last_tick, std::chrono::seconds(2))) {
-      say("warning: the summary misses samples up to tick %llu",
-          static_cast<unsigned long long>(last_tick));
-    }
-  }
+  Outcome outcome = check_summary(*monitor, supervise(*monitor, shutdown));
   const int signal_number = shutdown.signal_number();
   if (signal_number != 0) say("%s: stopping every service", strsignal(signal_number));
   std::vector<ProcessMemory> memory;
   for (const Service& service : services_) {
-    memory.push_back(
-        ProcessMemory{service.spec.name, service.memory.rss_kib, service.memory.peak_rss_kib});
+    memory.push_back(ProcessMemory{service.spec.name, service.memory.rss_kib, service.early_rss_kib,
+                                   service.memory.peak_rss_kib});
   }
   stop_all();
   shutdown.request();
   const MonitorSnapshot snap = monitor->snapshot();
   std::string table;
+  std::vector<std::string> non_finite;
   monitor->with_summary([&](RunSummary& summary) {
     summary.set_memory(memory);
+    summary.set_restarts(restart_log_);
     table = summary.format();
+    non_finite = summary.non_finite();
   });
   monitor.reset();
   std::fputs(table.c_str(), stdout);
   for (const std::string& failure : snap.failures) say("reported failure: %s", failure.c_str());
+  if (!snap.ready_after_s && !snap.not_ready.empty()) {
+    say("never said READY: %s", join(snap.not_ready).c_str());
+  }
+  if (!non_finite.empty()) {
+    say("the summary holds values that are not finite: %s", join(non_finite).c_str());
+    outcome = Outcome::failed;
+  }
   if (outcome == Outcome::failed) {
     say("run failed");
     return kExitServiceFailed;

@@ -11,26 +11,20 @@
 
 #include "child_process.hpp"
 #include "config/config.hpp"
+#include "config_handoff.hpp"
 #include "ddsbot_dds/shutdown_signal.hpp"
+#include "graph_check.hpp"
 #include "monitor.hpp"
 #include "restart_policy.hpp"
 
 namespace ddsbot::launcher {
 
-struct LaunchOptions {
-  std::optional<double> duration_s;  // simulated seconds; 0: until stopped
-  std::string trace_dir;
-  int domain_id = 0;
-  std::string config_path;
-};
-
 inline constexpr int kExitServiceFailed = 1;
 
 class Launcher {
  public:
-  // Resolves every executable up front; throws std::invalid_argument naming the
-  // service whose program is missing, before anything starts.
-  Launcher(const config::Config& config, const LaunchOptions& options);
+  // `graph` comes from prepare_graph(): validated, every program found.
+  Launcher(PreparedGraph graph, std::string run_id);
   ~Launcher();
 
   int run();
@@ -39,11 +33,11 @@ class Launcher {
   struct Service {
     config::ServiceSpec spec;
     std::string executable;
-    bool is_clock = false;  // the simulated plant: it ends the run at --duration
     std::unique_ptr<ChildProcess> process;
     RestartTracker restarts;
     std::optional<double> restart_at_s;
     MemoryReading memory;
+    long early_rss_kib = 0;
     bool reported_exit = false;  // its exit was already said during the run
   };
 
@@ -51,19 +45,24 @@ class Launcher {
 
   std::vector<std::string> arguments(const Service& service) const;
   // Runs until the clock finishes, a service fails for good, or a signal.
-  Outcome supervise(const Monitor& monitor, const dds::ShutdownSignal& shutdown);
-  Outcome handle_exit(Service& service, double t_s);
+  Outcome supervise(Monitor& monitor, const dds::ShutdownSignal& shutdown);
+  Outcome check_startup(const MonitorSnapshot& snap, double t_s);
+  Outcome handle_exit(Service& service, double t_s, const MonitorSnapshot& snap);
+  Outcome check_summary(Monitor& monitor, Outcome outcome);
   void wait_for_output(int timeout_ms);
-  void sample_memory();
+  void sample_memory(double sim_s);
   void start(Service& service);
   void forward_output(Service& service);
   void stop_all();
   double now_s() const;
 
-  const config::Config& config_;
-  LaunchOptions options_;
+  config::Config config_;
+  std::string run_id_;
+  ConfigHandoff handoff_;
   std::vector<Service> services_;
+  std::vector<RestartRecord> restart_log_;
   std::chrono::steady_clock::time_point started_;
+  bool told_not_ready_ = false;
 };
 
 }  // namespace ddsbot::launcher

@@ -1,31 +1,27 @@
 // ddsbot: the command-line front end. `ddsbot launch CONFIG` runs a graph;
-// `ddsbot check CONFIG` only validates it.
-#include <signal.h>
-
+// `ddsbot check CONFIG` validates it exactly as launch would, without
+// starting anything; `ddsbot params` prints the reference of every key.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 
 #include "config/config_loader.hpp"
-#include "ddsbot_common/service_main.hpp"
+#include "config/config_enums.hpp"
+#include "config/param_reference.hpp"
+#include "ddsbot_common/lifecycle.hpp"
+#include "ddsbot_common/run_id.hpp"
+#include "graph_check.hpp"
 #include "launcher.hpp"
 
 namespace {
 
-int launch(const std::string& config_path, std::optional<double> duration_s,
-           const std::optional<std::string>& mode, std::optional<int> domain,
-           const std::string& trace_dir) {
-  using namespace ddsbot;
-  config::Config config;
+using namespace ddsbot;
+
+// Runs `body`, turning start-up errors into messages and exit codes.
+template <typename Body>
+int guarded(Body body) {
   try {
-    config = load_effective_config(config_path, mode, domain);
-    launcher::LaunchOptions options;
-    options.config_path = config_path;
-    options.domain_id = config.domain_id;
-    options.duration_s = duration_s ? duration_s : std::optional<double>(config.run.duration_s);
-    options.trace_dir = trace_dir.empty() ? config.run.trace_dir : trace_dir;
-    launcher::Launcher launcher(config, options);
-    return launcher.run();
+    return body();
   } catch (const config::ConfigErrors& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitConfigError;
@@ -38,6 +34,16 @@ int launch(const std::string& config_path, std::optional<double> duration_s,
   }
 }
 
+void add_graph_options(CLI::App& command, launcher::GraphRequest& request) {
+  command.add_option("config", request.config_path, "graph config, e.g. config/sim.yaml")
+      ->required();
+  command.add_option("--mode", request.mode, "override the config's mode")
+      ->check(CLI::IsMember({"simulated", "hardware"}));
+  command.add_option("--domain", request.domain_id,
+                     "DDS domain id (default: DDSBOT_DOMAIN_ID, else the config's dds.domain_id)")
+      ->check(CLI::Range(0, 232));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -46,46 +52,60 @@ int main(int argc, char** argv) {
   CLI::App app("ddsbot: a differential-drive robot as a graph of Fast DDS services");
   app.require_subcommand(1);
 
-  std::string config_path;
-  std::optional<double> duration_s;
-  std::optional<std::string> mode;
-  std::optional<int> domain;
-  std::string trace_dir;
+  launcher::GraphRequest launch_request;
+  std::string run_id;
   CLI::App* launch_cmd = app.add_subcommand("launch", "start every service of a config");
-  launch_cmd->add_option("config", config_path, "graph config, e.g. config/sim.yaml")
-      ->required()
-      ->check(CLI::ExistingFile);
+  add_graph_options(*launch_cmd, launch_request);
+  launch_cmd->add_option("-d,--duration", launch_request.duration,
+                         "simulated seconds to run, then print the summary and exit "
+                         "(default: run.duration_s; 0: until Ctrl-C)");
+  launch_cmd->add_option("--trace-dir", launch_request.trace_dir,
+                         "services write CSV traces into this folder (default: run.trace_dir)");
   launch_cmd
-      ->add_option("-d,--duration", duration_s,
-                   "simulated seconds to run, then print the summary and exit "
-                   "(default: run.duration_s; 0: until Ctrl-C)")
-      ->check(CLI::NonNegativeNumber);
-  launch_cmd->add_option("--mode", mode, "override the config's mode")
-      ->check(CLI::IsMember({"simulated", "hardware"}));
-  launch_cmd
-      ->add_option("--domain", domain, "DDS domain id (default: DDSBOT_DOMAIN_ID, else config)")
-      ->check(CLI::Range(0, 232));
-  launch_cmd->add_option("--trace-dir", trace_dir, "services write CSV traces into this folder");
+      ->add_option("--run-id", run_id,
+                   "name of this run and of its DDS partition, ddsbot-run-<id>, for outside "
+                   "tools to join (default: date, time and pid)")
+      ->check([](const std::string& id) { return check_run_id(id); });
 
-  std::string check_path;
-  CLI::App* check_cmd = app.add_subcommand("check", "validate a config and exit");
-  check_cmd->add_option("config", check_path, "graph config")->required();
+  launcher::GraphRequest check_request;
+  bool effective = false;
+  CLI::App* check_cmd =
+      app.add_subcommand("check", "validate a config as launch would, and start nothing");
+  add_graph_options(*check_cmd, check_request);
+  check_cmd->add_flag("--effective", effective,
+                      "print the effective config: every key, defaults filled in");
+
+  bool markdown = false;
+  CLI::App* params_cmd =
+      app.add_subcommand("params", "print every config key: type, default, unit, range, meaning");
+  params_cmd->add_flag("--markdown", markdown, "as the Markdown table of the README");
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : ddsbot::kExitConfigError;
+    return code == 0 ? 0 : kExitConfigError;
+  }
+  if (*params_cmd) {
+    const auto groups = config::param_reference();
+    std::fputs((markdown ? config::render_reference_markdown(groups)
+                         : config::render_reference_text(groups))
+                   .c_str(),
+               stdout);
+    return 0;
   }
   if (*check_cmd) {
-    try {
-      const auto config = ddsbot::config::load_config(check_path);
-      std::printf("%s: ok (%zu services)\n", check_path.c_str(), config.services.size());
+    return guarded([&] {
+      const launcher::PreparedGraph graph = launcher::prepare_graph(check_request);
+      if (effective) std::fputs(config::to_yaml(graph.config).c_str(), stdout);
+      std::printf("%s: ok (%zu services in mode %s)\n", check_request.config_path.c_str(),
+                  graph.services.size(), config::to_string(graph.config.mode));
       return 0;
-    } catch (const ddsbot::config::ConfigErrors& e) {
-      std::fprintf(stderr, "%s\n", e.what());
-      return ddsbot::kExitConfigError;
-    }
+    });
   }
-  return launch(config_path, duration_s, mode, domain, trace_dir);
+  return guarded([&] {
+    launcher::Launcher launcher(launcher::prepare_graph(launch_request),
+                                run_id.empty() ? new_run_id() : run_id);
+    return launcher.run();
+  });
 }

@@ -14,10 +14,12 @@ Monitor::Monitor(dds::Participant& participant, dds::ShutdownSignal& shutdown,
                  const config::Config& config)
     : status_reader_(participant.make_reader<msg::ServiceStatusPubSubType>(topics::kStatus,
                                                                            dds::Channel::status)),
-      odometry_reader_(
-          participant.make_reader<msg::Pose2DPubSubType>(topics::kOdometry, dds::Channel::stream)),
+      odometry_reader_(participant.make_reader<msg::OdometryEstimatePubSubType>(
+          topics::kOdometry, dds::Channel::stream)),
       truth_reader_(participant.make_reader<msg::Pose2DPubSubType>(topics::kGroundTruth,
                                                                    dds::Channel::stream)),
+      resume_writer_(participant.make_writer<msg::OdometryEstimatePubSubType>(
+          topics::kOdometryResume, dds::Channel::stream)),
       waiter_(shutdown),
       status_(participant, "launcher"),
       roster_(active_services(config)),
@@ -54,13 +56,35 @@ void Monitor::drain() {
   while (status_reader_.take(status)) {
     roster_.on_status(status);
     if (status.state() == msg::SERVICE_FAILED) {
-      snapshot_.failures.push_back(status.service() + ": " + status.detail());
+      // Once per failure, however often it is repeated.
+      const std::string failure = status.service() + ": " + status.detail();
+      auto& failures = snapshot_.failures;
+      if (std::find(failures.begin(), failures.end(), failure) == failures.end()) {
+        failures.push_back(failure);
+      }
     }
   }
+  snapshot_.not_ready = roster_.missing();
   if (!snapshot_.ready_after_s && roster_.all_ready()) {
     snapshot_.ready_after_s = std::chrono::duration<double>(now - started_).count();
     summary_.set_ready_after_s(*snapshot_.ready_after_s);
   }
+  drain_states(now);
+  msg::OdometryEstimate estimate;
+  while (odometry_reader_.take(estimate)) {
+    summary_.on_odometry(estimate.header().seq(), convert::to_core(estimate));
+    snapshot_.last_odometry_seq = estimate.header().seq();
+    last_odometry_ = estimate;
+  }
+  msg::Pose2D pose;
+  while (truth_reader_.take(pose)) {
+    summary_.on_ground_truth(pose.header().seq(), convert::to_core(pose));
+  }
+  summary_.set_timing(snapshot_.sim_s, snapshot_.wall_s);
+  changed_.notify_all();
+}
+
+void Monitor::drain_states(Clock::time_point now) {
   msg::WheelState state;
   std::int64_t written_ns = 0;
   for (Side side : core::kSides) {
@@ -70,7 +94,11 @@ void Monitor::drain() {
       if (!first_written_ns_ || written_ns < *first_written_ns_) first_written_ns_ = written_ns;
       last_written_ns_ = std::max(last_written_ns_, written_ns);
       summary_.on_wheel_state(side, state.header().stamp_ns(), state.velocity_rad_s());
-      wheel_seq_[side] = std::max(wheel_seq_[side].value_or(0), state.header().seq());
+      const std::uint64_t seq = state.header().seq();
+      // The summary's means are only right if every state arrived.
+      const std::uint64_t expected = wheel_seq_[side] ? *wheel_seq_[side] + 1 : 0;
+      if (seq > expected) snapshot_.missed_states += seq - expected;
+      wheel_seq_[side] = std::max(wheel_seq_[side].value_or(0), seq);
       snapshot_.sim_s = std::max(snapshot_.sim_s, core::to_s(state.header().stamp_ns()));
       snapshot_.wall_s = core::to_s(last_written_ns_ - *first_written_ns_);
     }
@@ -83,16 +111,12 @@ void Monitor::drain() {
       summary_.set_first_step_after_s(*snapshot_.first_step_after_s);
     }
   }
-  msg::Pose2D pose;
-  while (odometry_reader_.take(pose)) {
-    summary_.on_odometry(pose.header().seq(), convert::to_core(pose));
-    snapshot_.last_odometry_seq = pose.header().seq();
-  }
-  while (truth_reader_.take(pose)) {
-    summary_.on_ground_truth(pose.header().seq(), convert::to_core(pose));
-  }
-  summary_.set_timing(snapshot_.sim_s, snapshot_.wall_s);
-  changed_.notify_all();
+}
+
+bool Monitor::offer_resume() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!last_odometry_) return false;
+  return resume_writer_.write(*last_odometry_);
 }
 
 MonitorSnapshot Monitor::snapshot() const {

@@ -1,5 +1,6 @@
 // The launcher's window on the graph: a thread that listens to status, wheel
-// states, odometry and ground truth, and feeds the run summary.
+// states, odometry and ground truth, and feeds the run summary. It also keeps
+// the graph's last odometry estimate, for a restarted estimator to resume from.
 #pragma once
 
 #include <chrono>
@@ -23,9 +24,11 @@ namespace ddsbot::launcher {
 
 struct MonitorSnapshot {
   std::optional<double> ready_after_s;          // since the monitor started
+  std::vector<std::string> not_ready;           // services not READY yet
   std::optional<double> first_step_after_s;     // until tick 1: every endpoint matched
   std::optional<std::uint64_t> last_state_seq;  // newest tick seen on both wheels
   std::optional<std::uint64_t> last_odometry_seq;
+  std::uint64_t missed_states = 0;    // wheel states never received (gaps in seq)
   double sim_s = 0.0;                 // stamp of the newest state
   double wall_s = 0.0;                // from the first state to the newest
   std::vector<std::string> failures;  // FAILED statuses, "service: detail"
@@ -41,6 +44,9 @@ class Monitor {
   // Waits (bounded) until both wheels' tick `seq`, and its odometry if there
   // is any, were seen.
   bool wait_for_tick(std::uint64_t seq, std::chrono::milliseconds timeout) const;
+  // Offers the newest odometry estimate on the resume topic, for a service
+  // about to be restarted; false if there is none yet.
+  bool offer_resume();
   template <typename F>
   void with_summary(F&& f) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -51,11 +57,13 @@ class Monitor {
   using Clock = std::chrono::steady_clock;
   void loop();
   void drain();
+  void drain_states(Clock::time_point now);
 
   dds::Reader<msg::ServiceStatusPubSubType> status_reader_;
   core::PerWheel<dds::Reader<msg::WheelStatePubSubType>> state_readers_;
-  dds::Reader<msg::Pose2DPubSubType> odometry_reader_;
+  dds::Reader<msg::OdometryEstimatePubSubType> odometry_reader_;
   dds::Reader<msg::Pose2DPubSubType> truth_reader_;
+  dds::Writer<msg::OdometryEstimatePubSubType> resume_writer_;
   dds::Waiter waiter_;
   StatusReporter status_;
   ServiceRoster roster_;
@@ -67,6 +75,7 @@ class Monitor {
   RunSummary summary_;
   MonitorSnapshot snapshot_;
   core::PerWheel<std::optional<std::uint64_t>> wheel_seq_;
+  std::optional<msg::OdometryEstimate> last_odometry_;
   std::thread thread_;
 };
 

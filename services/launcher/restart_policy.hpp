@@ -9,11 +9,18 @@
 
 namespace ddsbot::launcher {
 
+// A service's exit codes: 0 when it finished its run, 2 for a bad
+// configuration, 3 for a failure at run time, 128+N when it stopped on
+// signal N. (The launcher's SIGTERM is the only signal it expects.)
+inline constexpr int kExitBadConfig = 2;
+
 struct ExitInfo {
   bool signaled = false;
   int code = 0;  // exit code, or the signal number when signaled
   std::string describe() const;
   bool failed() const { return signaled || code != 0; }
+  // It stopped cleanly on this signal, as a service does on SIGINT or SIGTERM.
+  bool stopped_by(int signal_number) const { return !signaled && code == 128 + signal_number; }
 };
 
 struct RestartDecision {
@@ -31,6 +38,10 @@ class RestartTracker {
     RestartDecision decision;
     if (!exit.failed()) {
       decision.reason = "exited on its own";
+      return decision;
+    }
+    if (!exit.signaled && exit.code == kExitBadConfig) {
+      decision.reason = "bad configuration: it would fail the same way again";
       return decision;
     }
     if (spec_.restart == config::RestartPolicy::never) {

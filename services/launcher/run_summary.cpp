@@ -5,10 +5,11 @@
 #include <cstdarg>
 #include <cstdio>
 
-#include "config/config_loader.hpp"
-#include "ddsbot_common/params.hpp"
+#include "config/config_enums.hpp"
+#include "ddsbot_core/kinematics.hpp"
 #include "ddsbot_core/schedule.hpp"
 #include "ddsbot_core/stamp.hpp"
+#include "ddsbot_core/velocity_controller.hpp"
 
 namespace ddsbot::launcher {
 
@@ -40,15 +41,18 @@ double SettleWindow::mean_rad_s(Side side) const {
 
 RunSummary::RunSummary(const config::Config& config)
     : p_only_(config.controller.ki_v_per_rad == 0.0 && !config.controller.feedforward) {
-  for (Side side : core::kSides) p_fraction_[side] = params::p_steady_state_fraction(config, side);
-  const core::Schedule schedule(params::segments(config.scenario));
-  const core::DiffDriveKinematics kinematics = params::kinematics(config.robot);
+  for (Side side : core::kSides) {
+    p_fraction_[side] =
+        core::p_steady_state_fraction(config.controller.kp_v_s_per_rad, config.robot.motors[side]);
+  }
+  const core::Schedule schedule(config.scenario.segments);
+  const core::DiffDriveKinematics kinematics(config.robot);
   double start_s = 0.0;
   for (std::size_t i = 0; i < config.scenario.segments.size(); ++i) {
-    const config::SegmentConfig& segment = config.scenario.segments[i];
+    const core::Segment& segment = config.scenario.segments[i];
     SettleWindow window;
     window.segment_number = static_cast<int>(i) + 1;
-    window.kind = config::to_string(segment.type);
+    window.kind = config::to_string(segment.kind);
     window.segment_start_s = start_s;
     window.end_s = start_s + segment.duration_s;
     window.start_s = window.end_s - std::min(1.0, 0.5 * segment.duration_s);
@@ -60,7 +64,7 @@ RunSummary::RunSummary(const config::Config& config)
     start_s = window.end_s;
     // A square wave or a ramp never settles; a window at rest says nothing.
     const bool settles =
-        segment.type != config::SegmentType::square && segment.type != config::SegmentType::ramp;
+        segment.kind != core::SegmentKind::square && segment.kind != core::SegmentKind::ramp;
     const bool moving =
         window.setpoint_rad_s[Side::left] != 0.0 || window.setpoint_rad_s[Side::right] != 0.0;
     if (settles && moving) windows_.push_back(window);
@@ -92,6 +96,26 @@ std::optional<std::pair<core::Pose2D, core::Pose2D>> RunSummary::final_poses() c
     if (truth != truth_.end()) return std::make_pair(it->second, truth->second);
   }
   return std::nullopt;
+}
+
+std::vector<std::string> RunSummary::non_finite() const {
+  std::vector<std::string> found;
+  for (const SettleWindow& w : windows_) {
+    for (Side side : core::kSides) {
+      if (w.samples[side] > 0 && !std::isfinite(w.mean_rad_s(side))) {
+        found.push_back("segment " + std::to_string(w.segment_number) + " " + core::name(side) +
+                        " mean speed");
+      }
+    }
+  }
+  if (auto poses = final_poses()) {
+    const auto finite = [](const core::Pose2D& p) {
+      return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.phi_rad);
+    };
+    if (!finite(poses->first)) found.push_back("odometry pose");
+    if (!finite(poses->second)) found.push_back("ground-truth pose");
+  }
+  return found;
 }
 
 std::string RunSummary::format() const {
@@ -141,11 +165,22 @@ std::string RunSummary::format() const {
         line("graph matched (first tick stepped) %.0f ms after launch", 1e3 * *first_step_after_s_);
   }
   if (!memory_.empty()) {
-    out += line("%-18s %12s %12s", "memory", "RSS [MiB]", "peak [MiB]");
+    // Flat memory shows as the same RSS at a tenth of the run and at its end.
+    out += line("%-18s %14s %14s %12s", "memory", "RSS [MiB] 10%", "RSS [MiB] end", "peak [MiB]");
     for (const ProcessMemory& m : memory_) {
-      out += line("%-18s %12.1f %12.1f", m.service.c_str(), static_cast<double>(m.rss_kib) / 1024.0,
-                  static_cast<double>(m.peak_rss_kib) / 1024.0);
+      const auto mib = [](long kib) { return static_cast<double>(kib) / 1024.0; };
+      out += line("%-18s %14.1f %14.1f %12.1f", m.service.c_str(), mib(m.early_rss_kib),
+                  mib(m.rss_kib), mib(m.peak_rss_kib));
     }
+  }
+  if (!restarts_.empty()) {
+    out += line("%-18s %10s  %s", "restarts", "at [s]", "after the previous instance");
+    for (const RestartRecord& r : restarts_) {
+      out += line("%-18s %10.2f  %s", r.service.c_str(), r.at_s, r.why.c_str());
+    }
+  }
+  for (const std::string& what : non_finite()) {
+    out += line("NOT FINITE: %s (NaN or infinite)", what.c_str());
   }
   return out;
 }

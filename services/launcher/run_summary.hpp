@@ -31,8 +31,15 @@ struct SettleWindow {
 
 struct ProcessMemory {
   std::string service;
-  long rss_kib = 0;       // resident now
-  long peak_rss_kib = 0;  // high-water mark
+  long rss_kib = 0;        // resident at the end
+  long early_rss_kib = 0;  // resident once a tenth of the run had passed (0: not seen)
+  long peak_rss_kib = 0;   // high-water mark
+};
+
+struct RestartRecord {
+  std::string service;
+  double at_s = 0.0;  // wall seconds since launch
+  std::string why;    // how the previous instance ended
 };
 
 class RunSummary {
@@ -47,6 +54,7 @@ class RunSummary {
     wall_s_ = wall_s;
   }
   void set_memory(std::vector<ProcessMemory> memory) { memory_ = std::move(memory); }
+  void set_restarts(std::vector<RestartRecord> restarts) { restarts_ = std::move(restarts); }
   void set_ready_after_s(double s) { ready_after_s_ = s; }
   void set_first_step_after_s(double s) { first_step_after_s_ = s; }
 
@@ -54,6 +62,8 @@ class RunSummary {
   // The newest odometry pose with a ground-truth pose of the same tick.
   std::optional<std::pair<core::Pose2D, core::Pose2D>> final_poses() const;
   double p_fraction(core::Side side) const { return p_fraction_[side]; }
+  // What in the summary is NaN or infinite (a means, a pose); empty if nothing.
+  std::vector<std::string> non_finite() const;
   std::string format() const;
 
  private:
@@ -67,6 +77,7 @@ class RunSummary {
   std::optional<double> ready_after_s_;
   std::optional<double> first_step_after_s_;
   std::vector<ProcessMemory> memory_;
+  std::vector<RestartRecord> restarts_;
 };
 
 }  // namespace ddsbot::launcher

@@ -1,5 +1,7 @@
 // The odometry estimator: pairs the wheels' states by sequence number and
-// integrates the pose.
+// integrates the pose. A restarted estimator first takes its predecessor's
+// last estimate (pose and the counts it came from) from the launcher, and
+// continues from there rather than from pose 0.
 #pragma once
 
 #include <optional>
@@ -7,38 +9,49 @@
 
 #include "config/config.hpp"
 #include "ddsbot_common/csv_trace.hpp"
-#include "ddsbot_common/status_reporter.hpp"
+#include "ddsbot_common/log.hpp"
+#include "ddsbot_common/node.hpp"
+#include "ddsbot_common/node_io.hpp"
 #include "ddsbot_core/odometry.hpp"
 #include "ddsbot_core/seq_pairer.hpp"
-#include "ddsbot_dds/participant.hpp"
-#include "ddsbot_dds/waiter.hpp"
+#include "ddsbot_core/stamp.hpp"
 #include "msg/BodyPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
 
 namespace ddsbot::odometry {
 
-class OdometryNode {
+// What the odometry service needs, and nothing more.
+struct OdometryParams {
+  core::RobotParams robot;
+  core::IntegrationMethod method = core::IntegrationMethod::exact;
+};
+
+class OdometryNode final : public Node {
  public:
-  OdometryNode(const config::Config& config, const std::string& name, dds::Participant& participant,
-               dds::ShutdownSignal& shutdown, const std::string& trace_path);
-  int run();
+  OdometryNode(const OdometryParams& params, NodeIo& io);
+
+  bool ready() override;
+  Verdict react(Clock::time_point now) override;
+  std::optional<Clock::time_point> deadline() const override;
 
  private:
   struct Counts {
     std::int64_t counts;
     std::int64_t stamp_ns;
   };
+  void resume_from(const msg::OdometryEstimate& estimate);
   void process_pairs();
 
   core::Odometry odometry_;
   core::SeqPairer<Counts> pairer_;
-  std::optional<std::int64_t> last_stamp_ns_;
+  core::StampInterval interval_;
+  std::optional<std::uint64_t> last_seq_;
   core::PerWheel<dds::Reader<msg::WheelStatePubSubType>> state_readers_;
-  dds::Writer<msg::Pose2DPubSubType> odometry_writer_;
-  StatusReporter status_;
-  dds::Waiter waiter_;
+  Output<msg::OdometryEstimatePubSubType> odometry_writer_;
+  dds::Reader<msg::OdometryEstimatePubSubType> resume_reader_;
+  std::optional<Clock::time_point> resume_deadline_;  // set while waiting for it
   CsvTrace trace_;
-  bool running_reported_ = false;
+  log::Throttle gap_log_;
 };
 
 }  // namespace ddsbot::odometry

@@ -1,14 +1,15 @@
 // State -> command round trip, measured in wall time by the plant: from
 // publishing state k to receiving a wheel's command that answers k. Answers
-// that come after later ticks were published still count, up to kWindow ticks.
+// that come after later ticks were published still count, up to kWindow
+// ticks. Memory stays flat however long the run: a fixed-size histogram.
 #pragma once
 
 #include <chrono>
 #include <cstdint>
 #include <deque>
 #include <string>
-#include <vector>
 
+#include "ddsbot_core/latency_histogram.hpp"
 #include "ddsbot_core/side.hpp"
 
 namespace ddsbot::plant {
@@ -31,7 +32,7 @@ class LatencyRecorder {
   static constexpr std::size_t kWindow = 64;
 
   std::deque<Published> published_;
-  std::vector<double> samples_us_;
+  core::LatencyHistogram round_trip_;
   std::uint64_t unanswered_ = 0;  // ticks that fell out of the window without both answers
 };
 

@@ -1,14 +1,9 @@
 #include "plant_node.hpp"
 
-#include <cmath>
-#include <thread>
+#include <cstdio>
 
-#include "config/config_loader.hpp"
+#include "config/config_enums.hpp"
 #include "ddsbot_common/convert.hpp"
-#include "ddsbot_common/log.hpp"
-#include "ddsbot_common/params.hpp"
-#include "ddsbot_common/service_main.hpp"
-#include "ddsbot_common/service_roster.hpp"
 #include "ddsbot_common/topics.hpp"
 #include "ddsbot_core/stamp.hpp"
 
@@ -17,88 +12,110 @@ namespace ddsbot::plant {
 using core::Side;
 
 namespace {
-constexpr auto kSlowWheelNotice = std::chrono::milliseconds(500);
+constexpr std::int64_t kSlowWheelNoticeNs = 500'000'000;
+constexpr std::int64_t kTimeoutSliceNs = 100'000'000;  // see ProgressTimeout
 constexpr auto kFinalDeliveryTimeout = std::chrono::milliseconds(1000);
-
-std::chrono::nanoseconds seconds(double s) { return std::chrono::nanoseconds(core::to_ns(s)); }
 const char* const kTraceHeader =
     "tick,t_s,left_requested_v,left_applied_v,left_counts,left_true_rad_s,left_true_rad,"
     "right_requested_v,right_applied_v,right_counts,right_true_rad_s,right_true_rad,"
     "x_m,y_m,phi_rad";
+
+std::int64_t ns(Node::Clock::time_point t) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
+}
+Node::Clock::time_point at_ns(std::int64_t t) {
+  return Node::Clock::time_point(std::chrono::nanoseconds(t));
+}
 }  // namespace
 
-PlantNode::PlantNode(const config::Config& config, const std::string& name,
-                     dds::Participant& participant, dds::ShutdownSignal& shutdown,
-                     const PlantRunOptions& options)
-    : config_(config),
-      name_(name),
-      shutdown_(shutdown),
-      options_(options),
-      plant_(params::plant(config)),
-      truth_writer_(participant.make_writer<msg::Pose2DPubSubType>(topics::kGroundTruth,
-                                                                   dds::Channel::stream)),
-      status_reader_(participant.make_reader<msg::ServiceStatusPubSubType>(topics::kStatus,
-                                                                           dds::Channel::status)),
-      status_(participant, name),
-      waiter_(shutdown) {
-  status_.report(msg::SERVICE_STARTING);
+PlantParams plant_params(const config::Config& config, const ServiceContext& context) {
+  PlantParams p{config.robot, config.plant, std::nullopt};
+  if (context.clock && context.duration_s > 0.0) {
+    p.last_tick = core::ticks_in(context.duration_s, config.robot.sample_period_ns());
+  }
+  return p;
+}
+
+PlantNode::PlantNode(const PlantParams& params, NodeIo& io)
+    : params_(params),
+      lockstep_(params.plant.clock == config::PlantClock::lockstep),
+      plant_(params.robot, params.plant.simulation),
+      stall_(core::to_ns(params.plant.lockstep_timeout_s), kTimeoutSliceNs),
+      clock_(plant_.period_ns()),
+      truth_writer_(io.writer<msg::Pose2DPubSubType>(topics::kGroundTruth, dds::Writers::exclusive)),
+      trace_(io.trace(kTraceHeader)) {
   for (Side side : core::kSides) {
-    state_writers_[side] = participant.make_writer<msg::WheelStatePubSubType>(
-        topics::wheel_state(side), dds::Channel::stream);
-    command_readers_[side] = participant.make_reader<msg::WheelCommandPubSubType>(
-        topics::wheel_command(side), dds::Channel::stream);
-    waiter_.attach(command_readers_[side].condition());
+    state_writers_[side] =
+        io.writer<msg::WheelStatePubSubType>(topics::wheel_state(side), dds::Writers::exclusive);
+    command_readers_[side] = io.reader<msg::WheelCommandPubSubType>(topics::wheel_command(side));
   }
-  waiter_.attach(status_reader_.condition());
-  if (!options_.trace_path.empty()) trace_ = CsvTrace(options_.trace_path, kTraceHeader);
 }
 
-int PlantNode::run() {
-  status_.report(msg::SERVICE_READY);
-  if (!wait_for_services()) {
-    return shutdown_.requested() ? 0 : kExitRuntimeError;
-  }
-  status_.report(msg::SERVICE_RUNNING);
-  const int code =
-      config_.plant.clock == config::PlantClock::lockstep ? run_lockstep() : run_realtime();
-  const std::string latency = latency_.summary();
-  if (!latency.empty()) log::info("%s", latency.c_str());
-  return code;
+Verdict PlantNode::start(Clock::time_point now) {
+  log::info("starting the %s clock", config::to_string(params_.plant.clock));
+  barrier_.expect(0);
+  publish_tick(now);
+  stall_.progress(ns(now));
+  clock_.start(ns(now));
+  return Verdict::carry_on();
 }
 
-bool PlantNode::wait_for_services() {
-  std::vector<std::string> others = options_.wait_for;
-  for (const std::string& service : active_services(config_)) {
-    if (service != name_) others.push_back(service);
+Verdict PlantNode::react(Clock::time_point now) {
+  drain_commands(now);
+  return lockstep_ ? react_lockstep(now) : react_realtime(now);
+}
+
+std::optional<Node::Clock::time_point> PlantNode::deadline() const {
+  return at_ns(lockstep_ ? stall_.next_check_ns() : clock_.deadline_ns());
+}
+
+Verdict PlantNode::react_lockstep(Clock::time_point now) {
+  // The last tick is answered too, so that every service's output ends at
+  // the same tick in every run.
+  while (barrier_.complete()) {
+    if (at_end()) return Verdict::finished();
+    step(barrier_.voltages());
+    barrier_.expect(plant_.tick());
+    publish_tick(now);
+    stall_.progress(ns(now));
+    told_slow_ = false;
   }
-  ServiceRoster roster(others);
-  const auto deadline = Clock::now() + seconds(config_.plant.startup_timeout_s);
-  log::Throttle progress(std::chrono::seconds(2));
-  progress.allow();  // the first notice only after two seconds of waiting
-  msg::ServiceStatus status;
-  while (!roster.all_ready()) {
-    const auto now = Clock::now();
-    if (now >= deadline) {
-      char why[256];
-      std::snprintf(why, sizeof why, "startup: no READY within %.1f s from: %s",
-                    config_.plant.startup_timeout_s, join(roster.missing()).c_str());
-      fail(why);
-      return false;
+  stall_.observe(ns(now));
+  if (!told_slow_ && stall_.waited_ns() >= kSlowWheelNoticeNs) {
+    told_slow_ = true;
+    log::warn("lockstep: tick %llu waits for wheel %s; the robot does not move meanwhile",
+              static_cast<unsigned long long>(plant_.tick()), missing_wheels().c_str());
+  }
+  if (!stall_.expired()) return Verdict::carry_on();
+  char why[256];
+  std::snprintf(why, sizeof why,
+                "lockstep: no command from wheel %s for tick %llu (t=%.2f s) within %.1f s",
+                missing_wheels().c_str(), static_cast<unsigned long long>(plant_.tick()),
+                core::to_s(plant_.stamp_ns()), params_.plant.lockstep_timeout_s);
+  return Verdict::failed(why);
+}
+
+Verdict PlantNode::react_realtime(Clock::time_point now) {
+  if (!clock_.due(ns(now))) return Verdict::carry_on();
+  clock_.tick(ns(now));
+  // The commands that answer the state just published are fresh; anything
+  // older than the timeout is replaced by 0 V.
+  const std::int64_t timeout_ns = core::to_ns(params_.plant.command_timeout_s);
+  core::PerWheel<double> voltages;
+  for (Side side : core::kSides) {
+    voltages[side] = hold_.voltage_at(side, plant_.stamp_ns(), timeout_ns);
+    if (!hold_.fresh(side, plant_.stamp_ns(), timeout_ns) && plant_.tick() > 0 &&
+        stale_log_.allow()) {
+      log::warn("no fresh command from wheel %s at t=%.2f s: applying 0 V", core::name(side),
+                core::to_s(plant_.stamp_ns()));
     }
-    if (progress.allow()) log::info("waiting for READY from: %s", join(roster.missing()).c_str());
-    const auto left = std::min<Clock::duration>(deadline - now, std::chrono::milliseconds(500));
-    if (waiter_.wait(left) == dds::WaitResult::stop) return false;
-    while (status_reader_.take(status)) roster.on_status(status);
-    drain_commands();
   }
-  // From here on statuses do not concern the plant: they must not wake the clock loop.
-  waiter_.detach(status_reader_.condition());
-  log::info("all %zu others ready; starting the %s clock", others.size(),
-            config::to_string(config_.plant.clock));
-  return true;
+  step(voltages);
+  publish_tick(now);
+  return at_end() ? Verdict::finished() : Verdict::carry_on();
 }
 
-void PlantNode::publish_tick() {
+void PlantNode::publish_tick(Clock::time_point now) {
   const std::uint64_t tick = plant_.tick();
   const std::int64_t stamp_ns = plant_.stamp_ns();
   const core::Pose2D& pose = plant_.true_pose();
@@ -106,7 +123,7 @@ void PlantNode::publish_tick() {
     msg::WheelState state = convert::to_msg(plant_.reading(side), tick, stamp_ns);
     state_writers_[side].write(state);
   }
-  latency_.state_published(tick, Clock::now());
+  latency_.state_published(tick, now);
   msg::Pose2D truth = convert::to_msg(pose, 0.0, 0.0, tick, stamp_ns);
   truth_writer_.write(truth);
 
@@ -117,14 +134,11 @@ void PlantNode::publish_tick() {
               l.true_position_rad, last_requested_v_[Side::right], r.applied_voltage_v,
               static_cast<double>(r.counts), r.true_velocity_rad_s, r.true_position_rad, pose.x_m,
               pose.y_m, pose.phi_rad});
-  if (tick > 0 && stamp_ns % 1'000'000'000 == 0) {
-    log::info("t=%.1f s", core::to_s(stamp_ns));
-  }
+  if (tick > 0 && stamp_ns % 1'000'000'000 == 0) log::info("t=%.1f s", core::to_s(stamp_ns));
 }
 
-void PlantNode::drain_commands() {
+void PlantNode::drain_commands(Clock::time_point now) {
   msg::WheelCommand command;
-  const auto now = Clock::now();
   for (Side side : core::kSides) {
     while (command_readers_[side].take(command)) {
       latency_.command_received(side, command.state_seq(), now);
@@ -139,11 +153,7 @@ void PlantNode::step(const core::PerWheel<double>& requested_v) {
   plant_.step(requested_v);
 }
 
-bool PlantNode::finished() const {
-  return options_.until_s && core::to_s(plant_.stamp_ns()) >= *options_.until_s - 1e-9;
-}
-
-int PlantNode::finish() {
+void PlantNode::finish() {
   // The last ticks must reach every reader before this process, which alone
   // could retransmit them, goes away.
   bool delivered = truth_writer_.wait_for_acknowledgments(kFinalDeliveryTimeout);
@@ -151,15 +161,28 @@ int PlantNode::finish() {
     delivered = state_writers_[side].wait_for_acknowledgments(kFinalDeliveryTimeout) && delivered;
   }
   if (!delivered) log::warn("some readers did not acknowledge the last ticks");
-  status_.report(msg::SERVICE_FINISHED);
   log::info("finished at t=%.2f s", core::to_s(plant_.stamp_ns()));
-  return 0;
 }
 
-int PlantNode::fail(const std::string& why) {
-  log::error("%s", why.c_str());
-  status_.report(msg::SERVICE_FAILED, why);
-  return kExitRuntimeError;
+std::vector<std::string> PlantNode::report() const {
+  std::vector<std::string> lines;
+  const std::string latency = latency_.summary();
+  if (!latency.empty()) lines.push_back(latency);
+  if (!lockstep_ && clock_.ticks() > 0) {
+    const core::LatencyHistogram& wake = clock_.wake_latency();
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "realtime clock: %llu ticks, wake-up latency median %.0f us, p99 %.0f us, "
+                  "max %.0f us; %llu overruns, %llu ticks skipped",
+                  static_cast<unsigned long long>(clock_.ticks()),
+                  1e-3 * static_cast<double>(wake.quantile_ns(0.5)),
+                  1e-3 * static_cast<double>(wake.quantile_ns(0.99)),
+                  1e-3 * static_cast<double>(wake.max_ns()),
+                  static_cast<unsigned long long>(clock_.overruns()),
+                  static_cast<unsigned long long>(clock_.skipped()));
+    lines.push_back(text);
+  }
+  return lines;
 }
 
 std::string PlantNode::missing_wheels() const {
@@ -169,75 +192,6 @@ std::string PlantNode::missing_wheels() const {
     names += core::name(side);
   }
   return names;
-}
-
-int PlantNode::run_lockstep() {
-  const auto timeout = seconds(config_.plant.lockstep_timeout_s);
-  for (;;) {
-    barrier_.expect(plant_.tick());
-    publish_tick();
-    // The last tick is answered too, so that every service's output ends at
-    // the same tick in every run.
-    const auto waiting_since = Clock::now();
-    const auto deadline = waiting_since + timeout;
-    bool told = false;
-    drain_commands();
-    while (!barrier_.complete()) {
-      if (!told && Clock::now() - waiting_since >= kSlowWheelNotice) {
-        told = true;
-        log::warn("lockstep: tick %llu waits for wheel %s; the robot does not move meanwhile",
-                  static_cast<unsigned long long>(plant_.tick()), missing_wheels().c_str());
-      }
-      const auto now = Clock::now();
-      const auto wake_at = told ? deadline : std::min(deadline, waiting_since + kSlowWheelNotice);
-      const auto left = std::max<Clock::duration>(wake_at - now, Clock::duration::zero());
-      if (now >= deadline) {
-        char why[256];
-        std::snprintf(why, sizeof why,
-                      "lockstep: no command from wheel %s for tick %llu (t=%.2f s) within %.1f s",
-                      missing_wheels().c_str(), static_cast<unsigned long long>(plant_.tick()),
-                      core::to_s(plant_.stamp_ns()), config_.plant.lockstep_timeout_s);
-        return fail(why);
-      }
-      if (waiter_.wait(left) == dds::WaitResult::stop) return 0;
-      drain_commands();
-    }
-    if (finished()) break;
-    step(barrier_.voltages());
-    status_.heartbeat();
-  }
-  return finish();
-}
-
-int PlantNode::run_realtime() {
-  const std::int64_t timeout_ns = seconds(config_.plant.command_timeout_s).count();
-  const auto period = std::chrono::nanoseconds(plant_.period_ns());
-  auto next_tick = Clock::now();
-  log::Throttle stale_log;
-  for (;;) {
-    publish_tick();
-    if (finished()) break;
-    next_tick += period;
-    while (Clock::now() < next_tick) {
-      if (waiter_.wait(next_tick - Clock::now()) == dds::WaitResult::stop) return 0;
-      drain_commands();
-    }
-    drain_commands();
-    // The commands that answer the state just published are fresh; anything
-    // older than the timeout is replaced by 0 V.
-    core::PerWheel<double> voltages;
-    for (Side side : core::kSides) {
-      voltages[side] = hold_.voltage_at(side, plant_.stamp_ns(), timeout_ns);
-      if (!hold_.fresh(side, plant_.stamp_ns(), timeout_ns) && plant_.tick() > 0 &&
-          stale_log.allow()) {
-        log::warn("no fresh command from wheel %s at t=%.2f s: applying 0 V", core::name(side),
-                  core::to_s(plant_.stamp_ns()));
-      }
-    }
-    step(voltages);
-    status_.heartbeat();
-  }
-  return finish();
 }
 
 }  // namespace ddsbot::plant

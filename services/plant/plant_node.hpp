@@ -1,72 +1,71 @@
 // The simulated hardware: publishes what the serial gateway would (wheel
 // states) and applies what it would read (wheel commands), plus ground truth.
-// Two clocks: lockstep (step as soon as every wheel has answered) and realtime
-// (a 10 ms wall-clock tick).
+// Two clocks: lockstep (step as soon as every wheel has answered) and
+// realtime (one tick per sample period of wall time, on a cyclic schedule).
 #pragma once
 
-#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "config/config.hpp"
 #include "ddsbot_common/csv_trace.hpp"
-#include "ddsbot_common/status_reporter.hpp"
+#include "ddsbot_common/log.hpp"
+#include "ddsbot_common/node.hpp"
+#include "ddsbot_common/node_io.hpp"
+#include "ddsbot_core/cyclic_clock.hpp"
 #include "ddsbot_core/diff_drive_plant.hpp"
 #include "ddsbot_core/lockstep_barrier.hpp"
-#include "ddsbot_dds/participant.hpp"
-#include "ddsbot_dds/waiter.hpp"
+#include "ddsbot_core/progress_timeout.hpp"
 #include "latency_recorder.hpp"
 #include "msg/BodyPubSubTypes.h"
-#include "msg/StatusPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
 
 namespace ddsbot::plant {
 
-struct PlantRunOptions {
-  std::optional<double> until_s;      // stop after this much simulated time
-  std::string trace_path;             // "" for no trace
-  std::vector<std::string> wait_for;  // more services to hear READY from, e.g. "launcher"
+// What the plant service needs, and nothing more.
+struct PlantParams {
+  core::RobotParams robot;
+  config::PlantSection plant;
+  std::optional<std::uint64_t> last_tick;  // as the clock, the run ends here
 };
 
-class PlantNode {
- public:
-  PlantNode(const config::Config& config, const std::string& name, dds::Participant& participant,
-            dds::ShutdownSignal& shutdown, const PlantRunOptions& options);
+PlantParams plant_params(const config::Config& config, const ServiceContext& context);
 
-  // Returns the process exit code.
-  int run();
+class PlantNode final : public Node {
+ public:
+  PlantNode(const PlantParams& params, NodeIo& io);
+
+  Verdict start(Clock::time_point now) override;
+  Verdict react(Clock::time_point now) override;
+  std::optional<Clock::time_point> deadline() const override;
+  void finish() override;
+  std::vector<std::string> report() const override;
 
  private:
-  using Clock = std::chrono::steady_clock;
-
-  bool wait_for_services();
-  int run_lockstep();
-  int run_realtime();
-  void publish_tick();
-  void drain_commands();
+  Verdict react_lockstep(Clock::time_point now);
+  Verdict react_realtime(Clock::time_point now);
+  void publish_tick(Clock::time_point now);
+  void drain_commands(Clock::time_point now);
   void step(const core::PerWheel<double>& requested_v);
-  bool finished() const;
+  bool at_end() const { return params_.last_tick && plant_.tick() >= *params_.last_tick; }
   std::string missing_wheels() const;
-  int finish();
-  int fail(const std::string& why);
 
-  const config::Config& config_;
-  std::string name_;
-  dds::ShutdownSignal& shutdown_;
-  PlantRunOptions options_;
+  PlantParams params_;
+  bool lockstep_;
   core::DiffDrivePlant plant_;
   core::LockstepBarrier barrier_;
+  core::ProgressTimeout stall_;  // lockstep: the wait for this tick's answers
+  bool told_slow_ = false;
   core::CommandHold hold_;
+  core::CyclicClock clock_;  // realtime
   LatencyRecorder latency_;
   core::PerWheel<double> last_requested_v_;
-  core::PerWheel<dds::Writer<msg::WheelStatePubSubType>> state_writers_;
+  core::PerWheel<Output<msg::WheelStatePubSubType>> state_writers_;
   core::PerWheel<dds::Reader<msg::WheelCommandPubSubType>> command_readers_;
-  dds::Writer<msg::Pose2DPubSubType> truth_writer_;
-  dds::Reader<msg::ServiceStatusPubSubType> status_reader_;
-  StatusReporter status_;
-  dds::Waiter waiter_;
+  Output<msg::Pose2DPubSubType> truth_writer_;
   CsvTrace trace_;
+  log::Throttle stale_log_;
 };
 
 }  // namespace ddsbot::plant

@@ -1,10 +1,9 @@
 #include "scenario_node.hpp"
 
-#include <cmath>
+#include <utility>
 
 #include "ddsbot_common/convert.hpp"
 #include "ddsbot_common/log.hpp"
-#include "ddsbot_common/params.hpp"
 #include "ddsbot_common/topics.hpp"
 #include "ddsbot_core/stamp.hpp"
 
@@ -12,37 +11,27 @@ namespace ddsbot::scenario {
 
 using core::Side;
 
-ScenarioNode::ScenarioNode(const config::Config& config, const std::string& name,
-                           dds::Participant& participant, dds::ShutdownSignal& shutdown)
-    : schedule_(params::segments(config.scenario)),
-      period_ns_(core::to_ns(config.robot.sample_period_s)),
-      clock_reader_(participant.make_reader<msg::WheelStatePubSubType>(
-          topics::wheel_state(Side::left), dds::Channel::stream)),
-      body_writer_(participant.make_writer<msg::BodyCommandPubSubType>(topics::kBodyCommand,
-                                                                       dds::Channel::stream)),
-      status_(participant, name),
-      waiter_(shutdown) {
-  status_.report(msg::SERVICE_STARTING);
+ScenarioNode::ScenarioNode(std::vector<core::Segment> segments, std::int64_t period_ns, NodeIo& io)
+    : schedule_(std::move(segments)),
+      period_ns_(period_ns),
+      clock_reader_(io.reader<msg::WheelStatePubSubType>(topics::wheel_state(Side::left))),
+      body_writer_(io.writer<msg::BodyCommandPubSubType>(topics::kBodyCommand)) {
   for (Side side : core::kSides) {
-    setpoint_writers_[side] = participant.make_writer<msg::WheelSetpointPubSubType>(
-        topics::wheel_setpoint(side), dds::Channel::stream);
+    setpoint_writers_[side] =
+        io.writer<msg::WheelSetpointPubSubType>(topics::wheel_setpoint(side));
   }
-  waiter_.attach(clock_reader_.condition());
-  log::info("scenario: %zu segment(s), %.2f s", config.scenario.segments.size(),
-            schedule_.duration_s());
+  log::info("scenario: %zu segment(s), %.2f s", schedule_.segments(), schedule_.duration_s());
 }
 
-int ScenarioNode::run() {
+Verdict ScenarioNode::start(Clock::time_point) {
   publish_for(0);
-  status_.report(msg::SERVICE_READY);
+  return Verdict::carry_on();
+}
+
+Verdict ScenarioNode::react(Clock::time_point) {
   msg::WheelState state;
-  for (;;) {
-    if (waiter_.wait(std::chrono::milliseconds(500)) == dds::WaitResult::stop) break;
-    while (clock_reader_.take(state)) publish_for(state.header().stamp_ns() + period_ns_);
-    status_.heartbeat();
-  }
-  status_.report(msg::SERVICE_STOPPING);
-  return 0;
+  while (clock_reader_.take(state)) publish_for(state.header().stamp_ns() + period_ns_);
+  return Verdict::carry_on();
 }
 
 void ScenarioNode::publish_for(std::int64_t stamp_ns) {
@@ -64,10 +53,6 @@ void ScenarioNode::publish_for(std::int64_t stamp_ns) {
     } else {
       log::info("t=%.2f s: scenario over, holding still", core::to_s(stamp_ns));
     }
-  }
-  if (!running_reported_) {
-    running_reported_ = true;
-    status_.report(msg::SERVICE_RUNNING);
   }
 }
 

@@ -6,23 +6,23 @@
 // -> plant. The reference for tick 0 goes out at start.
 #pragma once
 
-#include <string>
+#include <vector>
 
-#include "config/config.hpp"
-#include "ddsbot_common/status_reporter.hpp"
+#include "ddsbot_common/node.hpp"
+#include "ddsbot_common/node_io.hpp"
+#include "ddsbot_core/robot.hpp"
 #include "ddsbot_core/schedule.hpp"
-#include "ddsbot_dds/participant.hpp"
-#include "ddsbot_dds/waiter.hpp"
 #include "msg/BodyPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
 
 namespace ddsbot::scenario {
 
-class ScenarioNode {
+class ScenarioNode final : public Node {
  public:
-  ScenarioNode(const config::Config& config, const std::string& name, dds::Participant& participant,
-               dds::ShutdownSignal& shutdown);
-  int run();
+  ScenarioNode(std::vector<core::Segment> segments, std::int64_t period_ns, NodeIo& io);
+
+  Verdict start(Clock::time_point now) override;
+  Verdict react(Clock::time_point now) override;
 
  private:
   void publish_for(std::int64_t stamp_ns);
@@ -30,13 +30,10 @@ class ScenarioNode {
   core::Schedule schedule_;
   std::int64_t period_ns_;
   dds::Reader<msg::WheelStatePubSubType> clock_reader_;
-  core::PerWheel<dds::Writer<msg::WheelSetpointPubSubType>> setpoint_writers_;
-  dds::Writer<msg::BodyCommandPubSubType> body_writer_;
-  StatusReporter status_;
-  dds::Waiter waiter_;
+  core::PerWheel<Output<msg::WheelSetpointPubSubType>> setpoint_writers_;
+  Output<msg::BodyCommandPubSubType> body_writer_;
   std::uint64_t seq_ = 0;
   int segment_ = -2;
-  bool running_reported_ = false;
 };
 
 }  // namespace ddsbot::scenario

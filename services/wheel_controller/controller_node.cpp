@@ -1,47 +1,28 @@
 #include "controller_node.hpp"
 
 #include "ddsbot_common/convert.hpp"
-#include "ddsbot_common/params.hpp"
 #include "ddsbot_common/topics.hpp"
 #include "ddsbot_core/stamp.hpp"
 
 namespace ddsbot::controller {
 
-ControllerNode::ControllerNode(const config::Config& config, core::Side side,
-                               const std::string& name, dds::Participant& participant,
-                               dds::ShutdownSignal& shutdown, const std::string& trace_path)
-    : side_(side),
-      loop_(params::wheel_loop(config, side), params::kinematics(config.robot),
-            core::make_velocity_estimator(config.controller.velocity_estimator)),
-      state_reader_(participant.make_reader<msg::WheelStatePubSubType>(topics::wheel_state(side),
-                                                                       dds::Channel::stream)),
-      setpoint_reader_(participant.make_reader<msg::WheelSetpointPubSubType>(
-          topics::wheel_setpoint(side), dds::Channel::stream)),
-      body_reader_(participant.make_reader<msg::BodyCommandPubSubType>(topics::kBodyCommand,
-                                                                       dds::Channel::stream)),
-      command_writer_(participant.make_writer<msg::WheelCommandPubSubType>(
-          topics::wheel_command(side), dds::Channel::stream)),
-      status_(participant, name),
-      waiter_(shutdown) {
-  status_.report(msg::SERVICE_STARTING);
-  waiter_.attach(state_reader_.condition());
-  waiter_.attach(setpoint_reader_.condition());
-  waiter_.attach(body_reader_.condition());
-  if (!trace_path.empty()) {
-    trace_ = CsvTrace(trace_path, "state_seq,t_s,reference_rad_s,measured_rad_s,voltage_v,reason");
-  }
-}
+ControllerNode::ControllerNode(const ControllerParams& params, NodeIo& io)
+    : side_(params.side),
+      loop_(core::wheel_loop_params(params.robot, params.settings, params.side,
+                                    params.wait_for_reference),
+            core::DiffDriveKinematics(params.robot),
+            core::make_velocity_estimator(params.settings.velocity_estimator)),
+      state_reader_(io.reader<msg::WheelStatePubSubType>(topics::wheel_state(params.side))),
+      setpoint_reader_(
+          io.reader<msg::WheelSetpointPubSubType>(topics::wheel_setpoint(params.side))),
+      body_reader_(io.reader<msg::BodyCommandPubSubType>(topics::kBodyCommand)),
+      command_writer_(io.writer<msg::WheelCommandPubSubType>(topics::wheel_command(params.side))),
+      trace_(io.trace("state_seq,t_s,reference_rad_s,measured_rad_s,voltage_v,reason")) {}
 
-int ControllerNode::run() {
-  status_.report(msg::SERVICE_READY);
-  for (;;) {
-    if (waiter_.wait(std::chrono::milliseconds(500)) == dds::WaitResult::stop) break;
-    drain_inputs();
-    publish_ready_commands();
-    status_.heartbeat();
-  }
-  status_.report(msg::SERVICE_STOPPING);
-  return 0;
+Verdict ControllerNode::react(Clock::time_point) {
+  drain_inputs();
+  publish_ready_commands();
+  return Verdict::carry_on();
 }
 
 void ControllerNode::drain_inputs() {
@@ -67,7 +48,6 @@ void ControllerNode::publish_ready_commands() {
                 static_cast<double>(command->reason)});
     const bool first = command_seq_ == 1;
     if (first) {
-      status_.report(msg::SERVICE_RUNNING);
       log::info("wheel %s: first command answers state %llu (t=%.2f s)", core::name(side_),
                 static_cast<unsigned long long>(command->state_seq), core::to_s(command->stamp_ns));
     }

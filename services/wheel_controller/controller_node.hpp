@@ -1,26 +1,29 @@
 // One wheel's velocity controller: event-driven on that wheel's state.
 #pragma once
 
-#include <string>
-
 #include "config/config.hpp"
 #include "ddsbot_common/csv_trace.hpp"
 #include "ddsbot_common/log.hpp"
-#include "ddsbot_common/status_reporter.hpp"
+#include "ddsbot_common/node.hpp"
+#include "ddsbot_common/node_io.hpp"
 #include "ddsbot_core/wheel_control_loop.hpp"
-#include "ddsbot_dds/participant.hpp"
-#include "ddsbot_dds/waiter.hpp"
 #include "msg/BodyPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
 
 namespace ddsbot::controller {
 
-class ControllerNode {
+// What the controller service needs, and nothing more.
+struct ControllerParams {
+  core::RobotParams robot;
+  core::ControllerSettings settings;
+  core::Side side = core::Side::left;
+  bool wait_for_reference = false;  // lockstep: answer only once the reference is in
+};
+
+class ControllerNode final : public Node {
  public:
-  ControllerNode(const config::Config& config, core::Side side, const std::string& name,
-                 dds::Participant& participant, dds::ShutdownSignal& shutdown,
-                 const std::string& trace_path);
-  int run();
+  ControllerNode(const ControllerParams& params, NodeIo& io);
+  Verdict react(Clock::time_point now) override;
 
  private:
   void drain_inputs();
@@ -31,9 +34,7 @@ class ControllerNode {
   dds::Reader<msg::WheelStatePubSubType> state_reader_;
   dds::Reader<msg::WheelSetpointPubSubType> setpoint_reader_;
   dds::Reader<msg::BodyCommandPubSubType> body_reader_;
-  dds::Writer<msg::WheelCommandPubSubType> command_writer_;
-  StatusReporter status_;
-  dds::Waiter waiter_;
+  Output<msg::WheelCommandPubSubType> command_writer_;
   CsvTrace trace_;
   std::uint64_t command_seq_ = 0;
   log::Throttle zero_log_;

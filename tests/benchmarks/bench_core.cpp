@@ -2,7 +2,9 @@
 // before any middleware is involved.
 #include <benchmark/benchmark.h>
 
+#include "ddsbot_core/cyclic_clock.hpp"
 #include "ddsbot_core/diff_drive_plant.hpp"
+#include "ddsbot_core/latency_histogram.hpp"
 #include "ddsbot_core/odometry.hpp"
 #include "ddsbot_core/schedule.hpp"
 #include "ddsbot_core/wheel_control_loop.hpp"
@@ -11,11 +13,23 @@ namespace {
 
 using ddsbot::core::Side;
 
+// The default robot (config/robot.yaml).
+ddsbot::core::RobotParams robot() {
+  ddsbot::core::RobotParams robot;
+  robot.wheel_radius_m = 0.035;
+  robot.wheel_base_m = 0.20;
+  robot.counts_per_rev = 3200;
+  robot.pwm = {7.8, 255};
+  robot.sample_period_s = 0.01;
+  for (Side side : ddsbot::core::kSides) robot.motors[side] = {2.2, 5.0};
+  return robot;
+}
+
 void BM_PlantStep(benchmark::State& state) {
-  ddsbot::core::PlantParams params;
-  params.ground_truth_substeps = static_cast<int>(state.range(0));
-  params.noise_std_rad_s = 0.1;
-  ddsbot::core::DiffDrivePlant plant(params);
+  ddsbot::core::SimulationParams simulation;
+  simulation.ground_truth_substeps = static_cast<int>(state.range(0));
+  simulation.noise = {true, 1e-4, 0.01, 1};  // std 0.1 rad/s
+  ddsbot::core::DiffDrivePlant plant(robot(), simulation);
   ddsbot::core::PerWheel<double> volts;
   volts[Side::left] = 2.0;
   volts[Side::right] = 2.5;
@@ -27,10 +41,13 @@ void BM_PlantStep(benchmark::State& state) {
 BENCHMARK(BM_PlantStep)->Arg(1)->Arg(20);
 
 void BM_WheelControlLoop(benchmark::State& state) {
-  ddsbot::core::WheelControlLoopParams params;
-  params.controller.ki_v_per_rad = 1.0;
+  ddsbot::core::ControllerSettings settings;
+  settings.kp_v_s_per_rad = 2.0;
+  settings.ki_v_per_rad = 1.0;
+  settings.setpoint_timeout_s = 0.5;
   ddsbot::core::WheelControlLoop loop(
-      params, ddsbot::core::DiffDriveKinematics(0.035, 0.2),
+      ddsbot::core::wheel_loop_params(robot(), settings, Side::left, false),
+      ddsbot::core::DiffDriveKinematics(robot()),
       std::make_unique<ddsbot::core::DifferenceQuotientEstimator>());
   std::uint64_t seq = 0;
   for (auto _ : state) {
@@ -44,7 +61,7 @@ void BM_WheelControlLoop(benchmark::State& state) {
 BENCHMARK(BM_WheelControlLoop);
 
 void BM_OdometryUpdate(benchmark::State& state) {
-  ddsbot::core::Odometry odometry(ddsbot::core::OdometryParams{});
+  ddsbot::core::Odometry odometry(robot(), ddsbot::core::IntegrationMethod::exact);
   std::int64_t left = 0;
   std::int64_t right = 0;
   for (auto _ : state) {
@@ -55,5 +72,16 @@ void BM_OdometryUpdate(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_OdometryUpdate);
+
+void BM_LatencyHistogramRecord(benchmark::State& state) {
+  ddsbot::core::LatencyHistogram histogram;
+  std::int64_t value = 1;
+  for (auto _ : state) {
+    value = (value * 1103515245 + 12345) % 10'000'000;  // spread over 0..10 ms
+    histogram.record(value);
+  }
+  benchmark::DoNotOptimize(histogram.quantile_ns(0.99));
+}
+BENCHMARK(BM_LatencyHistogramRecord);
 
 }  // namespace

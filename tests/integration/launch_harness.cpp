@@ -125,7 +125,7 @@ std::string read_file(const std::string& path) {
 std::string default_services(const std::string& controller_restart, double backoff_s) {
   std::ostringstream s;
   s << "services:\n"
-    << "  - { name: plant, executable: ddsbot-plant }\n";
+    << "  - { name: plant, executable: ddsbot-plant, clock: true }\n";
   for (const char* wheel : {"left", "right"}) {
     s << "  - { name: controller_" << wheel
       << ", executable: ddsbot-wheel-controller, args: [--wheel, " << wheel

@@ -104,7 +104,7 @@ TEST(BadConfig, ExitsTwoNamesTheSpotAndStartsNothing) {
 controller:
   kp_v_s_per_rd: 2.0
 services:
-  - { name: plant, executable: ddsbot-plant }
+  - { name: plant, executable: ddsbot-plant, clock: true }
 )");
   const LaunchResult run = run_launch(config, 144, {}, std::chrono::seconds(30));
   EXPECT_EQ(run.exit_code, 2) << run.text();
@@ -122,7 +122,7 @@ TEST(BadConfig, EachServiceRefusesItToo) {
   const std::string config =
       write_graph(dir,
                   "plant: { clock: sometimes }\nservices:\n  - { name: plant, "
-                  "executable: ddsbot-plant }\n");
+                  "executable: ddsbot-plant, clock: true }\n");
   const LaunchResult run =
       run_program({bin_path("ddsbot-plant"), "--config", config}, std::chrono::seconds(30));
   EXPECT_EQ(run.exit_code, 2) << run.text();
@@ -134,7 +134,7 @@ TEST(BadConfig, MissingProgramIsReportedBeforeAnythingStarts) {
   const std::string dir = make_test_dir("missing_program");
   const std::string config = write_graph(dir, R"(
 services:
-  - { name: plant, executable: ddsbot-plant }
+  - { name: plant, executable: ddsbot-plant, clock: true }
   - { name: helper, executable: ddsbot-no-such-program }
 )");
   const LaunchResult run = run_launch(config, 145, {}, std::chrono::seconds(30));
@@ -154,7 +154,7 @@ TEST(CommandLine, HelpAndCheck) {
   const LaunchResult check = run_program(
       {bin_path("ddsbot"), "check", source_path("config/sim.yaml")}, std::chrono::seconds(10));
   EXPECT_EQ(check.exit_code, 0) << check.text();
-  EXPECT_TRUE(check.has_line("ok (6 services)")) << check.text();
+  EXPECT_TRUE(check.has_line("ok (5 services in mode simulated)")) << check.text();
 }
 
 TEST(CommandLine, HardwareModeIsOneFlagAway) {

@@ -102,7 +102,7 @@ TEST(SilentWheel, LockstepPlantNamesItAndTheRunFails) {
   const std::string config = write_graph(dir, R"(
 plant: { clock: lockstep, lockstep_timeout_s: 0.5 }
 services:
-  - { name: plant, executable: ddsbot-plant }
+  - { name: plant, executable: ddsbot-plant, clock: true }
   - { name: controller_right, executable: ddsbot-wheel-controller, args: [--wheel, right] }
   - { name: scenario, executable: ddsbot-scenario }
 )");
@@ -128,7 +128,7 @@ plant: { clock: realtime }
 controller: { setpoint_timeout_s: 0.5 }
 )") + kLongStep + R"(
 services:
-  - { name: plant, executable: ddsbot-plant }
+  - { name: plant, executable: ddsbot-plant, clock: true }
   - { name: controller_left, executable: ddsbot-wheel-controller, args: [--wheel, left] }
   - { name: controller_right, executable: ddsbot-wheel-controller, args: [--wheel, right] }
   - { name: scenario, executable: ddsbot-scenario, restart: on-failure, backoff_s: 2.0 }

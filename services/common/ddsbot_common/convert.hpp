@@ -5,6 +5,7 @@
 
 #include "ddsbot_core/diff_drive_plant.hpp"
 #include "ddsbot_core/kinematics.hpp"
+#include "ddsbot_core/odometry.hpp"
 #include "ddsbot_core/pose.hpp"
 #include "ddsbot_core/wheel_control_loop.hpp"
 #include "msg/Body.h"
@@ -27,5 +28,9 @@ msg::WheelSetpoint setpoint_msg(double velocity_rad_s, std::uint64_t seq, std::i
 msg::Pose2D to_msg(const core::Pose2D& pose, double linear_m_s, double angular_rad_s,
                    std::uint64_t seq, std::int64_t stamp_ns);
 core::Pose2D to_core(const msg::Pose2D& pose);
+
+msg::OdometryEstimate to_msg(const core::Odometry& odometry, std::uint64_t seq,
+                             std::int64_t stamp_ns);
+core::Pose2D to_core(const msg::OdometryEstimate& estimate);
 
 }  // namespace ddsbot::convert

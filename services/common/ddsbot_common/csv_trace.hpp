@@ -10,14 +10,17 @@ namespace ddsbot {
 
 class CsvTrace {
  public:
+  // truncate: a new run's trace; append: a restarted service continues it
+  // (the header is written only into an empty file).
+  enum class Mode { truncate, append };
+
   CsvTrace() = default;  // disabled: row() does nothing
   // Throws std::runtime_error if the file cannot be created (start-up only).
-  CsvTrace(const std::string& path, const std::string& header_line);
+  CsvTrace(const std::string& path, const std::string& header_line, Mode mode);
   ~CsvTrace();
   CsvTrace(CsvTrace&& other) noexcept;
   CsvTrace& operator=(CsvTrace&& other) noexcept;
 
-  bool enabled() const { return file_ != nullptr; }
   void row(std::initializer_list<double> values);
 
  private:

@@ -9,7 +9,6 @@
 
 namespace ddsbot::log {
 
-void set_service_name(const std::string& name);
 [[gnu::format(printf, 1, 2)]] void info(const char* format, ...);
 [[gnu::format(printf, 1, 2)]] void warn(const char* format, ...);
 [[gnu::format(printf, 1, 2)]] void error(const char* format, ...);

@@ -1,44 +1,54 @@
-// The start-up every service shares: command line, config (validated once; any
-// error exits 2 before anything starts), domain id, log name.
+// The one way a ddsbot service runs: its main() names the service, adds its
+// own options, and says how to build its node; ServiceMain owns signals, the
+// command line, the config (validated once: any error exits 2 before
+// anything starts), the participant, the lifecycle and the try/catch.
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "config/config.hpp"
+#include "ddsbot_common/lifecycle.hpp"
+#include "ddsbot_common/node.hpp"
+#include "ddsbot_common/node_io.hpp"
+#include "ddsbot_dds/shutdown_signal.hpp"
 
 namespace ddsbot {
 
-inline constexpr int kExitConfigError = 2;
-inline constexpr int kExitRuntimeError = 3;
-
 class ServiceMain {
  public:
+  // Builds the node from the validated config; may throw (start-up only).
+  using MakeNode = std::function<std::unique_ptr<Node>(const config::Config&, NodeIo&)>;
+
+  // Construct it first thing in main(): it blocks SIGINT and SIGTERM before
+  // any thread exists.
   ServiceMain(const std::string& description, const std::string& default_name);
 
-  // Add service-specific options before start().
+  // Add service-specific options before run().
   CLI::App& cli() { return app_; }
-  // nullopt: go on; otherwise the exit code (0 after --help).
-  std::optional<int> start(int argc, char** argv);
-
-  const config::Config& config() const { return config_; }
-  const std::string& name() const { return name_; }
-  int domain_id() const { return domain_id_; }
-  const std::string& trace_dir() const { return trace_dir_; }
+  int run(int argc, char** argv, const MakeNode& make);
 
  private:
+  std::optional<int> parse(int argc, char** argv);
+
+  dds::ShutdownSignal shutdown_;
   CLI::App app_;
   std::string config_path_;
   std::string name_;
   std::optional<int> domain_override_;
   std::optional<std::string> mode_override_;
   std::string trace_dir_;
-  config::Config config_;
-  int domain_id_ = 0;
+  std::string run_id_;
+  int restart_ = 0;
+  std::vector<std::string> wait_for_;
 };
 
-// DDSBOT_DOMAIN_ID if set; nullopt if unset; throws std::invalid_argument if malformed.
+// DDSBOT_DOMAIN_ID if set; nullopt if unset; throws std::invalid_argument if
+// malformed, whether or not --domain is given: a bad setting is an error.
 std::optional<int> domain_id_from_environment();
 
 // The config as every process of a graph must see it: the file, then the

@@ -11,11 +11,6 @@
 
 namespace ddsbot {
 
-// A service without only_in_mode runs in every mode.
-inline bool runs_in_mode(const config::ServiceSpec& spec, config::Mode mode) {
-  return !spec.only_in_mode || *spec.only_in_mode == mode;
-}
-
 // Names of the services that run in the config's mode, in config order.
 std::vector<std::string> active_services(const config::Config& config);
 

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <string>
 
+#include "ddsbot_common/log.hpp"
 #include "ddsbot_dds/participant.hpp"
 #include "msg/StatusPubSubTypes.h"
 
@@ -11,11 +12,16 @@ namespace ddsbot {
 
 class StatusReporter {
  public:
+  using Clock = std::chrono::steady_clock;
+  static constexpr std::chrono::seconds kPeriod{1};
+
   StatusReporter(dds::Participant& participant, std::string service);
 
   void report(msg::ServiceState state, const std::string& detail = "");
   // Re-sends the current state if a wall second has passed since the last one.
   void heartbeat();
+  Clock::time_point next_due() const { return last_sent_ + kPeriod; }
+  msg::ServiceState state() const { return status_.state(); }
 
  private:
   void send();
@@ -23,7 +29,8 @@ class StatusReporter {
   dds::Writer<msg::ServiceStatusPubSubType> writer_;
   msg::ServiceStatus status_;
   std::uint64_t seq_ = 0;
-  std::chrono::steady_clock::time_point last_sent_{};
+  Clock::time_point last_sent_{};
+  log::Throttle failure_log_;
 };
 
 }  // namespace ddsbot

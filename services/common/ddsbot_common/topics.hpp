@@ -18,6 +18,8 @@ inline std::string wheel_setpoint(core::Side side) {
 }
 inline const char* const kBodyCommand = "ddsbot/body/command";
 inline const char* const kOdometry = "ddsbot/odometry";
+// The launcher's copy of the last odometry, for a restarted estimator.
+inline const char* const kOdometryResume = "ddsbot/odometry/resume";
 inline const char* const kGroundTruth = "ddsbot/plant/ground_truth";
 inline const char* const kStatus = "ddsbot/status";
 

@@ -66,4 +66,22 @@ msg::Pose2D to_msg(const core::Pose2D& pose, double linear_m_s, double angular_r
   return out;
 }
 
+msg::OdometryEstimate to_msg(const core::Odometry& odometry, std::uint64_t seq,
+                             std::int64_t stamp_ns) {
+  msg::OdometryEstimate out;
+  set_header(out.header(), seq, stamp_ns);
+  out.x_m(odometry.pose().x_m);
+  out.y_m(odometry.pose().y_m);
+  out.phi_rad(odometry.pose().phi_rad);
+  out.linear_m_s(odometry.linear_m_s());
+  out.angular_rad_s(odometry.angular_rad_s());
+  out.left_counts(odometry.left_counts());
+  out.right_counts(odometry.right_counts());
+  return out;
+}
+
+core::Pose2D to_core(const msg::OdometryEstimate& estimate) {
+  return core::Pose2D{estimate.x_m(), estimate.y_m(), estimate.phi_rad()};
+}
+
 }  // namespace ddsbot::convert

@@ -6,10 +6,12 @@
 
 namespace ddsbot {
 
-CsvTrace::CsvTrace(const std::string& path, const std::string& header_line) {
-  file_ = std::fopen(path.c_str(), "w");
+CsvTrace::CsvTrace(const std::string& path, const std::string& header_line, Mode mode) {
+  file_ = std::fopen(path.c_str(), mode == Mode::append ? "a" : "w");
   if (file_ == nullptr) throw std::runtime_error("cannot write trace file " + path);
-  std::fprintf(file_, "%s\n", header_line.c_str());
+  // At the end, 0 means the file is new or empty: it needs its header.
+  std::fseek(file_, 0, SEEK_END);
+  if (std::ftell(file_) == 0) std::fprintf(file_, "%s\n", header_line.c_str());
 }
 
 CsvTrace::~CsvTrace() {

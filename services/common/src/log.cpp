@@ -6,7 +6,6 @@
 namespace ddsbot::log {
 
 namespace {
-std::string g_name = "ddsbot";
 
 void emit(const char* level, const char* format, std::va_list args) {
   char line[1024];
@@ -15,8 +14,6 @@ void emit(const char* level, const char* format, std::va_list args) {
   std::fflush(stderr);
 }
 }  // namespace
-
-void set_service_name(const std::string& name) { g_name = name; }
 
 void info(const char* format, ...) {
   std::va_list args;

@@ -2,10 +2,12 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <stdexcept>
 
 #include "config/config_loader.hpp"
 #include "ddsbot_common/log.hpp"
+#include "ddsbot_common/run_id.hpp"
 
 namespace ddsbot {
 
@@ -24,14 +26,15 @@ std::optional<int> domain_id_from_environment() {
 config::Config load_effective_config(const std::string& path,
                                      const std::optional<std::string>& mode_override,
                                      std::optional<int> domain_override) {
-  config::Config config = config::load_config(path);
-  if (mode_override) {
-    config.mode = *mode_override == "hardware" ? config::Mode::hardware : config::Mode::simulated;
-  }
   const std::optional<int> env_domain = domain_id_from_environment();
-  config.domain_id = domain_override ? *domain_override
-                     : env_domain    ? *env_domain
-                                     : config.domain_id;
+  config::Overrides overrides;
+  if (mode_override) {
+    overrides.mode = *mode_override == "hardware" ? config::Mode::hardware : config::Mode::simulated;
+  }
+  config::Config config = config::load_config(path, overrides);
+  config.dds.domain_id = domain_override ? *domain_override
+                         : env_domain    ? *env_domain
+                                         : config.dds.domain_id;
   return config;
 }
 
@@ -41,25 +44,41 @@ ServiceMain::ServiceMain(const std::string& description, const std::string& defa
   app_.add_option("-n,--name", name_, "service name, as in the config's services list")
       ->capture_default_str();
   app_.add_option("--domain", domain_override_,
-                  "DDS domain id (default: DDSBOT_DOMAIN_ID, else the config's dds.domain_id)");
+                  "DDS domain id (default: DDSBOT_DOMAIN_ID, else the config's dds.domain_id)")
+      ->check(CLI::Range(0, 232));
   app_.add_option("--mode", mode_override_, "override the config's mode")
       ->check(CLI::IsMember({"simulated", "hardware"}));
   app_.add_option("--trace-dir", trace_dir_, "write a CSV trace into this folder");
+  app_.add_option("--run-id", run_id_,
+                  "join this run's DDS partition (the launcher passes its run id; default: the "
+                  "default partition)")
+      ->check([](const std::string& id) { return check_run_id(id); });
+  app_.add_option("--restart", restart_,
+                  "how many times the launcher restarted this service: traces are appended to, "
+                  "state is resumed")
+      ->check(CLI::NonNegativeNumber);
+  app_.add_option("--wait-for", wait_for_,
+                  "the clock also waits for READY from these services (the launcher passes "
+                  "itself)");
 }
 
-std::optional<int> ServiceMain::start(int argc, char** argv) {
-  // Lines reach the launcher's pipe as they are written.
-  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+std::optional<int> ServiceMain::parse(int argc, char** argv) {
   try {
     app_.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app_.exit(e);
     return code == 0 ? 0 : kExitConfigError;
   }
-  log::set_service_name(name_);
+  return std::nullopt;
+}
+
+int ServiceMain::run(int argc, char** argv, const MakeNode& make) {
+  // Lines reach the launcher's pipe as they are written.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  if (auto code = parse(argc, argv)) return *code;
+  config::Config config;
   try {
-    config_ = load_effective_config(config_path_, mode_override_, domain_override_);
-    domain_id_ = config_.domain_id;
+    config = load_effective_config(config_path_, mode_override_, domain_override_);
   } catch (const config::ConfigErrors& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitConfigError;
@@ -67,8 +86,32 @@ std::optional<int> ServiceMain::start(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitConfigError;
   }
-  if (trace_dir_.empty()) trace_dir_ = config_.run.trace_dir;
-  return std::nullopt;
+  ServiceContext context;
+  context.name = name_;
+  context.restart = restart_;
+  context.trace_dir = trace_dir_.empty() ? config.run.trace_dir : trace_dir_;
+  context.duration_s = config.run.duration_s;
+  for (const config::ServiceSpec& spec : config.services) {
+    if (spec.name == name_ && config::runs_in_mode(spec, config.mode)) context.clock = spec.clock;
+  }
+  try {
+    dds::Participant participant(config.dds.domain_id, name_, partition_of(run_id_));
+    dds::Waiter waiter(shutdown_);
+    waiter.attach(participant.conflict_condition());
+    StatusReporter status(participant, name_);
+    status.report(msg::SERVICE_STARTING);
+    NodeIo io(participant, waiter, context);
+    Lifecycle lifecycle(config, participant, shutdown_, waiter, status, io, wait_for_);
+    try {
+      const std::unique_ptr<Node> node = make(config, io);
+      return lifecycle.run(*node);
+    } catch (const std::exception& e) {
+      return lifecycle.fail(e.what());
+    }
+  } catch (const std::exception& e) {
+    log::error("%s", e.what());
+    return kExitRuntimeError;
+  }
 }
 
 }  // namespace ddsbot

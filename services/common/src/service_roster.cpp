@@ -5,7 +5,7 @@ namespace ddsbot {
 std::vector<std::string> active_services(const config::Config& config) {
   std::vector<std::string> names;
   for (const config::ServiceSpec& spec : config.services) {
-    if (runs_in_mode(spec, config.mode)) names.push_back(spec.name);
+    if (config::runs_in_mode(spec, config.mode)) names.push_back(spec.name);
   }
   return names;
 }

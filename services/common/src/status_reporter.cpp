@@ -19,15 +19,18 @@ void StatusReporter::report(msg::ServiceState state, const std::string& detail) 
 }
 
 void StatusReporter::heartbeat() {
-  if (std::chrono::steady_clock::now() - last_sent_ >= std::chrono::seconds(1)) send();
+  if (Clock::now() >= next_due()) send();
 }
 
 void StatusReporter::send() {
-  last_sent_ = std::chrono::steady_clock::now();
+  last_sent_ = Clock::now();
   status_.header().seq(seq_++);
   status_.header().stamp_ns(
       std::chrono::duration_cast<std::chrono::nanoseconds>(last_sent_.time_since_epoch()).count());
-  writer_.write(status_);
+  if (!writer_.write(status_) && failure_log_.allow()) {
+    log::warn("DDS refused a status sample (%llu more not logged)",
+              static_cast<unsigned long long>(failure_log_.suppressed()));
+  }
 }
 
 }  // namespace ddsbot

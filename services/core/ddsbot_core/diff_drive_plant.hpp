@@ -2,29 +2,30 @@
 // encoders, and the true pose integrated from the true wheel motion.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 
-#include "ddsbot_core/motor_model.hpp"
 #include "ddsbot_core/pose.hpp"
-#include "ddsbot_core/pwm.hpp"
-#include "ddsbot_core/side.hpp"
+#include "ddsbot_core/robot.hpp"
 
 namespace ddsbot::core {
 
-struct PlantParams {
-  PerWheel<MotorParams> motors;
-  PwmParams pwm;
-  double wheel_radius_m = 0.035;
-  double wheel_base_m = 0.20;
-  int counts_per_rev = 3200;
-  double sample_period_s = 0.01;
-  int ground_truth_substeps = 20;
-  // Velocity noise, std dev in rad/s, as the seed's band-limited white noise
-  // (std = sqrt(power/sample_time)). It enters the position increment, so the
-  // difference quotient sees omega + n, as the seed's feedback path does.
-  double noise_std_rad_s = 0.0;
-  std::uint64_t noise_seed = 1;
+// The seed's band-limited white noise on the measured speed (seed 3.4).
+struct NoiseParams {
+  bool enabled{};
+  double power{};          // Simulink's noise power
+  double sample_time_s{};  // its sample time
+  std::uint64_t seed{};
+
+  // Simulink's band-limited white noise has variance power / sample time.
+  double std_rad_s() const { return enabled ? std::sqrt(power / sample_time_s) : 0.0; }
+};
+
+// What the simulation adds to the robot's constants.
+struct SimulationParams {
+  int ground_truth_substeps{};  // pose integration steps per tick
+  NoiseParams noise;
 };
 
 struct WheelReading {
@@ -38,19 +39,23 @@ struct WheelReading {
 
 class DiffDrivePlant {
  public:
-  explicit DiffDrivePlant(const PlantParams& params);
+  DiffDrivePlant(const RobotParams& robot, const SimulationParams& simulation);
 
   // Holds the requested voltages for one sample period and advances to the next tick.
   void step(const PerWheel<double>& requested_v);
 
   std::uint64_t tick() const { return tick_; }
-  std::int64_t stamp_ns() const { return static_cast<std::int64_t>(tick_) * period_ns_; }
+  std::int64_t stamp_ns() const { return stamp_at(tick_, period_ns_); }
   std::int64_t period_ns() const { return period_ns_; }
   const WheelReading& reading(Side side) const { return readings_[side]; }
   const Pose2D& true_pose() const { return pose_; }
 
  private:
-  PlantParams params_;
+  RobotParams robot_;
+  int substeps_;
+  // Velocity noise, std dev in rad/s. It enters the position increment, so
+  // the difference quotient sees omega + n, as the seed's feedback path does.
+  double noise_std_rad_s_;
   std::int64_t period_ns_;
   std::uint64_t tick_ = 0;
   PerWheel<MotorState> motors_;

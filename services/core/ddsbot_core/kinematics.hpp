@@ -1,5 +1,6 @@
 #pragma once
 
+#include "ddsbot_core/robot.hpp"
 #include "ddsbot_core/side.hpp"
 
 namespace ddsbot::core {
@@ -14,6 +15,8 @@ struct BodyTwist {
 class DiffDriveKinematics {
  public:
   DiffDriveKinematics(double wheel_radius_m, double wheel_base_m);
+  explicit DiffDriveKinematics(const RobotParams& robot)
+      : DiffDriveKinematics(robot.wheel_radius_m, robot.wheel_base_m) {}
 
   double wheel_speed_rad_s(Side side, const BodyTwist& twist) const;
   BodyTwist body_twist(double left_rad_s, double right_rad_s) const;

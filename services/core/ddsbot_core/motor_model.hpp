@@ -4,8 +4,8 @@
 namespace ddsbot::core {
 
 struct MotorParams {
-  double gain_rad_per_v_s = 2.2;  // K
-  double sigma_per_s = 5.0;       // sigma
+  double gain_rad_per_v_s{};  // K
+  double sigma_per_s{};       // sigma
 };
 
 struct MotorState {

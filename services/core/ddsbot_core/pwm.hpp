@@ -4,8 +4,8 @@
 namespace ddsbot::core {
 
 struct PwmParams {
-  double battery_v = 7.8;
-  int pwm_max = 255;  // 8-bit analogWrite
+  double battery_v{};
+  int pwm_max{};  // full scale: 255 for 8-bit analogWrite
 };
 
 // Signed duty in [-pwm_max, pwm_max]: round(pwm_max*|u|/Vbat), capped, with u's

@@ -11,17 +11,18 @@ namespace ddsbot::core {
 
 enum class SegmentKind { hold, step, ramp, square, straight, arc, spin, stop };
 
+// One scenario segment; its defaults are in the config's declaration table.
 struct Segment {
-  SegmentKind kind = SegmentKind::hold;
-  double duration_s = 1.0;
-  double velocity_rad_s = 0.0;  // hold, step
-  double from_rad_s = 0.0;      // ramp
-  double to_rad_s = 0.0;
-  double low_rad_s = 0.0;  // square: high for the first half of each period
-  double high_rad_s = 1.0;
-  double period_s = 1.0;
-  double speed_m_s = 0.0;      // straight, arc
-  double angular_rad_s = 0.0;  // arc, spin
+  SegmentKind kind{};
+  double duration_s{};
+  double velocity_rad_s{};  // hold, step
+  double from_rad_s{};      // ramp
+  double to_rad_s{};
+  double low_rad_s{};  // square: high for the first half of each period
+  double high_rad_s{};
+  double period_s{};
+  double speed_m_s{};      // straight, arc
+  double angular_rad_s{};  // arc, spin, counter-clockwise positive
 };
 
 struct ScheduledReference {
@@ -37,6 +38,7 @@ class Schedule {
 
   ScheduledReference at(double t_s) const;
   double duration_s() const { return duration_s_; }
+  std::size_t segments() const { return segments_.size(); }
 
  private:
   std::vector<Segment> segments_;

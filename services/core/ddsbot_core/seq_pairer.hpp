@@ -44,6 +44,16 @@ class SeqPairer {
 
   std::optional<std::uint64_t> last_paired() const { return last_paired_; }
 
+  // Continues after `seq`, as if it had been paired: a resumed estimator
+  // skips what its predecessor already did.
+  void resume_after(std::uint64_t seq) {
+    last_paired_ = seq;
+    for (Side side : kSides) {
+      auto& pending = pending_[side];
+      pending.erase(pending.begin(), pending.upper_bound(seq));
+    }
+  }
+
  private:
   static constexpr std::size_t kMaxPending = 256;
   PerWheel<std::map<std::uint64_t, Sample>> pending_;

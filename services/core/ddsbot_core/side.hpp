@@ -15,6 +15,7 @@ inline constexpr const char* name(Side side) { return side == Side::left ? "left
 // Per-wheel storage indexed by Side.
 template <typename T>
 struct PerWheel {
+  using Element = T;
   std::array<T, 2> values{};
   T& operator[](Side side) { return values[index(side)]; }
   const T& operator[](Side side) const { return values[index(side)]; }

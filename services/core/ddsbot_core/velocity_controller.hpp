@@ -2,14 +2,28 @@
 // voltage; optionally with an integrator (anti-windup) and feedforward.
 #pragma once
 
+#include "ddsbot_core/motor_model.hpp"
+
 namespace ddsbot::core {
 
 struct VelocityControllerParams {
-  double kp_v_s_per_rad = 2.0;
-  double ki_v_per_rad = 0.0;             // 0: pure P, as in the seed
-  double feedforward_v_s_per_rad = 0.0;  // 1/K to add u_ff = setpoint/K; 0 for none
-  double limit_v = 7.8;                  // saturation, the battery voltage
+  double kp_v_s_per_rad{};
+  double ki_v_per_rad{};             // 0: pure P, as in the seed
+  double feedforward_v_s_per_rad{};  // 1/K to add u_ff = setpoint/K; 0 for none
+  double limit_v{};                  // saturation, the battery voltage
 };
+
+// Feedforward that cancels the motor's DC gain: u_ff = setpoint/K.
+inline double feedforward_v_s_per_rad(const MotorParams& motor) {
+  return 1.0 / motor.gain_rad_per_v_s;
+}
+
+// K*Kp/(1 + K*Kp): the fraction of a constant setpoint that a P loop around
+// the first-order motor settles at (seed 3.4: within 20 % needs K*Kp >= 4).
+inline double p_steady_state_fraction(double kp_v_s_per_rad, const MotorParams& motor) {
+  const double loop_gain = motor.gain_rad_per_v_s * kp_v_s_per_rad;
+  return loop_gain / (1.0 + loop_gain);
+}
 
 class VelocityController {
  public:

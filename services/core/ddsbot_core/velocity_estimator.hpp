@@ -5,7 +5,8 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <string>
+
+#include "ddsbot_core/stamp.hpp"
 
 namespace ddsbot::core {
 
@@ -15,7 +16,6 @@ class VelocityEstimator {
   // One sample per tick. nullopt means "no valid estimate for this tick".
   virtual std::optional<double> update(std::uint64_t seq, std::int64_t stamp_ns,
                                        double position_rad) = 0;
-  virtual void reset() = 0;
 };
 
 // Seed 3.3: (position - previous position) / sample time. It answers only for
@@ -25,16 +25,17 @@ class DifferenceQuotientEstimator final : public VelocityEstimator {
  public:
   std::optional<double> update(std::uint64_t seq, std::int64_t stamp_ns,
                                double position_rad) override;
-  void reset() override { has_previous_ = false; }
 
  private:
   bool has_previous_ = false;
   std::uint64_t previous_seq_ = 0;
-  std::int64_t previous_stamp_ns_ = 0;
   double previous_position_rad_ = 0.0;
+  StampInterval interval_;
 };
 
-// nullptr for an unknown name; the config validator lists the known ones.
-std::unique_ptr<VelocityEstimator> make_velocity_estimator(const std::string& name);
+// The estimators there are; the config names them.
+enum class VelocityEstimatorKind { difference };
+
+std::unique_ptr<VelocityEstimator> make_velocity_estimator(VelocityEstimatorKind kind);
 
 }  // namespace ddsbot::core

@@ -9,6 +9,8 @@
 #include <optional>
 
 #include "ddsbot_core/reference_tracker.hpp"
+#include "ddsbot_core/robot.hpp"
+#include "ddsbot_core/stamp.hpp"
 #include "ddsbot_core/velocity_controller.hpp"
 #include "ddsbot_core/velocity_estimator.hpp"
 
@@ -32,15 +34,31 @@ struct VoltageCommand {
   double measured_rad_s = 0.0;
 };
 
+// The config's controller section, shared by both wheels.
+struct ControllerSettings {
+  double kp_v_s_per_rad{};
+  double ki_v_per_rad{};
+  bool feedforward{};  // add u_ff = setpoint/K
+  double setpoint_timeout_s{};
+  ReferenceSource setpoint_source{};
+  VelocityEstimatorKind velocity_estimator{};
+};
+
 struct WheelControlLoopParams {
   Side side = Side::left;
   ReferenceSource source = ReferenceSource::any;
-  double reference_timeout_s = 0.5;
+  double reference_timeout_s{};
   VelocityControllerParams controller;
   // Lockstep: answer a state only once a reference stamped at or after it has
   // arrived, so the outcome does not depend on which message won the race.
   bool wait_for_reference = false;
 };
+
+// One wheel's loop on this robot: saturation at the battery voltage, and
+// feedforward 1/K of that wheel's motor when asked for.
+WheelControlLoopParams wheel_loop_params(const RobotParams& robot,
+                                         const ControllerSettings& settings, Side side,
+                                         bool wait_for_reference);
 
 class WheelControlLoop {
  public:
@@ -65,7 +83,7 @@ class WheelControlLoop {
   VelocityController controller_;
   std::unique_ptr<VelocityEstimator> estimator_;
   std::deque<WheelStateSample> pending_;
-  std::optional<std::int64_t> last_stamp_ns_;
+  StampInterval interval_;
 };
 
 }  // namespace ddsbot::core

@@ -2,8 +2,6 @@
 
 #include <utility>
 
-#include "ddsbot_core/stamp.hpp"
-
 namespace ddsbot::core {
 
 const char* describe(CommandReason reason) {
@@ -18,6 +16,22 @@ const char* describe(CommandReason reason) {
       return "setpoint timed out";
   }
   return "?";
+}
+
+WheelControlLoopParams wheel_loop_params(const RobotParams& robot,
+                                         const ControllerSettings& settings, Side side,
+                                         bool wait_for_reference) {
+  WheelControlLoopParams p;
+  p.side = side;
+  p.source = settings.setpoint_source;
+  p.reference_timeout_s = settings.setpoint_timeout_s;
+  p.controller.kp_v_s_per_rad = settings.kp_v_s_per_rad;
+  p.controller.ki_v_per_rad = settings.ki_v_per_rad;
+  p.controller.feedforward_v_s_per_rad =
+      settings.feedforward ? feedforward_v_s_per_rad(robot.motors[side]) : 0.0;
+  p.controller.limit_v = robot.pwm.battery_v;
+  p.wait_for_reference = wait_for_reference;
+  return p;
 }
 
 WheelControlLoop::WheelControlLoop(const WheelControlLoopParams& params,
@@ -59,8 +73,7 @@ VoltageCommand WheelControlLoop::compute(const WheelStateSample& state) {
 
   const std::optional<double> measured =
       estimator_->update(state.seq, state.stamp_ns, state.position_rad);
-  const double dt_s = last_stamp_ns_ ? to_s(state.stamp_ns - *last_stamp_ns_) : 0.0;
-  last_stamp_ns_ = state.stamp_ns;
+  const double dt_s = interval_.advance(state.stamp_ns).value_or(0.0);
   const Reference reference = reference_.at(state.stamp_ns);
 
   if (reference.status != ReferenceStatus::ok) {

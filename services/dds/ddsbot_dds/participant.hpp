@@ -1,7 +1,14 @@
 // A DomainParticipant with one publisher and one subscriber, handing out typed
 // writers and readers. Its destructor deletes every entity it created.
+//
+// Every endpoint joins the DDS partition of the participant's run: graphs on
+// one domain never see each other. Topics that must have a single writer in a
+// graph (wheel state, ground truth) are watched: a writer of one of them in
+// another participant of the same partition is a second plant or gateway, and
+// conflict() says so.
 #pragma once
 
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -10,6 +17,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <map>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "ddsbot_dds/qos.hpp"
@@ -18,16 +27,24 @@
 
 namespace ddsbot::dds {
 
+class ExclusiveWriterWatch;
+
+// Whether a topic may have other writers in the same run.
+enum class Writers { shared, exclusive };
+
 class Participant {
  public:
+  // `partition`: the run's partition name, "" for the default partition.
   // Throws std::runtime_error if Fast DDS refuses (start-up only).
-  Participant(int domain_id, const std::string& name);
+  Participant(int domain_id, const std::string& name, const std::string& partition);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
 
   template <typename PubSubType>
-  Writer<PubSubType> make_writer(const std::string& topic_name, Channel channel) {
+  Writer<PubSubType> make_writer(const std::string& topic_name, Channel channel,
+                                 Writers writers = Writers::shared) {
+    if (writers == Writers::exclusive) watch_exclusive(topic_name);
     auto* writer =
         publisher_->create_datawriter(topic<PubSubType>(topic_name), writer_qos(channel));
     check(writer, "writer", topic_name);
@@ -42,7 +59,19 @@ class Participant {
     return Reader<PubSubType>(reader);
   }
 
+  // Deletes a reader that is no longer needed, so its samples stop coming.
+  template <typename PubSubType>
+  void remove(Reader<PubSubType>& reader) {
+    if (reader.entity() != nullptr) subscriber_->delete_datareader(reader.entity());
+    reader = Reader<PubSubType>();
+  }
+
   int domain_id() const { return domain_id_; }
+  const std::string& partition() const { return partition_; }
+  // Set once another participant of this run writes one of our exclusive topics.
+  std::optional<std::string> conflict() const;
+  // Triggers when conflict() becomes set, for use in a Waiter.
+  eprosima::fastdds::dds::GuardCondition& conflict_condition();
 
  private:
   template <typename PubSubType>
@@ -54,9 +83,12 @@ class Participant {
   }
   eprosima::fastdds::dds::Topic* create_topic(const std::string& name,
                                               const eprosima::fastdds::dds::TypeSupport& type);
+  void watch_exclusive(const std::string& topic_name);
   static void check(const void* entity, const char* what, const std::string& topic_name);
 
   int domain_id_;
+  std::string partition_;
+  std::unique_ptr<ExclusiveWriterWatch> watch_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

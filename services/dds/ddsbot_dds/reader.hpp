@@ -3,7 +3,6 @@
 #include <cstdint>
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/core/status/StatusMask.hpp>
-#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
@@ -22,9 +21,10 @@ class Reader {
         eprosima::fastdds::dds::StatusMask::data_available());
   }
 
-  // Takes the next valid sample; false when there is none left. If asked, also
-  // tells when the writer wrote it (wall clock, ns since the epoch).
+  // Takes the next valid sample; false when there is none left (or no reader).
+  // If asked, also tells when the writer wrote it (wall clock, ns since the epoch).
   bool take(Sample& sample, std::int64_t* written_ns = nullptr) {
+    if (reader_ == nullptr) return false;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
       if (!info.valid_data) continue;
@@ -34,13 +34,9 @@ class Reader {
     return false;
   }
 
+  // Only for a reader that exists (made by a Participant).
   eprosima::fastdds::dds::StatusCondition& condition() { return reader_->get_statuscondition(); }
-
-  int matched_writers() const {
-    eprosima::fastdds::dds::SubscriptionMatchedStatus status;
-    reader_->get_subscription_matched_status(status);
-    return status.current_count;
-  }
+  eprosima::fastdds::dds::DataReader* entity() const { return reader_; }
 
  private:
   using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <chrono>
-#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 
 #include "ddsbot_dds/duration.hpp"
@@ -25,12 +24,6 @@ class Writer {
   bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
     return writer_ != nullptr &&
            writer_->wait_for_acknowledgments(to_duration(timeout)) == ReturnCode::RETCODE_OK;
-  }
-
-  int matched_readers() const {
-    eprosima::fastdds::dds::PublicationMatchedStatus status;
-    writer_->get_publication_matched_status(status);
-    return status.current_count;
   }
 
  private:

@@ -3,19 +3,32 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <stdexcept>
 
+#include "ddsbot_dds/exclusive_writer_watch.hpp"
+
 namespace ddsbot::dds {
 
 namespace fdds = eprosima::fastdds::dds;
 
-Participant::Participant(int domain_id, const std::string& name) : domain_id_(domain_id) {
+Participant::Participant(int domain_id, const std::string& name, const std::string& partition)
+    : domain_id_(domain_id),
+      partition_(partition),
+      watch_(std::make_unique<ExclusiveWriterWatch>(partition)) {
+  // The listener only hears discovery; every data event goes to WaitSets.
   participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
-      static_cast<fdds::DomainId_t>(domain_id), participant_qos(name));
+      static_cast<fdds::DomainId_t>(domain_id), participant_qos(name), watch_.get(),
+      fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create a DDS participant on domain " +
                              std::to_string(domain_id));
   }
-  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
+  fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+  if (!partition.empty()) {
+    publisher_qos.partition().push_back(partition.c_str());
+    subscriber_qos.partition().push_back(partition.c_str());
+  }
+  publisher_ = participant_->create_publisher(publisher_qos);
+  subscriber_ = participant_->create_subscriber(subscriber_qos);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     throw std::runtime_error("cannot create a DDS publisher or subscriber");
   }
@@ -23,9 +36,16 @@ Participant::Participant(int domain_id, const std::string& name) : domain_id_(do
 
 Participant::~Participant() {
   if (participant_ == nullptr) return;
+  participant_->set_listener(nullptr);
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
+
+void Participant::watch_exclusive(const std::string& topic_name) { watch_->watch(topic_name); }
+
+std::optional<std::string> Participant::conflict() const { return watch_->conflict(); }
+
+fdds::GuardCondition& Participant::conflict_condition() { return watch_->condition(); }
 
 fdds::Topic* Participant::create_topic(const std::string& name, const fdds::TypeSupport& type) {
   const std::string& type_name = type.get_type_name();

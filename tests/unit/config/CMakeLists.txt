@@ -1,11 +1,6 @@
-
-
-
-add_executable(test_config_loader test_config_loader.cpp)
+add_executable(test_config_loader test_config_loader.cpp test_param_table.cpp)
 target_link_libraries(test_config_loader PRIVATE ddsbot_config GTest::gtest_main)
-# The tests also load the real config/sim.yaml from the source tree.
+# The tests also load the real config/sim.yaml and read README.md from the source tree.
 target_compile_definitions(test_config_loader PRIVATE DDSBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-if(COMMAND ddsbot_warnings)
-  ddsbot_warnings(test_config_loader)
-endif()
+ddsbot_warnings(test_config_loader)
 gtest_discover_tests(test_config_loader)

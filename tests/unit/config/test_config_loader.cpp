@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "config/closest_key.hpp"
+#include "config/config_enums.hpp"
 #include "config/config_loader.hpp"
 
 namespace {
@@ -19,7 +21,19 @@ namespace fs = std::filesystem;
 
 constexpr const char* kOneService =
     "services:\n"
-    "  - { name: plant, executable: ddsbot-plant }\n";
+    "  - { name: plant, executable: ddsbot-plant, clock: true }\n";
+
+// Every robot key is required; this is config/robot.yaml's content.
+constexpr const char* kRobot = R"(wheel_radius_m: 0.035
+wheel_base_m: 0.20
+counts_per_rev: 3200
+battery_v: 7.8
+pwm_max: 255
+sample_period_s: 0.01
+motors:
+  left: { gain_rad_per_v_s: 2.2, sigma_per_s: 5.0 }
+  right: { gain_rad_per_v_s: 2.2, sigma_per_s: 5.0 }
+)";
 
 class ConfigLoaderTest : public testing::Test {
  protected:
@@ -45,7 +59,7 @@ class ConfigLoaderTest : public testing::Test {
   }
 
   // A valid robot file, so that main-file tests see only their own errors.
-  void write_robot() { write("robot.yaml", "wheel_radius_m: 0.035\n"); }
+  void write_robot() { write("robot.yaml", kRobot); }
 
   // The errors load_config() reports for `path`, as "file:line:column: ..." lines.
   static std::vector<std::string> errors_of(const std::string& path) {
@@ -65,50 +79,52 @@ class ConfigLoaderTest : public testing::Test {
 TEST_F(ConfigLoaderTest, RealSimYamlLoads) {
   const std::string path = std::string(DDSBOT_SOURCE_DIR) + "/config/sim.yaml";
   const cfg::Config c = cfg::load_config(path);
+  using ddsbot::core::Side;
   EXPECT_EQ(c.path, path);
   EXPECT_EQ(c.mode, cfg::Mode::simulated);
-  EXPECT_EQ(c.domain_id, 17);
+  EXPECT_EQ(c.dds.domain_id, 17);
 
   EXPECT_DOUBLE_EQ(c.robot.wheel_radius_m, 0.035);
   EXPECT_DOUBLE_EQ(c.robot.wheel_base_m, 0.20);
   EXPECT_EQ(c.robot.counts_per_rev, 3200);
-  EXPECT_DOUBLE_EQ(c.robot.battery_v, 7.8);
-  EXPECT_EQ(c.robot.pwm_max, 255);
+  EXPECT_DOUBLE_EQ(c.robot.pwm.battery_v, 7.8);
+  EXPECT_EQ(c.robot.pwm.pwm_max, 255);
   EXPECT_DOUBLE_EQ(c.robot.sample_period_s, 0.01);
-  EXPECT_DOUBLE_EQ(c.robot.left.gain_rad_per_v_s, 2.2);
-  EXPECT_DOUBLE_EQ(c.robot.left.sigma_per_s, 5.0);
-  EXPECT_DOUBLE_EQ(c.robot.right.gain_rad_per_v_s, 2.2);
-  EXPECT_DOUBLE_EQ(c.robot.right.sigma_per_s, 5.0);
+  EXPECT_DOUBLE_EQ(c.robot.motors[Side::left].gain_rad_per_v_s, 2.2);
+  EXPECT_DOUBLE_EQ(c.robot.motors[Side::left].sigma_per_s, 5.0);
+  EXPECT_DOUBLE_EQ(c.robot.motors[Side::right].gain_rad_per_v_s, 2.2);
+  EXPECT_DOUBLE_EQ(c.robot.motors[Side::right].sigma_per_s, 5.0);
 
   EXPECT_EQ(c.plant.clock, cfg::PlantClock::lockstep);
   EXPECT_DOUBLE_EQ(c.plant.lockstep_timeout_s, 5.0);
   EXPECT_DOUBLE_EQ(c.plant.command_timeout_s, 0.05);
-  EXPECT_DOUBLE_EQ(c.plant.startup_timeout_s, 20.0);
-  EXPECT_EQ(c.plant.ground_truth_substeps, 20);
-  EXPECT_FALSE(c.plant.noise.enabled);
-  EXPECT_DOUBLE_EQ(c.plant.noise.power, 1.0e-4);
-  EXPECT_DOUBLE_EQ(c.plant.noise.sample_time_s, 0.01);
-  EXPECT_EQ(c.plant.noise.seed, 1u);
+  EXPECT_EQ(c.plant.simulation.ground_truth_substeps, 20);
+  EXPECT_FALSE(c.plant.simulation.noise.enabled);
+  EXPECT_DOUBLE_EQ(c.plant.simulation.noise.power, 1.0e-4);
+  EXPECT_DOUBLE_EQ(c.plant.simulation.noise.sample_time_s, 0.01);
+  EXPECT_EQ(c.plant.simulation.noise.seed, 1u);
 
   EXPECT_DOUBLE_EQ(c.controller.kp_v_s_per_rad, 2.0);
   EXPECT_DOUBLE_EQ(c.controller.ki_v_per_rad, 0.0);
   EXPECT_FALSE(c.controller.feedforward);
   EXPECT_DOUBLE_EQ(c.controller.setpoint_timeout_s, 0.5);
-  EXPECT_EQ(c.controller.setpoint_source, cfg::SetpointSource::any);
-  EXPECT_EQ(c.controller.velocity_estimator, "difference");
-  EXPECT_EQ(c.odometry.method, cfg::OdometryMethod::exact);
+  EXPECT_EQ(c.controller.setpoint_source, ddsbot::core::ReferenceSource::any);
+  EXPECT_EQ(c.controller.velocity_estimator, ddsbot::core::VelocityEstimatorKind::difference);
+  EXPECT_EQ(c.odometry.method, ddsbot::core::IntegrationMethod::exact);
 
+  using ddsbot::core::SegmentKind;
   ASSERT_EQ(c.scenario.segments.size(), 7u);
-  EXPECT_EQ(c.scenario.segments[1].type, cfg::SegmentType::step);
+  EXPECT_EQ(c.scenario.segments[1].kind, SegmentKind::step);
   EXPECT_DOUBLE_EQ(c.scenario.segments[1].duration_s, 3.0);
   EXPECT_DOUBLE_EQ(c.scenario.segments[1].velocity_rad_s, 1.0);
-  EXPECT_EQ(c.scenario.segments[4].type, cfg::SegmentType::arc);
+  EXPECT_EQ(c.scenario.segments[4].kind, SegmentKind::arc);
   EXPECT_DOUBLE_EQ(c.scenario.segments[4].speed_m_s, 0.03);
   EXPECT_DOUBLE_EQ(c.scenario.segments[4].angular_rad_s, 0.3);
-  EXPECT_EQ(c.scenario.segments[5].type, cfg::SegmentType::spin);
-  EXPECT_EQ(c.scenario.segments[6].type, cfg::SegmentType::stop);
+  EXPECT_EQ(c.scenario.segments[5].kind, SegmentKind::spin);
+  EXPECT_EQ(c.scenario.segments[6].kind, SegmentKind::stop);
 
   EXPECT_DOUBLE_EQ(c.run.duration_s, 14.0);
+  EXPECT_DOUBLE_EQ(c.run.startup_timeout_s, 20.0);
   EXPECT_EQ(c.run.trace_dir, "");
 
   ASSERT_EQ(c.services.size(), 6u);
@@ -116,44 +132,69 @@ TEST_F(ConfigLoaderTest, RealSimYamlLoads) {
   EXPECT_EQ(c.services[0].executable, "ddsbot-plant");
   EXPECT_EQ(c.services[0].restart, cfg::RestartPolicy::never);
   EXPECT_EQ(c.services[0].only_in_mode, cfg::Mode::simulated);
+  EXPECT_TRUE(c.services[0].clock);
   EXPECT_EQ(c.services[1].name, "controller_left");
   EXPECT_EQ(c.services[1].args, (std::vector<std::string>{"--wheel", "left"}));
   EXPECT_EQ(c.services[1].restart, cfg::RestartPolicy::on_failure);
   EXPECT_EQ(c.services[1].max_restarts, 3);
   EXPECT_DOUBLE_EQ(c.services[1].backoff_s, 0.2);
   EXPECT_FALSE(c.services[1].only_in_mode.has_value());
+  EXPECT_FALSE(c.services[1].clock);
   EXPECT_EQ(c.services[2].args, (std::vector<std::string>{"--wheel", "right"}));
   EXPECT_EQ(c.services[4].executable, "ddsbot-scenario");
-  // Hardware mode swaps the plant for the serial gateway.
+  // Hardware mode swaps the plant for the serial gateway, which is then the clock.
   EXPECT_EQ(c.services[5].name, "gateway");
   EXPECT_EQ(c.services[5].only_in_mode, cfg::Mode::hardware);
+  EXPECT_TRUE(c.services[5].clock);
 }
 
-TEST_F(ConfigLoaderTest, MissingKeysAndEmptySectionsKeepDefaults) {
-  write("robot.yaml", "counts_per_rev: 64\n");
+TEST_F(ConfigLoaderTest, MissingKeysAndEmptySectionsTakeTheDeclaredDefaults) {
+  write_robot();
   const std::string path =
       write("main.yaml", std::string("robot: robot.yaml\nplant:\n") + kOneService);
   const cfg::Config c = cfg::load_config(path);
-  const cfg::Config d;
-  EXPECT_EQ(c.robot.counts_per_rev, 64);
-  EXPECT_DOUBLE_EQ(c.robot.wheel_radius_m, d.robot.wheel_radius_m);
-  EXPECT_EQ(c.mode, d.mode);
-  EXPECT_EQ(c.domain_id, d.domain_id);
-  EXPECT_EQ(c.plant.ground_truth_substeps, d.plant.ground_truth_substeps);
-  EXPECT_DOUBLE_EQ(c.controller.kp_v_s_per_rad, d.controller.kp_v_s_per_rad);
+  // The declared defaults, from the table (not from a struct initializer).
+  EXPECT_EQ(c.mode, cfg::Mode::simulated);
+  EXPECT_EQ(c.dds.domain_id, 0);
+  EXPECT_EQ(c.plant.simulation.ground_truth_substeps, 20);
+  EXPECT_DOUBLE_EQ(c.plant.lockstep_timeout_s, 5.0);
+  EXPECT_DOUBLE_EQ(c.controller.kp_v_s_per_rad, 2.0);
+  EXPECT_DOUBLE_EQ(c.run.duration_s, 14.0);
   EXPECT_TRUE(c.scenario.segments.empty());
   ASSERT_EQ(c.services.size(), 1u);
   EXPECT_EQ(c.services[0].max_restarts, 3);
+  EXPECT_DOUBLE_EQ(c.services[0].backoff_s, 0.2);
   EXPECT_TRUE(c.services[0].args.empty());
 }
 
-TEST_F(ConfigLoaderTest, RobotPathIsRelativeToTheMainFile) {
-  write("shared/robot.yaml", "pwm_max: 1023\ncounts_per_rev: 010\n");
+TEST_F(ConfigLoaderTest, EveryRobotConstantIsRequired) {
+  write("robot.yaml", "wheel_radius_m: 0.035\nmotors:\n  left: { sigma_per_s: 5 }\n");
+  const std::string path = write("main.yaml", std::string("robot: robot.yaml\n") + kOneService);
+  const std::string robot = (dir_ / "robot.yaml").string();
+  EXPECT_EQ(errors_of(path),
+            (std::vector<std::string>{
+                robot + ":1:1: wheel_base_m: missing required key 'wheel_base_m'",
+                robot + ":1:1: counts_per_rev: missing required key 'counts_per_rev'",
+                robot + ":1:1: battery_v: missing required key 'battery_v'",
+                robot + ":1:1: pwm_max: missing required key 'pwm_max'",
+                robot + ":1:1: sample_period_s: missing required key 'sample_period_s'",
+                robot + ":3:3: motors.right: missing required key 'right'",
+                robot + ":3:9: motors.left.gain_rad_per_v_s: missing required key "
+                        "'gain_rad_per_v_s'"}));
+}
+
+TEST_F(ConfigLoaderTest, RobotConstantsMayBeInline) {
   const std::string path =
-      write("graphs/main.yaml", std::string("robot: ../shared/robot.yaml\n") + kOneService);
+      write("main.yaml", std::string("robot:\n  wheel_radius_m: 0.05\n  wheel_base_m: 0.3\n"
+                                     "  counts_per_rev: 64\n  battery_v: 12\n  pwm_max: 255\n"
+                                     "  sample_period_s: 0.005\n  motors:\n"
+                                     "    left: { gain_rad_per_v_s: 1, sigma_per_s: 2 }\n"
+                                     "    right: { gain_rad_per_v_s: 3, sigma_per_s: 4 }\n") +
+                            kOneService);
   const cfg::Config c = cfg::load_config(path);
-  EXPECT_EQ(c.robot.pwm_max, 1023);
-  EXPECT_EQ(c.robot.counts_per_rev, 10);  // decimal, not octal
+  EXPECT_DOUBLE_EQ(c.robot.wheel_radius_m, 0.05);
+  EXPECT_EQ(c.robot.counts_per_rev, 64);
+  EXPECT_DOUBLE_EQ(c.robot.motors[ddsbot::core::Side::right].sigma_per_s, 4.0);
 }
 
 TEST_F(ConfigLoaderTest, EverySegmentTypeReadsItsFields) {
@@ -168,7 +209,7 @@ scenario:
 )") + kOneService);
   const cfg::Config c = cfg::load_config(path);
   ASSERT_EQ(c.scenario.segments.size(), 4u);
-  EXPECT_EQ(c.scenario.segments[0].type, cfg::SegmentType::hold);
+  EXPECT_EQ(c.scenario.segments[0].kind, ddsbot::core::SegmentKind::hold);
   EXPECT_DOUBLE_EQ(c.scenario.segments[0].velocity_rad_s, 0.5);
   EXPECT_DOUBLE_EQ(c.scenario.segments[1].from_rad_s, -1.0);
   EXPECT_DOUBLE_EQ(c.scenario.segments[1].to_rad_s, 1.0);
@@ -181,7 +222,7 @@ scenario:
 TEST_F(ConfigLoaderTest, MissingMainFile) {
   const std::string path = (dir_ / "absent.yaml").string();
   EXPECT_EQ(errors_of(path),
-            (std::vector<std::string>{path + ":0:0: cannot open config file '" + path + "'"}));
+            (std::vector<std::string>{path + ":0:0: config file '" + path + "' does not exist"}));
 }
 
 TEST_F(ConfigLoaderTest, MissingRobotFileIsReportedAtTheRobotKey) {
@@ -189,8 +230,8 @@ TEST_F(ConfigLoaderTest, MissingRobotFileIsReportedAtTheRobotKey) {
       write("main.yaml", std::string("robot: missing/robot.yaml\n") + kOneService);
   const std::string robot = fs::absolute(dir_ / "missing/robot.yaml").lexically_normal().string();
   EXPECT_EQ(errors_of(path),
-            (std::vector<std::string>{path + ":1:8: robot: cannot open robot constants file '" +
-                                      robot + "'"}));
+            (std::vector<std::string>{path + ":1:8: robot: robot constants file '" + robot +
+                                      "' does not exist"}));
 }
 
 TEST_F(ConfigLoaderTest, SyntaxErrorInMainFile) {
@@ -203,6 +244,7 @@ TEST_F(ConfigLoaderTest, SyntaxErrorInMainFile) {
 
 TEST_F(ConfigLoaderTest, SyntaxErrorInRobotFileNamesTheRobotFile) {
   const std::string robot = write("robot.yaml", "wheel_radius_m: 0.035\n battery_v: 7.8\n");
+  // (Parsing stops at the syntax error: no "missing key" follows it.)
   const std::string path = write("main.yaml", std::string("robot: robot.yaml\n") + kOneService);
   EXPECT_EQ(errors_of(path), (std::vector<std::string>{robot + ":2:11: illegal map value"}));
 }
@@ -236,7 +278,7 @@ scenario:
     - { type: stop }
     - { type: straight, duration_s: 2.0, sped_m_s: 0.1 }
 services:
-  - { name: plant, executable: ddsbot-plant }
+  - { name: plant, executable: ddsbot-plant, clock: true }
   - { name: odometry, executable: ddsbot-odometry, restrat: never }
 )");
   EXPECT_EQ(
@@ -269,7 +311,7 @@ controller:
 scenario:
   segments: { type: hold }
 services:
-  - { name: plant, executable: ddsbot-plant, args: --wheel }
+  - { name: plant, executable: ddsbot-plant, args: --wheel, clock: true }
 )");
   EXPECT_EQ(errors_of(path),
             (std::vector<std::string>{
@@ -291,21 +333,20 @@ TEST_F(ConfigLoaderTest, NonFiniteNumbersAreRejected) {
                 path + ":2:20: run.duration_s: expected a finite number, got '.inf'"}));
 }
 
-TEST_F(ConfigLoaderTest, RobotGivenAsMapIsATypeError) {
-  const std::string path =
-      write("main.yaml", std::string("robot: { wheel_radius_m: 0.035 }\n") + kOneService);
+TEST_F(ConfigLoaderTest, RobotGivenAsSequenceIsATypeError) {
+  const std::string path = write("main.yaml", std::string("robot: [0.035]\n") + kOneService);
   EXPECT_EQ(errors_of(path),
-            (std::vector<std::string>{
-                path + ":1:8: robot: expected a path to the robot constants file, got a map"}));
+            (std::vector<std::string>{path +
+                                      ":1:8: robot: expected a path to the robot constants file, "
+                                      "or a map of them, got a sequence"}));
 }
 
 TEST_F(ConfigLoaderTest, OutOfRangeInBothFiles) {
-  const std::string robot = write("robot.yaml", R"(wheel_radius_m: -0.1
-counts_per_rev: 0
-motors:
-  right:
-    sigma_per_s: 0
-)");
+  std::string robot_text = kRobot;
+  robot_text.replace(0, std::string("wheel_radius_m: 0.035").size(), "wheel_radius_m: -0.1");
+  robot_text.replace(robot_text.find("counts_per_rev: 3200"), 20, "counts_per_rev: 0");
+  robot_text.replace(robot_text.rfind("sigma_per_s: 5.0"), 16, "sigma_per_s: 0");
+  const std::string robot = write("robot.yaml", robot_text);
   const std::string path = write("main.yaml", R"(robot: robot.yaml
 dds: { domain_id: 233 }
 controller:
@@ -315,19 +356,44 @@ scenario:
   segments:
     - { type: square, period_s: 0 }
 services:
-  - { name: plant, executable: ddsbot-plant, max_restarts: 1001, backoff_s: -0.5 }
+  - { name: plant, executable: ddsbot-plant, max_restarts: 1001, backoff_s: -0.5, clock: true }
 )");
   EXPECT_EQ(errors_of(path),
             (std::vector<std::string>{
                 path + ":2:19: dds.domain_id: must be >= 0 and <= 232 (got 233)",
-                path + ":4:19: controller.kp_v_s_per_rad: must be >= 0 (got -1)",
-                path + ":5:23: controller.setpoint_timeout_s: must be > 0 (got 0)",
-                path + ":8:33: scenario.segments[0].period_s: must be > 0 (got 0)",
+                path + ":4:19: controller.kp_v_s_per_rad: must be >= 0 and <= 1000 (got -1)",
+                path + ":5:23: controller.setpoint_timeout_s: must be > 0 and <= 60 (got 0)",
+                path + ":8:33: scenario.segments[0].period_s: must be > 0 and <= 3600 (got 0)",
                 path + ":10:60: services[0].max_restarts: must be >= 0 and <= 1000 (got 1001)",
-                path + ":10:77: services[0].backoff_s: must be >= 0 (got -0.5)",
+                path + ":10:77: services[0].backoff_s: must be >= 0 and <= 3600 (got -0.5)",
                 robot + ":1:17: wheel_radius_m: must be > 0 and <= 1 (got -0.1)",
-                robot + ":2:17: counts_per_rev: must be >= 1 and <= 1000000 (got 0)",
-                robot + ":5:18: motors.right.sigma_per_s: must be > 0 (got 0)"}));
+                robot + ":3:17: counts_per_rev: must be >= 1 and <= 1000000 (got 0)",
+                robot + ":9:48: motors.right.sigma_per_s: must be > 0 and <= 10000 (got 0)"}));
+}
+
+TEST_F(ConfigLoaderTest, HugeTimesAreRejectedBeforeTheyOverflowNanoseconds) {
+  // 1e10 s is 1e19 ns: beyond int64. Every time and duration has a bound.
+  write_robot();
+  const std::string path = write("main.yaml", std::string(R"(robot: robot.yaml
+plant: { lockstep_timeout_s: 1e10 }
+controller: { setpoint_timeout_s: 1e10 }
+run: { duration_s: 1e308 }
+)") + kOneService);
+  EXPECT_EQ(errors_of(path),
+            (std::vector<std::string>{
+                path + ":2:30: plant.lockstep_timeout_s: must be > 0 and <= 3600 (got 1e10)",
+                path + ":3:35: controller.setpoint_timeout_s: must be > 0 and <= 60 (got 1e10)",
+                path + ":4:20: run.duration_s: must be >= 0 and <= 10000000 (got 1e308)"}));
+}
+
+TEST_F(ConfigLoaderTest, NoisePowerIsBoundedSoGroundTruthStaysFinite) {
+  write_robot();
+  const std::string path = write(
+      "main.yaml",
+      std::string("robot: robot.yaml\nplant: { noise: { power: 1.0e308 } }\n") + kOneService);
+  EXPECT_EQ(errors_of(path),
+            (std::vector<std::string>{
+                path + ":2:26: plant.noise.power: must be >= 0 and <= 1 (got 1.0e308)"}));
 }
 
 TEST_F(ConfigLoaderTest, SegmentKeyNotUsedByItsType) {
@@ -362,7 +428,7 @@ TEST_F(ConfigLoaderTest, ServiceSemanticErrors) {
   write_robot();
   const std::string path = write("main.yaml", R"(robot: robot.yaml
 services:
-  - { name: plant, executable: ddsbot-plant }
+  - { name: plant, executable: ddsbot-plant, clock: true }
   - { name: plant, executable: ddsbot-plant2 }
   - { name: "", executable: x }
   - { name: odo, executable: "" }
@@ -391,7 +457,10 @@ TEST_F(ConfigLoaderTest, RequiredTopLevelKeys) {
 }
 
 TEST_F(ConfigLoaderTest, ReportsEveryErrorInOnePass) {
-  const std::string robot = write("robot.yaml", "battery_v: 0\nmotors: { left: { gain: 2 } }\n");
+  std::string robot_text = kRobot;
+  robot_text.replace(robot_text.find("battery_v: 7.8"), 14, "battery_v: 0");
+  robot_text.replace(robot_text.find("left: { gain_rad_per_v_s: 2.2"), 29, "left: { gain: 2");
+  const std::string robot = write("robot.yaml", robot_text);
   const std::string path = write("main.yaml", R"(mode: simulted
 robot: robot.yaml
 dds: { domain_id: x }
@@ -407,8 +476,117 @@ services:
                         path + ":4:13: odometry.methd: unknown key 'methd'; did you mean 'method'?",
                         path + ":7:13: services[1].name: duplicate service name 'a' (first used at "
                                "line 6, column 13)",
-                        robot + ":1:12: battery_v: must be > 0 and <= 48 (got 0)",
-                        robot + ":2:19: motors.left.gain: unknown key 'gain'"}));
+                        robot + ":4:12: battery_v: must be > 0 and <= 48 (got 0)",
+                        robot + ":8:9: motors.left.gain_rad_per_v_s: missing required key "
+                                "'gain_rad_per_v_s'",
+                        robot + ":8:11: motors.left.gain: unknown key 'gain'"}));
+}
+
+TEST_F(ConfigLoaderTest, AGraphNeedsExactlyOneClockInItsMode) {
+  write_robot();
+  const std::string none = write("none.yaml", R"(robot: robot.yaml
+services:
+  - { name: controller, executable: ddsbot-wheel-controller }
+)");
+  EXPECT_EQ(errors_of(none),
+            (std::vector<std::string>{
+                none + ":3:5: services: mode 'simulated' needs exactly one service with 'clock: "
+                       "true' (the one whose end ends the run, such as the plant); found none"}));
+  const std::string two = write("two.yaml", R"(robot: robot.yaml
+services:
+  - { name: plant, executable: ddsbot-plant, clock: true }
+  - { name: plant2, executable: ddsbot-plant, clock: true }
+)");
+  EXPECT_EQ(errors_of(two),
+            (std::vector<std::string>{
+                two + ":4:5: services: mode 'simulated' needs exactly one service with 'clock: "
+                      "true' (the one whose end ends the run, such as the plant); found plant, "
+                      "plant2"}));
+  // The same file is fine once the mode leaves one of them out...
+  const std::string modes = write("modes.yaml", R"(robot: robot.yaml
+services:
+  - { name: plant, executable: ddsbot-plant, clock: true, only_in_mode: simulated }
+  - { name: gateway, executable: ddsbot-serial-gateway, clock: true, only_in_mode: hardware }
+)");
+  EXPECT_NO_THROW(cfg::load_config(modes));
+  EXPECT_EQ(cfg::load_config(modes, cfg::Overrides{cfg::Mode::hardware}).mode,
+            cfg::Mode::hardware);
+  // ...and a clock cannot be restarted: its time would start again from 0.
+  const std::string restart = write("restart.yaml", R"(robot: robot.yaml
+services:
+  - { name: plant, executable: ddsbot-plant, clock: true, restart: on-failure }
+)");
+  EXPECT_EQ(errors_of(restart),
+            (std::vector<std::string>{restart +
+                                      ":3:5: services: service 'plant' is the clock and cannot be "
+                                      "restarted (its time would start again from 0): use restart: "
+                                      "never"}));
+}
+
+TEST_F(ConfigLoaderTest, OnlyRegularFilesOfBoundedSizeAreRead) {
+  const std::string path = write("main.yaml", std::string("robot: /dev/zero\n") + kOneService);
+  EXPECT_EQ(errors_of(path), (std::vector<std::string>{path +
+                                                       ":1:8: robot: robot constants file "
+                                                       "'/dev/zero' is not a regular file"}));
+  EXPECT_EQ(errors_of(dir_.string()),
+            (std::vector<std::string>{dir_.string() + ":0:0: config file '" + dir_.string() +
+                                      "' is not a regular file"}));
+  const std::string big = write("big.yaml", std::string(cfg::kMaxConfigBytes + 1, '#'));
+  EXPECT_EQ(errors_of(big), (std::vector<std::string>{big + ":0:0: config file '" + big +
+                                                      "' is 1048577 bytes; a config may have at "
+                                                      "most 1048576"}));
+}
+
+TEST_F(ConfigLoaderTest, ManyUnknownKeysCostLinearTime) {
+  // Four times the keys must cost about four times the time, not sixteen (as
+  // when each key was compared with every other). A ratio, not a time, so the
+  // machine's speed does not matter; the best of two runs damps the noise.
+  write_robot();
+  const auto seconds_for = [&](int keys) {
+    std::string text = std::string("robot: robot.yaml\n") + kOneService;
+    for (int i = 0; i < keys; ++i) text += "k" + std::to_string(i) + ": 1\n";
+    const std::string path = write("many" + std::to_string(keys) + ".yaml", text);
+    double best = 1e9;
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      const auto start = std::chrono::steady_clock::now();
+      try {
+        cfg::load_config(path);
+        ADD_FAILURE() << "unknown keys were accepted";
+      } catch (const cfg::ConfigErrors& e) {
+        EXPECT_EQ(e.errors().size(), static_cast<std::size_t>(keys));
+        // The message lists the first 50 and counts the rest.
+        EXPECT_NE(std::string(e.what()).find("... and " + std::to_string(keys - 50) +
+                                             " more errors"),
+                  std::string::npos);
+      }
+      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                          start).count());
+    }
+    return best;
+  };
+  const double small = seconds_for(10000);
+  const double large = seconds_for(40000);
+  EXPECT_LT(large / small, 8.0) << small << " s for 10k keys, " << large << " s for 40k";
+}
+
+TEST_F(ConfigLoaderTest, TheEffectiveConfigReadsBackAsItself) {
+  // The launcher hands this text to every service; it must load to the same
+  // config, every double to the bit.
+  const cfg::Config original =
+      cfg::load_config(std::string(DDSBOT_SOURCE_DIR) + "/config/sim.yaml");
+  const std::string text = cfg::to_yaml(original);
+  const cfg::Config reread = cfg::load_config(write("effective.yaml", text));
+  EXPECT_EQ(cfg::to_yaml(reread), text);
+  EXPECT_EQ(reread.robot.wheel_radius_m, original.robot.wheel_radius_m);
+  EXPECT_EQ(reread.plant.simulation.noise.power, original.plant.simulation.noise.power);
+  EXPECT_EQ(reread.scenario.segments.size(), original.scenario.segments.size());
+  EXPECT_EQ(reread.services[5].only_in_mode, cfg::Mode::hardware);
+  EXPECT_FALSE(reread.services[1].only_in_mode.has_value());
+  // A value with no short decimal form survives too.
+  cfg::Config odd = original;
+  odd.controller.kp_v_s_per_rad = 0.1 + 0.2;  // 0.30000000000000004
+  EXPECT_EQ(cfg::load_config(write("odd.yaml", cfg::to_yaml(odd))).controller.kp_v_s_per_rad,
+            0.1 + 0.2);
 }
 
 TEST(ConfigErrors, WhatJoinsEveryError) {
@@ -422,9 +600,9 @@ TEST(ConfigEnums, ToStringUsesTheFileSpelling) {
   EXPECT_STREQ(cfg::to_string(cfg::Mode::hardware), "hardware");
   EXPECT_STREQ(cfg::to_string(cfg::PlantClock::realtime), "realtime");
   EXPECT_STREQ(cfg::to_string(cfg::RestartPolicy::on_failure), "on-failure");
-  EXPECT_STREQ(cfg::to_string(cfg::OdometryMethod::euler), "euler");
-  EXPECT_STREQ(cfg::to_string(cfg::SegmentType::straight), "straight");
-  EXPECT_STREQ(cfg::to_string(cfg::SetpointSource::body), "body");
+  EXPECT_STREQ(cfg::to_string(ddsbot::core::IntegrationMethod::euler), "euler");
+  EXPECT_STREQ(cfg::to_string(ddsbot::core::SegmentKind::straight), "straight");
+  EXPECT_STREQ(cfg::to_string(ddsbot::core::ReferenceSource::body), "body");
 }
 
 TEST(ClosestKey, SuggestsOnlyPlausibleTypos) {

@@ -10,7 +10,11 @@ add_executable(test_core
   test_lockstep_barrier.cpp
   test_schedule.cpp
   test_seq_pairer.cpp
-  test_statistics.cpp)
+  test_statistics.cpp
+  test_stamp.cpp
+  test_latency_histogram.cpp
+  test_cyclic_clock.cpp
+  test_progress_timeout.cpp)
 target_link_libraries(test_core PRIVATE ddsbot_core GTest::gtest_main)
 ddsbot_warnings(test_core)
 gtest_discover_tests(test_core)

@@ -12,7 +12,8 @@ namespace {
 
 using ddsbot::core::DiffDrivePlant;
 using ddsbot::core::PerWheel;
-using ddsbot::core::PlantParams;
+using ddsbot::core::RobotParams;
+using ddsbot::core::SimulationParams;
 using ddsbot::core::Side;
 using ddsbot::core::VelocityController;
 using ddsbot::core::VelocityControllerParams;
@@ -26,10 +27,13 @@ constexpr double kSetpoint = 1.0;
 // pwm_max = 1'000'000: one step is 7.8e-6 V, the rounding error at most
 // 3.9e-6 V. A constant voltage error d moves the P loop's steady state by
 // K*d/(1 + K*Kp) <= 2.2*3.9e-6/5.4 = 1.6e-6 rad/s, far below the 1e-4 tolerance.
-PlantParams fine_pwm_plant() {
-  PlantParams p;
+RobotParams fine_pwm_robot() {
+  RobotParams p;
   for (Side side : {Side::left, Side::right}) p.motors[side] = {kK, kSigma};
   p.pwm = {7.8, 1'000'000};
+  p.wheel_radius_m = 0.035;
+  p.wheel_base_m = 0.20;
+  p.counts_per_rev = 3200;
   p.sample_period_s = kDt;
   return p;
 }
@@ -45,7 +49,7 @@ VelocityControllerParams controller(double ki, double ff) {
 
 // Runs both wheels for `ticks` ticks; the left wheel's true speed afterwards.
 double run_loop(const VelocityControllerParams& params, int ticks) {
-  DiffDrivePlant plant(fine_pwm_plant());
+  DiffDrivePlant plant(fine_pwm_robot(), SimulationParams{1, {}});
   PerWheel<VelocityController> controllers{
       {VelocityController(params), VelocityController(params)}};
   for (int i = 0; i < ticks; ++i) {
@@ -84,7 +88,7 @@ TEST(ClosedLoop, PControlFollowsTheDiscreteRecurrenceTickByTick) {
   // per-tick voltage rounding (<= 3.9e-6 V) changes w by at most
   // K*(1 - a)*3.9e-6 = 4.2e-7 rad/s per tick; the errors contract by 0.737,
   // so they stay below 4.2e-7/(1 - 0.737) = 1.6e-6 rad/s: tolerance 2e-6.
-  DiffDrivePlant plant(fine_pwm_plant());
+  DiffDrivePlant plant(fine_pwm_robot(), SimulationParams{1, {}});
   VelocityController c(controller(0.0, 0.0));
   const double a = std::exp(-0.05);
   double w = 0.0;
@@ -101,7 +105,7 @@ TEST(ClosedLoop, PControlFollowsTheDiscreteRecurrenceTickByTick) {
   // 2 V itself becomes duty round(1e6*2/7.8) = round(256410.26) = 256410, i.e.
   // 7.8*256410/1e6 = 1.999998 V: 2.0e-6 V low, w_1 lower by 0.0488*2.2*2.0e-6 = 2.2e-7:
   // tolerance 3e-7 (one PWM step would be 0.0488*2.2*7.8e-6 = 8.4e-7).
-  DiffDrivePlant fresh(fine_pwm_plant());
+  DiffDrivePlant fresh(fine_pwm_robot(), SimulationParams{1, {}});
   PerWheel<double> two_volts;
   two_volts[Side::left] = 2.0;
   fresh.step(two_volts);

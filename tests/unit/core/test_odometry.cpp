@@ -15,7 +15,7 @@ using ddsbot::core::body_delta;
 using ddsbot::core::integrate_pose;
 using ddsbot::core::IntegrationMethod;
 using ddsbot::core::Odometry;
-using ddsbot::core::OdometryParams;
+using ddsbot::core::RobotParams;
 using ddsbot::core::Pose2D;
 
 constexpr double kPi = 3.14159265358979323846;
@@ -25,26 +25,25 @@ constexpr int kCpr = 3200;
 constexpr double kCountM = 2.0 * kPi / kCpr * kR;  // one count at the tyre: 6.8722339e-5 m
 constexpr double kDt = 0.01;
 
-OdometryParams params(IntegrationMethod method) {
-  OdometryParams p;
+RobotParams robot() {
+  RobotParams p;
   p.wheel_radius_m = kR;
   p.wheel_base_m = kB;
   p.counts_per_rev = kCpr;
-  p.method = method;
   return p;
 }
 
 // Feeds `ticks` updates with constant per-tick increments (after the first,
 // recording-only update at counts 0, 0).
 Pose2D drive(IntegrationMethod method, std::int64_t dl, std::int64_t dr, int ticks) {
-  Odometry odo(params(method));
+  Odometry odo(robot(), method);
   odo.update(0, 0, kDt);
   for (int k = 1; k <= ticks; ++k) odo.update(dl * k, dr * k, kDt);
   return odo.pose();
 }
 
 TEST(Odometry, FirstUpdateOnlyRecordsTheCounts) {
-  Odometry odo(params(IntegrationMethod::exact));
+  Odometry odo(robot(), IntegrationMethod::exact);
   EXPECT_FALSE(odo.initialised());
   odo.update(1000, -500, kDt);  // arbitrary starting counts are not motion
   EXPECT_TRUE(odo.initialised());
@@ -61,7 +60,7 @@ TEST(Odometry, StraightLine) {
   for (IntegrationMethod method : {IntegrationMethod::exact, IntegrationMethod::euler}) {
     // Both wheels N = 3200 counts (one revolution) in one update:
     // x = N*2*pi/3200*r = 2*pi*0.035 = 0.21991148575 m, y = 0, phi = 0.
-    Odometry odo(params(method));
+    Odometry odo(robot(), method);
     odo.update(0, 0, kDt);
     odo.update(3200, 3200, kDt);
     EXPECT_NEAR(odo.pose().x_m, 0.21991148575, 1e-11);
@@ -86,7 +85,7 @@ TEST(Odometry, SpinInPlace) {
 }
 
 TEST(Odometry, HeadingIsCounterClockwisePositiveWhenTheRightWheelGoesFarther) {
-  Odometry odo(params(IntegrationMethod::exact));
+  Odometry odo(robot(), IntegrationMethod::exact);
   odo.update(0, 0, kDt);
   odo.update(100, 300, kDt);
   // phi = (dr - dl)/b = (300 - 100)*6.8722339e-5/0.2 = 0.068722339 rad > 0.
@@ -168,19 +167,21 @@ TEST(Odometry, EulerIntegrationMatchesItsClosedFormAndIsFirstOrder) {
   EXPECT_NEAR(exact_fine.y_m, kArcRadius * (1.0 - std::cos(big_phi)), 1e-9);
 }
 
-TEST(Odometry, ResetRestartsFromTheGivenPose) {
-  Odometry odo(params(IntegrationMethod::exact));
-  odo.update(0, 0, kDt);
-  odo.update(500, 500, kDt);
-  odo.reset(Pose2D{1.0, 2.0, 0.5 * kPi});
-  EXPECT_FALSE(odo.initialised());
+TEST(Odometry, ResumeContinuesFromAPoseReachedAtGivenCounts) {
+  // A restarted estimator gets its predecessor's last pose and the counts it
+  // was computed from; the next update measures motion from those counts.
+  Odometry odo(robot(), IntegrationMethod::exact);
+  odo.resume(Pose2D{1.0, 2.0, 0.5 * kPi}, 700, 700);
+  EXPECT_TRUE(odo.initialised());
+  EXPECT_EQ(odo.left_counts(), 700);
   EXPECT_EQ(odo.linear_m_s(), 0.0);
-  odo.update(700, 700, kDt);  // recording only
   odo.update(800, 800, kDt);  // 100 counts straight ahead, heading +y
   // x stays 1 (cos(pi/2) ~ 6e-17), y = 2 + 100*6.8722339e-5 = 2.0068722339.
   EXPECT_NEAR(odo.pose().x_m, 1.0, 1e-15);
   EXPECT_NEAR(odo.pose().y_m, 2.0068722339, 1e-10);
   EXPECT_DOUBLE_EQ(odo.pose().phi_rad, 0.5 * kPi);
+  // Speed over the tick: 6.8722339e-3 m / 0.01 s.
+  EXPECT_NEAR(odo.linear_m_s(), 0.68722339297, 1e-10);
 }
 
 TEST(PoseIntegration, ExactQuarterCircleInOneStep) {

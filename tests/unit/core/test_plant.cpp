@@ -13,7 +13,8 @@ namespace {
 
 using ddsbot::core::DiffDrivePlant;
 using ddsbot::core::PerWheel;
-using ddsbot::core::PlantParams;
+using ddsbot::core::RobotParams;
+using ddsbot::core::SimulationParams;
 using ddsbot::core::Side;
 
 constexpr double kK = 2.2;
@@ -27,17 +28,21 @@ constexpr double kBase = 0.20;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kCountRad = 2.0 * kPi / kCounts;  // one count: 0.0019634954 rad
 
-PlantParams default_params() {
-  PlantParams p;
+RobotParams robot() {
+  RobotParams p;
   for (Side side : {Side::left, Side::right}) p.motors[side] = {kK, kSigma};
   p.pwm = {kBattery, kPwmMax};
   p.wheel_radius_m = kRadius;
   p.wheel_base_m = kBase;
   p.counts_per_rev = kCounts;
   p.sample_period_s = kDt;
-  p.ground_truth_substeps = 20;
-  p.noise_std_rad_s = 0.0;
   return p;
+}
+
+SimulationParams simulation() {
+  SimulationParams s;
+  s.ground_truth_substeps = 20;
+  return s;  // noise off
 }
 
 PerWheel<double> both(double left, double right) {
@@ -58,7 +63,7 @@ TEST(DiffDrivePlant, StepResponseMatchesAnalyticSolutionAtEveryTick) {
   // PWM passes it unchanged and K*V = 6.7294117647 rad/s.
   const double v = kBattery * 100.0 / kPwmMax;
   const double kv = kK * v;
-  DiffDrivePlant plant(default_params());
+  DiffDrivePlant plant(robot(), simulation());
   constexpr std::uint64_t kStepTick = 100;  // t0 = 1.00 s
   std::int64_t previous_counts = 0;
   double previous_theta = 0.0;
@@ -110,7 +115,7 @@ TEST(DiffDrivePlant, StepResponseMatchesAnalyticSolutionAtEveryTick) {
 }
 
 TEST(DiffDrivePlant, AtRestWithZeroVoltage) {
-  DiffDrivePlant plant(default_params());
+  DiffDrivePlant plant(robot(), simulation());
   for (int i = 0; i < 50; ++i) plant.step(both(0.0, 0.0));
   EXPECT_EQ(plant.tick(), 50u);
   // 50 ticks of 10 ms: stamp = 50*10'000'000 ns.
@@ -126,7 +131,7 @@ TEST(DiffDrivePlant, AtRestWithZeroVoltage) {
 }
 
 TEST(DiffDrivePlant, AppliesQuantizedAndSaturatedVoltage) {
-  DiffDrivePlant plant(default_params());
+  DiffDrivePlant plant(robot(), simulation());
   // 1.0 V -> duty round(255/7.8) = round(32.69) = 33 -> 33*7.8/255 = 1.0094117647 V;
   // -20 V saturates at duty -255 -> -7.8 V.
   plant.step(both(1.0, -20.0));
@@ -139,7 +144,7 @@ TEST(DiffDrivePlant, AppliesQuantizedAndSaturatedVoltage) {
 }
 
 TEST(DiffDrivePlant, EqualWheelsDriveStraightAlongX) {
-  DiffDrivePlant plant(default_params());
+  DiffDrivePlant plant(robot(), simulation());
   // Duty 98 (exact): V = 7.8*98/255 = 2.9976470588 V, K*V = 6.5948235294 rad/s.
   const double v = kBattery * 98.0 / kPwmMax;
   for (int i = 0; i < 200; ++i) plant.step(both(v, v));
@@ -155,7 +160,7 @@ TEST(DiffDrivePlant, EqualWheelsDriveStraightAlongX) {
 }
 
 TEST(DiffDrivePlant, OppositeWheelsSpinInPlaceCounterClockwise) {
-  DiffDrivePlant plant(default_params());
+  DiffDrivePlant plant(robot(), simulation());
   // Left backwards, right forwards: counter-clockwise (phi > 0), no translation.
   for (int i = 0; i < 100; ++i) plant.step(both(-2.0, 2.0));
   const double theta_right = plant.reading(Side::right).true_position_rad;
@@ -172,7 +177,7 @@ TEST(DiffDrivePlant, ConstantWheelSpeedsTraceACircle) {
   // ratio 1:3 keep the wheel speeds in the ratio 1:3 at every instant: the
   // path has constant curvature, R = b/2*(wr + wl)/(wr - wl) = 0.1*(1+3)/(3-1) = 0.2 m,
   // even while the wheels accelerate.
-  DiffDrivePlant plant(default_params());
+  DiffDrivePlant plant(robot(), simulation());
   const double vl = kBattery * 25.0 / kPwmMax;  // duty 25 and 75: exact, ratio 1:3
   const double vr = kBattery * 75.0 / kPwmMax;
   for (int i = 0; i < 300; ++i) plant.step(both(vl, vr));
@@ -185,6 +190,36 @@ TEST(DiffDrivePlant, ConstantWheelSpeedsTraceACircle) {
   // Exact arc integration: x = R*sin(phi), y = R*(1 - cos(phi)).
   EXPECT_NEAR(plant.true_pose().x_m, radius * std::sin(phi), 1e-12);
   EXPECT_NEAR(plant.true_pose().y_m, radius * (1.0 - std::cos(phi)), 1e-12);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(NoiseParams, StdDevIsTheSeedsBandLimitedWhiteNoise) {
+  ddsbot::core::NoiseParams noise{false, 1e-4, 0.01, 1};
+  EXPECT_EQ(noise.std_rad_s(), 0.0);  // disabled
+  noise.enabled = true;
+  // Simulink's band-limited white noise: variance = power / Ts = 1e-4 / 0.01 = 0.01.
+  EXPECT_NEAR(noise.std_rad_s(), 0.1, 1e-15);
+}
+
+TEST(DiffDrivePlant, NoiseIsSeededAndReachesTheEncoders) {
+  SimulationParams noisy = simulation();
+  noisy.noise = {true, 1e-4, 0.01, 7};
+  DiffDrivePlant a(robot(), noisy);
+  DiffDrivePlant b(robot(), noisy);
+  DiffDrivePlant quiet(robot(), simulation());
+  for (int i = 0; i < 100; ++i) {
+    a.step(both(2.0, 2.0));
+    b.step(both(2.0, 2.0));
+    quiet.step(both(2.0, 2.0));
+  }
+  // Same seed, same path; the noise moved the wheels (0.1 rad/s std over 1 s
+  // integrates to 0.1*sqrt(100)*0.01 = 0.01 rad std, about 5 counts).
+  EXPECT_EQ(a.reading(Side::left).true_position_rad, b.reading(Side::left).true_position_rad);
+  EXPECT_NE(a.reading(Side::left).true_position_rad,
+            quiet.reading(Side::left).true_position_rad);
 }
 
 }  // namespace

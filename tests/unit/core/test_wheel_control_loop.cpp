@@ -18,6 +18,7 @@ using ddsbot::core::DiffDriveKinematics;
 using ddsbot::core::make_velocity_estimator;
 using ddsbot::core::ReferenceSource;
 using ddsbot::core::Side;
+using ddsbot::core::VelocityEstimatorKind;
 using ddsbot::core::VoltageCommand;
 using ddsbot::core::WheelControlLoop;
 using ddsbot::core::WheelControlLoopParams;
@@ -42,7 +43,7 @@ WheelControlLoopParams loop_params(Side side, ReferenceSource source = Reference
 
 WheelControlLoop make_loop(const WheelControlLoopParams& p) {
   return WheelControlLoop(p, DiffDriveKinematics(0.035, 0.20),
-                          make_velocity_estimator("difference"));
+                          make_velocity_estimator(VelocityEstimatorKind::difference));
 }
 
 WheelStateSample state(std::uint64_t seq, double position_rad) {
@@ -56,9 +57,8 @@ VoltageCommand command_for(WheelControlLoop& loop, const WheelStateSample& s) {
   return c.value_or(VoltageCommand{});
 }
 
-TEST(WheelControlLoop, KnowsOnlyTheDifferenceEstimator) {
-  EXPECT_NE(make_velocity_estimator("difference"), nullptr);
-  EXPECT_EQ(make_velocity_estimator("kalman"), nullptr);
+TEST(WheelControlLoop, EveryEstimatorKindHasAnEstimator) {
+  EXPECT_NE(make_velocity_estimator(VelocityEstimatorKind::difference), nullptr);
 }
 
 TEST(WheelControlLoop, NoSetpointYetCommandsZero) {
@@ -279,6 +279,52 @@ TEST(WheelControlLoop, OnlyAReferenceAheadIsNoReferenceYet) {
   const VoltageCommand c = command_for(loop, state(1, 0.0));  // stamped 10 ms
   EXPECT_EQ(c.reason, CommandReason::no_reference);
   EXPECT_EQ(c.voltage_v, 0.0);
+}
+
+}  // namespace
+
+namespace {
+
+using ddsbot::core::ControllerSettings;
+using ddsbot::core::RobotParams;
+
+RobotParams two_motor_robot() {
+  RobotParams robot;
+  robot.pwm = {7.8, 255};
+  robot.motors[Side::left] = {2.2, 5.0};
+  robot.motors[Side::right] = {2.5, 4.0};
+  return robot;
+}
+
+TEST(WheelLoopParams, FeedforwardIsOneOverEachWheelsOwnK) {
+  ControllerSettings settings;
+  settings.kp_v_s_per_rad = 2.0;
+  settings.setpoint_timeout_s = 0.5;
+  settings.setpoint_source = ReferenceSource::body;
+  const RobotParams robot = two_motor_robot();
+  EXPECT_EQ(ddsbot::core::wheel_loop_params(robot, settings, Side::left, false)
+                .controller.feedforward_v_s_per_rad,
+            0.0);  // off unless asked for
+  settings.feedforward = true;
+  const auto left = ddsbot::core::wheel_loop_params(robot, settings, Side::left, true);
+  const auto right = ddsbot::core::wheel_loop_params(robot, settings, Side::right, false);
+  EXPECT_NEAR(left.controller.feedforward_v_s_per_rad, 1.0 / 2.2, 1e-15);
+  EXPECT_NEAR(right.controller.feedforward_v_s_per_rad, 0.4, 1e-15);  // 1/2.5
+  // Saturation at the battery; the rest passes through.
+  EXPECT_EQ(left.controller.limit_v, 7.8);
+  EXPECT_EQ(left.controller.kp_v_s_per_rad, 2.0);
+  EXPECT_EQ(left.source, ReferenceSource::body);
+  EXPECT_EQ(left.reference_timeout_s, 0.5);
+  EXPECT_TRUE(left.wait_for_reference);
+  EXPECT_FALSE(right.wait_for_reference);
+  EXPECT_EQ(right.side, Side::right);
+}
+
+TEST(WheelLoopParams, DefaultGainMeetsTheSeedsTwentyPercentRule) {
+  // K*Kp = 2.2*2.0 = 4.4 -> 4.4/5.4 = 0.8148: within 20 % of the setpoint.
+  EXPECT_NEAR(ddsbot::core::p_steady_state_fraction(2.0, {2.2, 5.0}), 4.4 / 5.4, 1e-15);
+  // The seed's limit: K*Kp = 4 gives exactly 0.8.
+  EXPECT_NEAR(ddsbot::core::p_steady_state_fraction(4.0 / 2.2, {2.2, 5.0}), 0.8, 1e-15);
 }
 
 }  // namespace

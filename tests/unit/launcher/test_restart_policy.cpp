@@ -102,3 +102,26 @@ TEST(ExitInfo, FailedAndDescribe) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(RestartTracker, ABadConfigurationIsNotRestarted) {
+  // Exit code 2 is a bad configuration: a restart would fail the same way.
+  RestartTracker t(spec(RestartPolicy::on_failure, 3, 0.2));
+  const RestartDecision d = t.on_exit(ExitInfo{false, 2});
+  EXPECT_FALSE(d.restart);
+  EXPECT_EQ(d.reason, "bad configuration: it would fail the same way again");
+  // A runtime failure (3) is restarted as usual.
+  EXPECT_TRUE(t.on_exit(ExitInfo{false, 3}).restart);
+}
+
+TEST(ExitInfo, AServiceStoppedBySignalExitsWith128PlusIt) {
+  const ExitInfo term{false, 128 + SIGTERM};
+  EXPECT_TRUE(term.failed());  // unless the launcher sent it, it is a failure
+  EXPECT_TRUE(term.stopped_by(SIGTERM));
+  EXPECT_FALSE(term.stopped_by(SIGINT));
+  EXPECT_FALSE((ExitInfo{true, SIGTERM}).stopped_by(SIGTERM));  // killed, not stopped
+  EXPECT_EQ(term.describe(), "stopped on signal 15 (Terminated), exit code 143");
+}
+
+}  // namespace

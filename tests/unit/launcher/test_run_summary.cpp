@@ -84,10 +84,10 @@ TEST(RunSummary, ShortSegmentWindowIsItsLastHalf) {
 
 TEST(RunSummary, RampAndSquareGetNoWindow) {
   ddsbot::config::Config config = sim_config();
-  config.scenario.segments[1].type = ddsbot::config::SegmentType::ramp;
+  config.scenario.segments[1].kind = ddsbot::core::SegmentKind::ramp;
   config.scenario.segments[1].from_rad_s = 0.0;
   config.scenario.segments[1].to_rad_s = 2.0;
-  config.scenario.segments[0].type = ddsbot::config::SegmentType::square;
+  config.scenario.segments[0].kind = ddsbot::core::SegmentKind::square;
   const RunSummary summary(config);
   ASSERT_EQ(summary.windows().size(), 3u);  // straight, arc, spin remain
   EXPECT_EQ(summary.windows()[0].kind, "straight");
@@ -162,7 +162,8 @@ TEST(RunSummary, FormatHasTheKeyLines) {
   summary.on_ground_truth(7, Pose2D{1.003, 2.004, 0.501});
   summary.set_timing(14.0, 7.0);
   summary.set_ready_after_s(0.25);
-  summary.set_memory({{"plant", 10240, 20480}});
+  summary.set_memory({{"plant", 10240, 9216, 20480}});
+  summary.set_restarts({{"odometry", 3.25, "killed by signal 9 (Killed)"}});
   const std::string text = summary.format();
   SCOPED_TRACE(text);
 
@@ -181,8 +182,25 @@ TEST(RunSummary, FormatHasTheKeyLines) {
   // 14/7 = 2.
   EXPECT_TRUE(contains(text, "sim time 14.00 s, wall time 7.00 s, sim/wall 2.00"));
   EXPECT_TRUE(contains(text, "all services ready 250 ms after launch"));
-  // 10240 KiB = 10.0 MiB, 20480 KiB = 20.0 MiB.
-  EXPECT_TRUE(contains(text, "plant                      10.0         20.0"));
+  // 9216 KiB = 9.0 MiB at a tenth of the run, 10240 KiB = 10.0 MiB at the end,
+  // 20480 KiB = 20.0 MiB peak ("%-18s %14.1f %14.1f %12.1f").
+  EXPECT_TRUE(contains(text, "plant                         9.0           10.0         20.0\n"));
+  // Every restart, when and after what.
+  EXPECT_TRUE(contains(text, "odometry                 3.25  killed by signal 9 (Killed)\n"));
+  EXPECT_TRUE(summary.non_finite().empty());
+  EXPECT_FALSE(contains(text, "NOT FINITE"));
+}
+
+TEST(RunSummary, NonFiniteValuesAreFlagged) {
+  RunSummary summary(sim_config());
+  summary.on_wheel_state(Side::left, 350 * kTickNs, std::nan(""));
+  summary.on_odometry(7, Pose2D{1.0, 2.0, 0.5});
+  summary.on_ground_truth(7, Pose2D{std::nan(""), 2.0, 0.5});
+  EXPECT_EQ(summary.non_finite(),
+            (std::vector<std::string>{"segment 2 left mean speed", "ground-truth pose"}));
+  const std::string text = summary.format();
+  EXPECT_TRUE(contains(text, "NOT FINITE: segment 2 left mean speed (NaN or infinite)")) << text;
+  EXPECT_TRUE(contains(text, "NOT FINITE: ground-truth pose")) << text;
 }
 
 TEST(RunSummary, FormatWithoutPosesOrTimingSaysSo) {

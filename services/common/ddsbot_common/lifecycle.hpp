@@ -1,0 +1,56 @@
+// One service's life: STARTING -> READY -> RUNNING -> FINISHED or FAILED (or
+// STOPPING on a signal), with the heartbeat and the wait loop. It drives a
+// Node, which only reacts to its inputs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "config/config.hpp"
+#include "ddsbot_common/node.hpp"
+#include "ddsbot_common/node_io.hpp"
+#include "ddsbot_common/status_reporter.hpp"
+#include "ddsbot_dds/participant.hpp"
+#include "ddsbot_dds/shutdown_signal.hpp"
+#include "ddsbot_dds/waiter.hpp"
+
+namespace ddsbot {
+
+inline constexpr int kExitConfigError = 2;
+inline constexpr int kExitRuntimeError = 3;
+
+class Lifecycle {
+ public:
+  Lifecycle(const config::Config& config, dds::Participant& participant,
+            dds::ShutdownSignal& shutdown, dds::Waiter& waiter, StatusReporter& status,
+            const NodeIo& io, std::vector<std::string> wait_for);
+
+  // Runs the node to its end; returns the process exit code: 0 finished,
+  // 3 failed, 128+N stopped by signal N (0 if stopped from inside).
+  int run(Node& node);
+  // For a node that could not even be built.
+  int fail(const std::string& why);
+
+ private:
+  using Clock = Node::Clock;
+  enum class Wait { ok, stopped };
+
+  Wait until_ready(Node& node);
+  // The clock starts only once every other service is READY, so no tick
+  // escapes anyone. nullopt when all are; else why not.
+  std::optional<Verdict> wait_for_graph();
+  Wait wait_until(std::optional<Clock::time_point> deadline);
+  int end(Node& node, const Verdict& verdict);
+  int stopped(Node& node);
+  void log_report(const Node& node) const;
+
+  const config::Config& config_;
+  dds::Participant& participant_;
+  dds::ShutdownSignal& shutdown_;
+  dds::Waiter& waiter_;
+  StatusReporter& status_;
+  const NodeIo& io_;
+  std::vector<std::string> wait_for_;
+};
+
+}  // namespace ddsbot

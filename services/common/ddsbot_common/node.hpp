@@ -1,0 +1,48 @@
+// What a service's node implements: its reaction to its inputs. Everything
+// else (signals, participant, status, heartbeat, the wait loop) belongs to
+// ServiceMain, so that a new service is one small folder with a node in it.
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ddsbot {
+
+// What a reaction says about the service's life.
+struct Verdict {
+  enum class Kind { carry_on, finished, failed };
+  Kind kind = Kind::carry_on;
+  std::string why;  // for failed
+
+  static Verdict carry_on() { return {}; }
+  static Verdict finished() { return {Kind::finished, ""}; }
+  static Verdict failed(std::string why) { return {Kind::failed, std::move(why)}; }
+};
+
+class Node {
+ public:
+  using Clock = std::chrono::steady_clock;
+  virtual ~Node() = default;
+
+  // READY waits for this; asked again on every wake-up until true. A gateway
+  // is ready once its hardware has answered, say.
+  virtual bool ready() { return true; }
+  // Once READY and, for the graph's clock, once every other service is: the
+  // first outputs.
+  virtual Verdict start(Clock::time_point now) {
+    (void)now;
+    return Verdict::carry_on();
+  }
+  // Inputs arrived, or the deadline passed: drain the readers, react.
+  virtual Verdict react(Clock::time_point now) = 0;
+  // When to be woken even without input; nullopt: only by input.
+  virtual std::optional<Clock::time_point> deadline() const { return std::nullopt; }
+  // The run ended normally: deliver what the others still need.
+  virtual void finish() {}
+  // Lines for the log at exit: statistics, latencies.
+  virtual std::vector<std::string> report() const { return {}; }
+};
+
+}  // namespace ddsbot

@@ -1,0 +1,103 @@
+// What a node gets to wire itself up: readers (woken on data), writers (whose
+// failures are logged, throttled), its trace, and its place in the run. The
+// topics it asks for are its declared inputs and outputs, logged at READY.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ddsbot_common/csv_trace.hpp"
+#include "ddsbot_common/log.hpp"
+#include "ddsbot_dds/participant.hpp"
+#include "ddsbot_dds/waiter.hpp"
+
+namespace ddsbot {
+
+// This service's place in the run, from the launcher's command line.
+struct ServiceContext {
+  std::string name;
+  int restart = 0;         // 0 for the first start, then 1, 2, ...
+  std::string trace_dir;   // "" for no trace
+  bool clock = false;      // its end is the run's end
+  double duration_s = 0;   // the run's length (run.duration_s); 0: until stopped
+};
+
+// A writer that counts as the node's output: its first successful write makes
+// the service RUNNING, and a refused sample is logged, at most once a second.
+template <typename PubSubType>
+class Output {
+ public:
+  using Sample = typename PubSubType::type;
+  Output() = default;
+  Output(dds::Writer<PubSubType> writer, std::string topic, bool* active)
+      : writer_(writer), topic_(std::move(topic)), active_(active) {}
+
+  bool write(Sample& sample) {
+    if (writer_.write(sample)) {
+      if (active_ != nullptr) *active_ = true;
+      return true;
+    }
+    if (throttle_.allow()) {
+      log::warn("DDS refused a sample on %s (%llu more not logged)", topic_.c_str(),
+                static_cast<unsigned long long>(throttle_.suppressed()));
+    }
+    return false;
+  }
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+    return writer_.wait_for_acknowledgments(timeout);
+  }
+
+ private:
+  dds::Writer<PubSubType> writer_;
+  std::string topic_;
+  bool* active_ = nullptr;
+  log::Throttle throttle_;
+};
+
+class NodeIo {
+ public:
+  NodeIo(dds::Participant& participant, dds::Waiter& waiter, ServiceContext context)
+      : participant_(participant), waiter_(waiter), context_(std::move(context)) {}
+
+  template <typename PubSubType>
+  dds::Reader<PubSubType> reader(const std::string& topic,
+                                 dds::Channel channel = dds::Channel::stream) {
+    auto reader = participant_.make_reader<PubSubType>(topic, channel);
+    waiter_.attach(reader.condition());
+    reads_.push_back(topic);
+    return reader;
+  }
+
+  template <typename PubSubType>
+  Output<PubSubType> writer(const std::string& topic, dds::Writers writers = dds::Writers::shared,
+                            dds::Channel channel = dds::Channel::stream) {
+    writes_.push_back(topic);
+    return Output<PubSubType>(participant_.make_writer<PubSubType>(topic, channel, writers), topic,
+                              &active_);
+  }
+
+  // This service's CSV trace, or a disabled one; a restart appends to it.
+  CsvTrace trace(const std::string& header) const {
+    const std::string path = trace_path(context_.trace_dir, context_.name);
+    if (path.empty()) return CsvTrace();
+    return CsvTrace(path, header, context_.restart > 0 ? CsvTrace::Mode::append
+                                                       : CsvTrace::Mode::truncate);
+  }
+
+  const ServiceContext& context() const { return context_; }
+  const std::vector<std::string>& reads() const { return reads_; }
+  const std::vector<std::string>& writes() const { return writes_; }
+  bool active() const { return active_; }  // has written anything yet
+
+ private:
+  dds::Participant& participant_;
+  dds::Waiter& waiter_;
+  ServiceContext context_;
+  std::vector<std::string> reads_;
+  std::vector<std::string> writes_;
+  bool active_ = false;
+};
+
+}  // namespace ddsbot

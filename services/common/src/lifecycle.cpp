@@ -1,0 +1,147 @@
+#include "ddsbot_common/lifecycle.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+
+#include "ddsbot_common/service_roster.hpp"
+#include "ddsbot_common/topics.hpp"
+#include "ddsbot_core/progress_timeout.hpp"
+#include "ddsbot_core/stamp.hpp"
+#include "msg/StatusPubSubTypes.h"
+
+namespace ddsbot {
+
+namespace {
+// The waiting process checks its timeouts at least this often, so a pause of
+// the whole graph (Ctrl-Z) costs at most this much of any timeout.
+constexpr std::int64_t kTimeoutSliceNs = 100'000'000;
+
+std::int64_t ns(Node::Clock::time_point t) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
+}
+}  // namespace
+
+Lifecycle::Lifecycle(const config::Config& config, dds::Participant& participant,
+                     dds::ShutdownSignal& shutdown, dds::Waiter& waiter, StatusReporter& status,
+                     const NodeIo& io, std::vector<std::string> wait_for)
+    : config_(config),
+      participant_(participant),
+      shutdown_(shutdown),
+      waiter_(waiter),
+      status_(status),
+      io_(io),
+      wait_for_(std::move(wait_for)) {}
+
+Lifecycle::Wait Lifecycle::wait_until(std::optional<Clock::time_point> deadline) {
+  const Clock::time_point wake = std::min(status_.next_due(), deadline.value_or(Clock::time_point::max()));
+  const auto left = std::max<Clock::duration>(wake - Clock::now(), Clock::duration::zero());
+  const dds::WaitResult result = waiter_.wait(left);
+  status_.heartbeat();
+  return result == dds::WaitResult::stop ? Wait::stopped : Wait::ok;
+}
+
+Lifecycle::Wait Lifecycle::until_ready(Node& node) {
+  while (!node.ready()) {
+    if (wait_until(node.deadline()) == Wait::stopped) return Wait::stopped;
+  }
+  const std::string wiring = "reads " + (io_.reads().empty() ? "nothing" : join(io_.reads())) +
+                             "; writes " + (io_.writes().empty() ? "nothing" : join(io_.writes()));
+  status_.report(msg::SERVICE_READY, wiring);
+  log::info("ready: %s", wiring.c_str());
+  return Wait::ok;
+}
+
+std::optional<Verdict> Lifecycle::wait_for_graph() {
+  std::vector<std::string> others = wait_for_;
+  for (const std::string& service : active_services(config_)) {
+    if (service != io_.context().name) others.push_back(service);
+  }
+  ServiceRoster roster(others);
+  auto reader = participant_.make_reader<msg::ServiceStatusPubSubType>(topics::kStatus,
+                                                                       dds::Channel::status);
+  waiter_.attach(reader.condition());
+  core::ProgressTimeout timeout(core::to_ns(config_.run.startup_timeout_s), kTimeoutSliceNs);
+  timeout.progress(ns(Clock::now()));
+  log::Throttle progress(std::chrono::seconds(2));
+  progress.allow();  // the first notice only after two seconds of waiting
+  std::optional<Verdict> outcome;
+  msg::ServiceStatus status;
+  for (;;) {
+    while (reader.take(status)) roster.on_status(status);
+    if (roster.all_ready()) break;
+    timeout.observe(ns(Clock::now()));
+    if (timeout.expired()) {
+      char why[512];
+      std::snprintf(why, sizeof why, "startup: no READY within %.1f s from: %s",
+                    config_.run.startup_timeout_s, join(roster.missing()).c_str());
+      outcome = Verdict::failed(why);
+      break;
+    }
+    if (progress.allow()) log::info("waiting for READY from: %s", join(roster.missing()).c_str());
+    const auto check = Clock::time_point(std::chrono::nanoseconds(timeout.next_check_ns()));
+    if (wait_until(check) == Wait::stopped) {
+      outcome = Verdict{Verdict::Kind::carry_on, "stopped"};
+      break;
+    }
+  }
+  // Statuses do not concern the clock from here on: they must not wake it.
+  waiter_.detach(reader.condition());
+  participant_.remove(reader);
+  if (!outcome) log::info("all %zu others ready", others.size());
+  return outcome;
+}
+
+int Lifecycle::run(Node& node) {
+  if (until_ready(node) == Wait::stopped) return stopped(node);
+  if (io_.context().clock) {
+    if (const auto outcome = wait_for_graph()) {
+      return outcome->kind == Verdict::Kind::failed ? end(node, *outcome) : stopped(node);
+    }
+  }
+  bool running = false;
+  Verdict verdict = node.start(Clock::now());
+  while (verdict.kind == Verdict::Kind::carry_on) {
+    if (!running && io_.active()) {
+      running = true;
+      status_.report(msg::SERVICE_RUNNING);
+    }
+    if (wait_until(node.deadline()) == Wait::stopped) return stopped(node);
+    if (const auto conflict = participant_.conflict()) {
+      verdict = Verdict::failed(*conflict);
+      break;
+    }
+    verdict = node.react(Clock::now());
+  }
+  return end(node, verdict);
+}
+
+int Lifecycle::end(Node& node, const Verdict& verdict) {
+  if (verdict.kind == Verdict::Kind::finished) {
+    node.finish();
+    log_report(node);
+    status_.report(msg::SERVICE_FINISHED);
+    return 0;
+  }
+  log_report(node);
+  return fail(verdict.why);
+}
+
+int Lifecycle::fail(const std::string& why) {
+  log::error("%s", why.c_str());
+  status_.report(msg::SERVICE_FAILED, why);
+  return kExitRuntimeError;
+}
+
+int Lifecycle::stopped(Node& node) {
+  log_report(node);
+  status_.report(msg::SERVICE_STOPPING);
+  const int signal_number = shutdown_.signal_number();
+  return signal_number == 0 ? 0 : 128 + signal_number;
+}
+
+void Lifecycle::log_report(const Node& node) const {
+  for (const std::string& line : node.report()) log::info("%s", line.c_str());
+}
+
+}  // namespace ddsbot

@@ -1,0 +1,123 @@
+// The graph config's sections (config/sim.yaml). Every time and duration is
+// bounded, far below what int64 nanoseconds hold (2.9e11 years).
+#include <cstdint>
+
+#include "config/param_builders.hpp"
+#include "config/tables.hpp"
+
+namespace ddsbot::config {
+
+using core::ControllerSettings;
+using core::NoiseParams;
+using core::SimulationParams;
+
+const Table<DdsSection>& dds_table() {
+  static const Table<DdsSection> table({
+      // 232 is the largest domain id the RTPS port mapping allows with default ports.
+      integer<&DdsSection::domain_id>(
+          "domain_id", 0, "", 0, 232,
+          "DDS domain; --domain, else DDSBOT_DOMAIN_ID in the environment, overrides it"),
+  });
+  return table;
+}
+
+const Table<NoiseParams>& noise_table() {
+  static const Table<NoiseParams> table({
+      flag<&NoiseParams::enabled>("enabled", false, "add the seed's measurement noise"),
+      number<&NoiseParams::power>(
+          "power", 1e-4, "(rad/s)^2*s", Range::between(0.0, 1.0),
+          "Simulink band-limited white noise power (seed 3.4); std dev sqrt(power/sample_time_s)"),
+      number<&NoiseParams::sample_time_s>("sample_time_s", 0.01, "s",
+                                          Range::between(0.0001, 10.0),
+                                          "the noise block's sample time"),
+      integer<&NoiseParams::seed>("seed", 1, "", 0, INT64_MAX,
+                                  "random seed: the same seed gives the same run"),
+  });
+  return table;
+}
+
+const Table<PlantSection>& plant_table() {
+  static const Table<PlantSection> table({
+      choice<&PlantSection::clock>(
+          "clock", PlantClock::lockstep,
+          "lockstep: step once every wheel answered, as fast as possible, deterministic; "
+          "realtime: one tick per sample period of wall time"),
+      number<&PlantSection::lockstep_timeout_s>(
+          "lockstep_timeout_s", 5.0, "s", Range::above(0.0, 3600.0),
+          "lockstep: how long a wheel may leave a tick unanswered before the run fails "
+          "(the plant's own waiting time: a paused graph does not count)"),
+      number<&PlantSection::command_timeout_s>(
+          "command_timeout_s", 0.05, "s", Range::above(0.0, 60.0),
+          "realtime: a command older than this (message time) is replaced by 0 V"),
+      integer<&PlantSection::simulation, &SimulationParams::ground_truth_substeps>(
+          "ground_truth_substeps", 20, "", 1, 10000,
+          "pose integration steps per tick for the true pose"),
+      section<&PlantSection::simulation, &SimulationParams::noise>("noise", &noise_table),
+  });
+  return table;
+}
+
+const Table<ControllerSettings>& controller_table() {
+  static const Table<ControllerSettings> table({
+      number<&ControllerSettings::kp_v_s_per_rad>(
+          "kp_v_s_per_rad", 2.0, "V*s/rad", Range::between(0.0, 1000.0),
+          "proportional gain; K*Kp = 4.4 settles within 20 % of the setpoint (seed 3.4)"),
+      number<&ControllerSettings::ki_v_per_rad>("ki_v_per_rad", 0.0, "V/rad",
+                                                Range::between(0.0, 10000.0),
+                                                "integral gain; 0: pure P, as in the seed"),
+      flag<&ControllerSettings::feedforward>("feedforward", false,
+                                             "add u_ff = setpoint/K of the wheel's motor"),
+      number<&ControllerSettings::setpoint_timeout_s>(
+          "setpoint_timeout_s", 0.5, "s", Range::above(0.0, 60.0),
+          "a setpoint older than this (message time) commands 0 V"),
+      choice<&ControllerSettings::setpoint_source>(
+          "setpoint_source", core::ReferenceSource::any,
+          "which references to follow: wheel setpoints, body commands, or the newest of either"),
+      choice<&ControllerSettings::velocity_estimator>(
+          "velocity_estimator", core::VelocityEstimatorKind::difference,
+          "wheel speed from encoder positions: the seed's difference quotient"),
+  });
+  return table;
+}
+
+const Table<OdometrySection>& odometry_table() {
+  static const Table<OdometrySection> table({
+      choice<&OdometrySection::method>(
+          "method", core::IntegrationMethod::exact,
+          "exact: constant-curvature arc per tick; euler: the seed's update (seed 4.1)"),
+  });
+  return table;
+}
+
+const Table<RunSection>& run_table() {
+  static const Table<RunSection> table({
+      number<&RunSection::duration_s>("duration_s", 14.0, "s", Range::between(0.0, 1e7),
+                                      "simulated seconds to run (--duration); 0: until stopped"),
+      number<&RunSection::startup_timeout_s>(
+          "startup_timeout_s", 20.0, "s", Range::above(0.0, 3600.0),
+          "how long every service may take to say READY before the run fails"),
+      text<&RunSection::trace_dir>("trace_dir", std::string(), "path",
+                                   "a folder for per-service CSV traces (--trace-dir); "
+                                   "empty: none"),
+  });
+  return table;
+}
+
+const Table<Config>& graph_table() {
+  static const Table<Config> table({
+      choice<&Config::mode>("mode", Mode::simulated,
+                            "simulated: the plant stands in for the robot; hardware: the serial "
+                            "gateway drives it (--mode)"),
+      robot_param(),
+      section<&Config::dds>("dds", &dds_table),
+      section<&Config::plant>("plant", &plant_table),
+      section<&Config::controller>("controller", &controller_table),
+      section<&Config::odometry>("odometry", &odometry_table),
+      section<&Config::scenario>("scenario", &scenario_table),
+      section<&Config::run>("run", &run_table),
+      services_param(),
+  });
+  return table;
+}
+
+}  // namespace ddsbot::config

@@ -1,0 +1,41 @@
+// Every parameter of ddsbot, declared once, one table per section.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "config/config.hpp"
+#include "config/param.hpp"
+
+namespace ddsbot::config {
+
+const Table<Config>& graph_table();
+const Table<core::RobotParams>& robot_table();
+const Table<core::MotorParams>& motor_table();
+const Table<DdsSection>& dds_table();
+const Table<PlantSection>& plant_table();
+const Table<core::NoiseParams>& noise_table();
+const Table<core::ControllerSettings>& controller_table();
+const Table<OdometrySection>& odometry_table();
+const Table<ScenarioSection>& scenario_table();
+const Table<core::Segment>& segment_table();
+const Table<RunSection>& run_table();
+const Table<ServiceSpec>& service_table();
+
+// The reference of every key, as `ddsbot params` and the README show it.
+struct ParamGroup {
+  std::string title;
+  std::string file;  // which file the keys are in
+  std::vector<ParamDoc> params;
+};
+std::vector<ParamGroup> param_reference();
+
+// The `robot:` key, declared with the graph's keys: a path to the robot
+// constants file, relative to the file it is in, or the constants inline.
+Param<Config> robot_param();
+// The `services:` list: names unique, at least one entry.
+Param<Config> services_param();
+// A service name: letters, digits, '_' and '-'; "" if fine, else why not.
+std::string check_service_name(const std::string& name);
+
+}  // namespace ddsbot::config

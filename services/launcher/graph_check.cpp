@@ -1,0 +1,97 @@
+#include "graph_check.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <system_error>
+
+#include "child_process.hpp"
+#include "config/config_enums.hpp"
+#include "config/config_loader.hpp"
+#include "config/tables.hpp"
+#include "ddsbot_common/service_main.hpp"
+
+namespace ddsbot::launcher {
+
+namespace {
+
+config::ConfigError error_at(const config::Config& config, const config::ServiceSpec& spec,
+                             std::size_t index, const std::string& key, const std::string& what) {
+  return config::ConfigError{config.path, spec.line, spec.column,
+                             "services[" + std::to_string(index) + "]." + key, what};
+}
+
+// The folder exists (or is made) and a file can be created in it.
+std::string check_trace_dir(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return "cannot create folder '" + dir + "': " + ec.message();
+  if (!fs::is_directory(dir, ec)) return "'" + dir + "' is not a folder";
+  if (access(dir.c_str(), W_OK) != 0) {
+    return "cannot write into folder '" + dir + "': " + std::strerror(errno);
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string parse_declared_number(const std::string& option, const std::string& text,
+                                  const config::ParamDoc& declared, double& out) {
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value)) {
+    return option + ": expected a finite number (" + declared.unit + "), got '" + text + "'";
+  }
+  if (!declared.bounds->contains(value)) {
+    return option + ": " + declared.bounds->describe() + " " + declared.unit + ", like " +
+           declared.path + " (got " + text + ")";
+  }
+  out = value;
+  return "";
+}
+
+PreparedGraph prepare_graph(const GraphRequest& request) {
+  PreparedGraph graph;
+  graph.config = load_effective_config(request.config_path, request.mode, request.domain_id);
+  config::Config& config = graph.config;
+  if (request.duration) {
+    config::ParamDoc declared = config::run_table().doc("duration_s");
+    declared.path = "run.duration_s";
+    const std::string problem =
+        parse_declared_number("--duration", *request.duration, declared, config.run.duration_s);
+    if (!problem.empty()) throw std::invalid_argument(problem);
+  }
+  if (request.trace_dir) config.run.trace_dir = *request.trace_dir;
+
+  std::vector<config::ConfigError> errors;
+  for (std::size_t i = 0; i < config.services.size(); ++i) {
+    const config::ServiceSpec& spec = config.services[i];
+    if (!config::runs_in_mode(spec, config.mode)) continue;
+    const std::optional<std::string> path = find_executable(spec.executable);
+    if (!path) {
+      errors.push_back(error_at(config, spec, i, "executable",
+                                "program '" + spec.executable +
+                                    "' not found next to the launcher or on PATH (mode " +
+                                    config::to_string(config.mode) + ")"));
+      continue;
+    }
+    graph.services.push_back(PreparedService{spec, *path});
+  }
+  if (!config.run.trace_dir.empty()) {
+    const std::string problem = check_trace_dir(config.run.trace_dir);
+    if (!problem.empty()) {
+      errors.push_back(config::ConfigError{request.trace_dir ? "--trace-dir" : config.path, 0, 0,
+                                           request.trace_dir ? "" : "run.trace_dir", problem});
+    }
+  }
+  if (!errors.empty()) throw config::ConfigErrors(std::move(errors));
+  return graph;
+}
+
+}  // namespace ddsbot::launcher

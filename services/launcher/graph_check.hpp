@@ -1,0 +1,42 @@
+// What `ddsbot check` and `ddsbot launch` both do before anything starts, so
+// that they can never disagree: load and validate the config in its effective
+// mode, find every service's program, and make sure the trace folder is
+// usable. Every problem is a ConfigError, reported with exit code 2.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/config.hpp"
+#include "config/param.hpp"
+
+namespace ddsbot::launcher {
+
+struct GraphRequest {
+  std::string config_path;
+  std::optional<std::string> mode;        // --mode
+  std::optional<int> domain_id;           // --domain
+  std::optional<std::string> duration;    // --duration, as typed
+  std::optional<std::string> trace_dir;   // --trace-dir
+};
+
+struct PreparedService {
+  config::ServiceSpec spec;
+  std::string executable;  // absolute path
+};
+
+struct PreparedGraph {
+  config::Config config;  // effective: overrides applied
+  std::vector<PreparedService> services;  // those of the mode, in config order
+};
+
+// Throws config::ConfigErrors (all problems at once) or std::invalid_argument.
+PreparedGraph prepare_graph(const GraphRequest& request);
+
+// A number typed on the command line for a declared parameter: checked
+// against that declaration's range. "" if fine (and `out` set), else why not.
+std::string parse_declared_number(const std::string& option, const std::string& text,
+                                  const config::ParamDoc& declared, double& out);
+
+}  // namespace ddsbot::launcher
