@@ -266,6 +266,10 @@ int Launcher::run() {
     memory.push_back(ProcessMemory{service.spec.name, service.memory.rss_kib, service.early_rss_kib,
                                    service.memory.peak_rss_kib});
   }
+  // Before stopping them: a service's STOPPING would count as having been ready.
+  const MonitorSnapshot before_stop = monitor->snapshot();
+  const bool never_ready = !before_stop.ready_after_s && !before_stop.not_ready.empty() &&
+                           now_s() >= config_.run.startup_timeout_s;
   stop_all();
   shutdown.request();
   const MonitorSnapshot snap = monitor->snapshot();
@@ -280,9 +284,7 @@ int Launcher::run() {
   monitor.reset();
   std::fputs(table.c_str(), stdout);
   for (const std::string& failure : snap.failures) say("reported failure: %s", failure.c_str());
-  if (!snap.ready_after_s && !snap.not_ready.empty()) {
-    say("never said READY: %s", join(snap.not_ready).c_str());
-  }
+  if (never_ready) say("never said READY: %s", join(before_stop.not_ready).c_str());
   if (!non_finite.empty()) {
     say("the summary holds values that are not finite: %s", join(non_finite).c_str());
     outcome = Outcome::failed;

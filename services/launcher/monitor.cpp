@@ -91,10 +91,12 @@ void Monitor::drain_states(Clock::time_point now) {
     while (state_readers_[side].take(state, &written_ns)) {
       // Wall time by the plant's own write stamps: the same whether this
       // monitor took the samples at once or a little later.
+      const std::uint64_t seq = state.header().seq();
+      // A replay (history sent again after rediscovery) must not count twice.
+      if (wheel_seq_[side] && seq <= *wheel_seq_[side]) continue;
       if (!first_written_ns_ || written_ns < *first_written_ns_) first_written_ns_ = written_ns;
       last_written_ns_ = std::max(last_written_ns_, written_ns);
       summary_.on_wheel_state(side, state.header().stamp_ns(), state.velocity_rad_s());
-      const std::uint64_t seq = state.header().seq();
       // The summary's means are only right if every state arrived.
       const std::uint64_t expected = wheel_seq_[side] ? *wheel_seq_[side] + 1 : 0;
       if (seq > expected) snapshot_.missed_states += seq - expected;

@@ -30,7 +30,12 @@ Verdict ScenarioNode::start(Clock::time_point) {
 
 Verdict ScenarioNode::react(Clock::time_point) {
   msg::WheelState state;
-  while (clock_reader_.take(state)) publish_for(state.header().stamp_ns() + period_ns_);
+  while (clock_reader_.take(state)) {
+    // A replayed state (history sent again after rediscovery) is no new tick.
+    if (last_clock_ns_ && state.header().stamp_ns() <= *last_clock_ns_) continue;
+    last_clock_ns_ = state.header().stamp_ns();
+    publish_for(state.header().stamp_ns() + period_ns_);
+  }
   return Verdict::carry_on();
 }
 

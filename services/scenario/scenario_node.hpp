@@ -6,6 +6,7 @@
 // -> plant. The reference for tick 0 goes out at start.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "ddsbot_common/node.hpp"
@@ -32,6 +33,7 @@ class ScenarioNode final : public Node {
   dds::Reader<msg::WheelStatePubSubType> clock_reader_;
   core::PerWheel<Output<msg::WheelSetpointPubSubType>> setpoint_writers_;
   Output<msg::BodyCommandPubSubType> body_writer_;
+  std::optional<std::int64_t> last_clock_ns_;
   std::uint64_t seq_ = 0;
   int segment_ = -2;
 };

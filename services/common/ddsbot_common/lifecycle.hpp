@@ -33,15 +33,19 @@ class Lifecycle {
 
  private:
   using Clock = Node::Clock;
-  enum class Wait { ok, stopped };
+  // What ended a wait: time or input (ok), a signal, or a second writer of
+  // one of our exclusive topics.
+  enum class Wait { ok, stopped, conflict };
 
   Wait until_ready(Node& node);
   // The clock starts only once every other service is READY, so no tick
-  // escapes anyone. nullopt when all are; else why not.
-  std::optional<Verdict> wait_for_graph();
+  // escapes anyone.
+  Wait wait_for_graph(std::string& failure);
   Wait wait_until(std::optional<Clock::time_point> deadline);
   int end(Node& node, const Verdict& verdict);
   int stopped(Node& node);
+  void linger_for_conflict();
+  static constexpr std::chrono::seconds kConflictLinger{2};
   void log_report(const Node& node) const;
 
   const config::Config& config_;

@@ -22,6 +22,9 @@ class StatusReporter {
   void heartbeat();
   Clock::time_point next_due() const { return last_sent_ + kPeriod; }
   msg::ServiceState state() const { return status_.state(); }
+  // Waits (bounded) until every matched reader has the latest state: the
+  // last words of a process about to exit.
+  void flush();
 
  private:
   void send();

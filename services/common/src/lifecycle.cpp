@@ -38,12 +38,14 @@ Lifecycle::Wait Lifecycle::wait_until(std::optional<Clock::time_point> deadline)
   const auto left = std::max<Clock::duration>(wake - Clock::now(), Clock::duration::zero());
   const dds::WaitResult result = waiter_.wait(left);
   status_.heartbeat();
-  return result == dds::WaitResult::stop ? Wait::stopped : Wait::ok;
+  if (result == dds::WaitResult::stop) return Wait::stopped;
+  return participant_.conflict() ? Wait::conflict : Wait::ok;
 }
 
 Lifecycle::Wait Lifecycle::until_ready(Node& node) {
   while (!node.ready()) {
-    if (wait_until(node.deadline()) == Wait::stopped) return Wait::stopped;
+    const Wait wait = wait_until(node.deadline());
+    if (wait != Wait::ok) return wait;
   }
   const std::string wiring = "reads " + (io_.reads().empty() ? "nothing" : join(io_.reads())) +
                              "; writes " + (io_.writes().empty() ? "nothing" : join(io_.writes()));
@@ -52,7 +54,7 @@ Lifecycle::Wait Lifecycle::until_ready(Node& node) {
   return Wait::ok;
 }
 
-std::optional<Verdict> Lifecycle::wait_for_graph() {
+Lifecycle::Wait Lifecycle::wait_for_graph(std::string& failure) {
   std::vector<std::string> others = wait_for_;
   for (const std::string& service : active_services(config_)) {
     if (service != io_.context().name) others.push_back(service);
@@ -65,7 +67,7 @@ std::optional<Verdict> Lifecycle::wait_for_graph() {
   timeout.progress(ns(Clock::now()));
   log::Throttle progress(std::chrono::seconds(2));
   progress.allow();  // the first notice only after two seconds of waiting
-  std::optional<Verdict> outcome;
+  Wait wait = Wait::ok;
   msg::ServiceStatus status;
   for (;;) {
     while (reader.take(status)) roster.on_status(status);
@@ -75,45 +77,52 @@ std::optional<Verdict> Lifecycle::wait_for_graph() {
       char why[512];
       std::snprintf(why, sizeof why, "startup: no READY within %.1f s from: %s",
                     config_.run.startup_timeout_s, join(roster.missing()).c_str());
-      outcome = Verdict::failed(why);
+      failure = why;
       break;
     }
     if (progress.allow()) log::info("waiting for READY from: %s", join(roster.missing()).c_str());
     const auto check = Clock::time_point(std::chrono::nanoseconds(timeout.next_check_ns()));
-    if (wait_until(check) == Wait::stopped) {
-      outcome = Verdict{Verdict::Kind::carry_on, "stopped"};
-      break;
-    }
+    wait = wait_until(check);
+    if (wait != Wait::ok) break;
   }
   // Statuses do not concern the clock from here on: they must not wake it.
   waiter_.detach(reader.condition());
   participant_.remove(reader);
-  if (!outcome) log::info("all %zu others ready", others.size());
-  return outcome;
+  if (wait == Wait::ok && failure.empty()) log::info("all %zu others ready", others.size());
+  return wait;
 }
 
 int Lifecycle::run(Node& node) {
-  if (until_ready(node) == Wait::stopped) return stopped(node);
-  if (io_.context().clock) {
-    if (const auto outcome = wait_for_graph()) {
-      return outcome->kind == Verdict::Kind::failed ? end(node, *outcome) : stopped(node);
-    }
-  }
+  Wait wait = until_ready(node);
+  std::string failure;
+  if (wait == Wait::ok && io_.context().clock) wait = wait_for_graph(failure);
   bool running = false;
-  Verdict verdict = node.start(Clock::now());
-  while (verdict.kind == Verdict::Kind::carry_on) {
+  Verdict verdict = failure.empty() ? Verdict::carry_on() : Verdict::failed(failure);
+  if (wait == Wait::ok && failure.empty()) verdict = node.start(Clock::now());
+  while (wait == Wait::ok && verdict.kind == Verdict::Kind::carry_on) {
     if (!running && io_.active()) {
       running = true;
       status_.report(msg::SERVICE_RUNNING);
     }
-    if (wait_until(node.deadline()) == Wait::stopped) return stopped(node);
-    if (const auto conflict = participant_.conflict()) {
-      verdict = Verdict::failed(*conflict);
-      break;
-    }
-    verdict = node.react(Clock::now());
+    wait = wait_until(node.deadline());
+    if (wait == Wait::ok) verdict = node.react(Clock::now());
+  }
+  if (wait == Wait::stopped) return stopped(node);
+  if (wait == Wait::conflict) {
+    verdict = Verdict::failed(*participant_.conflict());
+    linger_for_conflict();
   }
   return end(node, verdict);
+}
+
+void Lifecycle::linger_for_conflict() {
+  // The other writer must learn of the conflict too, and it may discover us
+  // only after we found it: stay visible until it has gone, for a while.
+  const auto until = Clock::now() + kConflictLinger;
+  participant_.conflict_condition().set_trigger_value(false);  // it fires again when gone
+  while (!participant_.conflict_gone() && Clock::now() < until) {
+    if (waiter_.wait(until - Clock::now()) == dds::WaitResult::stop) return;
+  }
 }
 
 int Lifecycle::end(Node& node, const Verdict& verdict) {
@@ -121,6 +130,7 @@ int Lifecycle::end(Node& node, const Verdict& verdict) {
     node.finish();
     log_report(node);
     status_.report(msg::SERVICE_FINISHED);
+    status_.flush();
     return 0;
   }
   log_report(node);
@@ -130,12 +140,14 @@ int Lifecycle::end(Node& node, const Verdict& verdict) {
 int Lifecycle::fail(const std::string& why) {
   log::error("%s", why.c_str());
   status_.report(msg::SERVICE_FAILED, why);
+  status_.flush();
   return kExitRuntimeError;
 }
 
 int Lifecycle::stopped(Node& node) {
   log_report(node);
   status_.report(msg::SERVICE_STOPPING);
+  status_.flush();
   const int signal_number = shutdown_.signal_number();
   return signal_number == 0 ? 0 : 128 + signal_number;
 }

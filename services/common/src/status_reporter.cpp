@@ -22,6 +22,8 @@ void StatusReporter::heartbeat() {
   if (Clock::now() >= next_due()) send();
 }
 
+void StatusReporter::flush() { writer_.wait_for_acknowledgments(std::chrono::milliseconds(500)); }
+
 void StatusReporter::send() {
   last_sent_ = Clock::now();
   status_.header().seq(seq_++);

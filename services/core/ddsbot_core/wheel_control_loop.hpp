@@ -65,6 +65,7 @@ class WheelControlLoop {
   WheelControlLoop(const WheelControlLoopParams& params, const DiffDriveKinematics& kinematics,
                    std::unique_ptr<VelocityEstimator> estimator);
 
+  // States in sequence order; a replayed one is ignored.
   void on_state(const WheelStateSample& state);
   void on_wheel_setpoint(std::int64_t stamp_ns, double velocity_rad_s);
   void on_body_command(std::int64_t stamp_ns, const BodyTwist& twist);
@@ -83,6 +84,7 @@ class WheelControlLoop {
   VelocityController controller_;
   std::unique_ptr<VelocityEstimator> estimator_;
   std::deque<WheelStateSample> pending_;
+  std::optional<std::uint64_t> newest_seq_;
   StampInterval interval_;
 };
 

@@ -43,6 +43,10 @@ WheelControlLoop::WheelControlLoop(const WheelControlLoopParams& params,
       estimator_(std::move(estimator)) {}
 
 void WheelControlLoop::on_state(const WheelStateSample& state) {
+  // A state at or before the newest one is a replay (a writer's history sent
+  // again after rediscovery): answering it twice would corrupt the estimate.
+  if (newest_seq_ && state.seq <= *newest_seq_) return;
+  newest_seq_ = state.seq;
   if (pending_.size() >= kMaxPending) pending_.pop_front();
   pending_.push_back(state);
 }

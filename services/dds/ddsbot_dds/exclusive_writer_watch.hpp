@@ -5,6 +5,7 @@
 
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -18,16 +19,26 @@ class ExclusiveWriterWatch : public eprosima::fastdds::dds::DomainParticipantLis
 
   void watch(const std::string& topic_name);
   std::optional<std::string> conflict() const;
+  // The other writer of the conflict has gone away (its participant left).
+  bool conflict_gone() const;
   eprosima::fastdds::dds::GuardCondition& condition() { return condition_; }
 
   void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
 
  private:
+  void flag(const std::string& topic, const std::string& writer);  // with mutex_ held
+  void forget(const std::string& writer);                           // with mutex_ held
+
   std::string partition_;
   mutable std::mutex mutex_;
   std::set<std::string> topics_;
+  // Other participants' writers in this run, by topic: discovery may well
+  // report them before this participant has said what it writes.
+  std::map<std::string, std::string> others_;
   std::optional<std::string> conflict_;
+  std::string conflict_writer_;
+  bool conflict_gone_ = false;
   eprosima::fastdds::dds::GuardCondition condition_;
 };
 

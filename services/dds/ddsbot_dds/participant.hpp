@@ -70,6 +70,7 @@ class Participant {
   const std::string& partition() const { return partition_; }
   // Set once another participant of this run writes one of our exclusive topics.
   std::optional<std::string> conflict() const;
+  bool conflict_gone() const;
   // Triggers when conflict() becomes set, for use in a Waiter.
   eprosima::fastdds::dds::GuardCondition& conflict_condition();
 

@@ -26,4 +26,11 @@ eprosima::fastdds::dds::DataReaderQos reader_qos(Channel channel);
 // Samples of history a stream writer keeps: 1 s at 100 Hz.
 inline constexpr int kStreamDepth = 100;
 
+// How long a silent participant is still believed alive. A process stopped
+// for longer (Ctrl-Z) may be dropped by peers that resume before it, while it
+// keeps them: Fast DDS then never matches the two again. So the lease is
+// long enough for a pause at the terminal, and a killed service is
+// forgotten within it.
+inline constexpr int kDiscoveryLeaseS = 10;
+
 }  // namespace ddsbot::dds

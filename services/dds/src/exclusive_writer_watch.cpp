@@ -3,6 +3,7 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/rtps/builtin/data/WriterProxyData.h>
 #include <algorithm>
+#include <iterator>
 #include <sstream>
 
 namespace ddsbot::dds {
@@ -13,6 +14,31 @@ using eprosima::fastrtps::rtps::WriterDiscoveryInfo;
 void ExclusiveWriterWatch::watch(const std::string& topic_name) {
   std::lock_guard<std::mutex> lock(mutex_);
   topics_.insert(topic_name);
+  const auto other = others_.find(topic_name);
+  if (other != others_.end()) flag(topic_name, other->second);
+}
+
+bool ExclusiveWriterWatch::conflict_gone() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return conflict_gone_;
+}
+
+void ExclusiveWriterWatch::forget(const std::string& writer) {
+  for (auto it = others_.begin(); it != others_.end();) {
+    it = it->second == writer ? others_.erase(it) : std::next(it);
+  }
+  if (conflict_ && writer == conflict_writer_) {
+    conflict_gone_ = true;
+    condition_.set_trigger_value(true);
+  }
+}
+
+void ExclusiveWriterWatch::flag(const std::string& topic, const std::string& writer) {
+  if (conflict_) return;
+  conflict_writer_ = writer;
+  conflict_ = "another participant (" + writer + ") also writes " + topic +
+              " in this run: two plants or gateways in one graph?";
+  condition_.set_trigger_value(true);
 }
 
 std::optional<std::string> ExclusiveWriterWatch::conflict() const {
@@ -22,22 +48,26 @@ std::optional<std::string> ExclusiveWriterWatch::conflict() const {
 
 void ExclusiveWriterWatch::on_publisher_discovery(fdds::DomainParticipant* participant,
                                                   WriterDiscoveryInfo&& info) {
-  if (info.status != WriterDiscoveryInfo::DISCOVERED_WRITER) return;
   const auto& writer = info.info;
   if (writer.guid().guidPrefix == participant->guid().guidPrefix) return;  // our own
+  std::ostringstream guid;
+  guid << writer.guid();
+  if (info.status == WriterDiscoveryInfo::REMOVED_WRITER) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    forget(guid.str());
+    return;
+  }
+  if (info.status != WriterDiscoveryInfo::DISCOVERED_WRITER) return;
   const std::string topic = writer.topicName().to_string();
   // An empty partition list is the default partition, named "".
   const auto names = writer.m_qos.m_partition.names();
   const bool same_run = names.empty() ? partition_.empty()
                                       : std::find(names.begin(), names.end(), partition_) !=
                                             names.end();
+  if (!same_run) return;
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!same_run || topics_.count(topic) == 0 || conflict_) return;
-  std::ostringstream guid;
-  guid << writer.guid();
-  conflict_ = "another participant (" + guid.str() + ") also writes " + topic +
-              " in this run: two plants or gateways in one graph?";
-  condition_.set_trigger_value(true);
+  others_.emplace(topic, guid.str());
+  if (topics_.count(topic) != 0) flag(topic, guid.str());
 }
 
 }  // namespace ddsbot::dds

@@ -45,6 +45,8 @@ void Participant::watch_exclusive(const std::string& topic_name) { watch_->watch
 
 std::optional<std::string> Participant::conflict() const { return watch_->conflict(); }
 
+bool Participant::conflict_gone() const { return watch_->conflict_gone(); }
+
 fdds::GuardCondition& Participant::conflict_condition() { return watch_->condition(); }
 
 fdds::Topic* Participant::create_topic(const std::string& name, const fdds::TypeSupport& type) {

@@ -59,12 +59,11 @@ fdds::DomainParticipantQos participant_qos(const std::string& name) {
   // Announce a little faster than the default so a graph matches quickly, and
   // keep announcing every 250 ms (default 3 s): a participant that missed the
   // first announcements, such as a restarted service on a busy machine, then
-  // matches within a fraction of a second. A killed participant is forgotten
-  // after 2 s instead of 20 s.
+  // matches within a fraction of a second. The lease: see kDiscoveryLeaseS.
   builtin.discovery_config.initial_announcements.count = 5;
   builtin.discovery_config.initial_announcements.period = {0, 50'000'000};
   builtin.discovery_config.leaseDuration_announcementperiod = {0, 250'000'000};
-  builtin.discovery_config.leaseDuration = {2, 0};
+  builtin.discovery_config.leaseDuration = {kDiscoveryLeaseS, 0};
   return qos;
 }
 

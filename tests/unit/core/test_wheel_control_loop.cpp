@@ -94,6 +94,23 @@ TEST(WheelControlLoop, ProportionalLawOnTheDifferenceQuotient) {
   EXPECT_DOUBLE_EQ(fourth.voltage_v, 7.8);
 }
 
+TEST(WheelControlLoop, ReplayedStatesAreIgnored) {
+  // After a rediscovery a writer's history arrives again: states 1..2 twice.
+  WheelControlLoop loop = make_loop(loop_params(Side::left));
+  loop.on_wheel_setpoint(0, 2.0);
+  command_for(loop, state(1, 0.30));
+  command_for(loop, state(2, 0.31));
+  loop.on_state(state(1, 0.30));
+  loop.on_state(state(2, 0.31));
+  EXPECT_EQ(loop.pending_states(), 0u);
+  EXPECT_FALSE(loop.next_command().has_value());
+  // The next new state is answered as if nothing had happened:
+  // measured (0.36 - 0.31)/0.01 = 5 rad/s, u = 2*(2 - 5) = -6 V.
+  const VoltageCommand third = command_for(loop, state(3, 0.36));
+  EXPECT_EQ(third.reason, CommandReason::control);
+  EXPECT_NEAR(third.voltage_v, -6.0, 1e-11);
+}
+
 TEST(WheelControlLoop, SetpointOlderThanTimeoutByStampsCommandsZero) {
   WheelControlLoop loop = make_loop(loop_params(Side::left));
   loop.on_wheel_setpoint(0, 1.0);

@@ -1,0 +1,105 @@
+// The command line refuses what it cannot run before anything starts, and
+// `check` says exactly what `launch` would.
+#include <gtest/gtest.h>
+
+#include "launch_harness.hpp"
+
+namespace ddsbot::testing {
+namespace {
+
+LaunchResult ddsbot(const std::vector<std::string>& args) {
+  std::vector<std::string> argv{bin_path("ddsbot")};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return run_program(argv, std::chrono::seconds(30));
+}
+
+TEST(CommandLine, DurationIsCheckedAgainstItsDeclaration) {
+  const std::string sim = source_path("config/sim.yaml");
+  const struct {
+    const char* value;
+    const char* message;
+  } cases[] = {
+      {"abc", "error: --duration: expected a finite number (s), got 'abc'"},
+      {"nan", "error: --duration: expected a finite number (s), got 'nan'"},
+      {"1e308", "error: --duration: must be >= 0 and <= 10000000 s, like run.duration_s (got "
+                "1e308)"},
+      {"-1", "error: --duration: must be >= 0 and <= 10000000 s, like run.duration_s (got -1)"},
+  };
+  for (const auto& c : cases) {
+    const LaunchResult run = ddsbot({"launch", sim, "--domain", "170", "--duration", c.value});
+    EXPECT_EQ(run.exit_code, 2) << c.value << "\n" << run.text();
+    EXPECT_TRUE(run.has_line(c.message)) << run.text();
+    EXPECT_FALSE(run.has_line("[launch] started")) << run.text();
+    EXPECT_LT(run.text().size(), 300u) << "a readable message, not a 309-digit range";
+  }
+}
+
+TEST(CommandLine, CheckRefusesWhatLaunchRefuses) {
+  const std::string dir = make_test_dir("check_agrees");
+  const std::string unknown = write_graph(dir, R"(
+services:
+  - { name: plant, executable: ddsbot-plant, clock: true }
+  - { name: helper, executable: ddsbot-no-such-program }
+)");
+  const std::string expected = unknown + ":5:5: services[1].executable: program "
+                                         "'ddsbot-no-such-program' not found next to the "
+                                         "launcher or on PATH (mode simulated)";
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"check", unknown},
+        std::vector<std::string>{"launch", unknown, "--domain", "171"}}) {
+    const LaunchResult run = ddsbot(args);
+    EXPECT_EQ(run.exit_code, 2) << run.text();
+    EXPECT_TRUE(run.has_line(expected)) << run.text();
+  }
+  // Hardware mode needs the gateway, for check as for launch.
+  const std::string sim = source_path("config/sim.yaml");
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"check", sim, "--mode", "hardware"},
+        std::vector<std::string>{"launch", sim, "--mode", "hardware", "--domain", "171"}}) {
+    const LaunchResult run = ddsbot(args);
+    EXPECT_EQ(run.exit_code, 2) << run.text();
+    EXPECT_TRUE(run.has_line("services[5].executable: program 'ddsbot-serial-gateway' not found"))
+        << run.text();
+  }
+}
+
+TEST(CommandLine, AnUnusableTraceFolderIsRefusedBeforeAnythingStarts) {
+  const std::string dir = make_test_dir("bad_trace_dir");
+  write_file(dir + "/a_file", "not a folder");
+  const LaunchResult run = ddsbot({"launch", source_path("config/sim.yaml"), "--domain", "172",
+                                   "--trace-dir", dir + "/a_file/traces"});
+  EXPECT_EQ(run.exit_code, 2) << run.text();
+  EXPECT_TRUE(run.has_line("--trace-dir:0:0: cannot create folder '" + dir + "/a_file/traces'"))
+      << run.text();
+  EXPECT_FALSE(run.has_line("[launch] started")) << run.text();
+}
+
+TEST(CommandLine, AGraphWithoutAClockIsRefused) {
+  // It would never end: nothing in it ends the run.
+  const std::string dir = make_test_dir("no_clock");
+  const std::string config = write_graph(dir, R"(
+services:
+  - { name: controller_left, executable: ddsbot-wheel-controller, args: [--wheel, left] }
+)");
+  const LaunchResult run = ddsbot({"launch", config, "--domain", "173", "--duration", "5"});
+  EXPECT_EQ(run.exit_code, 2) << run.text();
+  EXPECT_TRUE(run.has_line("services: mode 'simulated' needs exactly one service with 'clock: "
+                           "true'"))
+      << run.text();
+}
+
+TEST(CommandLine, ParamsPrintsEveryKeyAndCheckPrintsTheEffectiveConfig) {
+  const LaunchResult params = ddsbot({"params"});
+  EXPECT_EQ(params.exit_code, 0) << params.text();
+  for (const char* key : {"plant.lockstep_timeout_s", "run.duration_s", "scenario.segments[].type",
+                          "services[].clock", "motors.<wheel>.gain_rad_per_v_s", "wheel_radius_m"}) {
+    EXPECT_TRUE(params.has_line(std::string("  ") + key + " ")) << key << "\n" << params.text();
+  }
+  const LaunchResult check = ddsbot({"check", source_path("config/sim.yaml"), "--effective"});
+  EXPECT_EQ(check.exit_code, 0) << check.text();
+  EXPECT_TRUE(check.has_line("  startup_timeout_s: 20")) << check.text();
+  EXPECT_TRUE(check.has_line("ok (5 services in mode simulated)")) << check.text();
+}
+
+}  // namespace
+}  // namespace ddsbot::testing

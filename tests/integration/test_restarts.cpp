@@ -1,0 +1,112 @@
+// A restarted service continues the run it is part of: its trace goes on in
+// the same file, it reads the config the run started with (not the file as
+// it is now), odometry resumes from its last estimate, and the summary lists
+// every restart. A service that fails on its configuration is not restarted.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <regex>
+#include <sstream>
+
+#include "launch_harness.hpp"
+
+namespace ddsbot::testing {
+namespace {
+
+std::size_t count_lines_starting(const std::string& text, const std::string& prefix) {
+  std::size_t n = 0;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) if (line.rfind(prefix, 0) == 0) ++n;
+  return n;
+}
+
+TEST(Restart, AppendsTheTraceAndReadsTheConfigTheRunStartedWith) {
+  const std::string dir = make_test_dir("restart_state");
+  const std::string config = write_graph(dir, R"(
+plant: { clock: lockstep, lockstep_timeout_s: 10.0 }
+scenario:
+  segments:
+    - { type: step, duration_s: 60.0, velocity_rad_s: 1.0 }
+)" + default_services("on-failure", 0.5));
+  const LaunchResult run = run_launch(
+      config, 160, {"--duration", "4", "--trace-dir", dir}, std::chrono::seconds(60),
+      [&, done = false](const std::string& line, pid_t,
+                        const std::map<std::string, std::vector<pid_t>>& pids) mutable {
+        if (done || line.find("[plant] t=2.0 s") == std::string::npos) return;
+        done = true;
+        // Whatever the file says now, the run goes on with what it said at launch.
+        write_file(config, "this: [is not a config\n");
+        kill(pids.at("controller_left").back(), SIGKILL);
+      });
+  ASSERT_FALSE(run.timed_out) << run.text();
+  ASSERT_EQ(run.exit_code, 0) << run.text();
+  EXPECT_EQ(run.pids.at("controller_left").size(), 2u);
+  // One header, then the rows of both instances, the last answering tick 400.
+  const std::string trace = read_file(dir + "/controller_left.csv");
+  EXPECT_EQ(count_lines_starting(trace, "state_seq,"), 1u);
+  const CsvTable table = read_csv(dir + "/controller_left.csv");
+  ASSERT_GT(table.rows.size(), 401u);  // the second instance answers from the replayed history too
+  EXPECT_EQ(table.rows.back()[table.column("state_seq")], 400.0);
+  // The summary lists the restart and what ended the previous instance.
+  EXPECT_TRUE(run.has_line("restarts")) << run.text();
+  const std::regex restart_row(R"(^controller_left\s+\d+\.\d\d  killed by signal 9 \(Killed\)$)");
+  bool listed = false;
+  for (const std::string& line : run.lines) listed = listed || std::regex_match(line, restart_row);
+  EXPECT_TRUE(listed) << run.text();
+}
+
+TEST(Restart, OdometryResumesFromItsLastEstimate) {
+  // Straight ahead at 0.05 m/s for 20 s; odometry is killed at 3 s. Started
+  // again from pose 0 it would end 0.15 m short; resumed, it ends where the
+  // ground truth is, within the quantization bound of the path test (well
+  // under a millimetre for 1 m straight).
+  const std::string dir = make_test_dir("restart_odometry");
+  const std::string config = write_graph(dir, R"(
+plant: { clock: lockstep }
+scenario:
+  segments:
+    - { type: straight, duration_s: 60.0, speed_m_s: 0.05 }
+services:
+  - { name: plant, executable: ddsbot-plant, clock: true }
+  - { name: controller_left, executable: ddsbot-wheel-controller, args: [--wheel, left] }
+  - { name: controller_right, executable: ddsbot-wheel-controller, args: [--wheel, right] }
+  - { name: odometry, executable: ddsbot-odometry, restart: on-failure, backoff_s: 0.1 }
+  - { name: scenario, executable: ddsbot-scenario }
+)");
+  const LaunchResult run = run_launch(config, 161, {"--duration", "20", "--trace-dir", dir},
+                                      std::chrono::seconds(60),
+                                      kill_service_at("odometry", "[plant] t=3.0 s"));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  ASSERT_EQ(run.exit_code, 0) << run.text();
+  EXPECT_TRUE(run.has_line("[odometry] restarted: resuming from the estimate of tick"))
+      << run.text();
+  const std::regex error_line(R"(position error (\d+\.\d+) mm)");
+  double error_mm = 1e9;
+  for (const std::string& line : run.lines) {
+    std::smatch match;
+    if (std::regex_search(line, match, error_line)) error_mm = std::stod(match[1]);
+  }
+  EXPECT_LT(error_mm, 1.0) << run.text();
+  EXPECT_EQ(count_lines_starting(read_file(dir + "/odometry.csv"), "seq,"), 1u);
+}
+
+TEST(Restart, NotForAServiceWhoseConfigurationIsBad) {
+  // "--wheel middle" is refused with exit code 2: restarting cannot help.
+  const std::string dir = make_test_dir("restart_bad_config");
+  const std::string config = write_graph(dir, R"(
+services:
+  - { name: plant, executable: ddsbot-plant, clock: true }
+  - { name: controller_left, executable: ddsbot-wheel-controller, args: [--wheel, middle],
+      restart: on-failure, max_restarts: 3, backoff_s: 0.1 }
+)");
+  const LaunchResult run = run_launch(config, 162, {"--duration", "5"}, std::chrono::seconds(60));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 1) << run.text();
+  EXPECT_TRUE(run.has_line("[launch] controller_left failed (bad configuration: it would fail "
+                           "the same way again): stopping everything"))
+      << run.text();
+  EXPECT_EQ(run.pids.at("controller_left").size(), 1u);
+}
+
+}  // namespace
+}  // namespace ddsbot::testing

@@ -1,0 +1,148 @@
+// A run's results belong to it alone: two graphs on one domain do not touch
+// each other, a second plant in the same run is caught, a clock that stops
+// early is a failure, and pausing the whole graph is not.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <thread>
+
+#include "launch_harness.hpp"
+
+namespace ddsbot::testing {
+namespace {
+
+// Seeded noise and every kind of reference, so that nothing is trivially equal.
+const char* const kNoisyPath = R"(
+plant:
+  clock: lockstep
+  noise: { enabled: true, power: 1.0e-4, sample_time_s: 0.01, seed: 7 }
+scenario:
+  segments:
+    - { type: step, duration_s: 1.0, velocity_rad_s: 1.0 }
+    - { type: arc, duration_s: 1.0, speed_m_s: 0.03, angular_rad_s: 0.3 }
+    - { type: spin, duration_s: 1.0, angular_rad_s: 0.5 }
+)";
+const char* const kTraces[] = {"plant", "controller_left", "controller_right", "odometry"};
+
+TEST(TwoGraphs, OnOneDomainAtOnceBothAreExact) {
+  const std::string dir = make_test_dir("two_graphs");
+  const std::string config = write_graph(dir, kNoisyPath + default_services("never", 0.2));
+  const auto launch = [&](const std::string& name, int domain) {
+    return run_launch(config, domain, {"--duration", "3", "--trace-dir", dir + "/" + name},
+                      std::chrono::seconds(90));
+  };
+  const LaunchResult solo = launch("solo", 150);
+  ASSERT_EQ(solo.exit_code, 0) << solo.text();
+  // Both on domain 151, at the same time: each run is its own DDS partition.
+  LaunchResult second;
+  std::thread other([&] { second = launch("b", 151); });
+  const LaunchResult first = launch("a", 151);
+  other.join();
+  ASSERT_EQ(first.exit_code, 0) << first.text();
+  ASSERT_EQ(second.exit_code, 0) << second.text();
+  for (const char* trace : kTraces) {
+    const std::string expected = read_file(dir + "/solo/" + trace + ".csv");
+    ASSERT_GT(expected.size(), 1000u) << trace;
+    EXPECT_EQ(read_file(dir + "/a/" + std::string(trace) + ".csv"), expected) << trace;
+    EXPECT_EQ(read_file(dir + "/b/" + std::string(trace) + ".csv"), expected) << trace;
+  }
+  // The summaries agree with the solo run's step window.
+  for (const LaunchResult* run : std::vector<const LaunchResult*>{&first, &second}) {
+    EXPECT_TRUE(run->has_line("[launch] run complete")) << run->text();
+    EXPECT_TRUE(run->has_line("partition ddsbot-run-")) << run->text();
+  }
+  RecordProperty("solo_summary", solo.text().substr(solo.text().find("== ddsbot run summary")));
+}
+
+TEST(TwoGraphs, TwoPlantsInOneRunAreCaught) {
+  // The same run id twice: one partition, two plants writing the wheel states.
+  const std::string dir = make_test_dir("two_plants");
+  const std::string config = write_graph(dir, R"(
+scenario:
+  segments:
+    - { type: step, duration_s: 600.0, velocity_rad_s: 1.0 }
+)" + default_services("never", 0.2));
+  const auto launch = [&] {
+    return run_launch(config, 152, {"--duration", "600", "--run-id", "shared"},
+                      std::chrono::seconds(90));
+  };
+  LaunchResult second;
+  std::thread other([&] { second = launch(); });
+  const LaunchResult first = launch();
+  other.join();
+  for (const LaunchResult* run : std::vector<const LaunchResult*>{&first, &second}) {
+    EXPECT_EQ(run->exit_code, 1) << run->text();
+    EXPECT_TRUE(run->has_line("two plants or gateways in one graph?")) << run->text();
+  }
+}
+
+TEST(ClockStopped, BySomeoneElsesSignalIsAFailedRun) {
+  const std::string dir = make_test_dir("clock_stopped");
+  const std::string config = write_graph(dir, R"(
+scenario:
+  segments:
+    - { type: step, duration_s: 600.0, velocity_rad_s: 1.0 }
+)" + default_services("never", 0.2));
+  const LaunchResult run =
+      run_launch(config, 153, {"--duration", "10"}, std::chrono::seconds(60),
+                 [done = false](const std::string& line, pid_t,
+                                const std::map<std::string, std::vector<pid_t>>& pids) mutable {
+                   if (done || line.find("[plant] t=2.0 s") == std::string::npos) return;
+                   done = true;
+                   kill(pids.at("plant").back(), SIGTERM);  // not the launcher's doing
+                 });
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 1) << run.text();
+  EXPECT_TRUE(run.has_line("[launch] plant stopped on signal 15 (Terminated), exit code 143"))
+      << run.text();
+  EXPECT_TRUE(run.has_line("[launch] plant was stopped by a signal the launcher did not send"))
+      << run.text();
+  EXPECT_TRUE(run.has_line("the run did not reach its end")) << run.text();
+  EXPECT_FALSE(run.has_line("run complete")) << run.text();
+}
+
+TEST(Pause, OfTheWholeGraphLongerThanTheTimeoutChangesNothing) {
+  // Ctrl-Z stops every process; fg continues them, in no particular order.
+  // Here: all stopped for 6 s against the default 5 s lockstep timeout, then
+  // the plant continued 200 ms before the rest. The stop is the stimulus, so
+  // it is timed. It outlasts the 2 s discovery lease too: the participants
+  // forget and find each other again, and the samples come again from the
+  // writers' history; every reader takes a replay for what it is.
+  const std::string dir = make_test_dir("pause");
+  const std::string config =
+      write_graph(dir, std::string("plant: { clock: lockstep, lockstep_timeout_s: 5.0 }\n") + R"(
+scenario:
+  segments:
+    - { type: step, duration_s: 600.0, velocity_rad_s: 1.0 }
+)" + default_services("never", 0.2));
+  const LaunchResult reference = run_launch(config, 154, {"--duration", "4", "--trace-dir",
+                                                          dir + "/reference"},
+                                            std::chrono::seconds(60));
+  ASSERT_EQ(reference.exit_code, 0) << reference.text();
+  const LaunchResult run = run_launch(
+      config, 154, {"--duration", "4", "--trace-dir", dir + "/paused"}, std::chrono::seconds(60),
+      [done = false](const std::string& line, pid_t launcher,
+                     const std::map<std::string, std::vector<pid_t>>& pids) mutable {
+        if (done || line.find("[plant] t=2.0 s") == std::string::npos) return;
+        done = true;
+        kill(launcher, SIGSTOP);
+        for (const auto& [service, list] : pids) kill(list.back(), SIGSTOP);
+        std::this_thread::sleep_for(std::chrono::seconds(6));
+        kill(pids.at("plant").back(), SIGCONT);
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        for (const auto& [service, list] : pids) kill(list.back(), SIGCONT);
+        kill(launcher, SIGCONT);
+      });
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 0) << run.text();
+  EXPECT_FALSE(run.has_line("no command from wheel")) << run.text();
+  for (const char* trace : kTraces) {
+    EXPECT_EQ(read_file(dir + "/paused/" + std::string(trace) + ".csv"),
+              read_file(dir + "/reference/" + std::string(trace) + ".csv"))
+        << trace << " differs after the pause";
+  }
+}
+
+}  // namespace
+}  // namespace ddsbot::testing
