@@ -3,14 +3,16 @@
 #   - core per-tick costs (Google Benchmark)
 #   - lockstep speed of the default graph (simulated s per wall s), time until
 #     every service is ready, resident memory per process
-#   - state -> command round trip in realtime mode (median, p99)
-# Usage: ./scripts/bench.sh [lockstep_sim_seconds] [realtime_seconds]
+#   - flat memory: RSS at a tenth of a 10-simulated-minute run against its end
+#   - state -> command round trip and the cyclic clock in realtime mode
+# Usage: ./scripts/bench.sh [lockstep_sim_seconds] [realtime_seconds] [memory_sim_seconds]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh" >/dev/null
 bin=${BUILD_DIR:-$root/build}/bin
 sim_s=${1:-60}
 rt_s=${2:-10}
+memory_s=${3:-600}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -20,16 +22,25 @@ echo "== core (Google Benchmark)"
 echo
 echo "== lockstep, default graph, $sim_s simulated s, 3 runs (domain 201)"
 for i in 1 2 3; do
-  DDSBOT_DOMAIN_ID=201 "$bin/ddsbot" launch "$root/config/sim.yaml" --duration "$sim_s" >"$work/lockstep$i.log"
+  "$bin/ddsbot" launch "$root/config/sim.yaml" --domain 201 --duration "$sim_s" >"$work/lockstep$i.log"
   grep -E "sim/wall|after launch" "$work/lockstep$i.log" | tr '\n' ' '
   echo
 done
-echo "memory (last run):"
-sed -n '/^memory/,/^\[launch\]/p' "$work/lockstep3.log" | grep -v '^\[launch\]'
+
+echo
+echo "== memory over $memory_s simulated s in lockstep (domain 203)"
+"$bin/ddsbot" launch "$root/config/sim.yaml" --domain 203 --duration "$memory_s" >"$work/memory.log"
+sed -n '/^memory/,/^\[launch\]/p' "$work/memory.log" | grep -v '^\[launch\]'
+# Columns: name, RSS at 10 %, RSS at the end, peak (MiB).
+awk '/^memory/ { on = 1; next } /^\[launch\]/ { on = 0 }
+     on && NF == 4 { d = $3 - $2; if (d < 0) d = -d; if (d > worst) { worst = d; who = $1 } }
+     END { printf "largest change between 10 %% and the end: %.1f MiB (%s)\n", worst, who }' \
+  "$work/memory.log"
+grep -E "sim/wall" "$work/memory.log"
 
 echo
 echo "== realtime, default graph, $rt_s s (domain 202)"
 sed -e "s|^robot: robot.yaml|robot: $root/config/robot.yaml|" \
     -e 's|^  clock: lockstep .*|  clock: realtime|' "$root/config/sim.yaml" >"$work/realtime.yaml"
-DDSBOT_DOMAIN_ID=202 "$bin/ddsbot" launch "$work/realtime.yaml" --duration "$rt_s" >"$work/realtime.log"
-grep -E 'round trip|sim/wall' "$work/realtime.log"
+"$bin/ddsbot" launch "$work/realtime.yaml" --domain 202 --duration "$rt_s" >"$work/realtime.log"
+grep -E 'round trip|realtime clock|sim/wall' "$work/realtime.log"

@@ -137,7 +137,8 @@ void check_graph(const Config& config, std::vector<ConfigError>& errors) {
       clocks.empty() ? column : clocks[1]->column, "services",
       std::string("mode '") + to_string(config.mode) +
           "' needs exactly one service with 'clock: true' (the one whose end ends the run, "
-          "such as the plant); found " + found});
+          "such as the plant); found " +
+          found});
 }
 
 }  // namespace

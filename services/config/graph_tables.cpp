@@ -27,8 +27,7 @@ const Table<NoiseParams>& noise_table() {
       number<&NoiseParams::power>(
           "power", 1e-4, "(rad/s)^2*s", Range::between(0.0, 1.0),
           "Simulink band-limited white noise power (seed 3.4); std dev sqrt(power/sample_time_s)"),
-      number<&NoiseParams::sample_time_s>("sample_time_s", 0.01, "s",
-                                          Range::between(0.0001, 10.0),
+      number<&NoiseParams::sample_time_s>("sample_time_s", 0.01, "s", Range::between(0.0001, 10.0),
                                           "the noise block's sample time"),
       integer<&NoiseParams::seed>("seed", 1, "", 0, INT64_MAX,
                                   "random seed: the same seed gives the same run"),

@@ -24,7 +24,8 @@ P used_by(P param, std::vector<std::string> kinds) {
 // A sequence of maps, each read by `table`; `check` sees the finished list
 // with the values it came from.
 template <auto... M>
-auto item_list(const char* key, const Table<typename MemberPath<M...>::Type::value_type>& (*table)(),
+auto item_list(const char* key,
+               const Table<typename MemberPath<M...>::Type::value_type>& (*table)(),
                const char* type, bool required,
                void (*check)(const Value& list, const std::vector<Value>& items,
                              typename MemberPath<M...>::Type& out) = nullptr) {
@@ -114,10 +115,10 @@ const Table<Segment>& segment_table() {
                                                Range::between(-1000.0, 1000.0),
                                                "speed at the ramp's start"),
                   {"ramp"}),
-          used_by(number<&Segment::to_rad_s>("to_rad_s", 0.0, "rad/s",
-                                             Range::between(-1000.0, 1000.0),
-                                             "speed at the ramp's end"),
-                  {"ramp"}),
+          used_by(
+              number<&Segment::to_rad_s>("to_rad_s", 0.0, "rad/s", Range::between(-1000.0, 1000.0),
+                                         "speed at the ramp's end"),
+              {"ramp"}),
           used_by(number<&Segment::low_rad_s>("low_rad_s", 0.0, "rad/s",
                                               Range::between(-1000.0, 1000.0),
                                               "square wave: speed in each period's second half"),
@@ -143,8 +144,7 @@ const Table<Segment>& segment_table() {
 
 const Table<ScenarioSection>& scenario_table() {
   static const Table<ScenarioSection> table({
-      item_list<&ScenarioSection::segments>("segments", &segment_table, "list of segments",
-                                            false),
+      item_list<&ScenarioSection::segments>("segments", &segment_table, "list of segments", false),
   });
   return table;
 }
@@ -152,7 +152,8 @@ const Table<ScenarioSection>& scenario_table() {
 const Table<ServiceSpec>& service_table() {
   static const Table<ServiceSpec> table({
       text<&ServiceSpec::name>("name", kRequired, "string",
-                               "unique name: log prefix, DDS participant, status", &check_service_name),
+                               "unique name: log prefix, DDS participant, status",
+                               &check_service_name),
       text<&ServiceSpec::executable>("executable", kRequired, "string",
                                      "program, looked up next to the launcher, then on PATH",
                                      &check_executable),

@@ -45,12 +45,12 @@ struct Default {
 template <class S>
 struct Param {
   std::string key;
-  ParamDoc doc;  // path relative to the table
-  std::function<void(const Value&, S&)> read;  // the key is present in the file
-  std::function<void(S&)> set_default;         // empty: the key is required
+  ParamDoc doc;                                         // path relative to the table
+  std::function<void(const Value&, S&)> read;           // the key is present in the file
+  std::function<void(S&)> set_default;                  // empty: the key is required
   std::function<void(const S&, YAML::Emitter&)> write;  // key and value, or nothing if unset
   std::function<std::vector<ParamDoc>()> children;      // a nested table's docs, relative
-  std::function<std::string(const S&)> text;             // an enumeration's spelling
+  std::function<std::string(const S&)> text;            // an enumeration's spelling
 };
 
 // The declarations of one section (or one list item) of a file.

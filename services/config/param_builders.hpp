@@ -42,8 +42,8 @@ template <auto... M>
 auto number(const char* key, Default<double> def, const char* unit, Range range,
             const char* description) {
   using Path = MemberPath<M...>;
-  auto p = detail::leaf<Path>(key, def, "number", def.value ? format_number(*def.value) : "",
-                              unit, description);
+  auto p = detail::leaf<Path>(key, def, "number", def.value ? format_number(*def.value) : "", unit,
+                              description);
   detail::set_default<Path>(p, def);
   p.doc.range = range.bounds_text();
   p.doc.bounds = range;
@@ -64,7 +64,7 @@ auto integer(const char* key, Default<long long> def, const char* unit, long lon
   auto p = detail::leaf<Path>(key, def, "integer", def.value ? std::to_string(*def.value) : "",
                               unit, description);
   const Range range{static_cast<double>(low), true, static_cast<double>(high), true};
-  p.doc.range = range.bounds_text();
+  p.doc.range = ">= " + std::to_string(low) + " and <= " + std::to_string(high);
   p.doc.bounds = range;
   p.doc.integral = true;
   if (def.value) {
@@ -82,8 +82,8 @@ auto integer(const char* key, Default<long long> def, const char* unit, long lon
 template <auto... M>
 auto flag(const char* key, bool def, const char* description) {
   using Path = MemberPath<M...>;
-  auto p = detail::leaf<Path>(key, Default<bool>(def), "bool", def ? "true" : "false", "",
-                              description);
+  auto p =
+      detail::leaf<Path>(key, Default<bool>(def), "bool", def ? "true" : "false", "", description);
   detail::set_default<Path>(p, def);
   p.read = [](const Value& v, typename Path::Owner& s) {
     if (auto b = v.flag()) Path::get(s) = *b;
@@ -158,8 +158,8 @@ auto text(const char* key, Default<std::string> def, const char* type, const cha
 template <auto... M>
 auto text_list(const char* key, const char* description) {
   using Path = MemberPath<M...>;
-  auto p = detail::leaf<Path>(key, Default<std::vector<std::string>>(std::vector<std::string>()), "list of strings",
-                              "[]", "", description);
+  auto p = detail::leaf<Path>(key, Default<std::vector<std::string>>(std::vector<std::string>()),
+                              "list of strings", "[]", "", description);
   p.set_default = [](typename Path::Owner& s) { Path::get(s).clear(); };
   p.read = [](const Value& v, typename Path::Owner& s) {
     if (!v.expect_sequence()) return;

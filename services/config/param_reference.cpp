@@ -1,16 +1,26 @@
 #include "config/param_reference.hpp"
 
-#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "config/param_builders.hpp"
 
 namespace ddsbot::config {
 
 std::string format_number(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
+  char buffer[40];
+  // Whole numbers as such ("14", "10000000"), others in the fewest digits
+  // that read back as the same double ("0.035", "0.0001", "0.30000000000000004").
+  if (std::fabs(value) < 1e15 && value == std::floor(value)) {
+    std::snprintf(buffer, sizeof buffer, "%.0f", value);
+    return buffer;
+  }
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  return buffer;
 }
 
 std::string join_names(const std::vector<std::string>& names, const char* separator) {
@@ -47,20 +57,16 @@ std::string escape_pipes(const std::string& text) {
 }  // namespace
 
 std::string render_reference_text(const std::vector<ParamGroup>& groups) {
+  // One key per entry: "key = default unit  (type, range)", then what it means.
   std::string out;
-  char line[512];
   for (const ParamGroup& group : groups) {
     out += (out.empty() ? "" : "\n") + group.title + ": " + group.file + "\n";
-    std::snprintf(line, sizeof line, "  %-38s %-18s %-10s %-12s %s\n", "key", "type", "default",
-                  "unit", "range");
-    out += line;
     for (const ParamDoc& doc : group.params) {
-      std::snprintf(line, sizeof line, "  %-38s %-18s %-10s %-12s %s\n", doc.path.c_str(),
-                    doc.type.c_str(), default_of(doc).c_str(),
-                    doc.unit.empty() ? "-" : doc.unit.c_str(),
-                    doc.range.empty() ? "-" : doc.range.c_str());
-      out += line;
-      out += "      " + details_of(doc) + "\n";
+      std::string head =
+          "  " + doc.path + (doc.required ? " (required)" : " = " + doc.default_text);
+      if (!doc.unit.empty()) head += " " + doc.unit;
+      head += "   [" + doc.type + (doc.range.empty() ? "" : ", " + doc.range) + "]";
+      out += head + "\n      " + details_of(doc) + "\n";
     }
   }
   return out;
@@ -69,8 +75,8 @@ std::string render_reference_text(const std::vector<ParamGroup>& groups) {
 std::string render_reference_markdown(const std::vector<ParamGroup>& groups) {
   std::string out;
   for (const ParamGroup& group : groups) {
-    out += (out.empty() ? "" : "\n") + std::string("**") + group.title + "** (" + group.file +
-           ")\n\n";
+    out +=
+        (out.empty() ? "" : "\n") + std::string("**") + group.title + "** (" + group.file + ")\n\n";
     out += "| key | type | default | unit | range | description |\n";
     out += "|---|---|---|---|---|---|\n";
     for (const ParamDoc& doc : group.params) {

@@ -208,11 +208,6 @@ std::optional<Value> MapReader::require(const std::string& key) {
   return v;
 }
 
-MapReader MapReader::map(const std::string& key) {
-  auto v = get(key);
-  return MapReader(v ? *v : Value(YAML::Node(), child_path(key), map_.source()));
-}
-
 void MapReader::reject(const std::string& key, const std::string& message) {
   mark_known(key);
   if (const Entry* entry = find(key)) map_.error_at(entry->key.Mark(), child_path(key), message);

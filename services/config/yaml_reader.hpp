@@ -90,7 +90,6 @@ class MapReader {
   bool has(const std::string& key) const;
   std::optional<Value> get(const std::string& key);      // marks the key as known
   std::optional<Value> require(const std::string& key);  // also reports it missing
-  MapReader map(const std::string& key);                 // missing: an empty map
   // Marks `key` as known but reports it, at the key, as misplaced.
   void reject(const std::string& key, const std::string& message);
 
@@ -108,9 +107,9 @@ class MapReader {
 
   Value map_;
   bool ok_;
-  std::vector<Entry> entries_;                      // in file order
+  std::vector<Entry> entries_;                          // in file order
   std::unordered_map<std::string, std::size_t> first_;  // key -> its first entry
-  std::vector<std::string> known_;                  // in the order asked, for suggestions
+  std::vector<std::string> known_;                      // in the order asked, for suggestions
   std::unordered_set<std::string> known_set_;
 };
 

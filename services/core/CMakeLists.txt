@@ -13,7 +13,6 @@ add_library(ddsbot_core STATIC
   src/diff_drive_plant.cpp
   src/lockstep_barrier.cpp
   src/schedule.cpp
-  src/statistics.cpp
   src/latency_histogram.cpp
   src/cyclic_clock.cpp)
 target_include_directories(ddsbot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

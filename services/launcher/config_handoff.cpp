@@ -20,7 +20,8 @@ ConfigHandoff::ConfigHandoff(const config::Config& config) {
   while (written < text.size()) {
     const ssize_t n = write(fd_, text.data() + written, text.size() - written);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error(std::string("writing the config: ") + std::strerror(errno));
+    if (n <= 0)
+      throw std::runtime_error(std::string("writing the config: ") + std::strerror(errno));
     written += static_cast<std::size_t>(n);
   }
 }

@@ -15,10 +15,10 @@ namespace ddsbot::launcher {
 
 struct GraphRequest {
   std::string config_path;
-  std::optional<std::string> mode;        // --mode
-  std::optional<int> domain_id;           // --domain
-  std::optional<std::string> duration;    // --duration, as typed
-  std::optional<std::string> trace_dir;   // --trace-dir
+  std::optional<std::string> mode;       // --mode
+  std::optional<int> domain_id;          // --domain
+  std::optional<std::string> duration;   // --duration, as typed
+  std::optional<std::string> trace_dir;  // --trace-dir
 };
 
 struct PreparedService {
@@ -27,7 +27,7 @@ struct PreparedService {
 };
 
 struct PreparedGraph {
-  config::Config config;  // effective: overrides applied
+  config::Config config;                  // effective: overrides applied
   std::vector<PreparedService> services;  // those of the mode, in config order
 };
 

@@ -41,8 +41,14 @@ Launcher::Launcher(PreparedGraph graph, std::string run_id)
       handoff_(config_),
       started_(std::chrono::steady_clock::now()) {
   for (PreparedService& prepared : graph.services) {
-    services_.push_back(Service{prepared.spec, prepared.executable, nullptr,
-                                RestartTracker(prepared.spec), {}, {}, 0, false});
+    services_.push_back(Service{prepared.spec,
+                                prepared.executable,
+                                nullptr,
+                                RestartTracker(prepared.spec),
+                                {},
+                                {},
+                                0,
+                                false});
   }
   if (services_.empty()) {
     throw std::invalid_argument(config_.path + ": services: none runs in mode '" +
@@ -167,8 +173,7 @@ Launcher::Outcome Launcher::check_startup(const MonitorSnapshot& snap, double t_
   return Outcome::failed;
 }
 
-Launcher::Outcome Launcher::handle_exit(Service& service, double t_s,
-                                        const MonitorSnapshot& snap) {
+Launcher::Outcome Launcher::handle_exit(Service& service, double t_s, const MonitorSnapshot& snap) {
   forward_output(service);
   service.reported_exit = true;
   const ExitInfo exit = *service.process->exit_info();

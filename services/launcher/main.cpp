@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <exception>
 
-#include "config/config_loader.hpp"
 #include "config/config_enums.hpp"
+#include "config/config_loader.hpp"
 #include "config/param_reference.hpp"
 #include "ddsbot_common/lifecycle.hpp"
 #include "ddsbot_common/run_id.hpp"
@@ -39,8 +39,9 @@ void add_graph_options(CLI::App& command, launcher::GraphRequest& request) {
       ->required();
   command.add_option("--mode", request.mode, "override the config's mode")
       ->check(CLI::IsMember({"simulated", "hardware"}));
-  command.add_option("--domain", request.domain_id,
-                     "DDS domain id (default: DDSBOT_DOMAIN_ID, else the config's dds.domain_id)")
+  command
+      .add_option("--domain", request.domain_id,
+                  "DDS domain id (default: DDSBOT_DOMAIN_ID, else the config's dds.domain_id)")
       ->check(CLI::Range(0, 232));
 }
 

@@ -18,7 +18,8 @@ void LatencyRecorder::command_received(core::Side side, std::uint64_t state_seq,
   for (Published& entry : published_) {
     if (entry.tick != state_seq || entry.answered[side]) continue;
     entry.answered[side] = true;
-    round_trip_.record(std::chrono::duration_cast<std::chrono::nanoseconds>(when - entry.when).count());
+    round_trip_.record(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(when - entry.when).count());
     return;
   }
 }
@@ -26,14 +27,14 @@ void LatencyRecorder::command_received(core::Side side, std::uint64_t state_seq,
 std::string LatencyRecorder::summary() const {
   if (round_trip_.count() == 0) return "";
   char text[200];
-  std::snprintf(text, sizeof text,
-                "state->command round trip: n=%llu median %.0f us, p99 %.0f us, max %.0f us%s",
-                static_cast<unsigned long long>(round_trip_.count()),
-                1e-3 * static_cast<double>(round_trip_.quantile_ns(0.5)),
-                1e-3 * static_cast<double>(round_trip_.quantile_ns(0.99)),
-                1e-3 * static_cast<double>(round_trip_.max_ns()),
-                unanswered_ > 0 ? (", " + std::to_string(unanswered_) + " ticks unanswered").c_str()
-                                : "");
+  std::snprintf(
+      text, sizeof text,
+      "state->command round trip: n=%llu median %.0f us, p99 %.0f us, max %.0f us%s",
+      static_cast<unsigned long long>(round_trip_.count()),
+      1e-3 * static_cast<double>(round_trip_.quantile_ns(0.5)),
+      1e-3 * static_cast<double>(round_trip_.quantile_ns(0.99)),
+      1e-3 * static_cast<double>(round_trip_.max_ns()),
+      unanswered_ > 0 ? (", " + std::to_string(unanswered_) + " ticks unanswered").c_str() : "");
   return text;
 }
 

@@ -42,7 +42,8 @@ PlantNode::PlantNode(const PlantParams& params, NodeIo& io)
       plant_(params.robot, params.plant.simulation),
       stall_(core::to_ns(params.plant.lockstep_timeout_s), kTimeoutSliceNs),
       clock_(plant_.period_ns()),
-      truth_writer_(io.writer<msg::Pose2DPubSubType>(topics::kGroundTruth, dds::Writers::exclusive)),
+      truth_writer_(
+          io.writer<msg::Pose2DPubSubType>(topics::kGroundTruth, dds::Writers::exclusive)),
       trace_(io.trace(kTraceHeader)) {
   for (Side side : core::kSides) {
     state_writers_[side] =

@@ -17,8 +17,7 @@ ScenarioNode::ScenarioNode(std::vector<core::Segment> segments, std::int64_t per
       clock_reader_(io.reader<msg::WheelStatePubSubType>(topics::wheel_state(Side::left))),
       body_writer_(io.writer<msg::BodyCommandPubSubType>(topics::kBodyCommand)) {
   for (Side side : core::kSides) {
-    setpoint_writers_[side] =
-        io.writer<msg::WheelSetpointPubSubType>(topics::wheel_setpoint(side));
+    setpoint_writers_[side] = io.writer<msg::WheelSetpointPubSubType>(topics::wheel_setpoint(side));
   }
   log::info("scenario: %zu segment(s), %.2f s", schedule_.segments(), schedule_.duration_s());
 }

@@ -147,14 +147,29 @@ std::string write_graph(const std::string& dir, const std::string& sections) {
   return path;
 }
 
+const char* const kNoisyLockstepPath = R"(
+plant:
+  clock: lockstep
+  noise: { enabled: true, power: 1.0e-4, sample_time_s: 0.01, seed: 7 }
+scenario:
+  segments:
+    - { type: step, duration_s: 1.0, velocity_rad_s: 1.0 }
+    - { type: arc, duration_s: 1.0, speed_m_s: 0.03, angular_rad_s: 0.3 }
+    - { type: spin, duration_s: 1.0, angular_rad_s: 0.5 }
+)";
+
+LineHook signal_service_at(const std::string& service, const std::string& when, int signal_number) {
+  return [service, when, signal_number, done = false](
+             const std::string& line, pid_t,
+             const std::map<std::string, std::vector<pid_t>>& pids) mutable {
+    if (done || line.find(when) == std::string::npos) return;
+    done = true;
+    kill(pids.at(service).back(), signal_number);
+  };
+}
+
 LineHook kill_service_at(const std::string& service, const std::string& when) {
-  return
-      [service, when, done = false](const std::string& line, pid_t,
-                                    const std::map<std::string, std::vector<pid_t>>& pids) mutable {
-        if (done || line.find(when) == std::string::npos) return;
-        done = true;
-        kill(pids.at(service).back(), SIGKILL);
-      };
+  return signal_service_at(service, when, SIGKILL);
 }
 
 std::size_t CsvTable::column(const std::string& name) const {

@@ -51,8 +51,14 @@ std::string default_services(const std::string& controller_restart, double backo
 // Writes graph_config(sections) to dir/graph.yaml and returns that path.
 std::string write_graph(const std::string& dir, const std::string& sections);
 
-// A hook that SIGKILLs the newest process of `service` once a line containing
-// `when` appears (once).
+// Lockstep sections with seeded noise and every kind of reference, so that
+// nothing in two runs' outputs is trivially equal.
+extern const char* const kNoisyLockstepPath;
+
+// A hook that sends `signal_number` to the newest process of `service` once a
+// line containing `when` appears (once).
+LineHook signal_service_at(const std::string& service, const std::string& when, int signal_number);
+// The same with SIGKILL.
 LineHook kill_service_at(const std::string& service, const std::string& when);
 
 struct CsvTable {

@@ -69,17 +69,8 @@ TEST(ClosedLoopStep, FollowsTheAnalyticClosedLoopResponse) {
 
 TEST(Lockstep, TwoRunsProduceIdenticalOutputs) {
   const std::string dir = make_test_dir("lockstep_twice");
-  // With seeded noise and every kind of reference, so that nothing is trivially equal.
-  const std::string config = write_graph(dir, R"(
-plant:
-  clock: lockstep
-  noise: { enabled: true, power: 1.0e-4, sample_time_s: 0.01, seed: 7 }
-scenario:
-  segments:
-    - { type: step, duration_s: 1.0, velocity_rad_s: 1.0 }
-    - { type: arc, duration_s: 1.0, speed_m_s: 0.03, angular_rad_s: 0.3 }
-    - { type: spin, duration_s: 1.0, angular_rad_s: 0.5 }
-)" + default_services("never", 0.2));
+  const std::string config =
+      write_graph(dir, std::string(kNoisyLockstepPath) + default_services("never", 0.2));
   const char* const traces[] = {"plant", "controller_left", "controller_right", "odometry"};
   std::string first[4];
   for (int run_index = 0; run_index < 2; ++run_index) {

@@ -21,8 +21,9 @@ TEST(CommandLine, DurationIsCheckedAgainstItsDeclaration) {
   } cases[] = {
       {"abc", "error: --duration: expected a finite number (s), got 'abc'"},
       {"nan", "error: --duration: expected a finite number (s), got 'nan'"},
-      {"1e308", "error: --duration: must be >= 0 and <= 10000000 s, like run.duration_s (got "
-                "1e308)"},
+      {"1e308",
+       "error: --duration: must be >= 0 and <= 10000000 s, like run.duration_s (got "
+       "1e308)"},
       {"-1", "error: --duration: must be >= 0 and <= 10000000 s, like run.duration_s (got -1)"},
   };
   for (const auto& c : cases) {
@@ -41,9 +42,10 @@ services:
   - { name: plant, executable: ddsbot-plant, clock: true }
   - { name: helper, executable: ddsbot-no-such-program }
 )");
-  const std::string expected = unknown + ":5:5: services[1].executable: program "
-                                         "'ddsbot-no-such-program' not found next to the "
-                                         "launcher or on PATH (mode simulated)";
+  const std::string expected = unknown +
+                               ":5:5: services[1].executable: program "
+                               "'ddsbot-no-such-program' not found next to the "
+                               "launcher or on PATH (mode simulated)";
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"check", unknown},
         std::vector<std::string>{"launch", unknown, "--domain", "171"}}) {
@@ -83,16 +85,18 @@ services:
 )");
   const LaunchResult run = ddsbot({"launch", config, "--domain", "173", "--duration", "5"});
   EXPECT_EQ(run.exit_code, 2) << run.text();
-  EXPECT_TRUE(run.has_line("services: mode 'simulated' needs exactly one service with 'clock: "
-                           "true'"))
+  EXPECT_TRUE(
+      run.has_line("services: mode 'simulated' needs exactly one service with 'clock: "
+                   "true'"))
       << run.text();
 }
 
 TEST(CommandLine, ParamsPrintsEveryKeyAndCheckPrintsTheEffectiveConfig) {
   const LaunchResult params = ddsbot({"params"});
   EXPECT_EQ(params.exit_code, 0) << params.text();
-  for (const char* key : {"plant.lockstep_timeout_s", "run.duration_s", "scenario.segments[].type",
-                          "services[].clock", "motors.<wheel>.gain_rad_per_v_s", "wheel_radius_m"}) {
+  for (const char* key :
+       {"plant.lockstep_timeout_s", "run.duration_s", "scenario.segments[].type",
+        "services[].clock", "motors.<wheel>.gain_rad_per_v_s", "wheel_radius_m"}) {
     EXPECT_TRUE(params.has_line(std::string("  ") + key + " ")) << key << "\n" << params.text();
   }
   const LaunchResult check = ddsbot({"check", source_path("config/sim.yaml"), "--effective"});

@@ -69,6 +69,8 @@ TEST_P(StopSignal, StopsEveryServiceWithinTwoSecondsAndLeavesNothingBehind) {
   EXPECT_FALSE(run.has_line("did not stop within")) << run.text();
   EXPECT_FALSE(run.has_line("while stopping")) << run.text();
   EXPECT_TRUE(run.has_line("== ddsbot run summary ==")) << run.text();
+  // The realtime clock's statistics, even when stopped by a signal.
+  EXPECT_TRUE(run.has_line("[plant] realtime clock: ")) << run.text();
   ASSERT_EQ(run.pids.size(), 5u);
   for (const auto& [service, pids] : run.pids) {
     for (pid_t pid : pids) EXPECT_FALSE(process_alive(pid)) << service;

@@ -26,8 +26,8 @@ TEST(Lifecycle, ANodeThatThrowsWhileBuiltReportsFailed) {
 TEST(Lifecycle, ANodeThatThrowsWhileRunningReportsFailed) {
   const std::string dir = make_test_dir("lifecycle_react");
   // A long run: the node fails half a second in, well before the end.
-  const LaunchResult run = run_launch(graph_with(dir, "--fail-at, react"), 166, {"-d", "600"},
-                                      std::chrono::seconds(60));
+  const LaunchResult run =
+      run_launch(graph_with(dir, "--fail-at, react"), 166, {"-d", "600"}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
   EXPECT_TRUE(run.has_line("[launch] faulty exited with code 3")) << run.text();

@@ -16,7 +16,8 @@ namespace {
 std::size_t count_lines_starting(const std::string& text, const std::string& prefix) {
   std::size_t n = 0;
   std::istringstream lines(text);
-  for (std::string line; std::getline(lines, line);) if (line.rfind(prefix, 0) == 0) ++n;
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind(prefix, 0) == 0) ++n;
   return n;
 }
 
@@ -28,16 +29,16 @@ scenario:
   segments:
     - { type: step, duration_s: 60.0, velocity_rad_s: 1.0 }
 )" + default_services("on-failure", 0.5));
-  const LaunchResult run = run_launch(
-      config, 160, {"--duration", "4", "--trace-dir", dir}, std::chrono::seconds(60),
-      [&, done = false](const std::string& line, pid_t,
-                        const std::map<std::string, std::vector<pid_t>>& pids) mutable {
-        if (done || line.find("[plant] t=2.0 s") == std::string::npos) return;
-        done = true;
-        // Whatever the file says now, the run goes on with what it said at launch.
-        write_file(config, "this: [is not a config\n");
-        kill(pids.at("controller_left").back(), SIGKILL);
-      });
+  const LaunchResult run =
+      run_launch(config, 160, {"--duration", "4", "--trace-dir", dir}, std::chrono::seconds(60),
+                 [&, done = false](const std::string& line, pid_t,
+                                   const std::map<std::string, std::vector<pid_t>>& pids) mutable {
+                   if (done || line.find("[plant] t=2.0 s") == std::string::npos) return;
+                   done = true;
+                   // Whatever the file says now, the run goes on with what it said at launch.
+                   write_file(config, "this: [is not a config\n");
+                   kill(pids.at("controller_left").back(), SIGKILL);
+                 });
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
   EXPECT_EQ(run.pids.at("controller_left").size(), 2u);
@@ -73,9 +74,9 @@ services:
   - { name: odometry, executable: ddsbot-odometry, restart: on-failure, backoff_s: 0.1 }
   - { name: scenario, executable: ddsbot-scenario }
 )");
-  const LaunchResult run = run_launch(config, 161, {"--duration", "20", "--trace-dir", dir},
-                                      std::chrono::seconds(60),
-                                      kill_service_at("odometry", "[plant] t=3.0 s"));
+  const LaunchResult run =
+      run_launch(config, 161, {"--duration", "20", "--trace-dir", dir}, std::chrono::seconds(60),
+                 kill_service_at("odometry", "[plant] t=3.0 s"));
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
   EXPECT_TRUE(run.has_line("[odometry] restarted: resuming from the estimate of tick"))
@@ -102,8 +103,9 @@ services:
   const LaunchResult run = run_launch(config, 162, {"--duration", "5"}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
-  EXPECT_TRUE(run.has_line("[launch] controller_left failed (bad configuration: it would fail "
-                           "the same way again): stopping everything"))
+  EXPECT_TRUE(
+      run.has_line("[launch] controller_left failed (bad configuration: it would fail "
+                   "the same way again): stopping everything"))
       << run.text();
   EXPECT_EQ(run.pids.at("controller_left").size(), 1u);
 }

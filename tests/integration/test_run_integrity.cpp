@@ -12,22 +12,17 @@
 namespace ddsbot::testing {
 namespace {
 
-// Seeded noise and every kind of reference, so that nothing is trivially equal.
-const char* const kNoisyPath = R"(
-plant:
-  clock: lockstep
-  noise: { enabled: true, power: 1.0e-4, sample_time_s: 0.01, seed: 7 }
+// A step long enough that the run is cut short first.
+const char* const kLongStep = R"(
 scenario:
   segments:
-    - { type: step, duration_s: 1.0, velocity_rad_s: 1.0 }
-    - { type: arc, duration_s: 1.0, speed_m_s: 0.03, angular_rad_s: 0.3 }
-    - { type: spin, duration_s: 1.0, angular_rad_s: 0.5 }
+    - { type: step, duration_s: 600.0, velocity_rad_s: 1.0 }
 )";
 const char* const kTraces[] = {"plant", "controller_left", "controller_right", "odometry"};
 
 TEST(TwoGraphs, OnOneDomainAtOnceBothAreExact) {
   const std::string dir = make_test_dir("two_graphs");
-  const std::string config = write_graph(dir, kNoisyPath + default_services("never", 0.2));
+  const std::string config = write_graph(dir, kNoisyLockstepPath + default_services("never", 0.2));
   const auto launch = [&](const std::string& name, int domain) {
     return run_launch(config, domain, {"--duration", "3", "--trace-dir", dir + "/" + name},
                       std::chrono::seconds(90));
@@ -58,11 +53,7 @@ TEST(TwoGraphs, OnOneDomainAtOnceBothAreExact) {
 TEST(TwoGraphs, TwoPlantsInOneRunAreCaught) {
   // The same run id twice: one partition, two plants writing the wheel states.
   const std::string dir = make_test_dir("two_plants");
-  const std::string config = write_graph(dir, R"(
-scenario:
-  segments:
-    - { type: step, duration_s: 600.0, velocity_rad_s: 1.0 }
-)" + default_services("never", 0.2));
+  const std::string config = write_graph(dir, kLongStep + default_services("never", 0.2));
   const auto launch = [&] {
     return run_launch(config, 152, {"--duration", "600", "--run-id", "shared"},
                       std::chrono::seconds(90));
@@ -79,19 +70,10 @@ scenario:
 
 TEST(ClockStopped, BySomeoneElsesSignalIsAFailedRun) {
   const std::string dir = make_test_dir("clock_stopped");
-  const std::string config = write_graph(dir, R"(
-scenario:
-  segments:
-    - { type: step, duration_s: 600.0, velocity_rad_s: 1.0 }
-)" + default_services("never", 0.2));
-  const LaunchResult run =
-      run_launch(config, 153, {"--duration", "10"}, std::chrono::seconds(60),
-                 [done = false](const std::string& line, pid_t,
-                                const std::map<std::string, std::vector<pid_t>>& pids) mutable {
-                   if (done || line.find("[plant] t=2.0 s") == std::string::npos) return;
-                   done = true;
-                   kill(pids.at("plant").back(), SIGTERM);  // not the launcher's doing
-                 });
+  const std::string config = write_graph(dir, kLongStep + default_services("never", 0.2));
+  // SIGTERM from someone other than the launcher.
+  const LaunchResult run = run_launch(config, 153, {"--duration", "10"}, std::chrono::seconds(60),
+                                      signal_service_at("plant", "[plant] t=2.0 s", SIGTERM));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
   EXPECT_TRUE(run.has_line("[launch] plant stopped on signal 15 (Terminated), exit code 143"))
@@ -111,14 +93,11 @@ TEST(Pause, OfTheWholeGraphLongerThanTheTimeoutChangesNothing) {
   // writers' history; every reader takes a replay for what it is.
   const std::string dir = make_test_dir("pause");
   const std::string config =
-      write_graph(dir, std::string("plant: { clock: lockstep, lockstep_timeout_s: 5.0 }\n") + R"(
-scenario:
-  segments:
-    - { type: step, duration_s: 600.0, velocity_rad_s: 1.0 }
-)" + default_services("never", 0.2));
-  const LaunchResult reference = run_launch(config, 154, {"--duration", "4", "--trace-dir",
-                                                          dir + "/reference"},
-                                            std::chrono::seconds(60));
+      write_graph(dir, std::string("plant: { clock: lockstep, lockstep_timeout_s: 5.0 }\n") +
+                           kLongStep + default_services("never", 0.2));
+  const LaunchResult reference =
+      run_launch(config, 154, {"--duration", "4", "--trace-dir", dir + "/reference"},
+                 std::chrono::seconds(60));
   ASSERT_EQ(reference.exit_code, 0) << reference.text();
   const LaunchResult run = run_launch(
       config, 154, {"--duration", "4", "--trace-dir", dir + "/paused"}, std::chrono::seconds(60),

@@ -18,10 +18,10 @@ namespace ddsbot {
 // This service's place in the run, from the launcher's command line.
 struct ServiceContext {
   std::string name;
-  int restart = 0;         // 0 for the first start, then 1, 2, ...
-  std::string trace_dir;   // "" for no trace
-  bool clock = false;      // its end is the run's end
-  double duration_s = 0;   // the run's length (run.duration_s); 0: until stopped
+  int restart = 0;        // 0 for the first start, then 1, 2, ...
+  std::string trace_dir;  // "" for no trace
+  bool clock = false;     // its end is the run's end
+  double duration_s = 0;  // the run's length (run.duration_s); 0: until stopped
 };
 
 // A writer that counts as the node's output: its first successful write makes
@@ -82,8 +82,8 @@ class NodeIo {
   CsvTrace trace(const std::string& header) const {
     const std::string path = trace_path(context_.trace_dir, context_.name);
     if (path.empty()) return CsvTrace();
-    return CsvTrace(path, header, context_.restart > 0 ? CsvTrace::Mode::append
-                                                       : CsvTrace::Mode::truncate);
+    return CsvTrace(path, header,
+                    context_.restart > 0 ? CsvTrace::Mode::append : CsvTrace::Mode::truncate);
   }
 
   const ServiceContext& context() const { return context_; }

@@ -34,7 +34,8 @@ Lifecycle::Lifecycle(const config::Config& config, dds::Participant& participant
       wait_for_(std::move(wait_for)) {}
 
 Lifecycle::Wait Lifecycle::wait_until(std::optional<Clock::time_point> deadline) {
-  const Clock::time_point wake = std::min(status_.next_due(), deadline.value_or(Clock::time_point::max()));
+  const Clock::time_point wake =
+      std::min(status_.next_due(), deadline.value_or(Clock::time_point::max()));
   const auto left = std::max<Clock::duration>(wake - Clock::now(), Clock::duration::zero());
   const dds::WaitResult result = waiter_.wait(left);
   status_.heartbeat();
@@ -60,8 +61,8 @@ Lifecycle::Wait Lifecycle::wait_for_graph(std::string& failure) {
     if (service != io_.context().name) others.push_back(service);
   }
   ServiceRoster roster(others);
-  auto reader = participant_.make_reader<msg::ServiceStatusPubSubType>(topics::kStatus,
-                                                                       dds::Channel::status);
+  auto reader =
+      participant_.make_reader<msg::ServiceStatusPubSubType>(topics::kStatus, dds::Channel::status);
   waiter_.attach(reader.condition());
   core::ProgressTimeout timeout(core::to_ns(config_.run.startup_timeout_s), kTimeoutSliceNs);
   timeout.progress(ns(Clock::now()));

@@ -29,7 +29,8 @@ config::Config load_effective_config(const std::string& path,
   const std::optional<int> env_domain = domain_id_from_environment();
   config::Overrides overrides;
   if (mode_override) {
-    overrides.mode = *mode_override == "hardware" ? config::Mode::hardware : config::Mode::simulated;
+    overrides.mode =
+        *mode_override == "hardware" ? config::Mode::hardware : config::Mode::simulated;
   }
   config::Config config = config::load_config(path, overrides);
   config.dds.domain_id = domain_override ? *domain_override

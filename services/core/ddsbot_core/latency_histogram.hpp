@@ -26,8 +26,8 @@ class LatencyHistogram {
   std::int64_t quantile_ns(double q) const;
 
  private:
-  static constexpr int kSubBits = 6;  // 64 buckets per power of two
-  static constexpr int kTopBit = 40;  // 2^40 ns, about 18 minutes
+  static constexpr int kSubBits = 6;                                  // 64 buckets per power of two
+  static constexpr int kTopBit = 40;                                  // 2^40 ns, about 18 minutes
   static constexpr std::size_t kLinear = std::size_t{2} << kSubBits;  // 128 exact buckets
   static constexpr std::size_t kBuckets =
       kLinear + static_cast<std::size_t>(kTopBit - kSubBits - 1) * (std::size_t{1} << kSubBits);

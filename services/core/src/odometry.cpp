@@ -21,9 +21,8 @@ void Odometry::update(std::int64_t left_counts, std::int64_t right_counts, doubl
     last_right_counts_ = right_counts;
     return;
   }
-  const BodyDelta delta =
-      body_delta(counts_to_m(left_counts - last_left_counts_),
-                 counts_to_m(right_counts - last_right_counts_), wheel_base_m_);
+  const BodyDelta delta = body_delta(counts_to_m(left_counts - last_left_counts_),
+                                     counts_to_m(right_counts - last_right_counts_), wheel_base_m_);
   last_left_counts_ = left_counts;
   last_right_counts_ = right_counts;
   pose_ = integrate_pose(pose_, delta.ds_m, delta.dphi_rad, method_);

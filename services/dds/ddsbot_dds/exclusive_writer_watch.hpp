@@ -28,7 +28,7 @@ class ExclusiveWriterWatch : public eprosima::fastdds::dds::DomainParticipantLis
 
  private:
   void flag(const std::string& topic, const std::string& writer);  // with mutex_ held
-  void forget(const std::string& writer);                           // with mutex_ held
+  void forget(const std::string& writer);                          // with mutex_ held
 
   std::string partition_;
   mutable std::mutex mutex_;

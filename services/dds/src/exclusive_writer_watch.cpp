@@ -1,8 +1,9 @@
 #include "ddsbot_dds/exclusive_writer_watch.hpp"
 
-#include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/rtps/builtin/data/WriterProxyData.h>
+
 #include <algorithm>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <iterator>
 #include <sstream>
 
@@ -61,9 +62,9 @@ void ExclusiveWriterWatch::on_publisher_discovery(fdds::DomainParticipant* parti
   const std::string topic = writer.topicName().to_string();
   // An empty partition list is the default partition, named "".
   const auto names = writer.m_qos.m_partition.names();
-  const bool same_run = names.empty() ? partition_.empty()
-                                      : std::find(names.begin(), names.end(), partition_) !=
-                                            names.end();
+  const bool same_run = names.empty()
+                            ? partition_.empty()
+                            : std::find(names.begin(), names.end(), partition_) != names.end();
   if (!same_run) return;
   std::lock_guard<std::mutex> lock(mutex_);
   others_.emplace(topic, guid.str());

@@ -44,7 +44,8 @@ int main(int argc, char** argv) {
   ddsbot::ServiceMain service("ddsbot-test-node: a service that misbehaves on purpose", "test");
   std::string fail_at;
   bool never_ready = false;
-  service.cli().add_option("--fail-at", fail_at, "construct | react")
+  service.cli()
+      .add_option("--fail-at", fail_at, "construct | react")
       ->check(CLI::IsMember({"construct", "react"}));
   service.cli().add_flag("--never-ready", never_ready, "never become ready");
   return service.run(argc, argv, [&](const ddsbot::config::Config&, ddsbot::NodeIo&) {

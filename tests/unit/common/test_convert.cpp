@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "ddsbot_common/convert.hpp"
+#include "ddsbot_dds/reader.hpp"
+#include "msg/WheelPubSubTypes.h"
 
 namespace {
 
@@ -56,6 +58,29 @@ TEST(Convert, BodyTwistSetpointAndPoseRoundTrip) {
   EXPECT_EQ(back.x_m, 1.0);
   EXPECT_EQ(back.y_m, -2.0);
   EXPECT_EQ(back.phi_rad, 3.0);
+}
+
+TEST(Convert, OdometryEstimateCarriesTheCountsItCameFrom) {
+  core::RobotParams robot;
+  robot.wheel_radius_m = 0.035;
+  robot.wheel_base_m = 0.20;
+  robot.counts_per_rev = 3200;
+  core::Odometry odometry(robot, core::IntegrationMethod::exact);
+  odometry.update(10, 20, 0.01);
+  odometry.update(110, 120, 0.01);  // 100 counts straight: 6.8722339e-3 m
+  const msg::OdometryEstimate out = convert::to_msg(odometry, 9, 90);
+  EXPECT_EQ(out.header().seq(), 9u);
+  EXPECT_EQ(out.left_counts(), 110);
+  EXPECT_EQ(out.right_counts(), 120);
+  EXPECT_NEAR(out.x_m(), 6.8722339297e-3, 1e-12);
+  EXPECT_EQ(convert::to_core(out).x_m, out.x_m());
+}
+
+TEST(DdsReader, ADefaultOneHasNothingToTake) {
+  // A Reader that no Participant made (a PerWheel slot not filled yet).
+  ddsbot::dds::Reader<msg::WheelStatePubSubType> reader;
+  msg::WheelState state;
+  EXPECT_FALSE(reader.take(state));
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "config/closest_key.hpp"
 #include "config/config_enums.hpp"
 #include "config/config_loader.hpp"
+#include "robot_text.hpp"
 
 namespace {
 
@@ -23,17 +24,7 @@ constexpr const char* kOneService =
     "services:\n"
     "  - { name: plant, executable: ddsbot-plant, clock: true }\n";
 
-// Every robot key is required; this is config/robot.yaml's content.
-constexpr const char* kRobot = R"(wheel_radius_m: 0.035
-wheel_base_m: 0.20
-counts_per_rev: 3200
-battery_v: 7.8
-pwm_max: 255
-sample_period_s: 0.01
-motors:
-  left: { gain_rad_per_v_s: 2.2, sigma_per_s: 5.0 }
-  right: { gain_rad_per_v_s: 2.2, sigma_per_s: 5.0 }
-)";
+using ddsbot::testing::kRobotYaml;
 
 class ConfigLoaderTest : public testing::Test {
  protected:
@@ -59,7 +50,7 @@ class ConfigLoaderTest : public testing::Test {
   }
 
   // A valid robot file, so that main-file tests see only their own errors.
-  void write_robot() { write("robot.yaml", kRobot); }
+  void write_robot() { write("robot.yaml", kRobotYaml); }
 
   // The errors load_config() reports for `path`, as "file:line:column: ..." lines.
   static std::vector<std::string> errors_of(const std::string& path) {
@@ -190,7 +181,7 @@ TEST_F(ConfigLoaderTest, RobotConstantsMayBeInline) {
                                      "  sample_period_s: 0.005\n  motors:\n"
                                      "    left: { gain_rad_per_v_s: 1, sigma_per_s: 2 }\n"
                                      "    right: { gain_rad_per_v_s: 3, sigma_per_s: 4 }\n") +
-                            kOneService);
+                             kOneService);
   const cfg::Config c = cfg::load_config(path);
   EXPECT_DOUBLE_EQ(c.robot.wheel_radius_m, 0.05);
   EXPECT_EQ(c.robot.counts_per_rev, 64);
@@ -335,14 +326,14 @@ TEST_F(ConfigLoaderTest, NonFiniteNumbersAreRejected) {
 
 TEST_F(ConfigLoaderTest, RobotGivenAsSequenceIsATypeError) {
   const std::string path = write("main.yaml", std::string("robot: [0.035]\n") + kOneService);
-  EXPECT_EQ(errors_of(path),
-            (std::vector<std::string>{path +
-                                      ":1:8: robot: expected a path to the robot constants file, "
-                                      "or a map of them, got a sequence"}));
+  EXPECT_EQ(
+      errors_of(path),
+      (std::vector<std::string>{path + ":1:8: robot: expected a path to the robot constants file, "
+                                       "or a map of them, got a sequence"}));
 }
 
 TEST_F(ConfigLoaderTest, OutOfRangeInBothFiles) {
-  std::string robot_text = kRobot;
+  std::string robot_text = kRobotYaml;
   robot_text.replace(0, std::string("wheel_radius_m: 0.035").size(), "wheel_radius_m: -0.1");
   robot_text.replace(robot_text.find("counts_per_rev: 3200"), 20, "counts_per_rev: 0");
   robot_text.replace(robot_text.rfind("sigma_per_s: 5.0"), 16, "sigma_per_s: 0");
@@ -388,9 +379,9 @@ run: { duration_s: 1e308 }
 
 TEST_F(ConfigLoaderTest, NoisePowerIsBoundedSoGroundTruthStaysFinite) {
   write_robot();
-  const std::string path = write(
-      "main.yaml",
-      std::string("robot: robot.yaml\nplant: { noise: { power: 1.0e308 } }\n") + kOneService);
+  const std::string path =
+      write("main.yaml",
+            std::string("robot: robot.yaml\nplant: { noise: { power: 1.0e308 } }\n") + kOneService);
   EXPECT_EQ(errors_of(path),
             (std::vector<std::string>{
                 path + ":2:26: plant.noise.power: must be >= 0 and <= 1 (got 1.0e308)"}));
@@ -457,7 +448,7 @@ TEST_F(ConfigLoaderTest, RequiredTopLevelKeys) {
 }
 
 TEST_F(ConfigLoaderTest, ReportsEveryErrorInOnePass) {
-  std::string robot_text = kRobot;
+  std::string robot_text = kRobotYaml;
   robot_text.replace(robot_text.find("battery_v: 7.8"), 14, "battery_v: 0");
   robot_text.replace(robot_text.find("left: { gain_rad_per_v_s: 2.2"), 29, "left: { gain: 2");
   const std::string robot = write("robot.yaml", robot_text);
@@ -509,8 +500,7 @@ services:
   - { name: gateway, executable: ddsbot-serial-gateway, clock: true, only_in_mode: hardware }
 )");
   EXPECT_NO_THROW(cfg::load_config(modes));
-  EXPECT_EQ(cfg::load_config(modes, cfg::Overrides{cfg::Mode::hardware}).mode,
-            cfg::Mode::hardware);
+  EXPECT_EQ(cfg::load_config(modes, cfg::Overrides{cfg::Mode::hardware}).mode, cfg::Mode::hardware);
   // ...and a clock cannot be restarted: its time would start again from 0.
   const std::string restart = write("restart.yaml", R"(robot: robot.yaml
 services:
@@ -525,9 +515,9 @@ services:
 
 TEST_F(ConfigLoaderTest, OnlyRegularFilesOfBoundedSizeAreRead) {
   const std::string path = write("main.yaml", std::string("robot: /dev/zero\n") + kOneService);
-  EXPECT_EQ(errors_of(path), (std::vector<std::string>{path +
-                                                       ":1:8: robot: robot constants file "
-                                                       "'/dev/zero' is not a regular file"}));
+  EXPECT_EQ(errors_of(path),
+            (std::vector<std::string>{path + ":1:8: robot: robot constants file "
+                                             "'/dev/zero' is not a regular file"}));
   EXPECT_EQ(errors_of(dir_.string()),
             (std::vector<std::string>{dir_.string() + ":0:0: config file '" + dir_.string() +
                                       "' is not a regular file"}));
@@ -555,12 +545,12 @@ TEST_F(ConfigLoaderTest, ManyUnknownKeysCostLinearTime) {
       } catch (const cfg::ConfigErrors& e) {
         EXPECT_EQ(e.errors().size(), static_cast<std::size_t>(keys));
         // The message lists the first 50 and counts the rest.
-        EXPECT_NE(std::string(e.what()).find("... and " + std::to_string(keys - 50) +
-                                             " more errors"),
-                  std::string::npos);
+        EXPECT_NE(
+            std::string(e.what()).find("... and " + std::to_string(keys - 50) + " more errors"),
+            std::string::npos);
       }
-      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                          start).count());
+      best = std::min(
+          best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
     return best;
   };

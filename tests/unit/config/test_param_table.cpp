@@ -16,22 +16,13 @@
 #include "config/config_loader.hpp"
 #include "config/param_reference.hpp"
 #include "config/tables.hpp"
+#include "robot_text.hpp"
 
 namespace {
 
 namespace cfg = ddsbot::config;
 namespace fs = std::filesystem;
 
-const char* const kRobot = R"(wheel_radius_m: 0.035
-wheel_base_m: 0.20
-counts_per_rev: 3200
-battery_v: 7.8
-pwm_max: 255
-sample_period_s: 0.01
-motors:
-  left: { gain_rad_per_v_s: 2.2, sigma_per_s: 5.0 }
-  right: { gain_rad_per_v_s: 2.2, sigma_per_s: 5.0 }
-)";
 // The last service is where services[] keys are tried, so the clock stays.
 const char* const kGraph = R"(robot: robot.yaml
 services:
@@ -82,10 +73,9 @@ class ParamTableTest : public testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::path(testing::TempDir()) /
-           ("ddsbot_params_" + std::string(testing::UnitTest::GetInstance()
-                                               ->current_test_info()
-                                               ->name()) +
-            "_" + std::to_string(getpid()));
+           ("ddsbot_params_" +
+            std::string(testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -95,7 +85,7 @@ class ParamTableTest : public testing::Test {
   std::vector<cfg::ConfigError> load_with(const std::string& group_file, const cfg::ParamDoc& doc,
                                           const YAML::Node& value) {
     YAML::Node graph = YAML::Load(kGraph);
-    YAML::Node robot = YAML::Load(kRobot);
+    YAML::Node robot = YAML::Load(ddsbot::testing::kRobotYaml);
     concrete_path_ = set_at(group_file == "robot" ? robot : graph, doc, value);
     write("robot.yaml", robot);
     write("graph.yaml", graph);
@@ -152,10 +142,11 @@ TEST_F(ParamTableTest, EveryKeyIsAcceptedAtItsDefault) {
   for (const cfg::ParamGroup& group : cfg::param_reference()) {
     for (const cfg::ParamDoc& doc : group.params) {
       if (doc.path == "robot" || doc.path == "services") continue;  // the base sets them
-      if (doc.required && !doc.bounds) continue;  // a required string: the base has one
+      if (doc.required && !doc.bounds) continue;      // a required string: the base has one
       if (doc.default_text.front() == '(') continue;  // "(every mode)": the key left out
       const auto errors = load_with(file_of(group), doc, inside(doc));
-      EXPECT_TRUE(errors.empty()) << doc.path << ": " << (errors.empty() ? "" : errors[0].to_string());
+      EXPECT_TRUE(errors.empty()) << doc.path << ": "
+                                  << (errors.empty() ? "" : errors[0].to_string());
       ++checked;
     }
   }

@@ -10,7 +10,6 @@ add_executable(test_core
   test_lockstep_barrier.cpp
   test_schedule.cpp
   test_seq_pairer.cpp
-  test_statistics.cpp
   test_stamp.cpp
   test_latency_histogram.cpp
   test_cyclic_clock.cpp

@@ -13,8 +13,8 @@ namespace {
 using ddsbot::core::DiffDrivePlant;
 using ddsbot::core::PerWheel;
 using ddsbot::core::RobotParams;
-using ddsbot::core::SimulationParams;
 using ddsbot::core::Side;
+using ddsbot::core::SimulationParams;
 using ddsbot::core::VelocityController;
 using ddsbot::core::VelocityControllerParams;
 

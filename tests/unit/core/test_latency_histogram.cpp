@@ -43,7 +43,7 @@ TEST(LatencyHistogram, LargeValuesAreWithinOneSixtyFourth) {
 
 TEST(LatencyHistogram, NegativeAndHugeValuesAreKept) {
   LatencyHistogram h;
-  h.record(-5);           // counts as 0
+  h.record(-5);                // counts as 0
   h.record(int64_t{1} << 50);  // beyond the top bucket: clamped there, max still exact
   EXPECT_EQ(h.min_ns(), 0);
   EXPECT_EQ(h.max_ns(), int64_t{1} << 50);

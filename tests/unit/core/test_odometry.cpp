@@ -15,8 +15,8 @@ using ddsbot::core::body_delta;
 using ddsbot::core::integrate_pose;
 using ddsbot::core::IntegrationMethod;
 using ddsbot::core::Odometry;
-using ddsbot::core::RobotParams;
 using ddsbot::core::Pose2D;
+using ddsbot::core::RobotParams;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kR = 0.035;

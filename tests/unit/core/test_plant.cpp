@@ -14,8 +14,8 @@ namespace {
 using ddsbot::core::DiffDrivePlant;
 using ddsbot::core::PerWheel;
 using ddsbot::core::RobotParams;
-using ddsbot::core::SimulationParams;
 using ddsbot::core::Side;
+using ddsbot::core::SimulationParams;
 
 constexpr double kK = 2.2;
 constexpr double kSigma = 5.0;
@@ -218,8 +218,7 @@ TEST(DiffDrivePlant, NoiseIsSeededAndReachesTheEncoders) {
   // Same seed, same path; the noise moved the wheels (0.1 rad/s std over 1 s
   // integrates to 0.1*sqrt(100)*0.01 = 0.01 rad std, about 5 counts).
   EXPECT_EQ(a.reading(Side::left).true_position_rad, b.reading(Side::left).true_position_rad);
-  EXPECT_NE(a.reading(Side::left).true_position_rad,
-            quiet.reading(Side::left).true_position_rad);
+  EXPECT_NE(a.reading(Side::left).true_position_rad, quiet.reading(Side::left).true_position_rad);
 }
 
 }  // namespace

@@ -53,8 +53,8 @@ TEST(StampInterval, GivesTheTimeBetweenConsecutiveStamps) {
   StampInterval interval;
   EXPECT_EQ(interval.advance(100), std::nullopt);  // first sample: no interval
   EXPECT_DOUBLE_EQ(interval.advance(10'000'100).value(), 0.01);
-  EXPECT_EQ(interval.advance(10'000'100), std::nullopt);  // no advance: replay
-  EXPECT_EQ(interval.advance(50), std::nullopt);          // backwards: ignored
+  EXPECT_EQ(interval.advance(10'000'100), std::nullopt);         // no advance: replay
+  EXPECT_EQ(interval.advance(50), std::nullopt);                 // backwards: ignored
   EXPECT_DOUBLE_EQ(interval.advance(30'000'100).value(), 0.02);  // from the newest
 }
 

@@ -1,0 +1,18 @@
+// The robot constants file the config tests build on: config/robot.yaml's
+// values, with every key (all are required).
+#pragma once
+
+namespace ddsbot::testing {
+
+inline constexpr const char* kRobotYaml = R"(wheel_radius_m: 0.035
+wheel_base_m: 0.20
+counts_per_rev: 3200
+battery_v: 7.8
+pwm_max: 255
+sample_period_s: 0.01
+motors:
+  left: { gain_rad_per_v_s: 2.2, sigma_per_s: 5.0 }
+  right: { gain_rad_per_v_s: 2.2, sigma_per_s: 5.0 }
+)";
+
+}  // namespace ddsbot::testing
