@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "config/param_builders.hpp"
+#include "config/section_builders.hpp"
 #include "config/tables.hpp"
 
 namespace ddsbot::config {

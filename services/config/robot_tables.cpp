@@ -3,6 +3,7 @@
 // bounds are sanity limits for a small differential-drive robot: a value
 // beyond them is almost certainly a unit mistake (mm for m, ...).
 #include "config/param_builders.hpp"
+#include "config/section_builders.hpp"
 #include "config/tables.hpp"
 
 namespace ddsbot::config {

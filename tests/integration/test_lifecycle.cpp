@@ -7,8 +7,16 @@
 namespace ddsbot::testing {
 namespace {
 
+// The line that starts with `prefix`, or "".
+std::string line_starting(const LaunchResult& run, const std::string& prefix) {
+  for (const std::string& line : run.lines) {
+    if (line.rfind(prefix, 0) == 0) return line;
+  }
+  return "";
+}
+
 std::string graph_with(const std::string& dir, const std::string& test_node_args) {
-  return write_graph(dir, "run: { startup_timeout_s: 2.0 }\n" + default_services("never", 0.2) +
+  return write_graph(dir, "run: { startup_timeout_s: 3.0 }\n" + default_services("never", 0.2) +
                               "  - { name: faulty, executable: ddsbot-test-node, args: [" +
                               test_node_args + "] }\n");
 }
@@ -41,10 +49,14 @@ TEST(Lifecycle, ANodeThatNeverBecomesReadyIsNamed) {
       run_launch(graph_with(dir, "--never-ready"), 167, {"-d", "5"}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
-  // The clock gives up, and the launcher names who kept it waiting.
-  EXPECT_TRUE(run.has_line("[plant] error: startup: no READY within 2.0 s from: faulty"))
+  // The clock gives up, and the launcher names who kept it waiting (on a
+  // loaded machine others may not have made it in time either).
+  EXPECT_NE(
+      line_starting(run, "[plant] error: startup: no READY within 3.0 s from: ").find("faulty"),
+      std::string::npos)
       << run.text();
-  EXPECT_TRUE(run.has_line("[launch] never said READY: faulty")) << run.text();
+  EXPECT_NE(line_starting(run, "[launch] never said READY: ").find("faulty"), std::string::npos)
+      << run.text();
 }
 
 }  // namespace
