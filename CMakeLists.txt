@@ -24,6 +24,7 @@ find_package(fastrtps 2.9 REQUIRED)
 
 add_subdirectory(idl)
 add_subdirectory(services)
+add_subdirectory(firmware)
 
 if(DDSBOT_BUILD_TESTS)
   enable_testing()

@@ -25,7 +25,7 @@ controller:
   feedforward: false
   setpoint_timeout_s: 0.5
   setpoint_source: any      # any | wheel | body
-  velocity_estimator: difference
+  velocity_estimator: automatic   # the seed's difference quotient here, edge timing on hardware
 
 odometry:
   method: exact             # exact | euler
@@ -56,6 +56,6 @@ services:
       restart: on-failure, max_restarts: 3, backoff_s: 0.2 }
   - { name: odometry, executable: ddsbot-odometry, restart: on-failure }
   - { name: scenario, executable: ddsbot-scenario }
-  # Hardware mode: the serial gateway to the Arduino takes the plant's place.
-  - { name: gateway, executable: ddsbot-serial-gateway, args: [--port, /dev/ttyACM0],
-      only_in_mode: hardware, clock: true }
+  # Hardware mode: the serial gateway to the Arduino takes the plant's place
+  # (its port and rate: gateway.port, gateway.baud; see config/hardware.yaml).
+  - { name: gateway, executable: ddsbot-serial-gateway, only_in_mode: hardware, clock: true }

@@ -7,6 +7,7 @@ add_library(ddsbot_config STATIC
   config_enums.cpp
   config_loader.cpp
   graph_tables.cpp
+  hardware_tables.cpp
   list_tables.cpp
   param_reference.cpp
   robot_tables.cpp

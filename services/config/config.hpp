@@ -46,6 +46,40 @@ struct RunSection {
   std::string trace_dir;       // empty: no CSV traces
 };
 
+// The serial gateway to the Arduino (hardware mode).
+struct GatewaySection {
+  std::string port;
+  int baud{};
+  double command_timeout_s{};    // after a sample, wait this long for both wheels' commands
+  double firmware_watchdog_s{};  // the firmware zeroes the motors without a command this long
+  double hello_timeout_s{};      // after opening the port, wait this long for the firmware
+  double link_timeout_s{};       // without telemetry this long, the link is down
+  double reconnect_min_s{};      // the backoff between attempts, doubling up to the max
+  double reconnect_max_s{};
+  bool invert_left_encoder{};  // a wheel mounted mirrored counts and turns the other way
+  bool invert_right_encoder{};
+  bool invert_left_motor{};
+  bool invert_right_motor{};
+};
+
+enum class FaultKind { unplug, reset, garbage, drop };
+
+// A fault the simulated Arduino stages at a firmware time.
+struct Fault {
+  FaultKind kind{};
+  double at_s{};        // firmware time since boot
+  double duration_s{};  // unplug: how long; drop: for how long bytes are lost
+  int bytes{};          // garbage: how many random bytes
+};
+
+// The simulated Arduino: the firmware binary on a simulated ATmega328P.
+struct SimavrSection {
+  std::string firmware;   // the ELF; empty: firmware/ddsbot_uno.elf of this build
+  double motor_step_s{};  // the motors and encoders are stepped this often
+  bool mirrored_right{};  // the right wheel is mounted mirrored, as on the robot
+  std::vector<Fault> faults;
+};
+
 struct ServiceSpec {
   std::string name;
   std::string executable;
@@ -70,6 +104,8 @@ struct Config {
   OdometrySection odometry;
   ScenarioSection scenario;
   RunSection run;
+  GatewaySection gateway;
+  SimavrSection simavr;
   std::vector<ServiceSpec> services;
 
   bool lockstep() const { return mode == Mode::simulated && plant.clock == PlantClock::lockstep; }

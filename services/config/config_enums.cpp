@@ -41,7 +41,13 @@ const std::vector<std::string>& enum_names<core::ReferenceSource>() {
 
 template <>
 const std::vector<std::string>& enum_names<core::VelocityEstimatorKind>() {
-  static const std::vector<std::string> names{"difference"};
+  static const std::vector<std::string> names{"difference", "edge-timing", "automatic"};
+  return names;
+}
+
+template <>
+const std::vector<std::string>& enum_names<FaultKind>() {
+  static const std::vector<std::string> names{"unplug", "reset", "garbage", "drop"};
   return names;
 }
 

@@ -27,6 +27,8 @@ template <>
 const std::vector<std::string>& enum_names<core::ReferenceSource>();
 template <>
 const std::vector<std::string>& enum_names<core::VelocityEstimatorKind>();
+template <>
+const std::vector<std::string>& enum_names<FaultKind>();
 
 // The spelling used in the configuration file, e.g. "on-failure".
 template <class Enum>

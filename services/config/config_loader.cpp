@@ -110,19 +110,13 @@ void sort_errors(const std::string& main_path, std::vector<ConfigError>& errors)
   });
 }
 
-// A graph needs exactly one clock in its mode (the service whose end is the
-// run's end), and a clock cannot be restarted: its time would start from 0.
+// A graph needs exactly one clock in its mode: the service whose end is the
+// run's end. (A gateway may be restarted: its time is the firmware's. A
+// restarted plant would start its time from 0, and the run then fails.)
 void check_graph(const Config& config, std::vector<ConfigError>& errors) {
   std::vector<const ServiceSpec*> clocks;
   for (const ServiceSpec& spec : config.services) {
-    if (!runs_in_mode(spec, config.mode)) continue;
-    if (spec.clock) clocks.push_back(&spec);
-    if (spec.clock && spec.restart != RestartPolicy::never) {
-      errors.push_back(ConfigError{config.path, spec.line, spec.column, "services",
-                                   "service '" + spec.name +
-                                       "' is the clock and cannot be restarted (its time would "
-                                       "start again from 0): use restart: never"});
-    }
+    if (runs_in_mode(spec, config.mode) && spec.clock) clocks.push_back(&spec);
   }
   if (clocks.size() == 1) return;
   const int line = config.services.empty() ? 0 : config.services.front().line;

@@ -52,6 +52,14 @@ const Table<PlantSection>& plant_table() {
       integer<&PlantSection::simulation, &SimulationParams::ground_truth_substeps>(
           "ground_truth_substeps", 20, "", 1, 10000,
           "pose integration steps per tick for the true pose"),
+      number<&PlantSection::simulation, &SimulationParams::command_delay_s>(
+          "command_delay_s", 0.0, "s", Range::between(0.0, 0.1),
+          "a command takes effect this long after its sample, as over the serial link "
+          "(less than the sample period)"),
+      number<&PlantSection::simulation, &SimulationParams::quadrature_phase_error>(
+          "quadrature_phase_error", 0.0, "count", Range::between(-0.25, 0.25),
+          "one encoder channel's edges lag the ideal grid by this much (the plant and the "
+          "simulated Arduino)"),
       section<&PlantSection::simulation, &SimulationParams::noise>("noise", &noise_table),
   });
   return table;
@@ -74,8 +82,10 @@ const Table<ControllerSettings>& controller_table() {
           "setpoint_source", core::ReferenceSource::any,
           "which references to follow: wheel setpoints, body commands, or the newest of either"),
       choice<&ControllerSettings::velocity_estimator>(
-          "velocity_estimator", core::VelocityEstimatorKind::difference,
-          "wheel speed from encoder positions: the seed's difference quotient"),
+          "velocity_estimator", core::VelocityEstimatorKind::automatic,
+          "wheel speed: the seed's difference quotient, or edge timing (times of encoder "
+          "edges); automatic: edge timing in hardware mode, the difference quotient in "
+          "simulated mode"),
   });
   return table;
 }
@@ -115,6 +125,8 @@ const Table<Config>& graph_table() {
       section<&Config::odometry>("odometry", &odometry_table),
       section<&Config::scenario>("scenario", &scenario_table),
       section<&Config::run>("run", &run_table),
+      section<&Config::gateway>("gateway", &gateway_table),
+      section<&Config::simavr>("simavr", &simavr_table),
       services_param(),
   });
   return table;

@@ -29,6 +29,7 @@ struct ParamDoc {
   std::optional<Range> bounds;  // numbers and integers, so tests can probe each bound
   bool integral = false;
   std::vector<std::string> applies_to;  // list items: the kinds that use it (empty: all)
+  std::string kind_key;                 // list items: the key that names the kind ("type")
 };
 
 struct RequiredTag {};

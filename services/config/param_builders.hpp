@@ -55,9 +55,10 @@ auto number(const char* key, Default<double> def, const char* unit, Range range,
   return p;
 }
 
+// `check` returns an error message for a value within range but not allowed, or "".
 template <auto... M>
 auto integer(const char* key, Default<long long> def, const char* unit, long long low,
-             long long high, const char* description) {
+             long long high, const char* description, std::string (*check)(long long) = nullptr) {
   using Path = MemberPath<M...>;
   using T = typename Path::Type;
   auto p = detail::leaf<Path>(key, def, "integer", def.value ? std::to_string(*def.value) : "",
@@ -69,8 +70,14 @@ auto integer(const char* key, Default<long long> def, const char* unit, long lon
   if (def.value) {
     p.set_default = [v = *def.value](typename Path::Owner& s) { Path::get(s) = static_cast<T>(v); };
   }
-  p.read = [low, high](const Value& v, typename Path::Owner& s) {
-    if (auto n = v.integer(low, high)) Path::get(s) = static_cast<T>(*n);
+  p.read = [low, high, check](const Value& v, typename Path::Owner& s) {
+    auto n = v.integer(low, high);
+    if (!n) return;
+    if (check) {
+      const std::string problem = check(*n);
+      if (!problem.empty()) return v.error(problem);
+    }
+    Path::get(s) = static_cast<T>(*n);
   };
   p.write = [key](const typename Path::Owner& s, YAML::Emitter& out) {
     out << YAML::Key << key << YAML::Value << std::to_string(Path::get(s));

@@ -77,6 +77,7 @@ std::vector<ParamDoc> Table<S>::docs(const std::string& prefix) const {
     }
     ParamDoc doc = p.doc;
     doc.path = prefix + doc.path;
+    doc.kind_key = discriminator_;
     out.push_back(std::move(doc));
   }
   return out;

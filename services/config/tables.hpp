@@ -21,6 +21,9 @@ const Table<ScenarioSection>& scenario_table();
 const Table<core::Segment>& segment_table();
 const Table<RunSection>& run_table();
 const Table<ServiceSpec>& service_table();
+const Table<GatewaySection>& gateway_table();
+const Table<SimavrSection>& simavr_table();
+const Table<Fault>& fault_table();
 
 // The reference of every key, as `ddsbot params` and the README show it.
 struct ParamGroup {

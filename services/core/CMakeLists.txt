@@ -14,6 +14,7 @@ add_library(ddsbot_core STATIC
   src/lockstep_barrier.cpp
   src/schedule.cpp
   src/latency_histogram.cpp
-  src/cyclic_clock.cpp)
+  src/cyclic_clock.cpp
+  src/estimator_trial.cpp)
 target_include_directories(ddsbot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 ddsbot_warnings(ddsbot_core)

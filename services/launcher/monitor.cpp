@@ -18,6 +18,8 @@ Monitor::Monitor(dds::Participant& participant, dds::ShutdownSignal& shutdown,
           topics::kOdometry, dds::Channel::stream)),
       truth_reader_(participant.make_reader<msg::Pose2DPubSubType>(topics::kGroundTruth,
                                                                    dds::Channel::stream)),
+      health_reader_(participant.make_reader<msg::LinkHealthPubSubType>(topics::kLinkHealth,
+                                                                        dds::Channel::stream)),
       resume_writer_(participant.make_writer<msg::OdometryEstimatePubSubType>(
           topics::kOdometryResume, dds::Channel::stream)),
       waiter_(shutdown),
@@ -32,6 +34,7 @@ Monitor::Monitor(dds::Participant& participant, dds::ShutdownSignal& shutdown,
   waiter_.attach(status_reader_.condition());
   waiter_.attach(odometry_reader_.condition());
   waiter_.attach(truth_reader_.condition());
+  waiter_.attach(health_reader_.condition());
   // The plant starts its clock only after this, so no tick escapes the summary.
   status_.report(msg::SERVICE_READY);
   thread_ = std::thread([this] { loop(); });
@@ -79,6 +82,28 @@ void Monitor::drain() {
   msg::Pose2D pose;
   while (truth_reader_.take(pose)) {
     summary_.on_ground_truth(pose.header().seq(), convert::to_core(pose));
+  }
+  msg::LinkHealth health;
+  while (health_reader_.take(health)) {
+    LinkReport link;
+    link.port = health.port();
+    link.linked = health.linked();
+    link.state = health.state();
+    link.frames_received = health.frames_received();
+    link.frames_lost = health.frames_lost();
+    link.crc_errors = health.crc_errors();
+    link.framing_errors = health.framing_errors();
+    link.version_errors = health.version_errors();
+    link.reconnects = health.reconnects();
+    link.board_resets = health.board_resets();
+    link.decoder_errors = health.decoder_errors();
+    link.watchdog_trips = health.watchdog_trips();
+    link.firmware_frame_errors = health.firmware_frame_errors();
+    link.commands_sent = health.commands_sent();
+    link.commands_incomplete = health.commands_incomplete();
+    link.round_trip_p50_us = health.round_trip_p50_us();
+    link.round_trip_p99_us = health.round_trip_p99_us();
+    summary_.set_link(link);
   }
   summary_.set_timing(snapshot_.sim_s, snapshot_.wall_s);
   changed_.notify_all();

@@ -16,6 +16,7 @@
 #include "ddsbot_dds/participant.hpp"
 #include "ddsbot_dds/waiter.hpp"
 #include "msg/BodyPubSubTypes.h"
+#include "msg/LinkPubSubTypes.h"
 #include "msg/StatusPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
 #include "run_summary.hpp"
@@ -63,6 +64,7 @@ class Monitor {
   core::PerWheel<dds::Reader<msg::WheelStatePubSubType>> state_readers_;
   dds::Reader<msg::OdometryEstimatePubSubType> odometry_reader_;
   dds::Reader<msg::Pose2DPubSubType> truth_reader_;
+  dds::Reader<msg::LinkHealthPubSubType> health_reader_;
   dds::Writer<msg::OdometryEstimatePubSubType> resume_writer_;
   dds::Waiter waiter_;
   StatusReporter status_;

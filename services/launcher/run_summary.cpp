@@ -173,6 +173,27 @@ std::string RunSummary::format() const {
                   mib(m.rss_kib), mib(m.peak_rss_kib));
     }
   }
+  if (link_) {
+    const LinkReport& l = *link_;
+    out += line("serial link %s: %s", l.port.c_str(), l.state.c_str());
+    out += line("  frames %llu received, %llu lost; %llu CRC, %llu framing, %llu version errors",
+                static_cast<unsigned long long>(l.frames_received),
+                static_cast<unsigned long long>(l.frames_lost),
+                static_cast<unsigned long long>(l.crc_errors),
+                static_cast<unsigned long long>(l.framing_errors),
+                static_cast<unsigned long long>(l.version_errors));
+    out += line("  %llu reconnects, %llu board resets; commands %llu sent, %llu incomplete",
+                static_cast<unsigned long long>(l.reconnects),
+                static_cast<unsigned long long>(l.board_resets),
+                static_cast<unsigned long long>(l.commands_sent),
+                static_cast<unsigned long long>(l.commands_incomplete));
+    out += line("  firmware: %llu decoder errors, %llu watchdog trips, %llu bad frames received",
+                static_cast<unsigned long long>(l.decoder_errors),
+                static_cast<unsigned long long>(l.watchdog_trips),
+                static_cast<unsigned long long>(l.firmware_frame_errors));
+    out += line("  sample -> command at the firmware: median %.0f us, p99 %.0f us",
+                l.round_trip_p50_us, l.round_trip_p99_us);
+  }
   if (!restarts_.empty()) {
     out += line("%-18s %10s  %s", "restarts", "at [s]", "after the previous instance");
     for (const RestartRecord& r : restarts_) {

@@ -36,6 +36,27 @@ struct ProcessMemory {
   long peak_rss_kib = 0;   // high-water mark
 };
 
+// The serial link's health as the gateway last reported it (hardware mode).
+struct LinkReport {
+  std::string port;
+  bool linked = false;
+  std::string state;
+  std::uint64_t frames_received = 0;
+  std::uint64_t frames_lost = 0;
+  std::uint64_t crc_errors = 0;
+  std::uint64_t framing_errors = 0;
+  std::uint64_t version_errors = 0;
+  std::uint64_t reconnects = 0;
+  std::uint64_t board_resets = 0;
+  std::uint64_t decoder_errors = 0;
+  std::uint64_t watchdog_trips = 0;
+  std::uint64_t firmware_frame_errors = 0;
+  std::uint64_t commands_sent = 0;
+  std::uint64_t commands_incomplete = 0;
+  double round_trip_p50_us = 0.0;
+  double round_trip_p99_us = 0.0;
+};
+
 struct RestartRecord {
   std::string service;
   double at_s = 0.0;  // wall seconds since launch
@@ -55,6 +76,8 @@ class RunSummary {
   }
   void set_memory(std::vector<ProcessMemory> memory) { memory_ = std::move(memory); }
   void set_restarts(std::vector<RestartRecord> restarts) { restarts_ = std::move(restarts); }
+  void set_link(const LinkReport& link) { link_ = link; }
+  const std::optional<LinkReport>& link() const { return link_; }
   void set_ready_after_s(double s) { ready_after_s_ = s; }
   void set_first_step_after_s(double s) { first_step_after_s_ = s; }
 
@@ -78,6 +101,7 @@ class RunSummary {
   std::optional<double> first_step_after_s_;
   std::vector<ProcessMemory> memory_;
   std::vector<RestartRecord> restarts_;
+  std::optional<LinkReport> link_;
 };
 
 }  // namespace ddsbot::launcher

@@ -11,7 +11,8 @@ ControllerNode::ControllerNode(const ControllerParams& params, NodeIo& io)
       loop_(core::wheel_loop_params(params.robot, params.settings, params.side,
                                     params.wait_for_reference),
             core::DiffDriveKinematics(params.robot),
-            core::make_velocity_estimator(params.settings.velocity_estimator)),
+            core::make_velocity_estimator(params.settings.velocity_estimator,
+                                          params.robot.counts_per_rev)),
       state_reader_(io.reader<msg::WheelStatePubSubType>(topics::wheel_state(params.side))),
       setpoint_reader_(
           io.reader<msg::WheelSetpointPubSubType>(topics::wheel_setpoint(params.side))),

@@ -14,6 +14,12 @@ int main(int argc, char** argv) {
     ddsbot::controller::ControllerParams params;
     params.robot = config.robot;
     params.settings = config.controller;
+    // Edge timing measures better, where edges are timed: on the hardware.
+    if (params.settings.velocity_estimator == ddsbot::core::VelocityEstimatorKind::automatic) {
+      params.settings.velocity_estimator = config.mode == ddsbot::config::Mode::hardware
+                                               ? ddsbot::core::VelocityEstimatorKind::edge_timing
+                                               : ddsbot::core::VelocityEstimatorKind::difference;
+    }
     params.side = wheel == "left" ? ddsbot::core::Side::left : ddsbot::core::Side::right;
     // Only the lockstep plant waits for every answer; real hardware never does.
     params.wait_for_reference = config.lockstep();

@@ -13,7 +13,8 @@ add_executable(test_integration
   test_run_integrity.cpp
   test_restarts.cpp
   test_lifecycle.cpp
-  test_command_line.cpp)
+  test_command_line.cpp
+  test_hardware_mode.cpp)
 target_link_libraries(test_integration PRIVATE GTest::gtest_main)
 target_compile_definitions(test_integration PRIVATE
   DDSBOT_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
@@ -21,5 +22,6 @@ target_compile_definitions(test_integration PRIVATE
 ddsbot_warnings(test_integration)
 # The services must be built before these tests can run them.
 add_dependencies(test_integration ddsbot ddsbot-plant ddsbot-wheel-controller ddsbot-odometry
-  ddsbot-scenario ddsbot-test-node)
+  ddsbot-scenario ddsbot-test-node ddsbot-serial-gateway ddsbot-simavr firmware
+  firmware_wrong_version)
 gtest_discover_tests(test_integration PROPERTIES LABELS integration TIMEOUT 120)

@@ -2,6 +2,8 @@
 // `check` says exactly what `launch` would.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "launch_harness.hpp"
 
 namespace ddsbot::testing {
@@ -37,6 +39,7 @@ TEST(CommandLine, DurationIsCheckedAgainstItsDeclaration) {
 
 TEST(CommandLine, CheckRefusesWhatLaunchRefuses) {
   const std::string dir = make_test_dir("check_agrees");
+  std::filesystem::create_directories(dir + "_modes");
   const std::string unknown = write_graph(dir, R"(
 services:
   - { name: plant, executable: ddsbot-plant, clock: true }
@@ -53,14 +56,21 @@ services:
     EXPECT_EQ(run.exit_code, 2) << run.text();
     EXPECT_TRUE(run.has_line(expected)) << run.text();
   }
-  // Hardware mode needs the gateway, for check as for launch.
-  const std::string sim = source_path("config/sim.yaml");
+  // A program only hardware mode starts is checked in that mode, by both.
+  const std::string modes = write_graph(dir + "_modes", R"(
+services:
+  - { name: plant, executable: ddsbot-plant, clock: true, only_in_mode: simulated }
+  - { name: gateway, executable: ddsbot-no-such-gateway, clock: true, only_in_mode: hardware }
+)");
+  EXPECT_EQ(ddsbot({"check", modes}).exit_code, 0);
   for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"check", sim, "--mode", "hardware"},
-        std::vector<std::string>{"launch", sim, "--mode", "hardware", "--domain", "171"}}) {
+       {std::vector<std::string>{"check", modes, "--mode", "hardware"},
+        std::vector<std::string>{"launch", modes, "--mode", "hardware", "--domain", "171"}}) {
     const LaunchResult run = ddsbot(args);
     EXPECT_EQ(run.exit_code, 2) << run.text();
-    EXPECT_TRUE(run.has_line("services[5].executable: program 'ddsbot-serial-gateway' not found"))
+    EXPECT_TRUE(
+        run.has_line("services[1].executable: program 'ddsbot-no-such-gateway' not found "
+                     "next to the launcher or on PATH (mode hardware)"))
         << run.text();
   }
 }

@@ -160,14 +160,16 @@ TEST(CommandLine, HelpAndCheck) {
 }
 
 TEST(CommandLine, HardwareModeIsOneFlagAway) {
-  // The default config names the serial gateway for hardware mode. Until that
-  // program is installed, the launcher says so and starts nothing.
-  const LaunchResult run = run_launch(source_path("config/sim.yaml"), 146, {"--mode", "hardware"},
-                                      std::chrono::seconds(30));
-  EXPECT_EQ(run.exit_code, 2) << run.text();
-  EXPECT_TRUE(run.has_line("services[5].executable: program 'ddsbot-serial-gateway' not found"))
-      << run.text();
-  EXPECT_FALSE(run.has_line("[launch] started")) << run.text();
+  // The default config swaps the plant for the serial gateway in hardware
+  // mode, and the gateway becomes the clock.
+  const LaunchResult check =
+      run_program({bin_path("ddsbot"), "check", source_path("config/sim.yaml"), "--mode",
+                   "hardware", "--effective"},
+                  std::chrono::seconds(30));
+  EXPECT_EQ(check.exit_code, 0) << check.text();
+  EXPECT_TRUE(check.has_line("mode: hardware")) << check.text();
+  EXPECT_TRUE(check.has_line("ok (5 services in mode hardware)")) << check.text();
+  EXPECT_TRUE(check.has_line("  port: \"/dev/ttyACM0\"")) << check.text();
 }
 
 }  // namespace

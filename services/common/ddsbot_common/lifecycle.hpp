@@ -47,6 +47,7 @@ class Lifecycle {
   void linger_for_conflict();
   static constexpr std::chrono::seconds kConflictLinger{2};
   void log_report(const Node& node) const;
+  void report_detail(const Node& node);
 
   const config::Config& config_;
   dds::Participant& participant_;
@@ -55,6 +56,7 @@ class Lifecycle {
   StatusReporter& status_;
   const NodeIo& io_;
   std::vector<std::string> wait_for_;
+  std::string detail_;  // the node's status detail last reported
 };
 
 }  // namespace ddsbot

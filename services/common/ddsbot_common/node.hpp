@@ -41,6 +41,11 @@ class Node {
   virtual std::optional<Clock::time_point> deadline() const { return std::nullopt; }
   // The run ended normally: deliver what the others still need.
   virtual void finish() {}
+  // The service is ending, however (finished, failed or stopped): leave the
+  // world safe, e.g. command the motors to 0.
+  virtual void shutdown() {}
+  // What the node is doing, for its status (a gateway: the link's state).
+  virtual std::string status_detail() const { return {}; }
   // Lines for the log at exit: statistics, latencies.
   virtual std::vector<std::string> report() const { return {}; }
 };

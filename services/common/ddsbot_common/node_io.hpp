@@ -78,6 +78,9 @@ class NodeIo {
                               &active_);
   }
 
+  // A condition the node triggers from its own threads to be woken.
+  void wake_on(eprosima::fastdds::dds::Condition& condition) { waiter_.attach(condition); }
+
   // This service's CSV trace, or a disabled one; a restart appends to it.
   CsvTrace trace(const std::string& header) const {
     const std::string path = trace_path(context_.trace_dir, context_.name);

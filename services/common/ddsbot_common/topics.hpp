@@ -22,5 +22,6 @@ inline const char* const kOdometry = "ddsbot/odometry";
 inline const char* const kOdometryResume = "ddsbot/odometry/resume";
 inline const char* const kGroundTruth = "ddsbot/plant/ground_truth";
 inline const char* const kStatus = "ddsbot/status";
+inline const char* const kLinkHealth = "ddsbot/gateway/health";
 
 }  // namespace ddsbot::topics

@@ -15,12 +15,16 @@ msg::WheelState to_msg(const core::WheelReading& reading, std::uint64_t seq,
   state.position_rad(reading.position_rad);
   state.velocity_rad_s(reading.velocity_rad_s);
   state.applied_voltage_v(reading.applied_voltage_v);
+  state.last_edge_stamp_ns(reading.last_edge_stamp_ns);
+  state.last_edge_counts(reading.last_edge_counts);
+  state.edges(reading.edges);
   return state;
 }
 
 core::WheelStateSample to_core(const msg::WheelState& state) {
-  return core::WheelStateSample{state.header().seq(), state.header().stamp_ns(),
-                                state.position_rad()};
+  return core::WheelStateSample{
+      state.header().seq(),       state.header().stamp_ns(), state.position_rad(), state.counts(),
+      state.last_edge_stamp_ns(), state.last_edge_counts(),  state.edges()};
 }
 
 msg::WheelCommand to_msg(const core::VoltageCommand& command, std::uint64_t seq) {

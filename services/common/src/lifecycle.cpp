@@ -45,6 +45,7 @@ Lifecycle::Wait Lifecycle::wait_until(std::optional<Clock::time_point> deadline)
 
 Lifecycle::Wait Lifecycle::until_ready(Node& node) {
   while (!node.ready()) {
+    report_detail(node);  // why it is not ready yet, say
     const Wait wait = wait_until(node.deadline());
     if (wait != Wait::ok) return wait;
   }
@@ -107,6 +108,7 @@ int Lifecycle::run(Node& node) {
     }
     wait = wait_until(node.deadline());
     if (wait == Wait::ok) verdict = node.react(Clock::now());
+    report_detail(node);
   }
   if (wait == Wait::stopped) return stopped(node);
   if (wait == Wait::conflict) {
@@ -126,7 +128,15 @@ void Lifecycle::linger_for_conflict() {
   }
 }
 
+void Lifecycle::report_detail(const Node& node) {
+  std::string detail = node.status_detail();
+  if (detail == detail_) return;
+  detail_ = std::move(detail);
+  status_.report(status_.state(), detail_);
+}
+
 int Lifecycle::end(Node& node, const Verdict& verdict) {
+  node.shutdown();
   if (verdict.kind == Verdict::Kind::finished) {
     node.finish();
     log_report(node);
@@ -146,6 +156,7 @@ int Lifecycle::fail(const std::string& why) {
 }
 
 int Lifecycle::stopped(Node& node) {
+  node.shutdown();
   log_report(node);
   status_.report(msg::SERVICE_STOPPING);
   status_.flush();

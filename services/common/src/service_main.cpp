@@ -96,7 +96,7 @@ int ServiceMain::run(int argc, char** argv, const MakeNode& make) {
     if (spec.name == name_ && config::runs_in_mode(spec, config.mode)) context.clock = spec.clock;
   }
   try {
-    dds::Participant participant(config.dds.domain_id, name_, partition_of(run_id_));
+    dds::Participant participant(config.dds.domain_id, name_, partition_of(run_id_), restart_ > 0);
     dds::Waiter waiter(shutdown_);
     waiter.attach(participant.conflict_condition());
     StatusReporter status(participant, name_);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <random>
 
+#include "ddsbot_core/encoder.hpp"
 #include "ddsbot_core/pose.hpp"
 #include "ddsbot_core/robot.hpp"
 
@@ -26,6 +27,8 @@ struct NoiseParams {
 struct SimulationParams {
   int ground_truth_substeps{};  // pose integration steps per tick
   NoiseParams noise;
+  double quadrature_phase_error{};  // counts by which one channel's edges lag the grid
+  double command_delay_s{};  // a command takes effect this long after its sample, as on a link
 };
 
 struct WheelReading {
@@ -35,6 +38,9 @@ struct WheelReading {
   double applied_voltage_v = 0.0;  // after PWM quantization and saturation
   double true_velocity_rad_s = 0.0;
   double true_position_rad = 0.0;
+  std::int64_t last_edge_stamp_ns = 0;  // when the counts last changed
+  std::int64_t last_edge_counts = 0;    // to what
+  std::uint32_t edges = 0;              // count changes during the tick
 };
 
 class DiffDrivePlant {
@@ -51,8 +57,34 @@ class DiffDrivePlant {
   const Pose2D& true_pose() const { return pose_; }
 
  private:
+  // Advances both wheels and the pose by dt_s at constant voltages, in
+  // `substeps` pieces, noting the wheels' encoder edges.
+  void advance(const PerWheel<double>& applied_v, const PerWheel<double>& noise_rad_s, double dt_s,
+               int substeps, std::int64_t start_ns);
+  void note_edges(Side side, const MotorState& before, double applied_v, double noise_rad_s,
+                  double dt_s, std::int64_t start_ns);
+  void time_last_edge(Side side);
+
+  // The substep in which a wheel's counts last changed, to time that edge
+  // once per tick (the others' times are not needed).
+  struct LastChange {
+    bool pending = false;
+    MotorState before;
+    double applied_v = 0.0;
+    double noise_rad_s = 0.0;
+    double dt_s = 0.0;
+    std::int64_t start_ns = 0;
+    double boundary_rad = 0.0;
+  };
+  PerWheel<LastChange> last_change_;
+
   RobotParams robot_;
+  QuadratureEncoder encoder_;
   int substeps_;
+  std::int64_t delay_ns_;
+  PerWheel<double> previous_applied_v_;
+  PerWheel<std::int64_t> counts_now_;  // the encoder as the motors move
+  PerWheel<std::uint32_t> edges_;
   // Velocity noise, std dev in rad/s. It enters the position increment, so
   // the difference quotient sees omega + n, as the seed's feedback path does.
   double noise_std_rad_s_;

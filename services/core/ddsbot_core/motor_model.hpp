@@ -21,4 +21,11 @@ struct MotorState {
 MotorState advance_zoh(const MotorState& state, const MotorParams& motor, double voltage_v,
                        double dt_s);
 
+// When, within (0, dt_s], the motor started in `state` (its position also
+// drifting by drift_rad_s, as the plant's noise does) reaches position_rad,
+// given that it ends on the other side of it: bisection on the exact
+// solution, to 0.1 ns.
+double crossing_time_s(const MotorState& state, const MotorParams& motor, double voltage_v,
+                       double dt_s, double position_rad, double drift_rad_s = 0.0);
+
 }  // namespace ddsbot::core

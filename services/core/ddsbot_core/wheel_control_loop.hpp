@@ -13,14 +13,9 @@
 #include "ddsbot_core/stamp.hpp"
 #include "ddsbot_core/velocity_controller.hpp"
 #include "ddsbot_core/velocity_estimator.hpp"
+#include "ddsbot_core/wheel_sample.hpp"
 
 namespace ddsbot::core {
-
-struct WheelStateSample {
-  std::uint64_t seq = 0;
-  std::int64_t stamp_ns = 0;
-  double position_rad = 0.0;
-};
 
 enum class CommandReason { control, no_velocity, no_reference, stale_reference };
 const char* describe(CommandReason reason);

@@ -18,4 +18,23 @@ MotorState advance_zoh(const MotorState& state, const MotorParams& motor, double
   return next;
 }
 
+double crossing_time_s(const MotorState& state, const MotorParams& motor, double voltage_v,
+                       double dt_s, double position_rad, double drift_rad_s) {
+  const double start = state.position_rad - position_rad;
+  double low_s = 0.0;
+  double high_s = dt_s;
+  // Halvings down to 0.1 ns: stamps are whole nanoseconds.
+  while (high_s - low_s > 1e-10) {
+    const double mid_s = 0.5 * (low_s + high_s);
+    const double at = advance_zoh(state, motor, voltage_v, mid_s).position_rad +
+                      drift_rad_s * mid_s - position_rad;
+    if ((at >= 0.0) == (start >= 0.0)) {
+      low_s = mid_s;
+    } else {
+      high_s = mid_s;
+    }
+  }
+  return high_s;
+}
+
 }  // namespace ddsbot::core

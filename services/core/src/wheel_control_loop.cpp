@@ -75,8 +75,7 @@ VoltageCommand WheelControlLoop::compute(const WheelStateSample& state) {
   command.state_seq = state.seq;
   command.stamp_ns = state.stamp_ns;
 
-  const std::optional<double> measured =
-      estimator_->update(state.seq, state.stamp_ns, state.position_rad);
+  const std::optional<double> measured = estimator_->update(state);
   const double dt_s = interval_.advance(state.stamp_ns).value_or(0.0);
   const Reference reference = reference_.at(state.stamp_ns);
 

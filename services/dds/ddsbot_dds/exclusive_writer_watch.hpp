@@ -15,7 +15,11 @@ namespace ddsbot::dds {
 
 class ExclusiveWriterWatch : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
-  explicit ExclusiveWriterWatch(std::string partition) : partition_(std::move(partition)) {}
+  // A restarted service passes its own name: writers of a participant of
+  // that name are its dead predecessor's, still in discovery until their
+  // lease runs out, not a second plant.
+  ExclusiveWriterWatch(std::string partition, std::string ignored_name)
+      : partition_(std::move(partition)), ignored_name_(std::move(ignored_name)) {}
 
   void watch(const std::string& topic_name);
   std::optional<std::string> conflict() const;
@@ -25,13 +29,17 @@ class ExclusiveWriterWatch : public eprosima::fastdds::dds::DomainParticipantLis
 
   void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
+  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
 
  private:
   void flag(const std::string& topic, const std::string& writer);  // with mutex_ held
   void forget(const std::string& writer);                          // with mutex_ held
 
   std::string partition_;
+  std::string ignored_name_;
   mutable std::mutex mutex_;
+  std::map<std::string, std::string> names_;  // participant GUID prefix -> name
   std::set<std::string> topics_;
   // Other participants' writers in this run, by topic: discovery may well
   // report them before this participant has said what it writes.

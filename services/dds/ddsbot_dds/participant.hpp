@@ -35,8 +35,11 @@ enum class Writers { shared, exclusive };
 class Participant {
  public:
   // `partition`: the run's partition name, "" for the default partition.
+  // `restarted`: a service started again, whose dead predecessor (of the same
+  // name) may still seem to write its exclusive topics for a while.
   // Throws std::runtime_error if Fast DDS refuses (start-up only).
-  Participant(int domain_id, const std::string& name, const std::string& partition);
+  Participant(int domain_id, const std::string& name, const std::string& partition,
+              bool restarted = false);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;

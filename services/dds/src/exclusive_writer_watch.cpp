@@ -1,6 +1,8 @@
 #include "ddsbot_dds/exclusive_writer_watch.hpp"
 
+#include <fastdds/rtps/builtin/data/ParticipantProxyData.h>
 #include <fastdds/rtps/builtin/data/WriterProxyData.h>
+#include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
 
 #include <algorithm>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -47,6 +49,17 @@ std::optional<std::string> ExclusiveWriterWatch::conflict() const {
   return conflict_;
 }
 
+void ExclusiveWriterWatch::on_participant_discovery(
+    fdds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
+  if (info.status != eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) {
+    return;
+  }
+  std::ostringstream prefix;
+  prefix << info.info.m_guid.guidPrefix;
+  std::lock_guard<std::mutex> lock(mutex_);
+  names_[prefix.str()] = info.info.m_participantName.to_string();
+}
+
 void ExclusiveWriterWatch::on_publisher_discovery(fdds::DomainParticipant* participant,
                                                   WriterDiscoveryInfo&& info) {
   const auto& writer = info.info;
@@ -66,7 +79,11 @@ void ExclusiveWriterWatch::on_publisher_discovery(fdds::DomainParticipant* parti
                             ? partition_.empty()
                             : std::find(names.begin(), names.end(), partition_) != names.end();
   if (!same_run) return;
+  std::ostringstream prefix;
+  prefix << writer.guid().guidPrefix;
   std::lock_guard<std::mutex> lock(mutex_);
+  const auto name = names_.find(prefix.str());
+  if (!ignored_name_.empty() && name != names_.end() && name->second == ignored_name_) return;
   others_.emplace(topic, guid.str());
   if (topics_.count(topic) != 0) flag(topic, guid.str());
 }

@@ -493,7 +493,7 @@ services:
                 two + ":4:5: services: mode 'simulated' needs exactly one service with 'clock: "
                       "true' (the one whose end ends the run, such as the plant); found plant, "
                       "plant2"}));
-  // The same file is fine once the mode leaves one of them out...
+  // The same file is fine once the mode leaves one of them out.
   const std::string modes = write("modes.yaml", R"(robot: robot.yaml
 services:
   - { name: plant, executable: ddsbot-plant, clock: true, only_in_mode: simulated }
@@ -501,16 +501,6 @@ services:
 )");
   EXPECT_NO_THROW(cfg::load_config(modes));
   EXPECT_EQ(cfg::load_config(modes, cfg::Overrides{cfg::Mode::hardware}).mode, cfg::Mode::hardware);
-  // ...and a clock cannot be restarted: its time would start again from 0.
-  const std::string restart = write("restart.yaml", R"(robot: robot.yaml
-services:
-  - { name: plant, executable: ddsbot-plant, clock: true, restart: on-failure }
-)");
-  EXPECT_EQ(errors_of(restart),
-            (std::vector<std::string>{restart +
-                                      ":3:5: services: service 'plant' is the clock and cannot be "
-                                      "restarted (its time would start again from 0): use restart: "
-                                      "never"}));
 }
 
 TEST_F(ConfigLoaderTest, OnlyRegularFilesOfBoundedSizeAreRead) {

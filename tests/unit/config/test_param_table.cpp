@@ -58,7 +58,7 @@ std::string set_at(YAML::Node root, const cfg::ParamDoc& doc, const YAML::Node& 
     }
     if (!node[part] || node[part].size() == 0) {
       YAML::Node item;
-      if (!doc.applies_to.empty()) item["type"] = doc.applies_to.front();
+      if (!doc.applies_to.empty()) item[doc.kind_key] = doc.applies_to.front();
       node[part].push_back(item);
     }
     const std::size_t last = node[part].size() - 1;

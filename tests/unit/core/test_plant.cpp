@@ -222,3 +222,63 @@ TEST(DiffDrivePlant, NoiseIsSeededAndReachesTheEncoders) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(DiffDrivePlant, ReportsWhenEachWheelsCountsLastChanged) {
+  // At steady state the wheel turns at w = K*V; between ticks its angle is
+  // linear, so the last edge before tick k's stamp t_k is where the angle
+  // crossed the boundary b of the current count: t_edge = t_k - (theta_k - b)/w.
+  DiffDrivePlant plant(robot(), simulation());
+  const double v = kBattery * 100.0 / kPwmMax;           // exactly representable duty
+  for (int i = 0; i < 300; ++i) plant.step(both(v, v));  // e^-15: steady
+  const auto& r = plant.reading(Side::left);
+  const double w = kK * v;
+  ASSERT_NEAR(r.true_velocity_rad_s, w, 1e-5);
+  const double boundary = static_cast<double>(r.counts) * kCountRad;
+  const double t_k = 300 * kDt;
+  const double expected_s = t_k - (r.true_position_rad - boundary) / w;
+  EXPECT_EQ(r.last_edge_counts, r.counts);
+  // Tolerance: the bisection's 0.1 ns, the ns rounding, and w off steady by 1e-5.
+  EXPECT_NEAR(static_cast<double>(r.last_edge_stamp_ns) * 1e-9, expected_s, 3e-9);
+  EXPECT_GT(r.last_edge_stamp_ns, std::int64_t{299} * 10'000'000);
+  // w*dt/q = 6.729*0.01/0.0019635 = 34.27 counts per tick: 34 or 35 edges.
+  EXPECT_GE(r.edges, 34u);
+  EXPECT_LE(r.edges, 35u);
+}
+
+TEST(DiffDrivePlant, APhaseErrorShiftsEveryOtherEdge) {
+  // With one channel a quarter count late, odd counts start at (c + 0.25)*q.
+  SimulationParams shifted = simulation();
+  shifted.quadrature_phase_error = 0.25;
+  DiffDrivePlant plant(robot(), shifted);
+  const double v = kBattery * 10.0 / kPwmMax;  // slow: 3.4 counts per tick
+  for (int i = 0; i < 400; ++i) {
+    plant.step(both(v, v));
+    const auto& r = plant.reading(Side::left);
+    const std::int64_t c = r.counts;
+    const double start = (static_cast<double>(c) + (c % 2 != 0 ? 0.25 : 0.0)) * kCountRad;
+    const double next = (static_cast<double>(c + 1) + ((c + 1) % 2 != 0 ? 0.25 : 0.0)) * kCountRad;
+    ASSERT_GE(r.true_position_rad, start) << "tick " << i;
+    ASSERT_LT(r.true_position_rad, next) << "tick " << i;
+  }
+}
+
+TEST(DiffDrivePlant, ACommandDelayHoldsThePreviousVoltageThatLong) {
+  // From rest, 3.06 V requested at tick 0 with a 2 ms delay: the first 2 ms
+  // at 0 V, then 8 ms at V. By the closed form from rest over 8 ms:
+  // w = K*V*(1 - e^(-sigma*0.008)), theta = K*V*(0.008 - (1 - e^(-0.04))/sigma).
+  SimulationParams delayed = simulation();
+  delayed.command_delay_s = 0.002;
+  DiffDrivePlant plant(robot(), delayed);
+  const double v = kBattery * 100.0 / kPwmMax;
+  plant.step(both(v, v));
+  const double tau = 0.008;
+  EXPECT_NEAR(plant.reading(Side::left).true_velocity_rad_s, omega_step(v, tau), 1e-12);
+  EXPECT_NEAR(plant.reading(Side::left).true_position_rad, theta_step(v, tau), 1e-12);
+  // The next tick starts with 2 ms more of V (the held command), then V again.
+  plant.step(both(v, v));
+  EXPECT_NEAR(plant.reading(Side::left).true_velocity_rad_s, omega_step(v, 0.018), 1e-12);
+}
+
+}  // namespace

@@ -43,7 +43,7 @@ WheelControlLoopParams loop_params(Side side, ReferenceSource source = Reference
 
 WheelControlLoop make_loop(const WheelControlLoopParams& p) {
   return WheelControlLoop(p, DiffDriveKinematics(0.035, 0.20),
-                          make_velocity_estimator(VelocityEstimatorKind::difference));
+                          make_velocity_estimator(VelocityEstimatorKind::difference, 3200));
 }
 
 WheelStateSample state(std::uint64_t seq, double position_rad) {
@@ -58,7 +58,7 @@ VoltageCommand command_for(WheelControlLoop& loop, const WheelStateSample& s) {
 }
 
 TEST(WheelControlLoop, EveryEstimatorKindHasAnEstimator) {
-  EXPECT_NE(make_velocity_estimator(VelocityEstimatorKind::difference), nullptr);
+  EXPECT_NE(make_velocity_estimator(VelocityEstimatorKind::difference, 3200), nullptr);
 }
 
 TEST(WheelControlLoop, NoSetpointYetCommandsZero) {

@@ -1,0 +1,46 @@
+# Hardware mode without a robot: the firmware binary (firmware/ddsbot_uno)
+# runs on a simulated ATmega328P (ddsbot-simavr), whose serial port the
+# gateway opens as it would the Uno's /dev/ttyACM0. The simulated Arduino
+# also simulates the motors and encoders, with the plant's model, and
+# publishes the true pose, so the summary compares odometry with it.
+#   ddsbot launch config/simavr.yaml
+mode: hardware
+robot: robot.yaml
+
+dds:
+  domain_id: 18
+
+controller:
+  kp_v_s_per_rad: 2.0
+  setpoint_timeout_s: 0.5
+  velocity_estimator: automatic   # edge timing on the hardware
+
+gateway:
+  port: /tmp/ddsbot-simavr-uno    # the simulated Uno's port (a symlink to a pty)
+  baud: 115200
+  # The right wheel is mounted mirrored, and so it is in the simulation:
+  invert_right_encoder: true
+  invert_right_motor: true
+
+simavr:
+  mirrored_right: true
+
+scenario:
+  segments:
+    # Seed 3.5: the closed-loop velocity step, 0 -> 1 rad/s at t = 1 s.
+    - { type: hold, duration_s: 1.0, velocity_rad_s: 0.0 }
+    - { type: step, duration_s: 3.0, velocity_rad_s: 1.0 }
+    - { type: stop, duration_s: 1.0 }
+
+run:
+  duration_s: 5.0
+
+services:
+  - { name: simavr, executable: ddsbot-simavr }
+  - { name: gateway, executable: ddsbot-serial-gateway, clock: true, restart: never }
+  - { name: controller_left, executable: ddsbot-wheel-controller, args: [--wheel, left],
+      restart: on-failure, max_restarts: 3, backoff_s: 0.2 }
+  - { name: controller_right, executable: ddsbot-wheel-controller, args: [--wheel, right],
+      restart: on-failure, max_restarts: 3, backoff_s: 0.2 }
+  - { name: odometry, executable: ddsbot-odometry, restart: on-failure }
+  - { name: scenario, executable: ddsbot-scenario }

@@ -1,0 +1,99 @@
+// Hardware mode: the serial gateway and the simulated Arduino that stands in
+// for the board in CI.
+#include "config/list_builders.hpp"
+#include "config/param_builders.hpp"
+#include "config/section_builders.hpp"
+#include "config/tables.hpp"
+
+namespace ddsbot::config {
+
+namespace {
+
+// The rates termios can set and a 16 MHz AVR can make (within 3.5 %).
+std::string check_baud(long long baud) {
+  for (long long rate :
+       {9600LL, 19200LL, 38400LL, 57600LL, 115200LL, 230400LL, 250000LL, 500000LL, 1000000LL}) {
+    if (baud == rate) return "";
+  }
+  return "must be one of 9600, 19200, 38400, 57600, 115200, 230400, 250000, 500000, 1000000 "
+         "(got " +
+         std::to_string(baud) + ")";
+}
+
+std::string check_port(const std::string& port) { return port.empty() ? "must not be empty" : ""; }
+
+}  // namespace
+
+const Table<GatewaySection>& gateway_table() {
+  static const Table<GatewaySection> table({
+      text<&GatewaySection::port>("port", std::string("/dev/ttyACM0"), "path",
+                                  "the Arduino's serial port (--port)", &check_port),
+      integer<&GatewaySection::baud>("baud", 115200, "baud", 9600, 1000000,
+                                     "serial rate (--baud); the firmware boots at 115200 and "
+                                     "switches once set up",
+                                     &check_baud),
+      number<&GatewaySection::command_timeout_s>(
+          "command_timeout_s", 0.004, "s", Range::above(0.0, 1.0),
+          "after publishing a sample, how long to wait for both wheels' commands; a wheel "
+          "without one gets 0"),
+      number<&GatewaySection::firmware_watchdog_s>(
+          "firmware_watchdog_s", 0.2, "s", Range::between(0.01, 10.0),
+          "the firmware sets both motors to 0 without a valid command this long"),
+      number<&GatewaySection::hello_timeout_s>(
+          "hello_timeout_s", 3.0, "s", Range::above(0.0, 60.0),
+          "after opening the port, how long to wait for the firmware (an Uno resets on open)"),
+      number<&GatewaySection::link_timeout_s>("link_timeout_s", 0.5, "s", Range::above(0.0, 60.0),
+                                              "without telemetry this long the link is down"),
+      number<&GatewaySection::reconnect_min_s>("reconnect_min_s", 0.25, "s",
+                                               Range::above(0.0, 60.0),
+                                               "the first wait before opening the port again"),
+      number<&GatewaySection::reconnect_max_s>(
+          "reconnect_max_s", 2.0, "s", Range::above(0.0, 600.0), "the wait doubles up to this"),
+      flag<&GatewaySection::invert_left_encoder>("invert_left_encoder", false,
+                                                 "the left encoder counts down going forward"),
+      flag<&GatewaySection::invert_right_encoder>("invert_right_encoder", false,
+                                                  "the right encoder counts down going forward"),
+      flag<&GatewaySection::invert_left_motor>("invert_left_motor", false,
+                                               "the left motor turns backwards on + volts"),
+      flag<&GatewaySection::invert_right_motor>("invert_right_motor", false,
+                                                "the right motor turns backwards on + volts"),
+  });
+  return table;
+}
+
+const Table<Fault>& fault_table() {
+  static const Table<Fault> table(
+      {
+          choice<&Fault::kind>("kind", FaultKind::unplug,
+                               "unplug: the port goes away; reset: the board restarts; garbage: "
+                               "random bytes towards the host; drop: bytes are lost"),
+          number<&Fault::at_s>("at_s", 1.0, "s", Range::between(0.0, 1e6),
+                               "when, in firmware time since boot"),
+          used_by(number<&Fault::duration_s>("duration_s", 1.0, "s", Range::above(0.0, 3600.0),
+                                             "how long it lasts"),
+                  {"unplug", "drop"}),
+          used_by(integer<&Fault::bytes>("bytes", 200, "", 1, 100000, "how many random bytes"),
+                  {"garbage"}),
+      },
+      "kind", "fault");
+  return table;
+}
+
+const Table<SimavrSection>& simavr_table() {
+  static const Table<SimavrSection> table({
+      text<&SimavrSection::firmware>("firmware", std::string(), "path",
+                                     "the firmware ELF; empty: this build's "
+                                     "firmware/ddsbot_uno.elf"),
+      number<&SimavrSection::motor_step_s>(
+          "motor_step_s", 0.00005, "s", Range::between(0.00001, 0.001),
+          "the motors and encoders are stepped this often (an edge lands at its exact cycle)"),
+      flag<&SimavrSection::mirrored_right>(
+          "mirrored_right", true,
+          "the right wheel is mounted mirrored, as on the robot: its motor and encoder run the "
+          "other way (the gateway's invert_right_* flags undo it)"),
+      item_list<&SimavrSection::faults>("faults", &fault_table, "list of faults", false),
+  });
+  return table;
+}
+
+}  // namespace ddsbot::config

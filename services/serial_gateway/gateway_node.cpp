@@ -1,0 +1,234 @@
+#include "gateway_node.hpp"
+
+#include <cstdio>
+
+#include "ddsbot_common/log.hpp"
+#include "ddsbot_common/topics.hpp"
+#include "ddsbot_core/encoder.hpp"
+#include "ddsbot_core/pwm.hpp"
+#include "ddsbot_core/stamp.hpp"
+
+namespace ddsbot::gateway {
+
+using core::Side;
+
+namespace {
+constexpr auto kHealthPeriod = std::chrono::seconds(1);
+const char* const kTraceHeader =
+    "seq,t_s,fw_seq,fw_time_us,left_counts,right_counts,left_pwm,right_pwm,command_delay_us,flags";
+
+std::uint8_t setup_flags(const config::GatewaySection& g) {
+  std::uint8_t flags = 0;
+  if (g.invert_left_encoder) flags |= protocol::kInvertLeftEncoder;
+  if (g.invert_right_encoder) flags |= protocol::kInvertRightEncoder;
+  if (g.invert_left_motor) flags |= protocol::kInvertLeftMotor;
+  if (g.invert_right_motor) flags |= protocol::kInvertRightMotor;
+  return flags;
+}
+
+LinkParams link_params(const GatewayParams& p) {
+  LinkParams link;
+  link.port = p.gateway.port;
+  link.baud = p.gateway.baud;
+  link.session.sample_period_us =
+      static_cast<std::uint32_t>(core::to_ns(p.robot.sample_period_s) / 1000);
+  link.session.watchdog_ms =
+      static_cast<std::uint16_t>(core::to_ns(p.gateway.firmware_watchdog_s) / 1'000'000);
+  link.session.flags = setup_flags(p.gateway);
+  // The firmware boots at 115200 and switches once set up, as asked.
+  link.session.baud = static_cast<std::uint32_t>(p.gateway.baud);
+  link.session.hello_timeout_ns = core::to_ns(p.gateway.hello_timeout_s);
+  link.session.ack_timeout_ns = core::to_ns(0.25);
+  link.session.silence_timeout_ns = core::to_ns(p.gateway.link_timeout_s);
+  link.reconnect_min_s = p.gateway.reconnect_min_s;
+  link.reconnect_max_s = p.gateway.reconnect_max_s;
+  link.baud = 115200;
+  return link;
+}
+}  // namespace
+
+GatewayNode::GatewayNode(const GatewayParams& params, NodeIo& io)
+    : params_(params),
+      mapper_(params.robot.sample_period_ns()),
+      health_writer_(io.writer<msg::LinkHealthPubSubType>(topics::kLinkHealth)),
+      trace_(io.trace(kTraceHeader)) {
+  for (Side side : core::kSides) {
+    state_writers_[side] =
+        io.writer<msg::WheelStatePubSubType>(topics::wheel_state(side), dds::Writers::exclusive);
+    command_readers_[side] = io.reader<msg::WheelCommandPubSubType>(topics::wheel_command(side));
+  }
+  io.wake_on(wake_);
+  link_ = std::make_unique<SerialLink>(link_params(params), wake_);
+}
+
+bool GatewayNode::ready() {
+  wake_.set_trigger_value(false);
+  return link_->status().ever_linked;
+}
+
+std::string GatewayNode::status_detail() const {
+  const LinkStatus status = link_->status();
+  if (status.state == LinkState::linked) return "linked on " + params_.gateway.port;
+  return std::string(describe(status.state)) + (status.why.empty() ? "" : ": " + status.why);
+}
+
+std::optional<Node::Clock::time_point> GatewayNode::deadline() const {
+  if (pending_) return std::min(pending_->deadline, next_health_);
+  return next_health_;
+}
+
+Verdict GatewayNode::react(Clock::time_point now) {
+  wake_.set_trigger_value(false);
+  bool board_reset = false;
+  const std::vector<protocol::Telemetry> samples = link_->take_samples(board_reset);
+  if (board_reset) mapper_.board_reset();
+  take_commands();
+  for (const protocol::Telemetry& t : samples) {
+    // A sample not yet answered goes out with what it has: a newer one is here.
+    if (pending_) send_pending(false);
+    publish(t, now);
+    if (params_.last_tick && last_seq_ && *last_seq_ >= *params_.last_tick) {
+      return Verdict::finished();
+    }
+  }
+  take_commands();
+  if (pending_) {
+    const bool complete = pending_->voltage_v[Side::left] && pending_->voltage_v[Side::right];
+    if (complete || now >= pending_->deadline) send_pending(complete);
+  }
+  if (now >= next_health_) {
+    next_health_ = now + kHealthPeriod;
+    publish_health();
+  }
+  return Verdict::carry_on();
+}
+
+void GatewayNode::publish(const protocol::Telemetry& t, Clock::time_point now) {
+  const RunSample run = mapper_.map(t.seq, t.time_us);
+  const bool consecutive = last_seq_ && run.seq == *last_seq_ + 1;
+  const double dt_s = core::to_s(run.stamp_ns - last_stamp_ns_);
+  for (Side side : core::kSides) {
+    const int i = side == Side::left ? 0 : 1;
+    const std::int64_t counts = t.counts[i];
+    msg::WheelState state;
+    state.header().seq(run.seq);
+    state.header().stamp_ns(run.stamp_ns);
+    state.counts(counts);
+    state.position_rad(core::counts_to_rad(counts, params_.robot.counts_per_rev));
+    state.velocity_rad_s(
+        consecutive && dt_s > 0.0
+            ? core::counts_to_rad(counts - last_counts_[side], params_.robot.counts_per_rev) / dt_s
+            : 0.0);
+    state.applied_voltage_v(core::duty_voltage(t.pwm[i], params_.robot.pwm));
+    state.last_edge_stamp_ns(mapper_.stamp_of(t.last_edge_us[i]));
+    state.last_edge_counts(counts);
+    state.edges(t.edges[i]);
+    state_writers_[side].write(state);
+    last_counts_[side] = counts;
+  }
+  last_seq_ = run.seq;
+  last_stamp_ns_ = run.stamp_ns;
+  if (t.command_delay_us != 0xFFFFFFFFu)
+    round_trip_.record(std::int64_t{t.command_delay_us} * 1000);
+  last_telemetry_ = t;
+  pending_ = Pending{run.seq,
+                     t.seq,
+                     now + std::chrono::duration_cast<Clock::duration>(
+                               std::chrono::duration<double>(params_.gateway.command_timeout_s)),
+                     {}};
+  trace_.row({static_cast<double>(run.seq), core::to_s(run.stamp_ns), static_cast<double>(t.seq),
+              static_cast<double>(t.time_us), static_cast<double>(t.counts[0]),
+              static_cast<double>(t.counts[1]), static_cast<double>(t.pwm[0]),
+              static_cast<double>(t.pwm[1]), static_cast<double>(t.command_delay_us),
+              static_cast<double>(t.flags)});
+}
+
+void GatewayNode::take_commands() {
+  msg::WheelCommand command;
+  for (Side side : core::kSides) {
+    while (command_readers_[side].take(command)) {
+      if (pending_ && command.state_seq() == pending_->seq) {
+        pending_->voltage_v[side] = command.voltage_v();
+      }
+    }
+  }
+}
+
+void GatewayNode::send_pending(bool complete) {
+  protocol::Command command{};
+  command.seq = ++command_seq_;
+  command.answers = pending_->fw_seq;
+  // A wheel that did not answer in time gets 0, never its last voltage.
+  for (Side side : core::kSides) {
+    const double volts = pending_->voltage_v[side].value_or(0.0);
+    command.pwm[side == Side::left ? 0 : 1] =
+        static_cast<std::int16_t>(core::pwm_duty(volts, params_.robot.pwm));
+  }
+  if (link_->send(command)) {
+    ++commands_sent_;
+    if (!complete) ++commands_incomplete_;
+  }
+  pending_.reset();
+}
+
+void GatewayNode::publish_health() {
+  const LinkStatus status = link_->status();
+  msg::LinkHealth health;
+  health.header().seq(commands_sent_);
+  health.header().stamp_ns(last_stamp_ns_);
+  health.port(params_.gateway.port);
+  health.linked(status.state == LinkState::linked);
+  health.state(status_detail());
+  health.frames_received(status.counters.frames);
+  health.frames_lost(mapper_.lost());
+  health.crc_errors(status.counters.crc_errors);
+  health.framing_errors(status.counters.framing_errors);
+  health.version_errors(status.counters.version_errors);
+  health.reconnects(status.reconnects);
+  health.board_resets(status.counters.board_resets);
+  health.decoder_errors(last_telemetry_.decoder_errors);
+  health.watchdog_trips(last_telemetry_.watchdog_trips);
+  health.firmware_frame_errors(last_telemetry_.frame_errors);
+  health.commands_sent(commands_sent_);
+  health.commands_incomplete(commands_incomplete_);
+  health.round_trip_p50_us(1e-3 * static_cast<double>(round_trip_.quantile_ns(0.5)));
+  health.round_trip_p99_us(1e-3 * static_cast<double>(round_trip_.quantile_ns(0.99)));
+  health_writer_.write(health);
+}
+
+void GatewayNode::finish() {
+  publish_health();
+  health_writer_.wait_for_acknowledgments(std::chrono::milliseconds(500));
+  for (Side side : core::kSides) {
+    state_writers_[side].wait_for_acknowledgments(std::chrono::milliseconds(500));
+  }
+}
+
+void GatewayNode::shutdown() {
+  // The motors stop now, not when the firmware's watchdog notices.
+  protocol::Command stop{};
+  stop.seq = ++command_seq_;
+  stop.answers = last_telemetry_.seq;
+  link_->send(stop);
+}
+
+std::vector<std::string> GatewayNode::report() const {
+  const LinkStatus status = link_->status();
+  char text[400];
+  std::snprintf(
+      text, sizeof text,
+      "link %s: %llu frames, %llu lost, %llu CRC and %llu framing errors, %llu "
+      "reconnects (longest outage %.2f s), %llu board resets; firmware: %u decoder "
+      "errors, %u watchdog trips; round trip median %.0f us, p99 %.0f us",
+      params_.gateway.port.c_str(), static_cast<unsigned long long>(status.counters.frames),
+      static_cast<unsigned long long>(mapper_.lost()),
+      static_cast<unsigned long long>(status.counters.crc_errors),
+      static_cast<unsigned long long>(status.counters.framing_errors),
+      static_cast<unsigned long long>(status.reconnects), status.longest_outage_s,
+      static_cast<unsigned long long>(status.counters.board_resets), last_telemetry_.decoder_errors,
+      last_telemetry_.watchdog_trips, 1e-3 * static_cast<double>(round_trip_.quantile_ns(0.5)),
+      1e-3 * static_cast<double>(round_trip_.quantile_ns(0.99)));
+  return {text};
+}
+
+}  // namespace ddsbot::gateway

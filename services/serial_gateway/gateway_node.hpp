@@ -1,0 +1,76 @@
+// The hardware's stand-in for the plant: it publishes the firmware's samples
+// as wheel states, and sends the wheels' commands back as PWM, through the
+// serial link. As the clock of hardware mode it ends the run at
+// run.duration_s of firmware time.
+#pragma once
+
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/config.hpp"
+#include "ddsbot_common/csv_trace.hpp"
+#include "ddsbot_common/node.hpp"
+#include "ddsbot_common/node_io.hpp"
+#include "ddsbot_core/latency_histogram.hpp"
+#include "msg/LinkPubSubTypes.h"
+#include "msg/WheelPubSubTypes.h"
+#include "serial_link.hpp"
+#include "stamp_mapper.hpp"
+
+namespace ddsbot::gateway {
+
+struct GatewayParams {
+  core::RobotParams robot;
+  config::GatewaySection gateway;
+  std::optional<std::uint64_t> last_tick;  // as the clock, the run ends here
+};
+
+class GatewayNode final : public Node {
+ public:
+  GatewayNode(const GatewayParams& params, NodeIo& io);
+
+  bool ready() override;
+  Verdict react(Clock::time_point now) override;
+  std::optional<Clock::time_point> deadline() const override;
+  void finish() override;
+  void shutdown() override;
+  std::vector<std::string> report() const override;
+  std::string status_detail() const override;
+
+ private:
+  // The sample waiting for its wheels' commands.
+  struct Pending {
+    std::uint64_t seq = 0;     // as published
+    std::uint32_t fw_seq = 0;  // as the firmware numbered it
+    Clock::time_point deadline;
+    core::PerWheel<std::optional<double>> voltage_v;
+  };
+  void publish(const protocol::Telemetry& t, Clock::time_point now);
+  void take_commands();
+  void send_pending(bool complete);
+  void publish_health();
+
+  GatewayParams params_;
+  eprosima::fastdds::dds::GuardCondition wake_;
+  StampMapper mapper_;
+  std::unique_ptr<SerialLink> link_;
+  core::PerWheel<Output<msg::WheelStatePubSubType>> state_writers_;
+  core::PerWheel<dds::Reader<msg::WheelCommandPubSubType>> command_readers_;
+  Output<msg::LinkHealthPubSubType> health_writer_;
+  CsvTrace trace_;
+  std::optional<Pending> pending_;
+  std::optional<std::uint64_t> last_seq_;
+  core::PerWheel<std::int64_t> last_counts_;
+  std::int64_t last_stamp_ns_ = 0;
+  std::uint32_t command_seq_ = 0;
+  std::uint64_t commands_sent_ = 0;
+  std::uint64_t commands_incomplete_ = 0;
+  protocol::Telemetry last_telemetry_{};
+  core::LatencyHistogram round_trip_;
+  Clock::time_point next_health_{};
+};
+
+}  // namespace ddsbot::gateway

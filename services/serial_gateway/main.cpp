@@ -1,0 +1,26 @@
+// ddsbot-serial-gateway: the Arduino's serial link as the graph's wheel states
+// and commands, standing in for the plant in hardware mode.
+#include "ddsbot_common/service_main.hpp"
+#include "ddsbot_core/stamp.hpp"
+#include "gateway_node.hpp"
+
+int main(int argc, char** argv) {
+  ddsbot::ServiceMain service("ddsbot-serial-gateway: the Arduino's serial link as DDS topics",
+                              "gateway");
+  std::string port;
+  int baud = 0;
+  service.cli().add_option("-p,--port", port, "serial port (default: gateway.port)");
+  service.cli()
+      .add_option("-b,--baud", baud, "baud rate (default: gateway.baud)")
+      ->check(CLI::IsMember({9600, 19200, 38400, 57600, 115200, 230400, 250000, 500000, 1000000}));
+  return service.run(argc, argv, [&](const ddsbot::config::Config& config, ddsbot::NodeIo& io) {
+    ddsbot::gateway::GatewayParams params{config.robot, config.gateway, std::nullopt};
+    if (!port.empty()) params.gateway.port = port;
+    if (baud != 0) params.gateway.baud = baud;
+    if (io.context().clock && io.context().duration_s > 0.0) {
+      params.last_tick =
+          ddsbot::core::ticks_in(io.context().duration_s, config.robot.sample_period_ns());
+    }
+    return std::make_unique<ddsbot::gateway::GatewayNode>(params, io);
+  });
+}

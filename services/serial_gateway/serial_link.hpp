@@ -1,0 +1,83 @@
+// The serial link's thread: it opens the port (again and again, with
+// backoff, while it is missing or after it went away), runs the Session on
+// the bytes, and hands the node the samples, waking it through a
+// GuardCondition. The node sends commands through it.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "serial_port.hpp"
+#include "session.hpp"
+
+namespace ddsbot::gateway {
+
+struct LinkParams {
+  std::string port;
+  int baud = 115200;
+  SessionParams session;
+  double reconnect_min_s = 0.25;
+  double reconnect_max_s = 2.0;
+};
+
+struct LinkStatus {
+  LinkState state = LinkState::closed;
+  std::string why;  // the last problem, "" if none since linked
+  LinkCounters counters;
+  std::uint64_t reconnects = 0;  // port opened again after a loss
+  bool ever_linked = false;
+  double longest_outage_s = 0.0;  // from losing the link to having it again
+};
+
+class SerialLink {
+ public:
+  SerialLink(const LinkParams& params, eprosima::fastdds::dds::GuardCondition& wake);
+  ~SerialLink();
+  SerialLink(const SerialLink&) = delete;
+  SerialLink& operator=(const SerialLink&) = delete;
+
+  // The samples received since the last call; `board_reset` says whether a
+  // new firmware session started before them.
+  std::vector<protocol::Telemetry> take_samples(bool& board_reset);
+  // False while the link is not up (nothing is sent then).
+  bool send(const protocol::Command& command);
+  LinkStatus status() const;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  void run();
+  void try_open();
+  void handle(const SessionOutput& out);
+  void close_port(const std::string& why);
+  std::int64_t now_ns() const;
+
+  LinkParams params_;
+  eprosima::fastdds::dds::GuardCondition& wake_;
+  std::atomic<bool> stop_{false};
+  mutable std::mutex mutex_;  // everything below
+  Session session_;
+  std::optional<SerialPort> port_;
+  std::vector<protocol::Telemetry> samples_;
+  bool board_reset_ = false;
+  LinkStatus status_;
+  Clock::time_point retry_at_{};
+  double backoff_s_;
+  // The rate the firmware is at: it boots at 115200 and switches when set
+  // up. A board that kept running after the port went away is still at the
+  // switched rate, so an attempt that hears nothing tries the other one next.
+  int open_baud_;
+  std::optional<Clock::time_point> down_since_;
+  bool heard_ = false;  // a valid frame since the port was opened
+  std::uint64_t frames_at_open_ = 0;
+  std::thread thread_;
+};
+
+}  // namespace ddsbot::gateway

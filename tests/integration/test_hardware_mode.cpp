@@ -1,0 +1,225 @@
+// Hardware mode end to end, against the real firmware binary on a simulated
+// ATmega328P (ddsbot-simavr) whose serial port the gateway opens: the
+// seed's closed-loop step, a killed gateway, link faults, and the errors a
+// user meets first. These run in real time, a few seconds each.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cmath>
+#include <regex>
+
+#include "launch_harness.hpp"
+
+namespace ddsbot::testing {
+namespace {
+
+// Hardware mode on the simulated Uno, its port in the test's folder; its
+// right wheel is mirrored (simavr.mirrored_right's default), as on the robot.
+std::string hardware_graph(
+    const std::string& dir, const std::string& sections,
+    const std::string& gateway_entry =
+        "  - { name: gateway, executable: ddsbot-serial-gateway, clock: "
+        "true }\n",
+    const std::string& simavr_entry = "  - { name: simavr, executable: ddsbot-simavr }\n") {
+  return write_graph(dir,
+                     "mode: hardware\n"
+                     "gateway:\n"
+                     "  port: " +
+                         dir +
+                         "/uno\n"
+                         "  invert_right_encoder: true\n"
+                         "  invert_right_motor: true\n" +
+                         sections + "services:\n" + simavr_entry + gateway_entry +
+                         "  - { name: controller_left, executable: ddsbot-wheel-controller, "
+                         "args: [--wheel, left] }\n"
+                         "  - { name: controller_right, executable: ddsbot-wheel-controller, "
+                         "args: [--wheel, right] }\n"
+                         "  - { name: odometry, executable: ddsbot-odometry }\n"
+                         "  - { name: scenario, executable: ddsbot-scenario }\n");
+}
+
+// The number after `label` in the summary line that has it.
+double number_after(const LaunchResult& run, const std::string& label) {
+  const std::regex pattern(std::regex_replace(label, std::regex(R"([\[\]().*+?])"), R"(\$&)") +
+                           R"(\s*(-?\d+(\.\d+)?))");
+  for (const std::string& line : run.lines) {
+    std::smatch match;
+    if (std::regex_search(line, match, pattern)) return std::stod(match[1]);
+  }
+  ADD_FAILURE() << "no '" << label << "' in\n" << run.text();
+  return NAN;
+}
+
+const char* const kStep = R"(
+scenario:
+  segments:
+    - { type: hold, duration_s: 1.0, velocity_rad_s: 0.0 }
+    - { type: step, duration_s: 3.0, velocity_rad_s: 1.0 }
+)";
+
+TEST(HardwareMode, TheSeedsClosedLoopStepOnTheSimulatedArduino) {
+  const std::string dir = make_test_dir("hw_step");
+  const LaunchResult run =
+      run_launch(hardware_graph(dir, kStep), 175, {"--duration", "4", "--trace-dir", dir},
+                 std::chrono::seconds(60));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  ASSERT_EQ(run.exit_code, 0) << run.text();
+  // As in simulated mode: K*Kp/(1+K*Kp) = 4.4/5.4 = 0.8148 rad/s. The mean
+  // over the last second is counts/1 s, off by at most a count, 0.0020; the
+  // loop settles between two PWM steps, half a step 7.8/255/2 V moving it by
+  // K/(1+L)*0.0153 = 0.0062 rad/s; the sample delay has no static effect.
+  // Edge timing measures the speed to 1e-4 rad/s. Sum: 0.0082, allowed 0.0094.
+  const std::regex step_row(
+      R"(^(2 step\s+3\.00-4\.00\s+)?\s*(left|right)\s+1\.000\s+(\d\.\d+)\s+0\.815$)");
+  int rows = 0;
+  for (const std::string& line : run.lines) {
+    std::smatch match;
+    if (!std::regex_match(line, match, step_row)) continue;
+    EXPECT_NEAR(std::stod(match[3]), 4.4 / 5.4, 0.0094) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2) << run.text();
+  // The link was clean, and odometry matches the simulated truth.
+  EXPECT_EQ(number_after(run, "frames"), number_after(run, "frames"));
+  EXPECT_TRUE(run.has_line(" received, 0 lost; 0 CRC, 0 framing, 0 version errors")) << run.text();
+  EXPECT_LT(number_after(run, "position error"), 1.0) << run.text();
+  // The firmware's work per sample stays below 20 % of the period.
+  EXPECT_LT(number_after(run, "cycles, p99"), 0.2 * 160000) << run.text();
+}
+
+TEST(HardwareMode, AKilledGatewayLeavesTheMotorsAtZeroAndIsRestarted) {
+  const std::string dir = make_test_dir("hw_kill");
+  const std::string config =
+      hardware_graph(dir, R"(
+scenario:
+  segments:
+    - { type: hold, duration_s: 1.0, velocity_rad_s: 0.0 }
+    - { type: step, duration_s: 1.0, velocity_rad_s: 1.0 }
+    - { type: step, duration_s: 10.0, velocity_rad_s: 1.0 }
+)",
+                     "  - { name: gateway, executable: ddsbot-serial-gateway, "
+                     "clock: true, restart: on-failure, backoff_s: 0.5 }\n");
+  const LaunchResult run =
+      run_launch(config, 176, {"--duration", "5", "--trace-dir", dir}, std::chrono::seconds(60),
+                 kill_service_at("gateway", "[scenario] t=2.00 s: segment 3"));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 0) << run.text();
+  EXPECT_TRUE(run.has_line("[launch] restarting gateway in 0.50 s (restart 1 of 3)")) << run.text();
+  EXPECT_EQ(run.pids.at("gateway").size(), 2u);
+
+  // The simulated Uno's trace, a row per firmware millisecond: the last
+  // command before the outage is where command_seq stops changing for long.
+  const CsvTable trace = read_csv(dir + "/simavr.csv");
+  const std::size_t t = trace.column("t_s");
+  const std::size_t seq = trace.column("command_seq");
+  const std::size_t left = trace.column("left_pwm");
+  const std::size_t right = trace.column("right_pwm");
+  std::size_t stretch_start = 0;
+  std::size_t best_start = 0;
+  std::size_t best_length = 0;
+  for (std::size_t i = 1; i < trace.rows.size(); ++i) {
+    if (trace.rows[i][seq] != trace.rows[i - 1][seq]) stretch_start = i;
+    if (i - stretch_start > best_length) {
+      best_length = i - stretch_start;
+      best_start = stretch_start;
+    }
+  }
+  ASSERT_GT(best_length, 300u) << "an outage of at least the 0.5 s backoff";
+  const double last_command_s = trace.rows[best_start][t];
+  // Powered before it (a 1 rad/s step needs about 0.4 V)...
+  EXPECT_NE(trace.rows[best_start][left], 0.0);
+  // ...and both motors at 0 within 250 ms of firmware time after it: the
+  // firmware's 200 ms command watchdog.
+  bool zero = false;
+  for (std::size_t i = best_start; i < best_start + best_length; ++i) {
+    if (trace.rows[i][left] == 0.0 && trace.rows[i][right] == 0.0) {
+      EXPECT_LE(trace.rows[i][t] - last_command_s, 0.25);
+      zero = true;
+      break;
+    }
+  }
+  EXPECT_TRUE(zero) << "the motors were never stopped";
+  // The restarted gateway drove them again (and stopped them at the end).
+  bool driven_again = false;
+  for (std::size_t i = best_start + best_length; i < trace.rows.size(); ++i) {
+    driven_again = driven_again || trace.rows[i][left] != 0.0;
+  }
+  EXPECT_TRUE(driven_again);
+  EXPECT_EQ(trace.rows.back()[left], 0.0);
+}
+
+TEST(HardwareMode, TheGatewayRidesOutUnplugResetAndGarbageWithoutARestart) {
+  const std::string dir = make_test_dir("hw_faults");
+  const LaunchResult run = run_launch(hardware_graph(dir, std::string(R"(
+scenario:
+  segments:
+    - { type: step, duration_s: 30.0, velocity_rad_s: 1.0 }
+simavr:
+  mirrored_right: true
+  faults:
+    - { kind: unplug, at_s: 2.0, duration_s: 0.5 }
+    - { kind: drop, at_s: 3.0, duration_s: 0.3 }
+    - { kind: garbage, at_s: 3.7, bytes: 400 }
+    - { kind: reset, at_s: 4.5 }
+)")),
+                                      177, {"--duration", "7"}, std::chrono::seconds(60));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 0) << run.text();
+  EXPECT_EQ(run.pids.at("gateway").size(), 1u);  // no restart
+  EXPECT_TRUE(run.has_line("[simavr] fault at 2.000 s: unplugged for 0.50 s")) << run.text();
+  EXPECT_TRUE(run.has_line("[gateway] link: up again on")) << run.text();
+  // The counters show each fault.
+  EXPECT_GE(number_after(run, "frames"), 500) << run.text();
+  const std::regex counts(R"(^  (\d+) reconnects, (\d+) board resets)");
+  bool seen = false;
+  for (const std::string& line : run.lines) {
+    std::smatch match;
+    if (!std::regex_search(line, match, counts)) continue;
+    seen = true;
+    EXPECT_GE(std::stoi(match[1]), 1) << line;  // the unplug
+    EXPECT_GE(std::stoi(match[2]), 1) << line;  // the reset
+  }
+  EXPECT_TRUE(seen) << run.text();
+  const std::regex errors(R"(received, (\d+) lost; (\d+) CRC, (\d+) framing)");
+  for (const std::string& line : run.lines) {
+    std::smatch match;
+    if (!std::regex_search(line, match, errors)) continue;
+    EXPECT_GE(std::stoi(match[1]), 1) << line;                        // samples missed unplugged
+    EXPECT_GE(std::stoi(match[2]) + std::stoi(match[3]), 1) << line;  // garbage, dropped bytes
+  }
+  EXPECT_TRUE(run.has_line("[launch] run complete")) << run.text();
+}
+
+TEST(HardwareMode, AMissingPortIsSaidClearly) {
+  const std::string dir = make_test_dir("hw_no_port");
+  const LaunchResult run = run_launch(
+      hardware_graph(dir, "run: { startup_timeout_s: 2.0 }\n" + std::string(kStep),
+                     "  - { name: gateway, executable: ddsbot-serial-gateway, clock: true }\n", ""),
+      178, {"--duration", "4"}, std::chrono::seconds(60));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 1) << run.text();
+  EXPECT_TRUE(run.has_line("[gateway] warning: link: cannot open " + dir +
+                           "/uno: No such file or directory; retrying"))
+      << run.text();
+  EXPECT_TRUE(run.has_line("[launch] never said READY: gateway")) << run.text();
+}
+
+TEST(HardwareMode, AFirmwareOfAnotherProtocolVersionIsRefusedClearly) {
+  const std::string dir = make_test_dir("hw_version");
+  const LaunchResult run = run_launch(
+      hardware_graph(dir, "run: { startup_timeout_s: 3.0 }\n" + std::string(kStep),
+                     "  - { name: gateway, executable: ddsbot-serial-gateway, clock: true }\n",
+                     "  - { name: simavr, executable: ddsbot-simavr, args: [--firmware, " +
+                         std::string(DDSBOT_BIN_DIR) +
+                         "/../firmware/wrong_version/ddsbot_uno.elf] }\n"),
+      179, {"--duration", "4"}, std::chrono::seconds(60));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 1) << run.text();
+  EXPECT_TRUE(
+      run.has_line("the firmware speaks protocol version 2, this gateway 1: flash "
+                   "firmware/ddsbot_uno from this tree"))
+      << run.text();
+}
+
+}  // namespace
+}  // namespace ddsbot::testing
