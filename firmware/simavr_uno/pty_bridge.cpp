@@ -9,6 +9,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <thread>
 
 extern "C" {
 #include "avr_uart.h"
@@ -104,11 +105,27 @@ void PtyBridge::inject(const std::vector<std::uint8_t>& bytes) {
   if (master_ >= 0) to_host_.insert(to_host_.end(), bytes.begin(), bytes.end());
 }
 
+void PtyBridge::wait_until(std::chrono::steady_clock::time_point until) {
+  const auto left = until - std::chrono::steady_clock::now();
+  if (left <= std::chrono::steady_clock::duration::zero()) return;
+  if (master_ < 0 || !host_open_) {
+    // No host: the master reports POLLHUP at once, so there is nothing to wait on.
+    std::this_thread::sleep_until(until);
+    return;
+  }
+  pollfd pfd{master_, POLLIN, 0};
+  const auto left_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(left).count();
+  const timespec timeout{static_cast<time_t>(left_ns / 1'000'000'000),
+                         static_cast<long>(left_ns % 1'000'000'000)};
+  ::ppoll(&pfd, 1, &timeout, nullptr);
+}
+
 void PtyBridge::poll() {
   if (master_ < 0) return;
   pollfd pfd{master_, POLLIN | POLLOUT, 0};
   ::poll(&pfd, 1, 0);
   const bool host_open = (pfd.revents & POLLHUP) == 0;
+  host_open_ = host_open;
   if ((pfd.revents & POLLIN) != 0) {
     std::uint8_t buffer[256];
     const ssize_t n = read(master_, buffer, sizeof buffer);

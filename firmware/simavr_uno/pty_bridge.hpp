@@ -7,6 +7,7 @@
 // Everything here runs on the simulation thread.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <deque>
 #include <functional>
@@ -33,6 +34,9 @@ class PtyBridge {
   bool connected() const { return master_ >= 0; }
   // Moves bytes both ways; call often (every simulated millisecond).
   void poll();
+  // Sleeps until `until`, or until the host has written: its bytes then reach
+  // the AVR at the next poll, not a whole simulated millisecond later.
+  void wait_until(std::chrono::steady_clock::time_point until);
 
   // Bytes towards the host that the AVR did not send (a burst of noise).
   void inject(const std::vector<std::uint8_t>& bytes);
@@ -55,6 +59,7 @@ class PtyBridge {
   int master_ = -1;
   avr_irq_t* uart_in_ = nullptr;
   bool xon_ = false;
+  bool host_open_ = false;
   std::deque<std::uint8_t> to_avr_;
   std::vector<std::uint8_t> to_host_;
   int drop_every_ = 0;

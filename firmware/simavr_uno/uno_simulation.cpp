@@ -1,9 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "uno_simulation.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 #include "ddsbot_common/log.hpp"
@@ -265,11 +270,16 @@ std::vector<TruthSample> UnoSimulation::take_truth() {
 
 void UnoSimulation::run() {
   using Clock = std::chrono::steady_clock;
+  raise_priority();
   const auto wall_start = Clock::now();
   const std::uint64_t cycle_start = board_.cycle();
   running_.store(true);
   wake_.set_trigger_value(true);
+  auto window_start = wall_start;
+  Clock::duration window_busy{};
+  int window_ms = 0;
   while (!stop_.load()) {
+    const auto busy_from = Clock::now();
     const std::uint64_t target = board_.cycle() + kCyclesPerMs;
     if (!board_.run_until(target)) arm_timers();  // it crashed and was reset
     if (reset_pending_) {
@@ -281,14 +291,67 @@ void UnoSimulation::run() {
     const auto due = wall_start + std::chrono::nanoseconds((board_.cycle() - cycle_start) * 1000 /
                                                            (AvrBoard::kHz / 1'000'000));
     const auto now = Clock::now();
-    if (due > now + std::chrono::microseconds(500)) {
-      std::this_thread::sleep_until(due);
-    } else if (now > due + std::chrono::milliseconds(1)) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      ++behind_ms_;
+    const auto lag = now - due;
+    lower_priority_if_behind(lag);
+    window_busy += now - busy_from;
+    if (++window_ms == 100) {
+      // How much of a core it takes, over 100 simulated milliseconds.
+      const double busy = std::chrono::duration<double>(window_busy).count() /
+                          std::max(1e-9, std::chrono::duration<double>(now - window_start).count());
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        busiest_ = std::max(busiest_, busy);
+      }
+      window_start = now;
+      window_busy = {};
+      window_ms = 0;
     }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      lag_.record(std::max<std::int64_t>(
+          0, std::chrono::duration_cast<std::chrono::nanoseconds>(lag).count()));
+    }
+    bridge_.wait_until(due);
+    bridge_.poll();  // what the host wrote while we waited
   }
   running_.store(false);
+}
+
+void UnoSimulation::raise_priority() {
+  // The simulated Uno stands for hardware, which no other process can delay.
+  // On two cores the graph's processes all wake at each sample, just as the
+  // telemetry leaves; at normal priority the simulation then falls behind and
+  // sprints to catch up, and simulated time races past the host's reply:
+  // the round trip measured 7.5 ms instead of 4.5 ms at 1 Mbaud. It sleeps
+  // most of each millisecond, so a real-time priority starves nobody.
+  sched_param param{};
+  param.sched_priority = 10;
+  const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
+  if (rc != 0) {
+    log::warn(
+        "cannot give the simulation thread a real-time priority (%s; needs root or "
+        "CAP_SYS_NICE): a loaded machine will delay the simulated Uno",
+        std::strerror(rc));
+  }
+  real_time_ = rc == 0;
+}
+
+void UnoSimulation::lower_priority_if_behind(std::chrono::steady_clock::duration lag) {
+  // This far behind even at real-time priority, it cannot keep up on this
+  // machine (other simulated boards, a slow core); catching up at that
+  // priority it would take the cores from the graph: three of them on two
+  // cores starved their graphs to a tenth of the step's speed. Keeping up,
+  // it lags at most a few milliseconds.
+  constexpr std::chrono::milliseconds kGiveUp{20};
+  if (!real_time_ || lag < kGiveUp) return;
+  sched_param param{};
+  pthread_setschedparam(pthread_self(), SCHED_OTHER, &param);
+  real_time_ = false;
+  log::warn(
+      "the simulated Uno fell %.0f ms behind the wall clock at real-time priority: this machine "
+      "cannot run it in real time; back to normal priority (its timings are now the machine's, "
+      "not the firmware's)",
+      1e3 * std::chrono::duration<double>(lag).count());
 }
 
 std::vector<std::string> UnoSimulation::report() const {
@@ -308,12 +371,15 @@ std::vector<std::string> UnoSimulation::report() const {
   std::snprintf(
       text, sizeof text,
       "simulated Uno: %llu resets (%llu crashes), %llu unplugs, %llu garbage bytes, "
-      "%llu bytes dropped; %llu steps with more than one edge; %llu ms behind the "
-      "wall clock",
+      "%llu bytes dropped; %llu steps with more than one edge; behind the wall clock: "
+      "median %.0f us, p99 %.0f us, max %.0f us; up to %.0f %% of a core",
       static_cast<unsigned long long>(resets_), static_cast<unsigned long long>(board_.crashes()),
       static_cast<unsigned long long>(unplugs_), static_cast<unsigned long long>(garbage_bytes_),
       static_cast<unsigned long long>(bridge_.dropped()),
-      static_cast<unsigned long long>(edges_late_), static_cast<unsigned long long>(behind_ms_));
+      static_cast<unsigned long long>(edges_late_),
+      1e-3 * static_cast<double>(lag_.quantile_ns(0.5)),
+      1e-3 * static_cast<double>(lag_.quantile_ns(0.99)), 1e-3 * static_cast<double>(lag_.max_ns()),
+      100.0 * busiest_);
   lines.push_back(text);
   return lines;
 }

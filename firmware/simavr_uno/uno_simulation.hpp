@@ -8,6 +8,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <memory>
@@ -75,6 +76,8 @@ class UnoSimulation {
   static avr_cycle_count_t on_fault(avr_t* avr, avr_cycle_count_t when, void* param);
 
   void run();
+  void raise_priority();
+  void lower_priority_if_behind(std::chrono::steady_clock::duration lag);
   void arm_timers();
   void step_motors(avr_cycle_count_t when);
   void schedule_edge(int wheel, std::int64_t pin_counts, avr_cycle_count_t at);
@@ -115,7 +118,10 @@ class UnoSimulation {
   std::uint64_t unplugs_ = 0;
   std::uint64_t garbage_bytes_ = 0;
   std::uint64_t edges_late_ = 0;  // more than one edge in a step: spread evenly
-  std::uint64_t behind_ms_ = 0;   // simulated milliseconds that ran late against the wall
+  bool real_time_ = false;        // the simulation thread runs at SCHED_FIFO
+  core::LatencyHistogram lag_;
+  double busiest_ = 0.0;  // the largest share of a core over 100 simulated ms    // of each
+                          // simulated millisecond's end behind the wall clock
 
   mutable std::mutex mutex_;  // the truth queue and the report's numbers
   std::vector<TruthSample> truth_;

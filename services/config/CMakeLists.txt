@@ -17,4 +17,6 @@ add_library(ddsbot_config STATIC
 target_include_directories(ddsbot_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_features(ddsbot_config PUBLIC cxx_std_17)
 target_link_libraries(ddsbot_config PUBLIC ddsbot_core yaml-cpp)
+# The serial protocol's frame sizes, for the link budget check.
+target_include_directories(ddsbot_config PRIVATE ${PROJECT_SOURCE_DIR}/firmware/ddsbot_uno/src)
 ddsbot_warnings(ddsbot_config)

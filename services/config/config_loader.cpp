@@ -135,6 +135,23 @@ void check_graph(const Config& config, std::vector<ConfigError>& errors) {
           found});
 }
 
+// Across sections, so it cannot be one key's check. Reported at gateway.baud
+// (or where the gateway section would be).
+void check_hardware(const Config& config, const YAML::Node& root,
+                    std::vector<ConfigError>& errors) {
+  if (config.mode != Mode::hardware) return;
+  const std::string problem = check_link_budget(config);
+  if (problem.empty()) return;
+  YAML::Mark mark = root.Mark();
+  std::string key = "gateway.baud";
+  if (root.IsMap() && root["gateway"]) {
+    const YAML::Node gateway = root["gateway"];
+    mark = gateway.Mark();
+    if (gateway.IsMap() && gateway["baud"]) mark = gateway["baud"].Mark();
+  }
+  errors.push_back(ConfigError{config.path, mark.line + 1, mark.column + 1, key, problem});
+}
+
 }  // namespace
 
 std::string ConfigError::to_string() const {
@@ -177,6 +194,7 @@ Config load_config(const std::string& path, const Overrides& overrides) {
       graph_table().read(MapReader(Value(*root, "", source)), config);
       if (overrides.mode) config.mode = *overrides.mode;
       if (errors.empty()) check_graph(config, errors);
+      if (errors.empty()) check_hardware(config, *root, errors);
     }
   } catch (const YAML::Exception& e) {
     // Not expected (every node access is checked), but a yaml-cpp exception

@@ -1,9 +1,12 @@
 // Hardware mode: the serial gateway and the simulated Arduino that stands in
 // for the board in CI.
+#include <cstdio>
+
 #include "config/list_builders.hpp"
 #include "config/param_builders.hpp"
 #include "config/section_builders.hpp"
 #include "config/tables.hpp"
+#include "ddsbot_protocol.h"
 
 namespace ddsbot::config {
 
@@ -24,6 +27,22 @@ std::string check_port(const std::string& port) { return port.empty() ? "must no
 
 }  // namespace
 
+std::string check_link_budget(const Config& config) {
+  // 8N1: ten bits a byte. The frame must be on the wire before the next one
+  // is due, or the firmware's loop blocks in Serial.write and skips samples.
+  const double frame_s = 10.0 * protocol::kMaxWire / config.gateway.baud;
+  const double period_s = config.robot.sample_period_s;
+  if (frame_s < period_s) return "";
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "%d baud carries a %d-byte telemetry frame in %.2f ms, longer than the %.2f ms "
+                "sample period (robot.sample_period_s): raise the baud rate (1000000 takes "
+                "%.2f ms) or lengthen the period",
+                config.gateway.baud, protocol::kMaxWire, 1e3 * frame_s, 1e3 * period_s,
+                1e3 * 10.0 * protocol::kMaxWire / 1e6);
+  return text;
+}
+
 const Table<GatewaySection>& gateway_table() {
   static const Table<GatewaySection> table({
       text<&GatewaySection::port>("port", std::string("/dev/ttyACM0"), "path",
@@ -33,9 +52,10 @@ const Table<GatewaySection>& gateway_table() {
                                      "switches once set up",
                                      &check_baud),
       number<&GatewaySection::command_timeout_s>(
-          "command_timeout_s", 0.004, "s", Range::above(0.0, 1.0),
-          "after publishing a sample, how long to wait for both wheels' commands; a wheel "
-          "without one gets 0"),
+          "command_timeout_s", 0.008, "s", Range::above(0.0, 1.0),
+          "how long a sample waits for both wheels' commands before the gateway sends what "
+          "it has; a wheel whose newest command answers a sample older than this (message "
+          "time) gets 0 V"),
       number<&GatewaySection::firmware_watchdog_s>(
           "firmware_watchdog_s", 0.2, "s", Range::between(0.01, 10.0),
           "the firmware sets both motors to 0 without a valid command this long"),

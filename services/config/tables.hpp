@@ -38,6 +38,9 @@ std::vector<ParamGroup> param_reference();
 Param<Config> robot_param();
 // The `services:` list: names unique, at least one entry.
 Param<Config> services_param();
+// Hardware mode: "" if a telemetry frame fits on the wire at gateway.baud
+// within robot.sample_period_s, else why not.
+std::string check_link_budget(const Config& config);
 // A service name: letters, digits, '_' and '-'; "" if fine, else why not.
 std::string check_service_name(const std::string& name);
 

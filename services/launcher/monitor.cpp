@@ -67,7 +67,7 @@ void Monitor::drain() {
       }
     }
   }
-  snapshot_.not_ready = roster_.missing();
+  snapshot_.not_ready = roster_.missing_described();
   if (!snapshot_.ready_after_s && roster_.all_ready()) {
     snapshot_.ready_after_s = std::chrono::duration<double>(now - started_).count();
     summary_.set_ready_after_s(*snapshot_.ready_after_s);
@@ -91,6 +91,7 @@ void Monitor::drain() {
     link.state = health.state();
     link.frames_received = health.frames_received();
     link.frames_lost = health.frames_lost();
+    link.deadlines_missed = health.deadlines_missed();
     link.crc_errors = health.crc_errors();
     link.framing_errors = health.framing_errors();
     link.version_errors = health.version_errors();
@@ -103,6 +104,8 @@ void Monitor::drain() {
     link.commands_incomplete = health.commands_incomplete();
     link.round_trip_p50_us = health.round_trip_p50_us();
     link.round_trip_p99_us = health.round_trip_p99_us();
+    link.graph_p50_us = health.graph_p50_us();
+    link.graph_p99_us = health.graph_p99_us();
     summary_.set_link(link);
   }
   summary_.set_timing(snapshot_.sim_s, snapshot_.wall_s);

@@ -25,7 +25,7 @@ namespace ddsbot::launcher {
 
 struct MonitorSnapshot {
   std::optional<double> ready_after_s;          // since the monitor started
-  std::vector<std::string> not_ready;           // services not READY yet
+  std::vector<std::string> not_ready;           // services not READY yet, and why
   std::optional<double> first_step_after_s;     // until tick 1: every endpoint matched
   std::optional<std::uint64_t> last_state_seq;  // newest tick seen on both wheels
   std::optional<std::uint64_t> last_odometry_seq;

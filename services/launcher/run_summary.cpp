@@ -36,11 +36,13 @@ std::string line(const char* format, ...) {
 }  // namespace
 
 double SettleWindow::mean_rad_s(Side side) const {
-  return samples[side] == 0 ? std::nan("") : sum_rad_s[side] / static_cast<double>(samples[side]);
+  return samples[side] == 0 || covered_s[side] <= 0.0 ? std::nan("")
+                                                      : sum_rad[side] / covered_s[side];
 }
 
 RunSummary::RunSummary(const config::Config& config)
-    : p_only_(config.controller.ki_v_per_rad == 0.0 && !config.controller.feedforward) {
+    : p_only_(config.controller.ki_v_per_rad == 0.0 && !config.controller.feedforward),
+      sample_period_s_(config.robot.sample_period_s) {
   for (Side side : core::kSides) {
     p_fraction_[side] =
         core::p_steady_state_fraction(config.controller.kp_v_s_per_rad, config.robot.motors[side]);
@@ -73,10 +75,14 @@ RunSummary::RunSummary(const config::Config& config)
 
 void RunSummary::on_wheel_state(Side side, std::int64_t stamp_ns, double velocity_rad_s) {
   const double t_s = core::to_s(stamp_ns);
+  // The velocity stamped t covers (previous stamp, t]: half-open on the other side.
+  const double since_s = last_stamp_s_[side].value_or(t_s - sample_period_s_);
+  last_stamp_s_[side] = t_s;
   for (SettleWindow& window : windows_) {
-    // The velocity stamped t covers (t - dt, t]: half-open on the other side.
     if (t_s > window.start_s + 1e-9 && t_s <= window.end_s + 1e-9) {
-      window.sum_rad_s[side] += velocity_rad_s;
+      const double covers_s = t_s - std::max(since_s, window.start_s);
+      window.sum_rad[side] += velocity_rad_s * covers_s;
+      window.covered_s[side] += covers_s;
       ++window.samples[side];
     }
   }
@@ -187,12 +193,17 @@ std::string RunSummary::format() const {
                 static_cast<unsigned long long>(l.board_resets),
                 static_cast<unsigned long long>(l.commands_sent),
                 static_cast<unsigned long long>(l.commands_incomplete));
-    out += line("  firmware: %llu decoder errors, %llu watchdog trips, %llu bad frames received",
-                static_cast<unsigned long long>(l.decoder_errors),
-                static_cast<unsigned long long>(l.watchdog_trips),
-                static_cast<unsigned long long>(l.firmware_frame_errors));
-    out += line("  sample -> command at the firmware: median %.0f us, p99 %.0f us",
-                l.round_trip_p50_us, l.round_trip_p99_us);
+    out += line(
+        "  firmware: %llu decoder errors, %llu watchdog trips, %llu bad frames received, "
+        "%llu deadlines missed",
+        static_cast<unsigned long long>(l.decoder_errors),
+        static_cast<unsigned long long>(l.watchdog_trips),
+        static_cast<unsigned long long>(l.firmware_frame_errors),
+        static_cast<unsigned long long>(l.deadlines_missed));
+    out += line(
+        "  sample -> command at the firmware: median %.0f us, p99 %.0f us (the graph: "
+        "median %.0f us, p99 %.0f us)",
+        l.round_trip_p50_us, l.round_trip_p99_us, l.graph_p50_us, l.graph_p99_us);
   }
   if (!restarts_.empty()) {
     out += line("%-18s %10s  %s", "restarts", "at [s]", "after the previous instance");

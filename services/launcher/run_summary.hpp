@@ -23,7 +23,11 @@ struct SettleWindow {
   double start_s = 0.0;
   double end_s = 0.0;
   core::PerWheel<double> setpoint_rad_s;
-  core::PerWheel<double> sum_rad_s;
+  // Time-weighted: each velocity counts for the time it covers, so that
+  // unevenly spaced samples (a firmware skipping deadlines) still give the
+  // distance over the time.
+  core::PerWheel<double> sum_rad;
+  core::PerWheel<double> covered_s;
   core::PerWheel<std::size_t> samples;
 
   double mean_rad_s(core::Side side) const;
@@ -43,6 +47,7 @@ struct LinkReport {
   std::string state;
   std::uint64_t frames_received = 0;
   std::uint64_t frames_lost = 0;
+  std::uint64_t deadlines_missed = 0;
   std::uint64_t crc_errors = 0;
   std::uint64_t framing_errors = 0;
   std::uint64_t version_errors = 0;
@@ -55,6 +60,8 @@ struct LinkReport {
   std::uint64_t commands_incomplete = 0;
   double round_trip_p50_us = 0.0;
   double round_trip_p99_us = 0.0;
+  double graph_p50_us = 0.0;
+  double graph_p99_us = 0.0;
 };
 
 struct RestartRecord {
@@ -91,7 +98,9 @@ class RunSummary {
 
  private:
   bool p_only_;
+  double sample_period_s_;
   core::PerWheel<double> p_fraction_;
+  core::PerWheel<std::optional<double>> last_stamp_s_;
   std::vector<SettleWindow> windows_;
   std::map<std::uint64_t, core::Pose2D> odometry_;
   std::map<std::uint64_t, core::Pose2D> truth_;

@@ -1,6 +1,7 @@
 # The serial gateway: the link's protocol side is pure (session, stamp
 # mapping) and unit-tested; the port, its thread and the node are the shell.
-add_library(ddsbot_gateway_link STATIC session.cpp stamp_mapper.cpp)
+add_library(ddsbot_gateway_link STATIC session.cpp stamp_mapper.cpp command_assembler.cpp)
+target_link_libraries(ddsbot_gateway_link PUBLIC ddsbot_core)
 target_include_directories(ddsbot_gateway_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/firmware/ddsbot_uno/src)
 ddsbot_warnings(ddsbot_gateway_link)

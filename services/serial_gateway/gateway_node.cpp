@@ -51,7 +51,8 @@ GatewayNode::GatewayNode(const GatewayParams& params, NodeIo& io)
     : params_(params),
       mapper_(params.robot.sample_period_ns()),
       health_writer_(io.writer<msg::LinkHealthPubSubType>(topics::kLinkHealth)),
-      trace_(io.trace(kTraceHeader)) {
+      trace_(io.trace(kTraceHeader)),
+      assembler_(core::to_ns(params.gateway.command_timeout_s)) {
   for (Side side : core::kSides) {
     state_writers_[side] =
         io.writer<msg::WheelStatePubSubType>(topics::wheel_state(side), dds::Writers::exclusive);
@@ -73,7 +74,9 @@ std::string GatewayNode::status_detail() const {
 }
 
 std::optional<Node::Clock::time_point> GatewayNode::deadline() const {
-  if (pending_) return std::min(pending_->deadline, next_health_);
+  if (const auto due_ns = assembler_.deadline_ns()) {
+    return std::min(Clock::time_point(std::chrono::nanoseconds(*due_ns)), next_health_);
+  }
   return next_health_;
 }
 
@@ -81,21 +84,19 @@ Verdict GatewayNode::react(Clock::time_point now) {
   wake_.set_trigger_value(false);
   bool board_reset = false;
   const std::vector<protocol::Telemetry> samples = link_->take_samples(board_reset);
-  if (board_reset) mapper_.board_reset();
-  take_commands();
+  if (board_reset) {
+    mapper_.board_reset();
+    missed_seen_ = 0;    // the firmware counts from 0 again
+    same_boot_ = false;  // and so do its encoder counts
+  }
   for (const protocol::Telemetry& t : samples) {
-    // A sample not yet answered goes out with what it has: a newer one is here.
-    if (pending_) send_pending(false);
     publish(t, now);
     if (params_.last_tick && last_seq_ && *last_seq_ >= *params_.last_tick) {
       return Verdict::finished();
     }
   }
   take_commands();
-  if (pending_) {
-    const bool complete = pending_->voltage_v[Side::left] && pending_->voltage_v[Side::right];
-    if (complete || now >= pending_->deadline) send_pending(complete);
-  }
+  send_due(now);
   if (now >= next_health_) {
     next_health_ = now + kHealthPeriod;
     publish_health();
@@ -105,7 +106,9 @@ Verdict GatewayNode::react(Clock::time_point now) {
 
 void GatewayNode::publish(const protocol::Telemetry& t, Clock::time_point now) {
   const RunSample run = mapper_.map(t.seq, t.time_us);
-  const bool consecutive = last_seq_ && run.seq == *last_seq_ + 1;
+  // Across a gap (a lost frame, a skipped deadline) the stamps still say how
+  // long the counts took; across a board reset the counts started again.
+  const bool consecutive = same_boot_ && last_seq_ && run.seq > *last_seq_;
   const double dt_s = core::to_s(run.stamp_ns - last_stamp_ns_);
   for (Side side : core::kSides) {
     const int i = side == Side::left ? 0 : 1;
@@ -127,15 +130,25 @@ void GatewayNode::publish(const protocol::Telemetry& t, Clock::time_point now) {
     last_counts_[side] = counts;
   }
   last_seq_ = run.seq;
+  same_boot_ = true;
   last_stamp_ns_ = run.stamp_ns;
   if (t.command_delay_us != 0xFFFFFFFFu)
     round_trip_.record(std::int64_t{t.command_delay_us} * 1000);
+  const auto missed = static_cast<std::uint16_t>(t.deadlines_missed - missed_seen_);
+  missed_seen_ = t.deadlines_missed;
+  if (missed != 0) {
+    deadlines_missed_ += missed;
+    // Said once a second at most: it repeats every period when it happens.
+    if (now >= next_missed_warning_) {
+      next_missed_warning_ = now + std::chrono::seconds(1);
+      log::warn(
+          "the firmware missed %llu sample deadlines in total: its loop takes longer than "
+          "the %.1f ms sample period (a longer period, or a higher baud rate)",
+          static_cast<unsigned long long>(deadlines_missed_), 1e3 * params_.robot.sample_period_s);
+    }
+  }
   last_telemetry_ = t;
-  pending_ = Pending{run.seq,
-                     t.seq,
-                     now + std::chrono::duration_cast<Clock::duration>(
-                               std::chrono::duration<double>(params_.gateway.command_timeout_s)),
-                     {}};
+  assembler_.on_sample(run.seq, run.stamp_ns, t.seq, ns_of(now));
   trace_.row({static_cast<double>(run.seq), core::to_s(run.stamp_ns), static_cast<double>(t.seq),
               static_cast<double>(t.time_us), static_cast<double>(t.counts[0]),
               static_cast<double>(t.counts[1]), static_cast<double>(t.pwm[0]),
@@ -147,28 +160,26 @@ void GatewayNode::take_commands() {
   msg::WheelCommand command;
   for (Side side : core::kSides) {
     while (command_readers_[side].take(command)) {
-      if (pending_ && command.state_seq() == pending_->seq) {
-        pending_->voltage_v[side] = command.voltage_v();
-      }
+      assembler_.on_command(side, command.state_seq(), command.header().stamp_ns(),
+                            command.voltage_v());
     }
   }
 }
 
-void GatewayNode::send_pending(bool complete) {
+void GatewayNode::send_due(Clock::time_point now) {
+  const std::optional<AssembledCommand> assembled = assembler_.take(ns_of(now));
+  if (!assembled) return;
   protocol::Command command{};
   command.seq = ++command_seq_;
-  command.answers = pending_->fw_seq;
-  // A wheel that did not answer in time gets 0, never its last voltage.
+  command.answers = assembled->answers_fw_seq;
   for (Side side : core::kSides) {
-    const double volts = pending_->voltage_v[side].value_or(0.0);
     command.pwm[side == Side::left ? 0 : 1] =
-        static_cast<std::int16_t>(core::pwm_duty(volts, params_.robot.pwm));
+        static_cast<std::int16_t>(core::pwm_duty(assembled->voltage_v[side], params_.robot.pwm));
   }
-  if (link_->send(command)) {
-    ++commands_sent_;
-    if (!complete) ++commands_incomplete_;
-  }
-  pending_.reset();
+  if (!link_->send(command)) return;
+  turnaround_.record(ns_of(now) - assembled->waited_since_ns);
+  ++commands_sent_;
+  if (!assembled->on_time()) ++commands_incomplete_;
 }
 
 void GatewayNode::publish_health() {
@@ -180,7 +191,8 @@ void GatewayNode::publish_health() {
   health.linked(status.state == LinkState::linked);
   health.state(status_detail());
   health.frames_received(status.counters.frames);
-  health.frames_lost(mapper_.lost());
+  health.frames_lost(frames_lost());
+  health.deadlines_missed(deadlines_missed_);
   health.crc_errors(status.counters.crc_errors);
   health.framing_errors(status.counters.framing_errors);
   health.version_errors(status.counters.version_errors);
@@ -193,6 +205,8 @@ void GatewayNode::publish_health() {
   health.commands_incomplete(commands_incomplete_);
   health.round_trip_p50_us(1e-3 * static_cast<double>(round_trip_.quantile_ns(0.5)));
   health.round_trip_p99_us(1e-3 * static_cast<double>(round_trip_.quantile_ns(0.99)));
+  health.graph_p50_us(1e-3 * static_cast<double>(turnaround_.quantile_ns(0.5)));
+  health.graph_p99_us(1e-3 * static_cast<double>(turnaround_.quantile_ns(0.99)));
   health_writer_.write(health);
 }
 
@@ -212,22 +226,32 @@ void GatewayNode::shutdown() {
   link_->send(stop);
 }
 
+std::uint64_t GatewayNode::frames_lost() const {
+  // A seq gap is either a frame lost on the way or a deadline the firmware skipped.
+  const std::uint64_t gaps = mapper_.lost();
+  return gaps > deadlines_missed_ ? gaps - deadlines_missed_ : 0;
+}
+
 std::vector<std::string> GatewayNode::report() const {
   const LinkStatus status = link_->status();
-  char text[400];
+  char text[512];
   std::snprintf(
       text, sizeof text,
       "link %s: %llu frames, %llu lost, %llu CRC and %llu framing errors, %llu "
       "reconnects (longest outage %.2f s), %llu board resets; firmware: %u decoder "
-      "errors, %u watchdog trips; round trip median %.0f us, p99 %.0f us",
+      "errors, %u watchdog trips, %llu deadlines missed; round trip median %.0f us, p99 %.0f us "
+      "(of which the graph: median %.0f us, p99 %.0f us)",
       params_.gateway.port.c_str(), static_cast<unsigned long long>(status.counters.frames),
-      static_cast<unsigned long long>(mapper_.lost()),
+      static_cast<unsigned long long>(frames_lost()),
       static_cast<unsigned long long>(status.counters.crc_errors),
       static_cast<unsigned long long>(status.counters.framing_errors),
       static_cast<unsigned long long>(status.reconnects), status.longest_outage_s,
       static_cast<unsigned long long>(status.counters.board_resets), last_telemetry_.decoder_errors,
-      last_telemetry_.watchdog_trips, 1e-3 * static_cast<double>(round_trip_.quantile_ns(0.5)),
-      1e-3 * static_cast<double>(round_trip_.quantile_ns(0.99)));
+      last_telemetry_.watchdog_trips, static_cast<unsigned long long>(deadlines_missed_),
+      1e-3 * static_cast<double>(round_trip_.quantile_ns(0.5)),
+      1e-3 * static_cast<double>(round_trip_.quantile_ns(0.99)),
+      1e-3 * static_cast<double>(turnaround_.quantile_ns(0.5)),
+      1e-3 * static_cast<double>(turnaround_.quantile_ns(0.99)));
   return {text};
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "command_assembler.hpp"
 #include "config/config.hpp"
 #include "ddsbot_common/csv_trace.hpp"
 #include "ddsbot_common/node.hpp"
@@ -41,17 +42,14 @@ class GatewayNode final : public Node {
   std::string status_detail() const override;
 
  private:
-  // The sample waiting for its wheels' commands.
-  struct Pending {
-    std::uint64_t seq = 0;     // as published
-    std::uint32_t fw_seq = 0;  // as the firmware numbered it
-    Clock::time_point deadline;
-    core::PerWheel<std::optional<double>> voltage_v;
-  };
   void publish(const protocol::Telemetry& t, Clock::time_point now);
   void take_commands();
-  void send_pending(bool complete);
+  void send_due(Clock::time_point now);
+  static std::int64_t ns_of(Clock::time_point t) {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
+  }
   void publish_health();
+  std::uint64_t frames_lost() const;
 
   GatewayParams params_;
   eprosima::fastdds::dds::GuardCondition wake_;
@@ -61,8 +59,9 @@ class GatewayNode final : public Node {
   core::PerWheel<dds::Reader<msg::WheelCommandPubSubType>> command_readers_;
   Output<msg::LinkHealthPubSubType> health_writer_;
   CsvTrace trace_;
-  std::optional<Pending> pending_;
+  CommandAssembler assembler_;
   std::optional<std::uint64_t> last_seq_;
+  bool same_boot_ = false;  // last_counts_ are of the firmware's current boot
   core::PerWheel<std::int64_t> last_counts_;
   std::int64_t last_stamp_ns_ = 0;
   std::uint32_t command_seq_ = 0;
@@ -70,6 +69,10 @@ class GatewayNode final : public Node {
   std::uint64_t commands_incomplete_ = 0;
   protocol::Telemetry last_telemetry_{};
   core::LatencyHistogram round_trip_;
+  core::LatencyHistogram turnaround_;  // publishing a sample to sending its command
+  std::uint16_t missed_seen_ = 0;      // the firmware's deadlines_missed, this boot
+  std::uint64_t deadlines_missed_ = 0;
+  Clock::time_point next_missed_warning_{};
   Clock::time_point next_health_{};
 };
 

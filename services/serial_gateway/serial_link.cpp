@@ -77,8 +77,23 @@ void SerialLink::try_open() {
   std::string error;
   std::optional<SerialPort> port = SerialPort::open(params_.port, open_baud_, error);
   if (!port) {
-    // Said once per distinct problem, not at every attempt.
-    if (error != status_.why) log::warn("link: %s; retrying", error.c_str());
+    // Said once per distinct problem, not at every attempt. A port missing
+    // at start is routine (the board being plugged in, a simulator starting):
+    // a warning only once it has been missing for reconnect_max_s.
+    const bool starting = !status_.ever_linked;
+    if (error != status_.why) {
+      if (starting) {
+        log::info("link: %s; waiting for it", error.c_str());
+      } else {
+        log::warn("link: %s; retrying", error.c_str());
+      }
+      problem_since_ = Clock::now();
+      problem_warned_ = !starting;
+    } else if (!problem_warned_ && Clock::now() - problem_since_ >=
+                                       std::chrono::duration<double>(params_.reconnect_max_s)) {
+      log::warn("link: %s, still; retrying", error.c_str());
+      problem_warned_ = true;
+    }
     status_.why = error;
     retry_at_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                    std::chrono::duration<double>(backoff_s_));

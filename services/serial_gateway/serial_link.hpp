@@ -75,7 +75,9 @@ class SerialLink {
   // switched rate, so an attempt that hears nothing tries the other one next.
   int open_baud_;
   std::optional<Clock::time_point> down_since_;
-  bool heard_ = false;  // a valid frame since the port was opened
+  bool heard_ = false;                 // a valid frame since the port was opened
+  Clock::time_point problem_since_{};  // the port has failed to open with status_.why
+  bool problem_warned_ = false;
   std::uint64_t frames_at_open_ = 0;
   std::thread thread_;
 };

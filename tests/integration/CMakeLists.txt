@@ -4,8 +4,14 @@ add_executable(ddsbot-test-node test_node/main.cpp)
 target_link_libraries(ddsbot-test-node PRIVATE ddsbot_common)
 ddsbot_warnings(ddsbot-test-node)
 
+add_library(ddsbot_launch_harness STATIC launch_harness.cpp)
+target_link_libraries(ddsbot_launch_harness PUBLIC GTest::gtest)
+target_compile_definitions(ddsbot_launch_harness PUBLIC
+  DDSBOT_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  DDSBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+ddsbot_warnings(ddsbot_launch_harness)
+
 add_executable(test_integration
-  launch_harness.cpp
   test_closed_loop_step.cpp
   test_path_odometry.cpp
   test_process_failures.cpp
@@ -13,15 +19,24 @@ add_executable(test_integration
   test_run_integrity.cpp
   test_restarts.cpp
   test_lifecycle.cpp
-  test_command_line.cpp
-  test_hardware_mode.cpp)
-target_link_libraries(test_integration PRIVATE GTest::gtest_main)
-target_compile_definitions(test_integration PRIVATE
-  DDSBOT_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  DDSBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  test_command_line.cpp)
+target_link_libraries(test_integration PRIVATE ddsbot_launch_harness GTest::gtest_main)
 ddsbot_warnings(test_integration)
+
+# Hardware mode on the simulated Uno, in real time: alone, since two simulated
+# boards on two cores, or a lockstep run beside one, delay the firmware and
+# the graph, and the timings these tests check would be the machine's (a
+# 500 Hz step beside a lockstep test measured 0.766 instead of 0.815).
+add_executable(test_hardware_integration test_hardware_mode.cpp)
+target_link_libraries(test_hardware_integration PRIVATE ddsbot_launch_harness GTest::gtest_main)
+ddsbot_warnings(test_hardware_integration)
 # The services must be built before these tests can run them.
-add_dependencies(test_integration ddsbot ddsbot-plant ddsbot-wheel-controller ddsbot-odometry
+set(ddsbot_services ddsbot ddsbot-plant ddsbot-wheel-controller ddsbot-odometry
   ddsbot-scenario ddsbot-test-node ddsbot-serial-gateway ddsbot-simavr firmware
   firmware_wrong_version)
+add_dependencies(test_integration ${ddsbot_services})
+add_dependencies(test_hardware_integration ${ddsbot_services})
 gtest_discover_tests(test_integration PROPERTIES LABELS integration TIMEOUT 120)
+# The label matches -L integration too.
+gtest_discover_tests(test_hardware_integration
+  PROPERTIES LABELS integration-hardware TIMEOUT 120 RUN_SERIAL TRUE)

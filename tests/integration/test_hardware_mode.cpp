@@ -80,11 +80,72 @@ TEST(HardwareMode, TheSeedsClosedLoopStepOnTheSimulatedArduino) {
   }
   EXPECT_EQ(rows, 2) << run.text();
   // The link was clean, and odometry matches the simulated truth.
-  EXPECT_EQ(number_after(run, "frames"), number_after(run, "frames"));
   EXPECT_TRUE(run.has_line(" received, 0 lost; 0 CRC, 0 framing, 0 version errors")) << run.text();
   EXPECT_LT(number_after(run, "position error"), 1.0) << run.text();
   // The firmware's work per sample stays below 20 % of the period.
   EXPECT_LT(number_after(run, "cycles, p99"), 0.2 * 160000) << run.text();
+}
+
+// The graph at `path` at 1 Mbaud, with the robot's sample period changed (its
+// robot file a copy in `dir`).
+void at_one_megabaud(const std::string& path, const std::string& dir, const std::string& period_s) {
+  std::string robot = read_file(source_path("config/robot.yaml"));
+  const std::string key = "sample_period_s: 0.01";
+  ASSERT_NE(robot.find(key), std::string::npos);
+  robot.replace(robot.find(key), key.size(), "sample_period_s: " + period_s);
+  write_file(dir + "/robot.yaml", robot);
+  std::string graph = read_file(path);
+  const std::string line = "robot: " + source_path("config/robot.yaml");
+  ASSERT_EQ(graph.rfind(line, 0), 0u);
+  graph.replace(0, line.size(), "robot: robot.yaml");
+  const std::string gateway = "gateway:\n";
+  ASSERT_NE(graph.find(gateway), std::string::npos);
+  graph.insert(graph.find(gateway) + gateway.size(), "  baud: 1000000\n");
+  write_file(path, graph);
+}
+
+TEST(HardwareMode, FiveHundredHertzOverOneMegabaud) {
+  // A 55-byte frame is 0.55 ms at 1 Mbaud; the firmware's work per sample
+  // (at most 26.4k cycles measured, 1.65 ms) fits in 2 ms.
+  const std::string dir = make_test_dir("hw_500hz");
+  const std::string path = hardware_graph(dir, kStep);
+  at_one_megabaud(path, dir, "0.002");
+  const LaunchResult run = run_launch(path, 174, {"--duration", "4"}, std::chrono::seconds(60));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  ASSERT_EQ(run.exit_code, 0) << run.text();
+  // The same static gain as at 100 Hz, within the same bound (the count is
+  // the same 1/1 s; the PWM step the same): 0.8148 +- 0.0094.
+  const std::regex step_row(
+      R"(^(2 step\s+3\.00-4\.00\s+)?\s*(left|right)\s+1\.000\s+(\d\.\d+)\s+0\.815$)");
+  int rows = 0;
+  for (const std::string& line : run.lines) {
+    std::smatch match;
+    if (!std::regex_match(line, match, step_row)) continue;
+    EXPECT_NEAR(std::stod(match[3]), 4.4 / 5.4, 0.0094) << line << "\n" << run.text();
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2) << run.text();
+  // 4 s at 2 ms: 2000 samples, none skipped by the firmware.
+  EXPECT_GE(number_after(run, "frames"), 2000) << run.text();
+  EXPECT_TRUE(run.has_line("bad frames received, 0 deadlines missed")) << run.text();
+}
+
+TEST(HardwareMode, AFirmwareTooSlowForItsPeriodIsSaidAndItsSamplesStayTrue) {
+  // At 1 ms the firmware needs 1.5-1.7 ms a sample: it skips deadlines. The
+  // skipped ones keep their numbers, so stamps stay true, odometry keeps up,
+  // and the gateway says so.
+  const std::string dir = make_test_dir("hw_1khz");
+  const std::string path = hardware_graph(dir, kStep);
+  at_one_megabaud(path, dir, "0.001");
+  const LaunchResult run = run_launch(path, 169, {"--duration", "4"}, std::chrono::seconds(60));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  ASSERT_EQ(run.exit_code, 0) << run.text();
+  EXPECT_TRUE(run.has_line("[gateway] warning: the firmware missed ")) << run.text();
+  EXPECT_TRUE(run.has_line("its loop takes longer than the 1.0 ms sample period")) << run.text();
+  EXPECT_GT(number_after(run, "bad frames received,"), 100) << run.text();
+  // A skipped deadline is no lost frame.
+  EXPECT_TRUE(run.has_line(" received, 0 lost; 0 CRC, 0 framing, 0 version errors")) << run.text();
+  EXPECT_LT(number_after(run, "position error"), 1.0) << run.text();
 }
 
 TEST(HardwareMode, AKilledGatewayLeavesTheMotorsAtZeroAndIsRestarted) {
@@ -198,10 +259,14 @@ TEST(HardwareMode, AMissingPortIsSaidClearly) {
       178, {"--duration", "4"}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
-  EXPECT_TRUE(run.has_line("[gateway] warning: link: cannot open " + dir +
-                           "/uno: No such file or directory; retrying"))
+  // Routine at first (a board being plugged in, a simulator starting)...
+  EXPECT_TRUE(run.has_line("[gateway] link: cannot open " + dir +
+                           "/uno: No such file or directory; waiting for it"))
       << run.text();
-  EXPECT_TRUE(run.has_line("[launch] never said READY: gateway")) << run.text();
+  // ...but the launcher says what it was waiting for.
+  EXPECT_TRUE(run.has_line("[launch] never said READY: gateway (port closed: cannot open " + dir +
+                           "/uno: No such file or directory)"))
+      << run.text();
 }
 
 TEST(HardwareMode, AFirmwareOfAnotherProtocolVersionIsRefusedClearly) {

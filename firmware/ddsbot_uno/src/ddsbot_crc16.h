@@ -1,6 +1,7 @@
 // CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF, no reflection, no final
-// xor): check value 0x29B1 for "123456789". Bitwise, not table-driven: a
-// 512-byte table would cost a quarter of the Uno's RAM.
+// xor): check value 0x29B1 for "123456789". Four bits at a time from a
+// 16-entry table: a byte-wide table would take 512 bytes, a quarter of the
+// Uno's RAM, and bit by bit costs the firmware a fifth of its time per sample.
 #ifndef DDSBOT_CRC16_H
 #define DDSBOT_CRC16_H
 
@@ -9,12 +10,14 @@
 namespace ddsbot {
 namespace protocol {
 
+// kNibble[n] is the CRC register's change for the top nibble n.
+static const uint16_t kCrc16Nibble[16] = {0x0000, 0x1021, 0x2042, 0x3063, 0x4084, 0x50A5,
+                                          0x60C6, 0x70E7, 0x8108, 0x9129, 0xA14A, 0xB16B,
+                                          0xC18C, 0xD1AD, 0xE1CE, 0xF1EF};
+
 inline uint16_t crc16_update(uint16_t crc, uint8_t byte) {
-  crc = static_cast<uint16_t>(crc ^ static_cast<uint16_t>(static_cast<uint16_t>(byte) << 8));
-  for (uint8_t bit = 0; bit < 8; ++bit) {
-    crc = (crc & 0x8000u) != 0 ? static_cast<uint16_t>((crc << 1) ^ 0x1021u)
-                               : static_cast<uint16_t>(crc << 1);
-  }
+  crc = static_cast<uint16_t>((crc << 4) ^ kCrc16Nibble[((crc >> 12) ^ (byte >> 4)) & 0x0Fu]);
+  crc = static_cast<uint16_t>((crc << 4) ^ kCrc16Nibble[((crc >> 12) ^ (byte & 0x0Fu)) & 0x0Fu]);
   return crc;
 }
 

@@ -111,7 +111,11 @@ class Firmware {
     sample_seq_[slot] = seq_;
     sample_us_[slot] = clock_.deadline_us();
     protocol::Telemetry t;
-    t.seq = seq_++;
+    // A skipped deadline keeps its number, so seq and time stay in step and
+    // the host sees the gap.
+    t.seq = seq_;
+    seq_ += 1 + (clock_.skipped() - skipped_seen_);
+    skipped_seen_ = clock_.skipped();
     t.time_us = clock_.deadline_us() - origin_us_;
     uint16_t decoder_errors = 0;
     for (uint8_t i = 0; i < 2; ++i) {
@@ -133,6 +137,7 @@ class Firmware {
     t.decoder_errors = decoder_errors;
     t.frame_errors = frame_errors_;
     t.watchdog_trips = watchdog_.trips();
+    t.deadlines_missed = static_cast<uint16_t>(clock_.skipped());
     return protocol::encode_frame(protocol::kTelemetry, t, out);
   }
 
@@ -218,6 +223,7 @@ class Firmware {
   uint8_t reply_size_;
   uint32_t pending_baud_;
   uint32_t seq_;
+  uint32_t skipped_seen_ = 0;
   uint16_t frame_errors_;
   bool frame_error_since_sample_;
   uint16_t decoder_errors_seen_;

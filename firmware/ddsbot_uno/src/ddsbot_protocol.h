@@ -57,7 +57,7 @@ struct Hello {
 // deadline keeps its place). So a host that comes back later maps them to
 // the same stamps without any state of its own.
 struct Telemetry {
-  uint32_t seq;               // sample number since the first setup after boot
+  uint32_t seq;               // sample number since the first setup after boot (skips count)
   uint32_t time_us;           // the sample's time
   int32_t counts[2];          // encoder counts, left and right
   uint32_t last_edge_us[2];   // time of each wheel's last encoder edge (may be before 0)
@@ -69,6 +69,7 @@ struct Telemetry {
   uint16_t decoder_errors;  // totals since boot
   uint16_t frame_errors;
   uint16_t watchdog_trips;
+  uint16_t deadlines_missed;  // samples skipped: the loop was busy past a whole period
 };
 
 struct Command {
@@ -90,7 +91,7 @@ struct SetupAck {
 };
 
 const uint8_t kHelloSize = 5;
-const uint8_t kTelemetrySize = 47;
+const uint8_t kTelemetrySize = 49;
 const uint8_t kCommandSize = 12;
 const uint8_t kSetupSize = 11;
 const uint8_t kSetupAckSize = kSetupSize + 1;
@@ -166,6 +167,7 @@ inline void write_payload(Writer& w, const Telemetry& m) {
   w.u16(m.decoder_errors);
   w.u16(m.frame_errors);
   w.u16(m.watchdog_trips);
+  w.u16(m.deadlines_missed);
 }
 inline void read_payload(Reader& r, Telemetry& m) {
   m.seq = r.u32();
@@ -180,6 +182,7 @@ inline void read_payload(Reader& r, Telemetry& m) {
   m.decoder_errors = r.u16();
   m.frame_errors = r.u16();
   m.watchdog_trips = r.u16();
+  m.deadlines_missed = r.u16();
 }
 
 inline void write_payload(Writer& w, const Command& m) {

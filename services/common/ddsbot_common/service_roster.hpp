@@ -2,6 +2,7 @@
 // said READY (or later) on the status topic.
 #pragma once
 
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -19,7 +20,11 @@ class ServiceRoster {
   explicit ServiceRoster(std::vector<std::string> expected) : expected_(std::move(expected)) {}
 
   void on_status(const msg::ServiceStatus& status) {
-    if (status.state() != msg::SERVICE_STARTING) ready_.insert(status.service());
+    if (status.state() != msg::SERVICE_STARTING) {
+      ready_.insert(status.service());
+    } else if (!status.detail().empty()) {
+      waiting_for_[status.service()] = status.detail();
+    }
   }
   std::vector<std::string> missing() const {
     std::vector<std::string> names;
@@ -28,11 +33,21 @@ class ServiceRoster {
     }
     return names;
   }
+  // The same, each with what it said it waits for: "gateway (cannot open ...)".
+  std::vector<std::string> missing_described() const {
+    std::vector<std::string> out = missing();
+    for (std::string& name : out) {
+      const auto found = waiting_for_.find(name);
+      if (found != waiting_for_.end()) name += " (" + found->second + ")";
+    }
+    return out;
+  }
   bool all_ready() const { return missing().empty(); }
 
  private:
   std::vector<std::string> expected_;
   std::set<std::string> ready_;
+  std::map<std::string, std::string> waiting_for_;  // the latest STARTING detail
 };
 
 std::string join(const std::vector<std::string>& names, const char* separator = ", ");

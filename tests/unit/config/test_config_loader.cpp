@@ -100,7 +100,7 @@ TEST_F(ConfigLoaderTest, RealSimYamlLoads) {
   EXPECT_FALSE(c.controller.feedforward);
   EXPECT_DOUBLE_EQ(c.controller.setpoint_timeout_s, 0.5);
   EXPECT_EQ(c.controller.setpoint_source, ddsbot::core::ReferenceSource::any);
-  EXPECT_EQ(c.controller.velocity_estimator, ddsbot::core::VelocityEstimatorKind::difference);
+  EXPECT_EQ(c.controller.velocity_estimator, ddsbot::core::VelocityEstimatorKind::automatic);
   EXPECT_EQ(c.odometry.method, ddsbot::core::IntegrationMethod::exact);
 
   using ddsbot::core::SegmentKind;
@@ -501,6 +501,39 @@ services:
 )");
   EXPECT_NO_THROW(cfg::load_config(modes));
   EXPECT_EQ(cfg::load_config(modes, cfg::Overrides{cfg::Mode::hardware}).mode, cfg::Mode::hardware);
+}
+
+TEST_F(ConfigLoaderTest, HardwareModeNeedsTheTelemetryToFitOnTheWire) {
+  std::string robot_text = kRobotYaml;
+  robot_text.replace(robot_text.find("sample_period_s: 0.01"), 21, "sample_period_s: 0.004");
+  write("robot.yaml", robot_text);
+  const std::string slow = write("slow.yaml", R"(mode: hardware
+robot: robot.yaml
+gateway:
+  baud: 115200
+services:
+  - { name: gateway, executable: ddsbot-serial-gateway, clock: true }
+)");
+  // A 55-byte frame of 10-bit bytes: 550 / 115200 = 4.77 ms > 4 ms; at
+  // 1 Mbaud 0.55 ms.
+  EXPECT_EQ(errors_of(slow),
+            (std::vector<std::string>{
+                slow + ":4:9: gateway.baud: 115200 baud carries a 55-byte telemetry frame in "
+                       "4.77 ms, longer than the 4.00 ms sample period (robot.sample_period_s): "
+                       "raise the baud rate (1000000 takes 0.55 ms) or lengthen the period"}));
+  const std::string fast = write("fast.yaml", R"(mode: hardware
+robot: robot.yaml
+gateway: { baud: 1000000 }
+services:
+  - { name: gateway, executable: ddsbot-serial-gateway, clock: true }
+)");
+  EXPECT_NO_THROW(cfg::load_config(fast));
+  // Simulated mode has no wire: the same robot is fine with the default baud.
+  const std::string simulated = write("simulated.yaml", R"(robot: robot.yaml
+services:
+  - { name: plant, executable: ddsbot-plant, clock: true }
+)");
+  EXPECT_NO_THROW(cfg::load_config(simulated));
 }
 
 TEST_F(ConfigLoaderTest, OnlyRegularFilesOfBoundedSizeAreRead) {

@@ -202,4 +202,26 @@ TEST(Firmware, ASecondSetupKeepsTheSampleNumbersGoing) {
   EXPECT_EQ(next.time_us, 10000u);  // and so do the times
 }
 
+TEST(Firmware, ASkippedDeadlineKeepsItsNumber) {
+  // Set up at 0 with a 10 ms period: sample k is due at 10 + 10k ms. The
+  // loop is busy from 10 ms to 35 ms: at 35 ms it takes sample 1 (due at
+  // 20 ms), and sample 2 (30 ms) is a whole period past, so it is skipped.
+  Bench b;
+  uint8_t wire[protocol::kMaxWire];
+  b.send(protocol::kSetup, protocol::Setup{10000, 200, 0, 0}, 0);
+  b.fw.take_reply(wire);
+  const protocol::Telemetry first = b.sample(10000, kStill);  // sample 0 at 10 ms
+  EXPECT_EQ(first.seq, 0u);
+  EXPECT_EQ(first.deadlines_missed, 0);
+  const protocol::Telemetry late = b.sample(35000, kStill);
+  EXPECT_EQ(late.seq, 1u);
+  EXPECT_EQ(late.time_us, 10000u);
+  EXPECT_EQ(late.deadlines_missed, 1);
+  EXPECT_FALSE(b.fw.sample_due(39999));
+  const protocol::Telemetry next = b.sample(40000, kStill);
+  EXPECT_EQ(next.seq, 3u);  // seq and time agree: 3 * 10 ms after sample 0
+  EXPECT_EQ(next.time_us, 30000u);
+  EXPECT_EQ(next.deadlines_missed, 1);
+}
+
 }  // namespace

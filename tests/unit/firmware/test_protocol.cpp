@@ -36,6 +36,7 @@ Telemetry sample_telemetry(uint32_t seq) {
   t.decoder_errors = 2;
   t.frame_errors = 3;
   t.watchdog_trips = 4;
+  t.deadlines_missed = 0x0500;
   return t;
 }
 
@@ -94,6 +95,7 @@ TEST(Frames, EveryMessageRoundTrips) {
   EXPECT_EQ(back.command_delay_us, 1234u);
   EXPECT_EQ(back.flags, kFlagWatchdog | kFlagFrameError);
   EXPECT_EQ(back.watchdog_trips, 4);
+  EXPECT_EQ(back.deadlines_missed, 0x0500);
 
   uint8_t out[kMaxWire];
   const Command command{7, 41, {-12, 255}};
@@ -125,10 +127,10 @@ TEST(Frames, EveryMessageRoundTrips) {
 }
 
 TEST(Frames, TheLargestFrameFitsItsBudget) {
-  // 47 payload + version + type + CRC = 51; COBS + 1; the delimiter + 1 = 53:
-  // 4.6 ms at 115200 baud (10 bits per byte), 0.53 ms at 1 Mbaud.
-  EXPECT_EQ(wire_of(sample_telemetry(1)).size(), 53u);
-  EXPECT_EQ(kMaxWire, 53);
+  // 49 payload + version + type + CRC = 53; COBS + 1; the delimiter + 1 = 55:
+  // 4.77 ms at 115200 baud (10 bits per byte), 0.55 ms at 1 Mbaud.
+  EXPECT_EQ(wire_of(sample_telemetry(1)).size(), 55u);
+  EXPECT_EQ(kMaxWire, 55);
 }
 
 TEST(Frames, EverySingleBitFlipIsRejected) {

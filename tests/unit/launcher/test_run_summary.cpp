@@ -117,6 +117,27 @@ TEST(RunSummary, MeanCoversTheHalfOpenWindowOnly) {
   }
 }
 
+TEST(RunSummary, UnevenSamplesCountForTheTimeTheyCover) {
+  // A firmware that skips deadlines: in (3, 4] samples 1 ms and 2 ms apart
+  // alternately, from 3.000 s: 3.001, 3.003, 3.004, 3.006, ... A wheel
+  // turning 1 rad/s through 1 mrad steps shows 1 rad/s over 1 ms and also
+  // over 2 ms; here, as a quantized quotient would, 0 over 1 ms and 1.5 over
+  // 2 ms. Per 3 ms: (0*1 + 1.5*2)/3 = 1.0 rad/s; a plain mean would be 0.75.
+  RunSummary summary(sim_config());
+  std::int64_t t_us = 3'000'000;
+  summary.on_wheel_state(Side::left, t_us * 1000, 0.0);
+  for (int i = 0; t_us < 3'999'000; ++i) {
+    const bool short_gap = i % 2 == 0;
+    t_us += short_gap ? 1000 : 2000;
+    summary.on_wheel_state(Side::left, t_us * 1000, short_gap ? 0.0 : 1.5);
+  }
+  // The last sample is at 3.999 s, after 333 pairs: 999 ms covered, of which
+  // 333 * 2 ms at 1.5 rad/s, 0.999 rad: 0.999 rad / 0.999 s = 1.0 rad/s.
+  EXPECT_EQ(t_us, 3'999'000);
+  EXPECT_EQ(summary.windows()[0].samples[Side::left], 666u);
+  EXPECT_NEAR(summary.windows()[0].mean_rad_s(Side::left), 1.0, 1e-9);
+}
+
 TEST(RunSummary, FinalPosesPairOdometryAndTruthBySeq) {
   RunSummary summary(sim_config());
   EXPECT_FALSE(summary.final_poses().has_value());
