@@ -5,9 +5,11 @@
 //
 // Pins: 4 driver enable (high); 7, 8 direction of motors 1 (left) and 2
 // (right); 9, 10 their PWM (timer1, analogWrite: no timer1 interrupt here);
-// 2, 3 encoder A of left and right (INT0, INT1); 5, 6 encoder B (PCINT2).
-// A0 is high while a sample is being taken and sent, so that a simulator or
-// an oscilloscope can time the firmware's work per sample.
+// 2, 3 encoder A of left and right (INT0, INT1); 5, 6 encoder B (PCINT2);
+// 12 the driver's status flag nSF (low: a fault; it has switched its outputs
+// off). The shield's current feedback (A0, A1) is not read. A2 is high while
+// a sample is being taken and sent, so that a simulator or an oscilloscope
+// can time the firmware's work per sample.
 #include <avr/wdt.h>
 
 #include "src/ddsbot_firmware.h"
@@ -24,7 +26,8 @@ const uint8_t kBitB[2] = {_BV(PD5), _BV(PD6)};
 const unsigned long kBootBaud = 115200UL;
 
 const uint8_t kEncoderPins[4] = {2, 3, 5, 6};
-const uint8_t kBusyPin = A0;
+const uint8_t kBusyPin = A2;
+const uint8_t kStatusFlagPin = 12;  // nSF, PB4: open drain
 
 ddsbot::encoder::QuadratureDecoder g_decoder[2];
 ddsbot::firmware::Firmware g_firmware;
@@ -77,6 +80,7 @@ void setup() {
   // The encoders drive their outputs (push-pull): no pull-ups.
   for (uint8_t i = 0; i < 4; ++i) pinMode(kEncoderPins[i], INPUT);
   pinMode(kBusyPin, OUTPUT);
+  pinMode(kStatusFlagPin, INPUT_PULLUP);
   const uint8_t pins = PIND;
   for (uint8_t wheel = 0; wheel < 2; ++wheel) {
     g_decoder[wheel].reset((pins & kBitA[wheel]) != 0, (pins & kBitB[wheel]) != 0);
@@ -116,7 +120,7 @@ void loop() {
 
   now_us = micros();
   if (firmware.sample_due(now_us)) {
-    PORTC |= _BV(PC0);  // A0: busy
+    PORTC |= _BV(PC2);  // A2: busy
     ddsbot::firmware::WheelSnapshot wheels[2];
     noInterrupts();
     for (uint8_t wheel = 0; wheel < 2; ++wheel) {
@@ -127,8 +131,9 @@ void loop() {
       g_decoder[wheel].clear_edges();
     }
     interrupts();
-    write_frame(frame, firmware.telemetry(wheels, now_us, frame));
-    PORTC &= static_cast<uint8_t>(~_BV(PC0));
+    const bool driver_fault = (PINB & _BV(PB4)) == 0;
+    write_frame(frame, firmware.telemetry(wheels, driver_fault, now_us, frame));
+    PORTC &= static_cast<uint8_t>(~_BV(PC2));
   }
   for (uint8_t wheel = 0; wheel < 2; ++wheel) apply_motor(wheel, firmware.motor_pwm(wheel, now_us));
 }

@@ -58,7 +58,27 @@ AvrBoard::AvrBoard(const std::string& elf_path) {
           avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('D'), pins[wheel][channel]);
     }
   }
-  avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('C'), 0), busy_hook, this);
+  avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('C'), 2), busy_hook, this);
+  // The shield pulls nSF up while all is well.
+  status_flag_irq_ = avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('B'), 4);
+  set_driver_fault(false);
+}
+
+void AvrBoard::set_driver_fault(bool fault) {
+  driver_fault_ = fault;
+  // Declared as driven from outside: otherwise simavr lets the pin's internal
+  // pull-up win again at every write to PORTB.
+  avr_ioport_external_t external{};
+  external.name = 'B';
+  external.mask = 1u << 4;
+  external.value = fault ? 0u : 1u << 4;
+  avr_ioctl(avr_, AVR_IOCTL_IOPORT_SET_EXTERNAL('B'), &external);
+  avr_raise_irq(status_flag_irq_, fault ? 0 : 1);
+}
+
+void AvrBoard::raise_again(avr_irq_t* irq, bool level) {
+  avr_irq_set_flags(irq, avr_irq_get_flags(irq) | IRQ_FLAG_INIT);
+  avr_raise_irq(irq, level ? 1 : 0);
 }
 
 AvrBoard::~AvrBoard() {
@@ -77,7 +97,9 @@ void AvrBoard::busy_hook(avr_irq_t*, std::uint32_t value, void* param) {
 
 int AvrBoard::duty(int wheel) const {
   const std::uint8_t* data = avr_->data;
-  const bool enabled = (data[kDdrD] & (1u << 4)) != 0 && (data[kPortD] & (1u << 4)) != 0;
+  // A faulted MC33926 switches its outputs off, whatever the pins say.
+  const bool enabled =
+      !driver_fault_ && (data[kDdrD] & (1u << 4)) != 0 && (data[kPortD] & (1u << 4)) != 0;
   // Pin 9 is PB1/OC1A, pin 10 PB2/OC1B; the direction pins are 7 (PD7) and 8 (PB0).
   const std::uint8_t pwm_bit = wheel == 0 ? 1 : 2;
   if (!enabled || (data[kDdrB] & (1u << pwm_bit)) == 0) return 0;
@@ -115,11 +137,11 @@ void AvrBoard::reset() {
   // values: raise the levels again, past the IRQ's filter of repeats.
   for (int wheel = 0; wheel < 2; ++wheel) {
     for (int channel = 0; channel < 2; ++channel) {
-      avr_irq_t* irq = encoder_irq_[wheel][channel];
-      avr_irq_set_flags(irq, avr_irq_get_flags(irq) | IRQ_FLAG_INIT);
-      avr_raise_irq(irq, level_[wheel][channel] ? 1 : 0);
+      raise_again(encoder_irq_[wheel][channel], level_[wheel][channel]);
     }
   }
+  set_driver_fault(driver_fault_);
+  raise_again(status_flag_irq_, !driver_fault_);
 }
 
 bool AvrBoard::run_until(std::uint64_t cycle) {

@@ -210,6 +210,12 @@ void UnoSimulation::apply_fault(const config::Fault& fault, bool ending) {
       bridge_.inject(bytes);
       break;
     }
+    case config::FaultKind::driver:
+      log::info("fault at %.3f s: %s", t_s,
+                ending ? "the motor driver recovers" : "the motor driver faults (nSF low)");
+      board_.set_driver_fault(!ending);
+      if (!ending) end_later();
+      break;
     case config::FaultKind::drop:
       log::info("fault at %.3f s: %s one byte in three", t_s,
                 ending ? "no longer dropping" : "dropping");

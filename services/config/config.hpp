@@ -62,7 +62,7 @@ struct GatewaySection {
   bool invert_right_motor{};
 };
 
-enum class FaultKind { unplug, reset, garbage, drop };
+enum class FaultKind { unplug, reset, garbage, drop, driver };
 
 // A fault the simulated Arduino stages at a firmware time.
 struct Fault {

@@ -47,7 +47,7 @@ const std::vector<std::string>& enum_names<core::VelocityEstimatorKind>() {
 
 template <>
 const std::vector<std::string>& enum_names<FaultKind>() {
-  static const std::vector<std::string> names{"unplug", "reset", "garbage", "drop"};
+  static const std::vector<std::string> names{"unplug", "reset", "garbage", "drop", "driver"};
   return names;
 }
 

@@ -86,12 +86,13 @@ const Table<Fault>& fault_table() {
       {
           choice<&Fault::kind>("kind", FaultKind::unplug,
                                "unplug: the port goes away; reset: the board restarts; garbage: "
-                               "random bytes towards the host; drop: bytes are lost"),
+                               "random bytes towards the host; drop: bytes are lost; driver: the "
+                               "motor driver flags a fault (nSF low) and switches off"),
           number<&Fault::at_s>("at_s", 1.0, "s", Range::between(0.0, 1e6),
                                "when, in firmware time since boot"),
           used_by(number<&Fault::duration_s>("duration_s", 1.0, "s", Range::above(0.0, 3600.0),
                                              "how long it lasts"),
-                  {"unplug", "drop"}),
+                  {"unplug", "drop", "driver"}),
           used_by(integer<&Fault::bytes>("bytes", 200, "", 1, 100000, "how many random bytes"),
                   {"garbage"}),
       },

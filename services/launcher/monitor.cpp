@@ -100,6 +100,7 @@ void Monitor::drain() {
     link.decoder_errors = health.decoder_errors();
     link.watchdog_trips = health.watchdog_trips();
     link.firmware_frame_errors = health.firmware_frame_errors();
+    link.driver_fault_samples = health.driver_fault_samples();
     link.commands_sent = health.commands_sent();
     link.commands_incomplete = health.commands_incomplete();
     link.round_trip_p50_us = health.round_trip_p50_us();

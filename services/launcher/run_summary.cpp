@@ -195,11 +195,12 @@ std::string RunSummary::format() const {
                 static_cast<unsigned long long>(l.commands_incomplete));
     out += line(
         "  firmware: %llu decoder errors, %llu watchdog trips, %llu bad frames received, "
-        "%llu deadlines missed",
+        "%llu deadlines missed; %llu samples with a driver fault",
         static_cast<unsigned long long>(l.decoder_errors),
         static_cast<unsigned long long>(l.watchdog_trips),
         static_cast<unsigned long long>(l.firmware_frame_errors),
-        static_cast<unsigned long long>(l.deadlines_missed));
+        static_cast<unsigned long long>(l.deadlines_missed),
+        static_cast<unsigned long long>(l.driver_fault_samples));
     out += line(
         "  sample -> command at the firmware: median %.0f us, p99 %.0f us (the graph: "
         "median %.0f us, p99 %.0f us)",

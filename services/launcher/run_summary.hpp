@@ -56,6 +56,7 @@ struct LinkReport {
   std::uint64_t decoder_errors = 0;
   std::uint64_t watchdog_trips = 0;
   std::uint64_t firmware_frame_errors = 0;
+  std::uint64_t driver_fault_samples = 0;
   std::uint64_t commands_sent = 0;
   std::uint64_t commands_incomplete = 0;
   double round_trip_p50_us = 0.0;

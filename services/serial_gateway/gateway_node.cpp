@@ -147,6 +147,18 @@ void GatewayNode::publish(const protocol::Telemetry& t, Clock::time_point now) {
           static_cast<unsigned long long>(deadlines_missed_), 1e3 * params_.robot.sample_period_s);
     }
   }
+  const bool driver_fault = (t.flags & protocol::kFlagDriverFault) != 0;
+  if (driver_fault) ++driver_fault_samples_;
+  if (driver_fault != driver_fault_) {
+    driver_fault_ = driver_fault;
+    if (driver_fault) {
+      log::warn(
+          "the motor driver reports a fault (nSF low: over-temperature, a short circuit or "
+          "a low supply): it has switched the motors off");
+    } else {
+      log::info("the motor driver's fault has cleared");
+    }
+  }
   last_telemetry_ = t;
   assembler_.on_sample(run.seq, run.stamp_ns, t.seq, ns_of(now));
   trace_.row({static_cast<double>(run.seq), core::to_s(run.stamp_ns), static_cast<double>(t.seq),
@@ -193,6 +205,7 @@ void GatewayNode::publish_health() {
   health.frames_received(status.counters.frames);
   health.frames_lost(frames_lost());
   health.deadlines_missed(deadlines_missed_);
+  health.driver_fault_samples(driver_fault_samples_);
   health.crc_errors(status.counters.crc_errors);
   health.framing_errors(status.counters.framing_errors);
   health.version_errors(status.counters.version_errors);

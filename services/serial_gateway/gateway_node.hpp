@@ -72,6 +72,8 @@ class GatewayNode final : public Node {
   core::LatencyHistogram turnaround_;  // publishing a sample to sending its command
   std::uint16_t missed_seen_ = 0;      // the firmware's deadlines_missed, this boot
   std::uint64_t deadlines_missed_ = 0;
+  bool driver_fault_ = false;
+  std::uint64_t driver_fault_samples_ = 0;
   Clock::time_point next_missed_warning_{};
   Clock::time_point next_health_{};
 };

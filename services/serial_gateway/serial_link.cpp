@@ -115,7 +115,17 @@ void SerialLink::handle(const SessionOutput& out) {
     std::string error;
     if (!port_->write_all(out.send.data(), out.send.size(), error)) return close_port(error);
   }
-  if (out.board_reset) board_reset_ = true;
+  if (out.board_reset) {
+    board_reset_ = true;
+    const protocol::Hello& hello = session_.hello();
+    if (session_.counters().board_resets == 0) {
+      log::info("link: firmware %u.%u, started by %s", hello.firmware_major, hello.firmware_minor,
+                describe_reset_cause(hello.reset_cause).c_str());
+    } else {
+      log::warn("link: the board restarted (%s); setting it up again",
+                describe_reset_cause(hello.reset_cause).c_str());
+    }
+  }
   if (!out.samples.empty()) {
     samples_.insert(samples_.end(), out.samples.begin(), out.samples.end());
     wake_.set_trigger_value(true);

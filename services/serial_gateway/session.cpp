@@ -4,6 +4,20 @@
 
 namespace ddsbot::gateway {
 
+std::string describe_reset_cause(std::uint8_t mcusr) {
+  // MCUSR bits: PORF 0, EXTRF 1, BORF 2, WDRF 3.
+  static const char* const kCauses[] = {"power-on", "the reset pin (or the port being opened)",
+                                        "a brown-out (the supply sagged)",
+                                        "the watchdog (the firmware's loop hung)"};
+  std::string out;
+  for (int bit = 0; bit < 4; ++bit) {
+    if ((mcusr & (1u << bit)) == 0) continue;
+    out += (out.empty() ? "" : ", ") + std::string(kCauses[bit]);
+  }
+  // The Uno's bootloader clears MCUSR before the sketch can read it.
+  return out.empty() ? "unknown (the bootloader cleared the cause)" : out;
+}
+
 namespace {
 constexpr int kSetupAttempts = 3;
 }

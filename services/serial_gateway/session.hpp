@@ -24,6 +24,9 @@ struct SessionParams {
 
 enum class LinkState { closed, waiting_hello, waiting_ack, linked };
 const char* describe(LinkState state);
+// What restarted the board, from its hello's MCUSR: "power-on", "the
+// watchdog (a hung loop)", ...
+std::string describe_reset_cause(std::uint8_t mcusr);
 
 struct LinkCounters {
   std::uint64_t frames = 0;  // valid frames received

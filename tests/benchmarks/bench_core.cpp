@@ -8,22 +8,13 @@
 #include "ddsbot_core/odometry.hpp"
 #include "ddsbot_core/schedule.hpp"
 #include "ddsbot_core/wheel_control_loop.hpp"
+#include "seed_robot.hpp"
 
 namespace {
 
 using ddsbot::core::Side;
 
-// The default robot (config/robot.yaml).
-ddsbot::core::RobotParams robot() {
-  ddsbot::core::RobotParams robot;
-  robot.wheel_radius_m = 0.035;
-  robot.wheel_base_m = 0.20;
-  robot.counts_per_rev = 3200;
-  robot.pwm = {7.8, 255};
-  robot.sample_period_s = 0.01;
-  for (Side side : ddsbot::core::kSides) robot.motors[side] = {2.2, 5.0};
-  return robot;
-}
+ddsbot::core::RobotParams robot() { return ddsbot::testing::seed_robot(); }
 
 void BM_PlantStep(benchmark::State& state) {
   ddsbot::core::SimulationParams simulation;

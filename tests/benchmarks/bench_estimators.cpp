@@ -6,16 +6,11 @@
 #include <cstdio>
 
 #include "ddsbot_core/estimator_trial.hpp"
+#include "seed_robot.hpp"
 
 int main() {
   using namespace ddsbot::core;
-  RobotParams robot;
-  robot.wheel_radius_m = 0.035;
-  robot.wheel_base_m = 0.2;
-  robot.counts_per_rev = 3200;
-  robot.pwm = {7.8, 255};
-  robot.sample_period_s = 0.01;
-  for (Side side : kSides) robot.motors[side] = {2.2, 5.0};
+  const RobotParams robot = ddsbot::testing::seed_robot();
   std::printf("%-9s %-8s %-10s %12s %12s %9s\n", "speed", "phase", "edge time", "difference",
               "edge timing", "ratio");
   std::printf("%-9s %-8s %-10s %12s %12s %9s\n", "[rad/s]", "[count]", "resolution", "RMS [rad/s]",

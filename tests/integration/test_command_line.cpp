@@ -37,6 +37,18 @@ TEST(CommandLine, DurationIsCheckedAgainstItsDeclaration) {
   }
 }
 
+TEST(CommandLine, EveryShippedGraphConfigChecks) {
+  // Every config/*.yaml but the robot constants is a graph a user may launch.
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(source_path("config"))) {
+    if (entry.path().extension() != ".yaml" || entry.path().filename() == "robot.yaml") continue;
+    const LaunchResult run = ddsbot({"check", entry.path().string()});
+    EXPECT_EQ(run.exit_code, 0) << entry.path() << "\n" << run.text();
+    ++checked;
+  }
+  EXPECT_GE(checked, 3);  // sim.yaml, hardware.yaml, simavr.yaml
+}
+
 TEST(CommandLine, CheckRefusesWhatLaunchRefuses) {
   const std::string dir = make_test_dir("check_agrees");
   std::filesystem::create_directories(dir + "_modes");

@@ -57,6 +57,21 @@ scenario:
     - { type: step, duration_s: 3.0, velocity_rad_s: 1.0 }
 )";
 
+// Both wheels' rows of the step segment in the summary: the mean over its
+// last second within `tolerance` of the P loop's K*Kp/(1+K*Kp) = 4.4/5.4.
+void expect_p_steady_state(const LaunchResult& run, double tolerance) {
+  const std::regex step_row(
+      R"(^(2 step\s+3\.00-4\.00\s+)?\s*(left|right)\s+1\.000\s+(\d\.\d+)\s+0\.815$)");
+  int rows = 0;
+  for (const std::string& line : run.lines) {
+    std::smatch match;
+    if (!std::regex_match(line, match, step_row)) continue;
+    EXPECT_NEAR(std::stod(match[3]), 4.4 / 5.4, tolerance) << line << "\n" << run.text();
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2) << run.text();
+}
+
 TEST(HardwareMode, TheSeedsClosedLoopStepOnTheSimulatedArduino) {
   const std::string dir = make_test_dir("hw_step");
   const LaunchResult run =
@@ -69,16 +84,7 @@ TEST(HardwareMode, TheSeedsClosedLoopStepOnTheSimulatedArduino) {
   // loop settles between two PWM steps, half a step 7.8/255/2 V moving it by
   // K/(1+L)*0.0153 = 0.0062 rad/s; the sample delay has no static effect.
   // Edge timing measures the speed to 1e-4 rad/s. Sum: 0.0082, allowed 0.0094.
-  const std::regex step_row(
-      R"(^(2 step\s+3\.00-4\.00\s+)?\s*(left|right)\s+1\.000\s+(\d\.\d+)\s+0\.815$)");
-  int rows = 0;
-  for (const std::string& line : run.lines) {
-    std::smatch match;
-    if (!std::regex_match(line, match, step_row)) continue;
-    EXPECT_NEAR(std::stod(match[3]), 4.4 / 5.4, 0.0094) << line;
-    ++rows;
-  }
-  EXPECT_EQ(rows, 2) << run.text();
+  expect_p_steady_state(run, 0.0094);
   // The link was clean, and odometry matches the simulated truth.
   EXPECT_TRUE(run.has_line(" received, 0 lost; 0 CRC, 0 framing, 0 version errors")) << run.text();
   EXPECT_LT(number_after(run, "position error"), 1.0) << run.text();
@@ -115,16 +121,7 @@ TEST(HardwareMode, FiveHundredHertzOverOneMegabaud) {
   ASSERT_EQ(run.exit_code, 0) << run.text();
   // The same static gain as at 100 Hz, within the same bound (the count is
   // the same 1/1 s; the PWM step the same): 0.8148 +- 0.0094.
-  const std::regex step_row(
-      R"(^(2 step\s+3\.00-4\.00\s+)?\s*(left|right)\s+1\.000\s+(\d\.\d+)\s+0\.815$)");
-  int rows = 0;
-  for (const std::string& line : run.lines) {
-    std::smatch match;
-    if (!std::regex_match(line, match, step_row)) continue;
-    EXPECT_NEAR(std::stod(match[3]), 4.4 / 5.4, 0.0094) << line << "\n" << run.text();
-    ++rows;
-  }
-  EXPECT_EQ(rows, 2) << run.text();
+  expect_p_steady_state(run, 0.0094);
   // 4 s at 2 ms: 2000 samples, none skipped by the firmware.
   EXPECT_GE(number_after(run, "frames"), 2000) << run.text();
   EXPECT_TRUE(run.has_line("bad frames received, 0 deadlines missed")) << run.text();
@@ -222,6 +219,7 @@ simavr:
     - { kind: drop, at_s: 3.0, duration_s: 0.3 }
     - { kind: garbage, at_s: 3.7, bytes: 400 }
     - { kind: reset, at_s: 4.5 }
+    - { kind: driver, at_s: 5.5, duration_s: 0.2 }
 )")),
                                       177, {"--duration", "7"}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
@@ -229,6 +227,12 @@ simavr:
   EXPECT_EQ(run.pids.at("gateway").size(), 1u);  // no restart
   EXPECT_TRUE(run.has_line("[simavr] fault at 2.000 s: unplugged for 0.50 s")) << run.text();
   EXPECT_TRUE(run.has_line("[gateway] link: up again on")) << run.text();
+  EXPECT_TRUE(run.has_line("[gateway] warning: the motor driver reports a fault")) << run.text();
+  EXPECT_TRUE(run.has_line("[gateway] the motor driver's fault has cleared")) << run.text();
+  // 0.2 s of a faulted driver: 20 samples at 10 ms, give or take the edges.
+  const double faulted = number_after(run, "deadlines missed;");
+  EXPECT_GE(faulted, 19) << run.text();
+  EXPECT_LE(faulted, 21) << run.text();
   // The counters show each fault.
   EXPECT_GE(number_after(run, "frames"), 500) << run.text();
   const std::regex counts(R"(^  (\d+) reconnects, (\d+) board resets)");

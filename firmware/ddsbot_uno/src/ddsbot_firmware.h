@@ -106,7 +106,9 @@ class Firmware {
   // calls telemetry().
   bool sample_due(uint32_t now_us) { return clock_.due(now_us); }
 
-  uint8_t telemetry(const WheelSnapshot (&wheels)[2], uint32_t now_us, uint8_t* out) {
+  // `driver_fault`: the motor driver's status flag says it has a fault.
+  uint8_t telemetry(const WheelSnapshot (&wheels)[2], bool driver_fault, uint32_t now_us,
+                    uint8_t* out) {
     const uint8_t slot = static_cast<uint8_t>(seq_ % kSampleHistory);
     sample_seq_[slot] = seq_;
     sample_us_[slot] = clock_.deadline_us();
@@ -132,6 +134,7 @@ class Firmware {
     if (watchdog_.tripped()) t.flags |= protocol::kFlagWatchdog;
     if (decoder_errors != decoder_errors_seen_) t.flags |= protocol::kFlagDecoderError;
     if (frame_error_since_sample_) t.flags |= protocol::kFlagFrameError;
+    if (driver_fault) t.flags |= protocol::kFlagDriverFault;
     decoder_errors_seen_ = decoder_errors;
     frame_error_since_sample_ = false;
     t.decoder_errors = decoder_errors;

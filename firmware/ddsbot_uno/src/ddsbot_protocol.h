@@ -39,6 +39,7 @@ enum Type : uint8_t {
 const uint8_t kFlagWatchdog = 1u << 0;      // no valid command in time: motors at 0
 const uint8_t kFlagDecoderError = 1u << 1;  // an impossible quadrature step since the last sample
 const uint8_t kFlagFrameError = 1u << 2;    // a bad frame from the host since the last sample
+const uint8_t kFlagDriverFault = 1u << 3;   // the motor driver's nSF is low: its outputs are off
 // Setup flags: a mirrored wheel counts and drives the other way round.
 const uint8_t kInvertLeftEncoder = 1u << 0;
 const uint8_t kInvertRightEncoder = 1u << 1;

@@ -6,6 +6,7 @@
 
 #include "ddsbot_core/estimator_trial.hpp"
 #include "ddsbot_core/velocity_estimator.hpp"
+#include "seed_robot.hpp"
 
 namespace {
 
@@ -88,13 +89,7 @@ TEST(EdgeTiming, WithoutEdgesItDecaysToTheBoundThenToZero) {
 
 TEST(EdgeTiming, IsAtLeastFiveTimesBetterThanTheDifferenceQuotientAtOneRadPerSecond) {
   // The default robot on the simulated motor, one channel 0.1 count late.
-  RobotParams robot;
-  robot.wheel_radius_m = 0.035;
-  robot.wheel_base_m = 0.2;
-  robot.counts_per_rev = 3200;
-  robot.pwm = {7.8, 255};
-  robot.sample_period_s = 0.01;
-  for (Side side : kSides) robot.motors[side] = {2.2, 5.0};
+  const RobotParams robot = ddsbot::testing::seed_robot();
   SimulationParams simulation;
   simulation.ground_truth_substeps = 20;
   simulation.quadrature_phase_error = 0.1;

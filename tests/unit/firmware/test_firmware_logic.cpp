@@ -59,6 +59,7 @@ TEST(SampleClock, AbsoluteDeadlinesAndSkippedPeriods) {
 // Drives a Firmware with host frames and collects what it sends.
 struct Bench {
   Firmware fw;
+  bool driver_fault = false;    // the shield's nSF, as the sketch reads it
   protocol::FrameDecoder host;  // what the host would decode
 
   void send(const uint8_t* wire, uint8_t size, uint32_t now_us) {
@@ -80,7 +81,7 @@ struct Bench {
   protocol::Telemetry sample(uint32_t now_us, const WheelSnapshot (&wheels)[2]) {
     uint8_t wire[protocol::kMaxWire];
     EXPECT_TRUE(fw.sample_due(now_us));
-    const uint8_t size = fw.telemetry(wheels, now_us, wire);
+    const uint8_t size = fw.telemetry(wheels, driver_fault, now_us, wire);
     EXPECT_EQ(types(wire, size), std::vector<uint8_t>{protocol::kTelemetry});
     protocol::Telemetry t{};
     host.payload(t);
@@ -222,6 +223,19 @@ TEST(Firmware, ASkippedDeadlineKeepsItsNumber) {
   EXPECT_EQ(next.seq, 3u);  // seq and time agree: 3 * 10 ms after sample 0
   EXPECT_EQ(next.time_us, 30000u);
   EXPECT_EQ(next.deadlines_missed, 1);
+}
+
+TEST(Firmware, FlagsADriverFaultWhileTheStatusFlagSaysSo) {
+  Bench b;
+  uint8_t wire[protocol::kMaxWire];
+  b.send(protocol::kSetup, protocol::Setup{10000, 200, 0, 0}, 0);
+  b.fw.take_reply(wire);
+  EXPECT_EQ(b.sample(10000, kStill).flags & protocol::kFlagDriverFault, 0);
+  b.driver_fault = true;
+  EXPECT_EQ(b.sample(20000, kStill).flags & protocol::kFlagDriverFault, protocol::kFlagDriverFault);
+  EXPECT_EQ(b.sample(30000, kStill).flags & protocol::kFlagDriverFault, protocol::kFlagDriverFault);
+  b.driver_fault = false;
+  EXPECT_EQ(b.sample(40000, kStill).flags & protocol::kFlagDriverFault, 0);
 }
 
 }  // namespace

@@ -184,3 +184,17 @@ TEST(Session, ASecondHelloIsABoardReset) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ResetCause, NamesEachMcusrBit) {
+  using ddsbot::gateway::describe_reset_cause;
+  EXPECT_EQ(describe_reset_cause(0x01), "power-on");
+  EXPECT_EQ(describe_reset_cause(0x08), "the watchdog (the firmware's loop hung)");
+  // 0x06: EXTRF and BORF at once.
+  EXPECT_EQ(describe_reset_cause(0x06),
+            "the reset pin (or the port being opened), a brown-out (the supply sagged)");
+  EXPECT_EQ(describe_reset_cause(0x00), "unknown (the bootloader cleared the cause)");
+}
+
+}  // namespace
