@@ -5,6 +5,9 @@
 #     every service is ready, resident memory per process
 #   - flat memory: RSS at a tenth of a 10-simulated-minute run against its end
 #   - state -> command round trip and the cyclic clock in realtime mode
+#   - the velocity estimators' RMS error (edge timing against the difference quotient)
+#   - hardware mode on the simulated Uno: firmware cycles per sample, deadlines
+#     missed and the sample -> command delay at 100, 500 and 1000 Hz
 # Usage: ./scripts/bench.sh [lockstep_sim_seconds] [realtime_seconds] [memory_sim_seconds]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -44,3 +47,26 @@ sed -e "s|^robot: robot.yaml|robot: $root/config/robot.yaml|" \
     -e 's|^  clock: lockstep .*|  clock: realtime|' "$root/config/sim.yaml" >"$work/realtime.yaml"
 "$bin/ddsbot" launch "$work/realtime.yaml" --domain 202 --duration "$rt_s" >"$work/realtime.log"
 grep -E 'round trip|realtime clock|sim/wall' "$work/realtime.log"
+
+echo
+echo "== velocity estimators on the simulated motor (RMS error against the true speed)"
+"$bin/bench_estimators"
+
+echo
+echo "== hardware mode on the simulated Uno, 5 s each: firmware cost and the loop's delay"
+# config/simavr.yaml at each (sample period, baud); the robot file a copy
+# with the period changed, the port in the work folder.
+for case in "0.01 115200" "0.01 1000000" "0.002 1000000" "0.001 1000000"; do
+  read -r period baud <<<"$case"
+  sed -e "s|^sample_period_s: .*|sample_period_s: $period|" "$root/config/robot.yaml" \
+    >"$work/robot_$period.yaml"
+  sed -e "s|^robot: robot.yaml|robot: $work/robot_$period.yaml|" \
+      -e "s|^  port: .*|  port: $work/uno|" \
+      -e "s|^  baud: .*|  baud: $baud|" "$root/config/simavr.yaml" >"$work/simavr.yaml"
+  echo "-- period $period s, $baud baud"
+  "$bin/ddsbot" launch "$work/simavr.yaml" --domain 204 --duration 5 >"$work/simavr.log" 2>&1 ||
+    echo "(run failed: $(tail -1 "$work/simavr.log"))"
+  grep -E 'firmware per sample|sample -> command|deadlines missed|behind the wall|fell' \
+    "$work/simavr.log" | grep -v '^\[gateway\] link' |
+    sed -e 's/^\[simavr\] simulated Uno: .*steps with more than one edge; //'
+done
