@@ -1,12 +1,35 @@
 # The real robot: config/sim.yaml, but on the Arduino Uno through the serial
 # gateway. It differs from sim.yaml only where the hardware does: the mode,
-# the port and its rate, and the mirrored right wheel. Flash the firmware
-# first (firmware/flash.sh PORT); see firmware/README.md.
+# the port and its rate, the mirrored right wheel, and the robot constants
+# you measure (below). Flash the firmware first (firmware/flash.sh PORT;
+# wiring and first drive: firmware/README.md).
 #   ddsbot launch config/hardware.yaml
+# The same file simulates your robot, with the constants you measured:
+#   ddsbot launch config/hardware.yaml --mode simulated
 mode: hardware
 
-# The robot constants, measured (see the comments there).
-robot: robot.yaml
+# Robot constants you measure. Every one is required.
+robot:
+  # Half the tyre's outer diameter: measure the diameter across the tread with
+  # calipers, or roll the wheel one turn and divide the distance by 2*pi.
+  wheel_radius_m: 0.035
+  # Between the two tyres' contact lines: centre of one tread to the other's.
+  # Odometry's heading is only as good as this.
+  wheel_base_m: 0.20
+  # Pololu 37D 50:1 with the 64 CPR encoder, every edge of both channels:
+  # turn a wheel exactly once by hand and read the counts (seed 2.2, step 3).
+  counts_per_rev: 3200
+  # The battery under load: measure it with the motors running.
+  battery_v: 7.8
+  pwm_max: 255              # analogWrite's full scale
+  # A telemetry frame must fit on the wire in a period: 4.8 ms at 115200
+  # baud, 0.55 ms at 1 Mbaud. The firmware needs up to 1.7 ms per sample.
+  sample_period_s: 0.01
+  # K and sigma of each motor, from a step response (seed 3.3; the experiment
+  # tools fit them from a recording).
+  motors:
+    left: { gain_rad_per_v_s: 2.2, sigma_per_s: 5.0 }
+    right: { gain_rad_per_v_s: 2.2, sigma_per_s: 5.0 }
 
 gateway:
   # The Uno's port: ls /dev/ttyACM* before and after plugging it in. Opening
