@@ -47,15 +47,5 @@ run:
   startup_timeout_s: 20.0   # wall seconds for every service to say READY
   trace_dir: ""             # a folder for CSV traces; empty: none
 
-# Each mode needs exactly one clock: the service whose end is the run's end.
-services:
-  - { name: plant, executable: ddsbot-plant, only_in_mode: simulated, clock: true }
-  - { name: controller_left, executable: ddsbot-wheel-controller, args: [--wheel, left],
-      restart: on-failure, max_restarts: 3, backoff_s: 0.2 }
-  - { name: controller_right, executable: ddsbot-wheel-controller, args: [--wheel, right],
-      restart: on-failure, max_restarts: 3, backoff_s: 0.2 }
-  - { name: odometry, executable: ddsbot-odometry, restart: on-failure }
-  - { name: scenario, executable: ddsbot-scenario }
-  # Hardware mode: the serial gateway to the Arduino takes the plant's place
-  # (its port and rate: gateway.port, gateway.baud; see config/hardware.yaml).
-  - { name: gateway, executable: ddsbot-serial-gateway, only_in_mode: hardware, clock: true }
+# One process per service (plant or gateway, controllers, odometry, scenario).
+services: services.yaml

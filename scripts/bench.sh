@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Measures what the closing notes report, outside the timed tests:
 #   - core per-tick costs (Google Benchmark)
+#   - sysid: identifying a 3 s step, predicting a closed-loop step (Google Benchmark)
 #   - lockstep speed of the default graph (simulated s per wall s), time until
 #     every service is ready, resident memory per process
 #   - flat memory: RSS at a tenth of a 10-simulated-minute run against its end
@@ -21,6 +22,10 @@ trap 'rm -rf "$work"' EXIT
 
 echo "== core (Google Benchmark)"
 "$bin/bench_core" --benchmark_min_time=0.2 2>/dev/null | grep -E '^(BM_|Benchmark|-)'
+
+echo
+echo "== sysid and design (Google Benchmark): a 3 s step identified (goal < 50 ms), a step predicted"
+"$bin/bench_sysid" --benchmark_min_time=0.2 2>/dev/null | grep -E '^(BM_|Benchmark|-)'
 
 echo
 echo "== lockstep, default graph, $sim_s simulated s, 3 runs (domain 201)"

@@ -90,7 +90,8 @@ struct ServiceSpec {
   std::optional<Mode> only_in_mode;
   bool clock{};  // its end is the run's end
 
-  int line = 0;  // where the entry is in the file, for messages after loading
+  std::string file;  // where the entry is, for messages after loading
+  int line = 0;
   int column = 0;
 };
 

@@ -28,8 +28,8 @@ const std::vector<std::string>& enum_names<core::IntegrationMethod>() {
 
 template <>
 const std::vector<std::string>& enum_names<core::SegmentKind>() {
-  static const std::vector<std::string> names{"hold",     "step", "ramp", "square",
-                                              "straight", "arc",  "spin", "stop"};
+  static const std::vector<std::string> names{"hold", "step", "ramp", "square", "straight",
+                                              "arc",  "spin", "stop", "voltage"};
   return names;
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <system_error>
 #include <tuple>
@@ -73,26 +74,31 @@ std::string absolute_path(const fs::path& p) {
   return ec ? p.string() : absolute.lexically_normal().string();
 }
 
-// Problems opening the robot file are reported at the `robot:` key, problems
-// inside it at their place in it.
-void read_robot(const Value& robot, core::RobotParams& out) {
-  if (robot.node().IsMap()) {
-    robot_table().read(MapReader(robot), out);
-    return;
-  }
-  const auto relative = robot.text("a path to the robot constants file, or a map of them");
+}  // namespace
+
+// Problems opening the file are reported at the key, problems inside it at
+// their place in it.
+void read_inline_or_file(const Value& value, const char* what, bool inline_is_map,
+                         const std::function<void(const Value&)>& read) {
+  if (inline_is_map ? value.node().IsMap() : value.node().IsSequence()) return read(value);
+  const auto relative = value.text(std::string("a path to the ") + what + " file, or the " + what +
+                                   " " + (inline_is_map ? "as a map" : "as a list"));
   if (!relative) return;
-  if (relative->empty()) return robot.error("must not be empty");
-  const fs::path path = fs::path(robot.source().file).parent_path() / *relative;
+  if (relative->empty()) return value.error("must not be empty");
+  const fs::path path = fs::path(value.source().file).parent_path() / *relative;
   const FileText file = read_config_file(path.string());
-  if (!file.text) {
-    return robot.error("robot constants file '" + absolute_path(path) + "' " + file.problem);
-  }
-  // The robot file's errors join the main file's list.
-  const Source source{path.string(), robot.source().errors};
-  if (const auto root = parse(*file.text, source)) {
-    robot_table().read(MapReader(Value(*root, "", source)), out);
-  }
+  if (!file.text)
+    return value.error(std::string(what) + " file '" + absolute_path(path) + "' " + file.problem);
+  // The other file's errors join the main file's list.
+  const Source source{path.string(), value.source().errors};
+  if (const auto root = parse(*file.text, source)) read(Value(*root, "", source));
+}
+
+namespace {
+
+void read_robot(const Value& robot, core::RobotParams& out) {
+  read_inline_or_file(robot, "robot constants", true,
+                      [&](const Value& v) { robot_table().read(MapReader(v), out); });
 }
 
 // Errors are found section by section (unknown keys last); listing them in
@@ -119,16 +125,16 @@ void check_graph(const Config& config, std::vector<ConfigError>& errors) {
     if (runs_in_mode(spec, config.mode) && spec.clock) clocks.push_back(&spec);
   }
   if (clocks.size() == 1) return;
-  const int line = config.services.empty() ? 0 : config.services.front().line;
-  const int column = config.services.empty() ? 0 : config.services.front().column;
+  const ServiceSpec* at =
+      clocks.empty() ? (config.services.empty() ? nullptr : &config.services.front()) : clocks[1];
+  const std::string file = at && !at->file.empty() ? at->file : config.path;
   std::string found = "none";
   if (!clocks.empty()) {
     found.clear();
     for (const ServiceSpec* spec : clocks) found += (found.empty() ? "" : ", ") + spec->name;
   }
   errors.push_back(ConfigError{
-      config.path, clocks.empty() ? line : clocks[1]->line,
-      clocks.empty() ? column : clocks[1]->column, "services",
+      file, at ? at->line : 0, at ? at->column : 0, "services",
       std::string("mode '") + to_string(config.mode) +
           "' needs exactly one service with 'clock: true' (the one whose end ends the run, "
           "such as the plant); found " +

@@ -61,6 +61,10 @@ const Table<PlantSection>& plant_table() {
           "one encoder channel's edges lag the ideal grid by this much (the plant and the "
           "simulated Arduino)"),
       section<&PlantSection::simulation, &SimulationParams::noise>("noise", &noise_table),
+      optional_per_wheel<&PlantSection::simulation, &SimulationParams::true_motors>(
+          "true_motors", &motor_table,
+          "optional, both wheels: the simulated motors as they truly are, when they differ "
+          "from robot.motors (the controllers' model); absent: robot.motors"),
   });
   return table;
 }

@@ -62,7 +62,8 @@ const Table<Segment>& segment_table() {
       {
           choice<&Segment::kind>("type", SegmentKind::hold,
                                  "hold/step/ramp/square set both wheels' speed; straight/arc/"
-                                 "spin/stop command the body"),
+                                 "spin/stop command the body; voltage drives both motors "
+                                 "open loop"),
           number<&Segment::duration_s>("duration_s", 1.0, "s", Range::above(0.0, 1e6),
                                        "how long the segment lasts"),
           used_by(number<&Segment::velocity_rad_s>("velocity_rad_s", 0.0, "rad/s",
@@ -95,6 +96,10 @@ const Table<Segment>& segment_table() {
                                                   Range::between(-1000.0, 1000.0),
                                                   "yaw rate, counter-clockwise positive"),
                   {"arc", "spin"}),
+          // The controller clamps it at robot.battery_v, as any command.
+          used_by(number<&Segment::voltage_v>("voltage_v", 0.0, "V", Range::between(-100.0, 100.0),
+                                              "both motors' voltage, open loop (no velocity loop)"),
+                  {"voltage"}),
       },
       "type", "segment");
   return table;
@@ -132,9 +137,19 @@ const Table<ServiceSpec>& service_table() {
   return table;
 }
 
+// The list inline, or a file holding it, so that graphs that differ only in
+// their other sections (the experiments) share one list.
 Param<Config> services_param() {
-  return item_list<&Config::services>("services", &service_table, "list of services", true,
-                                      &check_services);
+  Param<Config> p = item_list<&Config::services>("services", &service_table,
+                                                 "list of services, or a path to a file of one",
+                                                 true, &check_services);
+  p.read = [list = p.read](const Value& v, Config& c) {
+    read_inline_or_file(v, "services", false, [&](const Value& items) {
+      list(items, c);
+      for (ServiceSpec& spec : c.services) spec.file = items.source().file;
+    });
+  };
+  return p;
 }
 
 }  // namespace ddsbot::config

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "config/member_path.hpp"
 #include "config/param.hpp"
@@ -32,6 +33,30 @@ auto section(const char* key, const Table<typename MemberPath<M...>::Type>& (*ta
   return p;
 }
 
+namespace detail {
+
+template <class T>
+void read_wheels(const Value& v, const Table<T>& table, core::PerWheel<T>& out) {
+  MapReader wheels(v);
+  for (core::Side side : core::kSides) {
+    if (auto wheel = wheels.require(core::name(side))) table.read(MapReader(*wheel), out[side]);
+  }
+  wheels.finish();
+}
+
+template <class T>
+void write_wheels(const char* key, const Table<T>& table, const core::PerWheel<T>& wheels,
+                  YAML::Emitter& out) {
+  out << YAML::Key << key << YAML::Value << YAML::BeginMap;
+  for (core::Side side : core::kSides) {
+    out << YAML::Key << core::name(side) << YAML::Value;
+    table.write(wheels[side], out);
+  }
+  out << YAML::EndMap;
+}
+
+}  // namespace detail
+
 // A map with one entry per wheel, `left` and `right`, each read by `table`.
 template <auto... M>
 auto per_wheel(const char* key, const Table<typename MemberPath<M...>::Type::Element>& (*table)()) {
@@ -40,23 +65,45 @@ auto per_wheel(const char* key, const Table<typename MemberPath<M...>::Type::Ele
   p.key = key;
   p.doc.path = key;
   p.read = [table](const Value& v, typename Path::Owner& s) {
-    MapReader wheels(v);
-    for (core::Side side : core::kSides) {
-      if (auto wheel = wheels.require(core::name(side))) {
-        table().read(MapReader(*wheel), Path::get(s)[side]);
-      }
-    }
-    wheels.finish();
+    detail::read_wheels(v, table(), Path::get(s));
   };
   p.write = [key, table](const typename Path::Owner& s, YAML::Emitter& out) {
-    out << YAML::Key << key << YAML::Value << YAML::BeginMap;
-    for (core::Side side : core::kSides) {
-      out << YAML::Key << core::name(side) << YAML::Value;
-      table().write(Path::get(s)[side], out);
-    }
-    out << YAML::EndMap;
+    detail::write_wheels(key, table(), Path::get(s), out);
   };
   p.children = [key, table] { return table().docs(std::string(key) + ".<wheel>."); };
+  return p;
+}
+
+// The same, for a member std::optional<PerWheel<T>>: absent unless given, and
+// then both wheels are required.
+template <auto... M>
+auto optional_per_wheel(
+    const char* key, const Table<typename MemberPath<M...>::Type::value_type::Element>& (*table)(),
+    const char* description) {
+  using Path = MemberPath<M...>;
+  Param<typename Path::Owner> p;
+  p.key = key;
+  p.doc.path = key;
+  p.doc.type = "map";
+  p.doc.default_text = "absent";
+  p.doc.description = description;
+  p.set_default = [](typename Path::Owner& s) { Path::get(s).reset(); };
+  p.read = [table](const Value& v, typename Path::Owner& s) {
+    detail::read_wheels(v, table(), Path::get(s).emplace());
+  };
+  p.write = [key, table](const typename Path::Owner& s, YAML::Emitter& out) {
+    if (Path::get(s)) detail::write_wheels(key, table(), *Path::get(s), out);
+  };
+  // The block is optional as a whole; inside it each key is needed.
+  p.children = [key, table, description] {
+    std::vector<ParamDoc> docs = table().docs(std::string(key) + ".<wheel>.");
+    for (ParamDoc& d : docs) {
+      d.required = false;
+      d.default_text = "(absent)";
+      d.description += "; " + std::string(description);
+    }
+    return docs;
+  };
   return p;
 }
 

@@ -38,6 +38,11 @@ std::vector<ParamGroup> param_reference();
 Param<Config> robot_param();
 // The `services:` list: names unique, at least one entry.
 Param<Config> services_param();
+
+// A key whose value is given inline (a map, or a list), or as a path to a
+// file holding it, relative to the file that names it (robot: robot.yaml).
+void read_inline_or_file(const Value& value, const char* what, bool inline_is_map,
+                         const std::function<void(const Value&)>& read);
 // Hardware mode: "" if a telemetry frame fits on the wire at gateway.baud
 // within robot.sample_period_s, else why not.
 std::string check_link_budget(const Config& config);

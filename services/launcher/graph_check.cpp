@@ -21,7 +21,7 @@ namespace {
 
 config::ConfigError error_at(const config::Config& config, const config::ServiceSpec& spec,
                              std::size_t index, const std::string& key, const std::string& what) {
-  return config::ConfigError{config.path, spec.line, spec.column,
+  return config::ConfigError{spec.file.empty() ? config.path : spec.file, spec.line, spec.column,
                              "services[" + std::to_string(index) + "]." + key, what};
 }
 
@@ -36,6 +36,26 @@ std::string check_trace_dir(const std::string& dir) {
     return "cannot write into folder '" + dir + "': " + std::strerror(errno);
   }
   return "";
+}
+
+// --out DIR: the recorder joins the graph like any service, not a clock and
+// never restarted (a restart would start an empty recording).
+void add_recorder(config::Config& config, const std::string& out_dir) {
+  const std::string problem = check_trace_dir(out_dir);
+  if (!problem.empty()) throw std::invalid_argument("--out: " + problem);
+  for (const config::ServiceSpec& spec : config.services) {
+    if (spec.name == kRecorderService) {
+      throw std::invalid_argument("--out: the config already has a service named '" + spec.name +
+                                  "' (" + spec.file + ":" + std::to_string(spec.line) +
+                                  "); give it --out in its args instead");
+    }
+  }
+  config::ServiceSpec recorder;
+  recorder.name = kRecorderService;
+  recorder.executable = "ddsbot-recorder";
+  recorder.args = {"--out", std::filesystem::absolute(out_dir).lexically_normal().string()};
+  recorder.restart = config::RestartPolicy::never;
+  config.services.push_back(recorder);
 }
 
 }  // namespace
@@ -68,6 +88,7 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
     if (!problem.empty()) throw std::invalid_argument(problem);
   }
   if (request.trace_dir) config.run.trace_dir = *request.trace_dir;
+  if (request.out_dir) add_recorder(config, *request.out_dir);
 
   std::vector<config::ConfigError> errors;
   for (std::size_t i = 0; i < config.services.size(); ++i) {

@@ -19,7 +19,11 @@ struct GraphRequest {
   std::optional<int> domain_id;          // --domain
   std::optional<std::string> duration;   // --duration, as typed
   std::optional<std::string> trace_dir;  // --trace-dir
+  std::optional<std::string> out_dir;    // --out: add a recorder writing there
 };
+
+// The name of the service that --out adds.
+inline constexpr const char* kRecorderService = "recorder";
 
 struct PreparedService {
   config::ServiceSpec spec;

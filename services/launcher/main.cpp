@@ -10,8 +10,13 @@
 #include "config/param_reference.hpp"
 #include "ddsbot_common/lifecycle.hpp"
 #include "ddsbot_common/run_id.hpp"
+#include "design_command.hpp"
 #include "graph_check.hpp"
 #include "launcher.hpp"
+#include "plot_command.hpp"
+#include "record_command.hpp"
+#include "recording_summary.hpp"
+#include "sysid_command.hpp"
 
 namespace {
 
@@ -62,6 +67,9 @@ int main(int argc, char** argv) {
                          "(default: run.duration_s; 0: until Ctrl-C)");
   launch_cmd->add_option("--trace-dir", launch_request.trace_dir,
                          "services write CSV traces into this folder (default: run.trace_dir)");
+  launch_cmd->add_option("-o,--out", launch_request.out_dir,
+                         "record the run into this folder: recording.tsv, recording.mat (MATLAB "
+                         "and Octave read both), for ddsbot sysid and ddsbot plot");
   launch_cmd
       ->add_option("--run-id", run_id,
                    "name of this run and of its DDS partition, ddsbot-run-<id>, for outside "
@@ -76,10 +84,24 @@ int main(int argc, char** argv) {
   check_cmd->add_flag("--effective", effective,
                       "print the effective config: every key, defaults filled in");
 
+  launcher::RecordRequest record_request;
+  CLI::App* record_cmd = app.add_subcommand(
+      "record",
+      "record a run that is already going (started by `ddsbot launch`, which prints its run "
+      "id) until Ctrl-C; `ddsbot launch --out DIR` records its own run");
+  launcher::add_record_options(*record_cmd, record_request);
+
   bool markdown = false;
   CLI::App* params_cmd =
       app.add_subcommand("params", "print every config key: type, default, unit, range, meaning");
   params_cmd->add_flag("--markdown", markdown, "as the Markdown table of the README");
+
+  launcher::SysidRequest sysid_request;
+  CLI::App* sysid_cmd = launcher::add_sysid_command(app, sysid_request);
+  launcher::DesignRequest design_request;
+  CLI::App* design_cmd = launcher::add_design_command(app, design_request);
+  launcher::PlotRequest plot_request;
+  CLI::App* plot_cmd = launcher::add_plot_command(app, plot_request);
 
   try {
     app.parse(argc, argv);
@@ -95,6 +117,10 @@ int main(int argc, char** argv) {
                stdout);
     return 0;
   }
+  if (*record_cmd) return guarded([&] { return launcher::exec_recorder(record_request); });
+  if (*sysid_cmd) return guarded([&] { return launcher::run_sysid(sysid_request); });
+  if (*design_cmd) return guarded([&] { return launcher::run_design(design_request); });
+  if (*plot_cmd) return guarded([&] { return launcher::run_plot(plot_request); });
   if (*check_cmd) {
     return guarded([&] {
       const launcher::PreparedGraph graph = launcher::prepare_graph(check_request);
@@ -107,6 +133,8 @@ int main(int argc, char** argv) {
   return guarded([&] {
     launcher::Launcher launcher(launcher::prepare_graph(launch_request),
                                 run_id.empty() ? new_run_id() : run_id);
-    return launcher.run();
+    const int code = launcher.run();
+    if (launch_request.out_dir) launcher::print_recording_summary(*launch_request.out_dir);
+    return code;
   });
 }

@@ -45,7 +45,9 @@ void ScenarioNode::publish_for(std::int64_t stamp_ns) {
     body_writer_.write(command);
   } else {
     for (Side side : core::kSides) {
-      msg::WheelSetpoint setpoint = convert::setpoint_msg(ref.wheel_rad_s, seq_, stamp_ns);
+      msg::WheelSetpoint setpoint =
+          ref.is_voltage ? convert::voltage_setpoint_msg(ref.voltage_v, seq_, stamp_ns)
+                         : convert::setpoint_msg(ref.wheel_rad_s, seq_, stamp_ns);
       setpoint_writers_[side].write(setpoint);
     }
   }

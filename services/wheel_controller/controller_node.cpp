@@ -30,7 +30,11 @@ void ControllerNode::drain_inputs() {
   // References first: in lockstep the state they answer may be in this batch.
   msg::WheelSetpoint setpoint;
   while (setpoint_reader_.take(setpoint)) {
-    loop_.on_wheel_setpoint(setpoint.header().stamp_ns(), setpoint.velocity_rad_s());
+    if (setpoint.open_loop()) {
+      loop_.on_wheel_voltage(setpoint.header().stamp_ns(), setpoint.voltage_v());
+    } else {
+      loop_.on_wheel_setpoint(setpoint.header().stamp_ns(), setpoint.velocity_rad_s());
+    }
   }
   msg::BodyCommand body;
   while (body_reader_.take(body)) {

@@ -19,8 +19,11 @@ add_executable(test_integration
   test_run_integrity.cpp
   test_restarts.cpp
   test_lifecycle.cpp
-  test_command_line.cpp)
-target_link_libraries(test_integration PRIVATE ddsbot_launch_harness GTest::gtest_main)
+  test_command_line.cpp
+  test_experiments.cpp
+  test_design_check.cpp)
+target_link_libraries(test_integration PRIVATE ddsbot_launch_harness ddsbot_recording
+  GTest::gtest_main)
 ddsbot_warnings(test_integration)
 
 # Hardware mode on the simulated Uno, in real time: alone, since two simulated
@@ -32,7 +35,7 @@ target_link_libraries(test_hardware_integration PRIVATE ddsbot_launch_harness GT
 ddsbot_warnings(test_hardware_integration)
 # The services must be built before these tests can run them.
 set(ddsbot_services ddsbot ddsbot-plant ddsbot-wheel-controller ddsbot-odometry
-  ddsbot-scenario ddsbot-test-node ddsbot-serial-gateway ddsbot-simavr firmware
+  ddsbot-scenario ddsbot-recorder ddsbot-test-node ddsbot-serial-gateway ddsbot-simavr firmware
   firmware_wrong_version)
 add_dependencies(test_integration ${ddsbot_services})
 add_dependencies(test_hardware_integration ${ddsbot_services})

@@ -38,15 +38,20 @@ TEST(CommandLine, DurationIsCheckedAgainstItsDeclaration) {
 }
 
 TEST(CommandLine, EveryShippedGraphConfigChecks) {
-  // Every config/*.yaml but the robot constants is a graph a user may launch.
+  // Every config/*.yaml and config/experiments/*.yaml is a graph a user may
+  // launch, but the robot constants and the shared services list.
   int checked = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(source_path("config"))) {
-    if (entry.path().extension() != ".yaml" || entry.path().filename() == "robot.yaml") continue;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(source_path("config"))) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".yaml" || name == "robot.yaml" || name == "services.yaml") {
+      continue;
+    }
     const LaunchResult run = ddsbot({"check", entry.path().string()});
     EXPECT_EQ(run.exit_code, 0) << entry.path() << "\n" << run.text();
     ++checked;
   }
-  EXPECT_GE(checked, 3);  // sim.yaml, hardware.yaml, simavr.yaml
+  // sim, hardware, simavr; open_loop_step, closed_loop_step, square_path, figure_eight
+  EXPECT_GE(checked, 7);
 }
 
 TEST(CommandLine, CheckRefusesWhatLaunchRefuses) {

@@ -24,6 +24,7 @@ core::BodyTwist to_core(const msg::BodyCommand& command);
 msg::BodyCommand to_msg(const core::BodyTwist& twist, std::uint64_t seq, std::int64_t stamp_ns);
 
 msg::WheelSetpoint setpoint_msg(double velocity_rad_s, std::uint64_t seq, std::int64_t stamp_ns);
+msg::WheelSetpoint voltage_setpoint_msg(double voltage_v, std::uint64_t seq, std::int64_t stamp_ns);
 
 msg::Pose2D to_msg(const core::Pose2D& pose, double linear_m_s, double angular_rad_s,
                    std::uint64_t seq, std::int64_t stamp_ns);

@@ -93,6 +93,8 @@ class NodeIo {
   const std::vector<std::string>& reads() const { return reads_; }
   const std::vector<std::string>& writes() const { return writes_; }
   bool active() const { return active_; }  // has written anything yet
+  // A sink that writes nothing is RUNNING once it processes its first sample.
+  void mark_active() { active_ = true; }
 
  private:
   dds::Participant& participant_;

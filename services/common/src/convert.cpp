@@ -54,6 +54,15 @@ msg::WheelSetpoint setpoint_msg(double velocity_rad_s, std::uint64_t seq, std::i
   return out;
 }
 
+msg::WheelSetpoint voltage_setpoint_msg(double voltage_v, std::uint64_t seq,
+                                        std::int64_t stamp_ns) {
+  msg::WheelSetpoint out;
+  set_header(out.header(), seq, stamp_ns);
+  out.open_loop(true);
+  out.voltage_v(voltage_v);
+  return out;
+}
+
 core::Pose2D to_core(const msg::Pose2D& pose) {
   return core::Pose2D{pose.x_m(), pose.y_m(), pose.phi_rad()};
 }

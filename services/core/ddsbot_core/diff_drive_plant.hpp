@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <random>
 
 #include "ddsbot_core/encoder.hpp"
@@ -29,6 +30,9 @@ struct SimulationParams {
   NoiseParams noise;
   double quadrature_phase_error{};  // counts by which one channel's edges lag the grid
   double command_delay_s{};  // a command takes effect this long after its sample, as on a link
+  // The motors as they truly are, when they differ from the robot's model
+  // (the controllers' constants): identification then has something to find.
+  std::optional<PerWheel<MotorParams>> true_motors;
 };
 
 struct WheelReading {

@@ -23,6 +23,8 @@ enum class ReferenceStatus { ok, none, stale };
 struct Reference {
   ReferenceStatus status = ReferenceStatus::none;
   double velocity_rad_s = 0.0;  // 0 unless status is ok
+  bool open_loop = false;       // an experiment's voltage, for the motor as it is
+  double voltage_v = 0.0;       // 0 unless status is ok and open_loop
 };
 
 class ReferenceTracker {
@@ -31,6 +33,8 @@ class ReferenceTracker {
                    double timeout_s);
 
   void on_wheel_setpoint(std::int64_t stamp_ns, double velocity_rad_s);
+  // An open-loop experiment's voltage; it times out like a speed.
+  void on_wheel_voltage(std::int64_t stamp_ns, double voltage_v);
   void on_body_command(std::int64_t stamp_ns, const BodyTwist& twist);
 
   // The reference in force at now_ns: stale when older than the timeout.
@@ -41,9 +45,10 @@ class ReferenceTracker {
  private:
   struct Entry {
     std::int64_t stamp_ns;
-    double velocity_rad_s;
+    double value;  // rad/s, or V when open_loop
+    bool open_loop;
   };
-  void insert(std::int64_t stamp_ns, double velocity_rad_s);
+  void insert(const Entry& entry);
 
   // A few ticks of references, oldest first; enough for a lead of one tick
   // plus samples that arrive out of order between the two topics.

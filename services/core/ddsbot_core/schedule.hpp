@@ -9,7 +9,9 @@
 
 namespace ddsbot::core {
 
-enum class SegmentKind { hold, step, ramp, square, straight, arc, spin, stop };
+// voltage: both wheels' motor voltage straight, with no velocity loop (an
+// open-loop experiment, seed 3.3).
+enum class SegmentKind { hold, step, ramp, square, straight, arc, spin, stop, voltage };
 
 // One scenario segment; its defaults are in the config's declaration table.
 struct Segment {
@@ -23,11 +25,14 @@ struct Segment {
   double period_s{};
   double speed_m_s{};      // straight, arc
   double angular_rad_s{};  // arc, spin, counter-clockwise positive
+  double voltage_v{};      // voltage
 };
 
 struct ScheduledReference {
   bool is_body = true;  // body twist, or the same speed for both wheels
   double wheel_rad_s = 0.0;
+  bool is_voltage = false;  // the wheels get voltage_v, open loop (is_body is false)
+  double voltage_v = 0.0;
   BodyTwist twist;
   int segment_index = -1;  // -1 after the end
 };

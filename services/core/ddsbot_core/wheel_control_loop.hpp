@@ -17,7 +17,7 @@
 
 namespace ddsbot::core {
 
-enum class CommandReason { control, no_velocity, no_reference, stale_reference };
+enum class CommandReason { control, open_loop, no_velocity, no_reference, stale_reference };
 const char* describe(CommandReason reason);
 
 struct VoltageCommand {
@@ -63,6 +63,7 @@ class WheelControlLoop {
   // States in sequence order; a replayed one is ignored.
   void on_state(const WheelStateSample& state);
   void on_wheel_setpoint(std::int64_t stamp_ns, double velocity_rad_s);
+  void on_wheel_voltage(std::int64_t stamp_ns, double voltage_v);
   void on_body_command(std::int64_t stamp_ns, const BodyTwist& twist);
 
   // The next command that can be computed, in state order.

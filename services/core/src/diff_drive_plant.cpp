@@ -7,8 +7,18 @@
 
 namespace ddsbot::core {
 
+namespace {
+
+// The plant moves the true motors; everything else is the robot's.
+RobotParams as_simulated(RobotParams robot, const SimulationParams& simulation) {
+  if (simulation.true_motors) robot.motors = *simulation.true_motors;
+  return robot;
+}
+
+}  // namespace
+
 DiffDrivePlant::DiffDrivePlant(const RobotParams& robot, const SimulationParams& simulation)
-    : robot_(robot),
+    : robot_(as_simulated(robot, simulation)),
       encoder_{robot.counts_per_rev, simulation.quadrature_phase_error},
       substeps_(simulation.ground_truth_substeps > 0 ? simulation.ground_truth_substeps : 1),
       delay_ns_(to_ns(simulation.command_delay_s)),

@@ -21,6 +21,14 @@ ScheduledReference wheels(double rad_s) {
   return ref;
 }
 
+ScheduledReference voltage(double voltage_v) {
+  ScheduledReference ref;
+  ref.is_body = false;
+  ref.is_voltage = true;
+  ref.voltage_v = voltage_v;
+  return ref;
+}
+
 ScheduledReference body(double linear_m_s, double angular_rad_s) {
   ScheduledReference ref;
   ref.twist = BodyTwist{linear_m_s, angular_rad_s};
@@ -46,6 +54,8 @@ ScheduledReference evaluate(const Segment& s, double local_s) {
       return body(0.0, s.angular_rad_s);
     case SegmentKind::stop:
       return body(0.0, 0.0);
+    case SegmentKind::voltage:
+      return voltage(s.voltage_v);
   }
   return body(0.0, 0.0);
 }

@@ -1,5 +1,6 @@
 #include "ddsbot_core/wheel_control_loop.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace ddsbot::core {
@@ -8,6 +9,8 @@ const char* describe(CommandReason reason) {
   switch (reason) {
     case CommandReason::control:
       return "control";
+    case CommandReason::open_loop:
+      return "open-loop voltage";
     case CommandReason::no_velocity:
       return "no velocity estimate (missing state)";
     case CommandReason::no_reference:
@@ -55,6 +58,10 @@ void WheelControlLoop::on_wheel_setpoint(std::int64_t stamp_ns, double velocity_
   reference_.on_wheel_setpoint(stamp_ns, velocity_rad_s);
 }
 
+void WheelControlLoop::on_wheel_voltage(std::int64_t stamp_ns, double voltage_v) {
+  reference_.on_wheel_voltage(stamp_ns, voltage_v);
+}
+
 void WheelControlLoop::on_body_command(std::int64_t stamp_ns, const BodyTwist& twist) {
   reference_.on_body_command(stamp_ns, twist);
 }
@@ -84,6 +91,16 @@ VoltageCommand WheelControlLoop::compute(const WheelStateSample& state) {
     controller_.reset();
     command.reason = reference.status == ReferenceStatus::none ? CommandReason::no_reference
                                                                : CommandReason::stale_reference;
+    return command;
+  }
+  if (reference.open_loop) {
+    // An experiment drives the motor itself; the loop's memory would be stale
+    // when it closes again. The estimate is still passed on for the record.
+    controller_.reset();
+    command.measured_rad_s = measured.value_or(0.0);
+    command.voltage_v =
+        std::clamp(reference.voltage_v, -params_.controller.limit_v, params_.controller.limit_v);
+    command.reason = CommandReason::open_loop;
     return command;
   }
   command.reference_rad_s = reference.velocity_rad_s;

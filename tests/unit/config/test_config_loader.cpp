@@ -329,7 +329,7 @@ TEST_F(ConfigLoaderTest, RobotGivenAsSequenceIsATypeError) {
   EXPECT_EQ(
       errors_of(path),
       (std::vector<std::string>{path + ":1:8: robot: expected a path to the robot constants file, "
-                                       "or a map of them, got a sequence"}));
+                                       "or the robot constants as a map, got a sequence"}));
 }
 
 TEST_F(ConfigLoaderTest, OutOfRangeInBothFiles) {
@@ -412,7 +412,7 @@ scenario:
   EXPECT_EQ(errors_of(path),
             (std::vector<std::string>{
                 path + ":4:15: scenario.segments[0].type: expected one of: hold, step, ramp, "
-                       "square, straight, arc, spin, stop (got 'jump')"}));
+                       "square, straight, arc, spin, stop, voltage (got 'jump')"}));
 }
 
 TEST_F(ConfigLoaderTest, ServiceSemanticErrors) {
@@ -625,6 +625,98 @@ TEST(ClosestKey, SuggestsOnlyPlausibleTypos) {
   EXPECT_EQ(cfg::closest_key("mdoe", keys), "mode");
   EXPECT_EQ(cfg::closest_key("sevrices", keys), "services");
   EXPECT_EQ(cfg::closest_key("foo", keys), std::nullopt);
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(ConfigLoaderTest, TheServicesListMayBeAFileOfItsOwn) {
+  write_robot();
+  write("graph/services.yaml",
+        "- { name: plant, executable: ddsbot-plant, clock: true }\n"
+        "- { name: odometry, executable: ddsbot-odometry }\n");
+  const std::string path = write("main.yaml", "robot: robot.yaml\nservices: graph/services.yaml\n");
+  const cfg::Config c = cfg::load_config(path);
+  ASSERT_EQ(c.services.size(), 2u);
+  EXPECT_EQ(c.services[1].name, "odometry");
+  EXPECT_EQ(c.services[1].line, 2);
+  EXPECT_EQ(c.services[1].file, (dir_ / "graph/services.yaml").string());
+}
+
+TEST_F(ConfigLoaderTest, AServicesFilesErrorsNameThatFile) {
+  write_robot();
+  const std::string services =
+      write("services.yaml",
+            "- { name: plant, executable: ddsbot-plant, clock: true }\n"
+            "- { name: odometry, executable: ddsbot-odometry, restrat: never }\n");
+  const std::string path = write("main.yaml", "robot: robot.yaml\nservices: services.yaml\n");
+  const std::vector<std::string> errors = errors_of(path);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].rfind(services + ":2:", 0), 0u) << errors[0];
+  EXPECT_NE(errors[0].find("restrat"), std::string::npos) << errors[0];
+  // A missing file is reported at the key, as for the robot file.
+  const std::string missing = write("missing.yaml", "robot: robot.yaml\nservices: nope.yaml\n");
+  const std::string nope = fs::absolute(dir_ / "nope.yaml").lexically_normal().string();
+  EXPECT_EQ(errors_of(missing),
+            (std::vector<std::string>{missing + ":2:11: services: services file '" + nope +
+                                      "' does not exist"}));
+}
+
+TEST_F(ConfigLoaderTest, TrueMotorsAreAbsentUnlessGivenAndThenNeedBothWheels) {
+  write_robot();
+  const cfg::Config plain =
+      cfg::load_config(write("plain.yaml", std::string("robot: robot.yaml\n") + kOneService));
+  EXPECT_FALSE(plain.plant.simulation.true_motors.has_value());
+  const cfg::Config given = cfg::load_config(write("given.yaml", std::string(R"(robot: robot.yaml
+plant:
+  true_motors:
+    left: { gain_rad_per_v_s: 1.9, sigma_per_s: 4.5 }
+    right: { gain_rad_per_v_s: 2.5, sigma_per_s: 15 }
+)") + kOneService));
+  ASSERT_TRUE(given.plant.simulation.true_motors.has_value());
+  EXPECT_DOUBLE_EQ((*given.plant.simulation.true_motors)[ddsbot::core::Side::right].sigma_per_s,
+                   15.0);
+  // The effective config carries them, and reads back the same.
+  EXPECT_EQ(cfg::to_yaml(cfg::load_config(write("again.yaml", cfg::to_yaml(given)))),
+            cfg::to_yaml(given));
+  const std::vector<std::string> errors =
+      errors_of(write("half.yaml", std::string(R"(robot: robot.yaml
+plant:
+  true_motors:
+    left: { gain_rad_per_v_s: 1.9, sigma_per_s: 4.5 }
+)") + kOneService));
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("plant.true_motors.right"), std::string::npos) << errors[0];
+}
+
+TEST_F(ConfigLoaderTest, AVoltageSegmentReadsItsVoltage) {
+  write_robot();
+  const cfg::Config c = cfg::load_config(write("main.yaml", std::string(R"(robot: robot.yaml
+scenario:
+  segments:
+    - { type: voltage, duration_s: 2.0, voltage_v: 3.0 }
+)") + kOneService));
+  ASSERT_EQ(c.scenario.segments.size(), 1u);
+  EXPECT_EQ(c.scenario.segments[0].kind, ddsbot::core::SegmentKind::voltage);
+  EXPECT_DOUBLE_EQ(c.scenario.segments[0].voltage_v, 3.0);
+  // A speed is not a voltage segment's key.
+  const std::vector<std::string> errors =
+      errors_of(write("bad.yaml", std::string(R"(robot: robot.yaml
+scenario:
+  segments:
+    - { type: voltage, velocity_rad_s: 1.0 }
+)") + kOneService));
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("velocity_rad_s"), std::string::npos) << errors[0];
+}
+
+TEST_F(ConfigLoaderTest, EveryShippedExperimentLoads) {
+  for (const char* name : {"open_loop_step", "closed_loop_step", "square_path", "figure_eight"}) {
+    const std::string path =
+        std::string(DDSBOT_SOURCE_DIR) + "/config/experiments/" + name + ".yaml";
+    EXPECT_NO_THROW(cfg::load_config(path)) << path;
+  }
 }
 
 }  // namespace

@@ -24,7 +24,13 @@ namespace cfg = ddsbot::config;
 namespace fs = std::filesystem;
 
 // The last service is where services[] keys are tried, so the clock stays.
+// The optional true_motors are given whole, so that each of their keys is
+// tried with the others present.
 const char* const kGraph = R"(robot: robot.yaml
+plant:
+  true_motors:
+    left: { gain_rad_per_v_s: 2.0, sigma_per_s: 5.0 }
+    right: { gain_rad_per_v_s: 2.0, sigma_per_s: 5.0 }
 services:
   - { name: plant, executable: ddsbot-plant, clock: true }
   - { name: extra, executable: ddsbot-odometry }

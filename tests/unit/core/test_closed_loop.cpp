@@ -47,9 +47,16 @@ VelocityControllerParams controller(double ki, double ff) {
   return c;
 }
 
+// No noise, no delay, the robot's own motors: one pose step per tick.
+SimulationParams one_substep() {
+  SimulationParams s;
+  s.ground_truth_substeps = 1;
+  return s;
+}
+
 // Runs both wheels for `ticks` ticks; the left wheel's true speed afterwards.
 double run_loop(const VelocityControllerParams& params, int ticks) {
-  DiffDrivePlant plant(fine_pwm_robot(), SimulationParams{1, {}});
+  DiffDrivePlant plant(fine_pwm_robot(), one_substep());
   PerWheel<VelocityController> controllers{
       {VelocityController(params), VelocityController(params)}};
   for (int i = 0; i < ticks; ++i) {
@@ -88,7 +95,7 @@ TEST(ClosedLoop, PControlFollowsTheDiscreteRecurrenceTickByTick) {
   // per-tick voltage rounding (<= 3.9e-6 V) changes w by at most
   // K*(1 - a)*3.9e-6 = 4.2e-7 rad/s per tick; the errors contract by 0.737,
   // so they stay below 4.2e-7/(1 - 0.737) = 1.6e-6 rad/s: tolerance 2e-6.
-  DiffDrivePlant plant(fine_pwm_robot(), SimulationParams{1, {}});
+  DiffDrivePlant plant(fine_pwm_robot(), one_substep());
   VelocityController c(controller(0.0, 0.0));
   const double a = std::exp(-0.05);
   double w = 0.0;
@@ -105,7 +112,7 @@ TEST(ClosedLoop, PControlFollowsTheDiscreteRecurrenceTickByTick) {
   // 2 V itself becomes duty round(1e6*2/7.8) = round(256410.26) = 256410, i.e.
   // 7.8*256410/1e6 = 1.999998 V: 2.0e-6 V low, w_1 lower by 0.0488*2.2*2.0e-6 = 2.2e-7:
   // tolerance 3e-7 (one PWM step would be 0.0488*2.2*7.8e-6 = 8.4e-7).
-  DiffDrivePlant fresh(fine_pwm_robot(), SimulationParams{1, {}});
+  DiffDrivePlant fresh(fine_pwm_robot(), one_substep());
   PerWheel<double> two_volts;
   two_volts[Side::left] = 2.0;
   fresh.step(two_volts);

@@ -282,3 +282,24 @@ TEST(DiffDrivePlant, ACommandDelayHoldsThePreviousVoltageThatLong) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(DiffDrivePlant, TrueMotorsOverrideTheRobotsModel) {
+  // 2 V is 2/7.8*255 = 65.38 steps, applied as 65/255*7.8 = 1.988235294 V.
+  // After 1 s from rest, the left wheel's true K = 1.5 gives
+  //   1.5*1.988235294*(1 - e^-5) = 2.982352941*0.993262053 = 2.962258 rad/s,
+  // the right wheel, left at the robot's model K = 2.2,
+  //   2.2*1.988235294*0.993262053 = 4.344645 rad/s.
+  SimulationParams s = simulation();
+  PerWheel<ddsbot::core::MotorParams> true_motors;
+  true_motors[Side::left] = {1.5, kSigma};
+  true_motors[Side::right] = {kK, kSigma};
+  s.true_motors = true_motors;
+  DiffDrivePlant plant(robot(), s);
+  for (int i = 0; i < 100; ++i) plant.step(both(2.0, 2.0));
+  EXPECT_NEAR(plant.reading(Side::left).true_velocity_rad_s, 2.962258, 1e-6);
+  EXPECT_NEAR(plant.reading(Side::right).true_velocity_rad_s, 4.344645, 1e-6);
+}
+
+}  // namespace

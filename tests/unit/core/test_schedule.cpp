@@ -125,3 +125,26 @@ TEST(Schedule, EmptyScheduleAlwaysStops) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Schedule, AVoltageSegmentGivesBothWheelsThatVoltageOpenLoop) {
+  // Seed 3.3: 0 V for [0, 1), 3 V for [1, 3).
+  Segment rest = seg(SegmentKind::voltage, 1.0);
+  Segment on = seg(SegmentKind::voltage, 2.0);
+  on.voltage_v = 3.0;
+  const Schedule s({rest, on});
+  const ScheduledReference before = s.at(0.99);
+  EXPECT_FALSE(before.is_body);
+  EXPECT_TRUE(before.is_voltage);
+  EXPECT_EQ(before.voltage_v, 0.0);
+  const ScheduledReference during = s.at(1.0);
+  EXPECT_TRUE(during.is_voltage);
+  EXPECT_EQ(during.voltage_v, 3.0);
+  EXPECT_EQ(during.segment_index, 1);
+  // After the end the robot is told to stop, a speed of 0, not a voltage.
+  EXPECT_FALSE(s.at(3.0).is_voltage);
+  EXPECT_TRUE(s.at(3.0).is_body);
+}
+
+}  // namespace

@@ -345,3 +345,48 @@ TEST(WheelLoopParams, DefaultGainMeetsTheSeedsTwentyPercentRule) {
 }
 
 }  // namespace
+
+namespace {
+
+// Open loop (seed 3.3): the experiment's voltage goes to the motor as it is,
+// whatever the wheel does, and times out to 0 V like any reference.
+TEST(WheelControlLoop, OpenLoopVoltagePassesStraightThrough) {
+  WheelControlLoop loop = make_loop(loop_params(Side::left));
+  loop.on_wheel_voltage(0, 3.0);
+  command_for(loop, state(1, 0.0));
+  // Moving at 0.1 rad / 10 ms = 10 rad/s: a P loop would now push back with
+  // 2*(0 - 10) = -20 V; open loop still applies the 3 V asked for.
+  const VoltageCommand c = command_for(loop, state(2, 0.1));
+  EXPECT_EQ(c.reason, CommandReason::open_loop);
+  EXPECT_DOUBLE_EQ(c.voltage_v, 3.0);
+  EXPECT_DOUBLE_EQ(c.measured_rad_s, 10.0);
+}
+
+TEST(WheelControlLoop, OpenLoopVoltageIsClampedAtTheBattery) {
+  WheelControlLoop loop = make_loop(loop_params(Side::left));
+  loop.on_wheel_voltage(0, -12.0);
+  EXPECT_DOUBLE_EQ(command_for(loop, state(1, 0.0)).voltage_v, -7.8);
+}
+
+TEST(WheelControlLoop, OpenLoopVoltageTimesOutToZero) {
+  WheelControlLoop loop = make_loop(loop_params(Side::left));
+  loop.on_wheel_voltage(0, 3.0);
+  // Tick 50 is 0.5 s after the voltage: still in force; tick 51 is past it.
+  EXPECT_DOUBLE_EQ(command_for(loop, state(50, 0.0)).voltage_v, 3.0);
+  const VoltageCommand c = command_for(loop, state(51, 0.0));
+  EXPECT_EQ(c.reason, CommandReason::stale_reference);
+  EXPECT_EQ(c.voltage_v, 0.0);
+}
+
+TEST(WheelControlLoop, ASpeedAfterAVoltageClosesTheLoopAgain) {
+  WheelControlLoop loop = make_loop(loop_params(Side::left));
+  loop.on_wheel_voltage(0, 3.0);
+  loop.on_wheel_setpoint(2 * kTick, 1.0);
+  EXPECT_DOUBLE_EQ(command_for(loop, state(1, 0.0)).voltage_v, 3.0);
+  // Tick 2 at 0 rad/s: the P law, 2*(1 - 0) = 2 V.
+  const VoltageCommand c = command_for(loop, state(2, 0.0));
+  EXPECT_EQ(c.reason, CommandReason::control);
+  EXPECT_DOUBLE_EQ(c.voltage_v, 2.0);
+}
+
+}  // namespace

@@ -1,0 +1,23 @@
+// `ddsbot record CONFIG --run-id ID --out DIR`: the recorder service on its
+// own, joining a run that is already going (its partition is the run id).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+namespace ddsbot::launcher {
+
+struct RecordRequest {
+  std::string config_path;
+  std::string run_id;
+  std::string out_dir;
+  std::optional<int> domain_id;
+};
+
+void add_record_options(CLI::App& command, RecordRequest& request);
+
+// Replaces this process with ddsbot-recorder; returns only on failure (throws).
+int exec_recorder(const RecordRequest& request);
+
+}  // namespace ddsbot::launcher

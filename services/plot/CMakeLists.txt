@@ -1,0 +1,12 @@
+# The figures of a recorded run (seed 3.3-3.5, 4.2), drawn by gnuplot
+# (gnuplot-nox, started at run time through a pipe; nothing links against it).
+add_library(ddsbot_plot STATIC
+  src/gnuplot.cpp
+  src/common.cpp
+  src/time_figures.cpp
+  src/path_figures.cpp
+  src/html.cpp
+  src/figures.cpp)
+target_include_directories(ddsbot_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ddsbot_plot PUBLIC ddsbot_recording ddsbot_core)
+ddsbot_warnings(ddsbot_plot)

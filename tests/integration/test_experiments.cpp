@@ -1,0 +1,215 @@
+// The experiments through the launcher: the recorder (nothing lost, whole
+// files however it is stopped) and the open-loop step (no wheel left powered
+// when it is cut short).
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cmath>
+#include <filesystem>
+#include <regex>
+
+#include "ddsbot_recording/columns.hpp"
+#include "ddsbot_recording/recording.hpp"
+#include "launch_harness.hpp"
+
+namespace ddsbot::testing {
+namespace {
+
+namespace column = recording::column;
+using core::Side;
+
+// No file is left half-written: only the renamed results remain.
+void expect_no_temporary_files(const std::string& dir) {
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
+  }
+}
+
+TEST(Recorder, SixtySecondsAtOneHundredHertzLoseNothing) {
+  const std::string dir = make_test_dir("recorder_60s");
+  const std::string out = dir + "/run";
+  const std::string config =
+      write_graph(dir, std::string(kNoisyLockstepPath) + default_services("on-failure", 0.2));
+  const LaunchResult run =
+      run_launch(config, 124, {"--duration", "60", "--trace-dir", dir, "--out", out},
+                 std::chrono::seconds(100));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  ASSERT_EQ(run.exit_code, 0) << run.text();
+  // Ticks 0 .. 6000 at 10 ms: 6001 samples, each one recorded.
+  EXPECT_TRUE(run.has_line("recording: 6001 samples, 0 lost")) << run.text();
+
+  const recording::Recording tsv = recording::read_recording(out + "/recording.tsv");
+  const recording::Recording mat = recording::read_recording(out + "/recording.mat");
+  ASSERT_EQ(tsv.rows(), 6001u);
+  ASSERT_EQ(mat.rows(), 6001u);
+  // The recording holds what the plant published, sample for sample: its
+  // counts against the plant's own trace, and the seq runs without a gap.
+  const CsvTable plant = read_csv(dir + "/plant.csv");
+  ASSERT_EQ(plant.rows.size(), 6001u);
+  const auto& counts = tsv.at(column::wheel(Side::left, column::kCounts));
+  const auto& seq = tsv.at(column::kSeq);
+  const auto& command = mat.at(column::wheel(Side::right, column::kCommand));
+  for (std::size_t i = 0; i < tsv.rows(); ++i) {
+    ASSERT_EQ(seq[i], static_cast<double>(i));
+    ASSERT_EQ(counts[i], plant.rows[i][plant.column("left_counts")]) << "row " << i;
+    ASSERT_FALSE(std::isnan(command[i])) << "row " << i;
+  }
+  EXPECT_DOUBLE_EQ(tsv.at(column::kTime).back(), 60.0);
+  // Ground truth in simulated mode; the seed's data layout in the MAT file.
+  EXPECT_FALSE(std::isnan(tsv.at(column::kTruthX).back()));
+  ASSERT_NE(mat.find(column::wheel(Side::left, column::kVelocity)), nullptr);
+  expect_no_temporary_files(out);
+}
+
+TEST(Recorder, StoppedBySigtermLeavesValidFiles) {
+  const std::string dir = make_test_dir("recorder_sigterm");
+  const std::string out = dir + "/run";
+  const std::string config = write_graph(dir, std::string(R"(
+plant: { clock: realtime }
+scenario:
+  segments:
+    - { type: step, duration_s: 60.0, velocity_rad_s: 1.0 }
+)") + default_services("on-failure", 0.2));
+  const LaunchResult run =
+      run_launch(config, 125, {"--duration", "0", "--out", out}, std::chrono::seconds(60),
+                 signal_service_at("recorder", "[plant] t=2.0 s", SIGTERM));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  // A signal the launcher did not send fails the run, and everything stops.
+  EXPECT_EQ(run.exit_code, 1) << run.text();
+  const recording::Recording tsv = recording::read_recording(out + "/recording.tsv");
+  const recording::Recording mat = recording::read_recording(out + "/recording.mat");
+  // About 2 s at 100 Hz: whole files, the same rows in both.
+  EXPECT_GE(tsv.rows(), 150u);
+  EXPECT_LE(tsv.rows(), 400u);
+  EXPECT_EQ(mat.rows(), tsv.rows());
+  EXPECT_EQ(mat.at(column::kSeq), tsv.at(column::kSeq));
+  EXPECT_TRUE(run.has_line(" samples, 0 lost")) << run.text();
+  expect_no_temporary_files(out);
+}
+
+// The open-loop step of config/experiments/open_loop_step.yaml, in real time
+// so that it can be cut short at 2 s, with 3 V on both motors.
+std::string open_loop_realtime(const std::string& scenario_restart) {
+  return std::string(R"(
+plant: { clock: realtime }
+controller: { setpoint_timeout_s: 0.5 }
+scenario:
+  segments:
+    - { type: voltage, duration_s: 1.0, voltage_v: 0.0 }
+    - { type: voltage, duration_s: 2.0, voltage_v: 3.0 }
+    - { type: voltage, duration_s: 1.0, voltage_v: 0.0 }
+services:
+  - { name: plant, executable: ddsbot-plant, clock: true }
+  - { name: controller_left, executable: ddsbot-wheel-controller, args: [--wheel, left] }
+  - { name: controller_right, executable: ddsbot-wheel-controller, args: [--wheel, right] }
+  - { name: scenario, executable: ddsbot-scenario, )") +
+         scenario_restart + " }\n";
+}
+
+TEST(OpenLoopExperiment, AKilledScenarioLeavesNoWheelPowered) {
+  const std::string dir = make_test_dir("open_loop_killed");
+  // The scenario comes back only after the run (backoff 10 s): what the
+  // wheels get after the kill is the fail-safe's doing alone.
+  const std::string config =
+      write_graph(dir, open_loop_realtime("restart: on-failure, backoff_s: 10.0"));
+  const LaunchResult run =
+      run_launch(config, 126, {"--duration", "4", "--trace-dir", dir}, std::chrono::seconds(60),
+                 kill_service_at("scenario", "[plant] t=2.0 s"));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  ASSERT_EQ(run.exit_code, 0) << run.text();
+  const CsvTable plant = read_csv(dir + "/plant.csv");
+  const std::size_t t = plant.column("t_s");
+  const std::size_t left = plant.column("left_applied_v");
+  const std::size_t right = plant.column("right_applied_v");
+  // 3 V on the 8-bit PWM: round(3/7.8*255) = 98 steps, 98/255*7.8 = 2.99765 V.
+  double last_powered_s = -1.0;
+  bool powered_after_kill = false;
+  for (const auto& row : plant.rows) {
+    if (row[t] > 1.1 && row[t] < 1.9) {
+      ASSERT_NEAR(row[left], 2.99765, 1e-4) << "t=" << row[t];
+      ASSERT_NEAR(row[right], 2.99765, 1e-4) << "t=" << row[t];
+    }
+    if (row[left] != 0.0 || row[right] != 0.0) last_powered_s = row[t];
+    if (row[t] >= 2.0) powered_after_kill = true;
+  }
+  ASSERT_TRUE(powered_after_kill) << "the run reached past the kill";
+  // The kill comes as the plant says t=2.0 s (give it 0.3 s of wall-clock
+  // slack on a loaded machine); the last voltage holds for the setpoint
+  // timeout, 0.5 s, then exactly 0 V to the end at 4 s.
+  EXPECT_GT(last_powered_s, 2.0);
+  EXPECT_LE(last_powered_s, 2.0 + 0.3 + 0.5 + 0.02);
+  EXPECT_GE(plant.rows.back()[t], 3.99);
+}
+
+TEST(OpenLoopExperiment, CtrlCEndsItWithTheRecordingWhole) {
+  const std::string dir = make_test_dir("open_loop_ctrl_c");
+  const std::string out = dir + "/run";
+  const std::string config = write_graph(dir, open_loop_realtime("restart: never"));
+  const LaunchResult run =
+      run_launch(config, 129, {"--duration", "4", "--out", out}, std::chrono::seconds(60),
+                 [done = false](const std::string& line, pid_t launcher,
+                                const std::map<std::string, std::vector<pid_t>>&) mutable {
+                   if (!done && line.find("[plant] t=2.0 s") != std::string::npos) {
+                     done = true;
+                     kill(launcher, SIGINT);
+                   }
+                 });
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 128 + SIGINT) << run.text();
+  for (const auto& [service, pids] : run.pids) {
+    for (pid_t pid : pids) EXPECT_FALSE(process_alive(pid)) << service << " pid " << pid;
+  }
+  const recording::Recording tsv = recording::read_recording(out + "/recording.tsv");
+  EXPECT_GE(tsv.rows(), 150u);
+  // The step was on when it stopped: the recording shows 3 V applied.
+  EXPECT_NEAR(tsv.at(column::wheel(Side::left, column::kVoltage))[150], 2.99765, 1e-4);
+  EXPECT_TRUE(run.has_line("recording: ")) << run.text();
+  expect_no_temporary_files(out);
+}
+
+// K and sigma of one wheel from identified.yaml's motors block.
+std::pair<double, double> identified(const std::string& yaml, const std::string& wheel) {
+  const std::regex line(wheel + R"(: \{ gain_rad_per_v_s: ([0-9.]+), sigma_per_s: ([0-9.]+) \})");
+  std::smatch m;
+  if (!std::regex_search(yaml, m, line)) {
+    ADD_FAILURE() << "no " << wheel << " motor in:\n" << yaml;
+    return {0.0, 0.0};
+  }
+  return {std::stod(m[1]), std::stod(m[2])};
+}
+
+// The seed's workflow end to end on the shipped experiment: record the step,
+// identify it, plot it. Its plant.true_motors differ from robot.yaml's model
+// (K = 2.2, sigma = 5); sysid must find the true ones, within 2 %.
+TEST(Experiments, TheShippedOpenLoopStepIsRecordedIdentifiedAndPlotted) {
+  const std::string dir = make_test_dir("open_loop_workflow");
+  const std::string out = dir + "/step";
+  const LaunchResult run = run_launch(source_path("config/experiments/open_loop_step.yaml"), 135,
+                                      {"--out", out}, std::chrono::seconds(60));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  ASSERT_EQ(run.exit_code, 0) << run.text();
+  EXPECT_TRUE(run.has_line("recording: 401 samples, 0 lost")) << run.text();
+
+  const LaunchResult sysid =
+      run_program({bin_path("ddsbot"), "sysid", out + "/recording.mat"}, std::chrono::seconds(30));
+  ASSERT_EQ(sysid.exit_code, 0) << sysid.text();
+  const std::string yaml = read_file(out + "/identified.yaml");
+  const auto [left_k, left_sigma] = identified(yaml, "left");
+  const auto [right_k, right_sigma] = identified(yaml, "right");
+  EXPECT_NEAR(left_k, 2.05, 0.02 * 2.05);
+  EXPECT_NEAR(left_sigma, 4.6, 0.02 * 4.6);
+  EXPECT_NEAR(right_k, 2.35, 0.02 * 2.35);
+  EXPECT_NEAR(right_sigma, 5.4, 0.02 * 5.4);
+
+  const LaunchResult plot =
+      run_program({bin_path("ddsbot"), "plot", out}, std::chrono::seconds(60));
+  ASSERT_EQ(plot.exit_code, 0) << plot.text();
+  for (const char* name : {"open_loop.png", "open_loop.svg", "path.png", "path.gif", "path.html"}) {
+    EXPECT_GT(std::filesystem::file_size(out + "/" + name), 1000u) << name;
+  }
+  // An open-loop run has no closed-loop figure.
+  EXPECT_FALSE(std::filesystem::exists(out + "/closed_loop.png"));
+}
+
+}  // namespace
+}  // namespace ddsbot::testing
