@@ -2,10 +2,9 @@
 # Measures what the closing notes report, outside the timed tests:
 #   - core per-tick costs (Google Benchmark)
 #   - sysid: identifying a 3 s step, predicting a closed-loop step (Google Benchmark)
-#   - lockstep speed of the default graph (simulated s per wall s), time until
-#     every service is ready, resident memory per process
+#   - ddsbot bench: the DDS round trip, the lockstep tick and speed, the
+#     realtime loop at 10 and 1 ms, memory per process (also as a JSON line)
 #   - flat memory: RSS at a tenth of a 10-simulated-minute run against its end
-#   - state -> command round trip and the cyclic clock in realtime mode
 #   - the velocity estimators' RMS error (edge timing against the difference quotient)
 #   - hardware mode on the simulated Uno: firmware cycles per sample, deadlines
 #     missed and the sample -> command delay at 100, 500 and 1000 Hz
@@ -28,12 +27,8 @@ echo "== sysid and design (Google Benchmark): a 3 s step identified (goal < 50 m
 "$bin/bench_sysid" --benchmark_min_time=0.2 2>/dev/null | grep -E '^(BM_|Benchmark|-)'
 
 echo
-echo "== lockstep, default graph, $sim_s simulated s, 3 runs (domain 201)"
-for i in 1 2 3; do
-  "$bin/ddsbot" launch "$root/config/sim.yaml" --domain 201 --duration "$sim_s" >"$work/lockstep$i.log"
-  grep -E "sim/wall|after launch" "$work/lockstep$i.log" | tr '\n' ' '
-  echo
-done
+echo "== ddsbot bench: DDS round trip, lockstep tick, realtime loop at 10 and 1 ms, memory"
+"$bin/ddsbot" bench --lockstep-s "$sim_s" --realtime-s "$rt_s"
 
 echo
 echo "== memory over $memory_s simulated s in lockstep (domain 203)"
@@ -45,13 +40,6 @@ awk '/^memory/ { on = 1; next } /^\[launch\]/ { on = 0 }
      END { printf "largest change between 10 %% and the end: %.1f MiB (%s)\n", worst, who }' \
   "$work/memory.log"
 grep -E "sim/wall" "$work/memory.log"
-
-echo
-echo "== realtime, default graph, $rt_s s (domain 202)"
-sed -e "s|^robot: robot.yaml|robot: $root/config/robot.yaml|" \
-    -e 's|^  clock: lockstep .*|  clock: realtime|' "$root/config/sim.yaml" >"$work/realtime.yaml"
-"$bin/ddsbot" launch "$work/realtime.yaml" --domain 202 --duration "$rt_s" >"$work/realtime.log"
-grep -E 'round trip|realtime clock|sim/wall' "$work/realtime.log"
 
 echo
 echo "== velocity estimators on the simulated motor (RMS error against the true speed)"

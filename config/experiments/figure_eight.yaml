@@ -12,6 +12,13 @@ dds:
 plant:
   clock: lockstep
 
+# Feedforward u_ff = setpoint/K on top of the seed's P gain: the P loop alone
+# settles at 81 % of each wheel's setpoint, which would turn a quarter turn
+# into 73 degrees and the square into a pentagon.
+controller:
+  kp_v_s_per_rad: 2.0
+  feedforward: true
+
 scenario:
   segments:
     - { type: arc, duration_s: 12.5663706, speed_m_s: 0.05, angular_rad_s: 0.5 }

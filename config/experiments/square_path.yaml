@@ -2,9 +2,8 @@
 #   ddsbot launch config/experiments/square_path.yaml --out runs/square
 #   ddsbot plot runs/square          (path.png, path.gif, path.html)
 # Each side: 0.05 m/s for 6 s; each corner: 0.5 rad/s for pi s (a quarter
-# turn is pi/2 rad). The P loop's steady-state error makes the real path
-# shorter and its corners rounder than asked: odometry sees that, and the
-# ground truth shows how well it sees it.
+# turn is pi/2 rad). The wheels' first-order lag still rounds each start and
+# stop a little: odometry sees that, and the ground truth shows how well.
 mode: simulated
 robot: ../robot.yaml
 
@@ -13,6 +12,13 @@ dds:
 
 plant:
   clock: lockstep
+
+# Feedforward u_ff = setpoint/K on top of the seed's P gain: the P loop alone
+# settles at 81 % of each wheel's setpoint, which would turn a quarter turn
+# into 73 degrees and the square into a pentagon.
+controller:
+  kp_v_s_per_rad: 2.0
+  feedforward: true
 
 scenario:
   segments:

@@ -10,6 +10,7 @@
 #include "config/param_reference.hpp"
 #include "ddsbot_common/lifecycle.hpp"
 #include "ddsbot_common/run_id.hpp"
+#include "bench_command.hpp"
 #include "design_command.hpp"
 #include "graph_check.hpp"
 #include "launcher.hpp"
@@ -102,6 +103,8 @@ int main(int argc, char** argv) {
   CLI::App* design_cmd = launcher::add_design_command(app, design_request);
   launcher::PlotRequest plot_request;
   CLI::App* plot_cmd = launcher::add_plot_command(app, plot_request);
+  launcher::BenchRequest bench_request;
+  CLI::App* bench_cmd = launcher::add_bench_command(app, bench_request);
 
   try {
     app.parse(argc, argv);
@@ -121,6 +124,7 @@ int main(int argc, char** argv) {
   if (*sysid_cmd) return guarded([&] { return launcher::run_sysid(sysid_request); });
   if (*design_cmd) return guarded([&] { return launcher::run_design(design_request); });
   if (*plot_cmd) return guarded([&] { return launcher::run_plot(plot_request); });
+  if (*bench_cmd) return guarded([&] { return launcher::run_bench(bench_request); });
   if (*check_cmd) {
     return guarded([&] {
       const launcher::PreparedGraph graph = launcher::prepare_graph(check_request);

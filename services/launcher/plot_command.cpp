@@ -143,30 +143,31 @@ int run_plot(const PlotRequest& request) {
   plot::Options options;
   options.svg = request.svg;
   options.progress = &std::cout;
-  std::string subtitle;
-  if (which.open_loop) {
-    subtitle = add_open_loop_model(recording, config ? config->robot.pwm.battery_v : 0.0);
-  }
-  if (which.closed_loop && config) {
-    const std::optional<std::string> model =
-        request.model.empty() ? std::nullopt : std::optional<std::string>(request.model);
-    subtitle = add_closed_loop_prediction(recording, *config, model);
-  }
   if (config) {
     options.robot.wheel_base_m = config->robot.wheel_base_m;
     options.robot.wheel_radius_m = config->robot.wheel_radius_m;
   }
-  options.subtitle = subtitle;
+  // Each figure's second title line says which model it shows.
+  plot::Options open_loop_options = options;
+  plot::Options closed_loop_options = options;
+  if (which.open_loop) {
+    open_loop_options.subtitle =
+        add_open_loop_model(recording, config ? config->robot.pwm.battery_v : 0.0);
+  }
+  if (which.closed_loop && config) {
+    const std::optional<std::string> model =
+        request.model.empty() ? std::nullopt : std::optional<std::string>(request.model);
+    closed_loop_options.subtitle = add_closed_loop_prediction(recording, *config, model);
+  }
 
   std::vector<std::string> files;
-  if (which.open_loop) {
-    for (auto& f : plot::open_loop(recording, dir.string(), options)) files.push_back(f);
-  }
-  if (which.closed_loop) {
-    for (auto& f : plot::closed_loop(recording, dir.string(), options)) files.push_back(f);
-  }
+  const auto add = [&files](const std::vector<std::string>& more) {
+    files.insert(files.end(), more.begin(), more.end());
+  };
+  if (which.open_loop) add(plot::open_loop(recording, dir.string(), open_loop_options));
+  if (which.closed_loop) add(plot::closed_loop(recording, dir.string(), closed_loop_options));
   if (which.path) {
-    for (auto& f : plot::path(recording, dir.string(), options)) files.push_back(f);
+    add(plot::path(recording, dir.string(), options));
     if (request.animation) {
       files.push_back(plot::path_animation_gif(recording, dir.string(), options));
       files.push_back(plot::path_animation_html(recording, dir.string(), options));

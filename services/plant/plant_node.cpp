@@ -125,6 +125,11 @@ void PlantNode::publish_tick(Clock::time_point now) {
     state_writers_[side].write(state);
   }
   latency_.state_published(tick, now);
+  if (lockstep_ && last_publish_) {
+    tick_interval_.record(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(now - *last_publish_).count());
+  }
+  last_publish_ = now;
   msg::Pose2D truth = convert::to_msg(pose, 0.0, 0.0, tick, stamp_ns);
   truth_writer_.write(truth);
 
@@ -169,6 +174,14 @@ std::vector<std::string> PlantNode::report() const {
   std::vector<std::string> lines;
   const std::string latency = latency_.summary();
   if (!latency.empty()) lines.push_back(latency);
+  if (lockstep_ && tick_interval_.count() > 0) {
+    char text[160];
+    std::snprintf(text, sizeof text, "lockstep tick: n=%llu median %.0f us, p99 %.0f us",
+                  static_cast<unsigned long long>(tick_interval_.count()),
+                  1e-3 * static_cast<double>(tick_interval_.quantile_ns(0.5)),
+                  1e-3 * static_cast<double>(tick_interval_.quantile_ns(0.99)));
+    lines.push_back(text);
+  }
   if (!lockstep_ && clock_.ticks() > 0) {
     const core::LatencyHistogram& wake = clock_.wake_latency();
     char text[256];

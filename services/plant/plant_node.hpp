@@ -60,6 +60,10 @@ class PlantNode final : public Node {
   core::CommandHold hold_;
   core::CyclicClock clock_;  // realtime
   LatencyRecorder latency_;
+  // Lockstep: wall time from one tick's states to the next's, the cost of a
+  // tick that `ddsbot bench` compares with a DDS round trip.
+  core::LatencyHistogram tick_interval_;
+  std::optional<Clock::time_point> last_publish_;
   core::PerWheel<double> last_requested_v_;
   core::PerWheel<Output<msg::WheelStatePubSubType>> state_writers_;
   core::PerWheel<dds::Reader<msg::WheelCommandPubSubType>> command_readers_;

@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <future>
 #include <regex>
+#include <thread>
 
 #include "ddsbot_recording/columns.hpp"
 #include "ddsbot_recording/recording.hpp"
@@ -165,6 +167,49 @@ TEST(OpenLoopExperiment, CtrlCEndsItWithTheRecordingWhole) {
   EXPECT_NEAR(tsv.at(column::wheel(Side::left, column::kVoltage))[150], 2.99765, 1e-4);
   EXPECT_TRUE(run.has_line("recording: ")) << run.text();
   expect_no_temporary_files(out);
+}
+
+// `ddsbot record` joins a run that another `ddsbot launch` started, by its
+// run id, and records it until Ctrl-C.
+TEST(Recorder, RecordJoinsARunningGraphByItsRunId) {
+  const std::string dir = make_test_dir("record_joins");
+  const std::string out = dir + "/run";
+  const std::string config = write_graph(dir, std::string(R"(
+plant: { clock: realtime }
+scenario:
+  segments:
+    - { type: step, duration_s: 60.0, velocity_rad_s: 1.0 }
+)") + default_services("on-failure", 0.2));
+  const std::string run_id = "record-test-136";
+  std::promise<pid_t> ready;
+  std::future<pid_t> recorder_pid = ready.get_future();
+  std::thread recorder([&] {
+    const LaunchResult r = run_program(
+        {bin_path("ddsbot"), "record", config, "--run-id", run_id, "--out", out, "--domain", "136"},
+        std::chrono::seconds(60),
+        [&ready, told = false](const std::string& line, pid_t pid,
+                               const std::map<std::string, std::vector<pid_t>>&) mutable {
+          if (!told && line.find("ready: reads") != std::string::npos) {
+            told = true;
+            ready.set_value(pid);
+          }
+        });
+    EXPECT_EQ(r.exit_code, 128 + SIGINT) << r.text();
+    EXPECT_TRUE(r.has_line("recorded ")) << r.text();
+  });
+  ASSERT_EQ(recorder_pid.wait_for(std::chrono::seconds(20)), std::future_status::ready);
+  const LaunchResult run =
+      run_launch(config, 136, {"--duration", "2", "--run-id", run_id}, std::chrono::seconds(60));
+  kill(recorder_pid.get(), SIGINT);
+  recorder.join();
+  ASSERT_EQ(run.exit_code, 0) << run.text();
+  // Ticks 0 .. 200 of the run; the recorder was matched before the plant's
+  // first tick (the plant waits for every service of its own run first, and
+  // a late joiner still gets the writers' last 100 samples).
+  const recording::Recording tsv = recording::read_recording(out + "/recording.tsv");
+  EXPECT_EQ(tsv.rows(), 201u);
+  EXPECT_EQ(tsv.at(column::kSeq).front(), 0.0);
+  EXPECT_NE(read_file(out + "/recording_summary.yaml").find("states_lost: 0 "), std::string::npos);
 }
 
 // K and sigma of one wheel from identified.yaml's motors block.
