@@ -4,6 +4,7 @@ add_library(ddsbot_common STATIC
   src/convert.cpp
   src/lifecycle.cpp
   src/service_main.cpp
+  src/memory_lock.cpp
   src/status_reporter.cpp
   src/csv_trace.cpp
   src/log.cpp

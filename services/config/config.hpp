@@ -23,6 +23,7 @@ enum class RestartPolicy { never, on_failure };
 
 struct DdsSection {
   int domain_id{};
+  std::vector<std::string> peers;  // IPv4: every host of the graph; empty: one host, loopback
 };
 
 struct PlantSection {
@@ -88,7 +89,8 @@ struct ServiceSpec {
   int max_restarts{};
   double backoff_s{};
   std::optional<Mode> only_in_mode;
-  bool clock{};  // its end is the run's end
+  bool clock{};      // its end is the run's end
+  std::string host;  // the machine it runs on, when a graph spans several (launch --host)
 
   std::string file;  // where the entry is, for messages after loading
   int line = 0;

@@ -1,5 +1,7 @@
 // The graph config's sections (config/sim.yaml). Every time and duration is
 // bounded, far below what int64 nanoseconds hold (2.9e11 years).
+#include <arpa/inet.h>
+
 #include <cstdint>
 
 #include "config/param_builders.hpp"
@@ -12,12 +14,29 @@ using core::ControllerSettings;
 using core::NoiseParams;
 using core::SimulationParams;
 
+namespace {
+
+// Dotted IPv4, as Fast DDS's UDPv4 transport takes it (no names: a host
+// name's lookup could change between the hosts' starts).
+std::string check_ipv4(const std::string& text) {
+  in_addr address{};
+  if (inet_pton(AF_INET, text.c_str(), &address) == 1) return "";
+  return "expected an IPv4 address such as 192.168.1.20 (got '" + text + "')";
+}
+
+}  // namespace
+
 const Table<DdsSection>& dds_table() {
   static const Table<DdsSection> table({
       // 232 is the largest domain id the RTPS port mapping allows with default ports.
       integer<&DdsSection::domain_id>(
           "domain_id", 0, "", 0, 232,
           "DDS domain; --domain, else DDSBOT_DOMAIN_ID in the environment, overrides it"),
+      text_list<&DdsSection::peers>(
+          "peers",
+          "a graph over several hosts: every host's IPv4 address, the same list on each; a "
+          "host talks on the one that is its own; empty: one host, over loopback",
+          &check_ipv4),
   });
   return table;
 }

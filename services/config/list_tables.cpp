@@ -112,6 +112,11 @@ const Table<ScenarioSection>& scenario_table() {
   return table;
 }
 
+std::string check_host_label(const std::string& host) {
+  if (host.empty()) return "";
+  return check_service_name(host);
+}
+
 const Table<ServiceSpec>& service_table() {
   static const Table<ServiceSpec> table({
       text<&ServiceSpec::name>("name", kRequired, "string",
@@ -133,6 +138,11 @@ const Table<ServiceSpec>& service_table() {
       flag<&ServiceSpec::clock>("clock", false,
                                 "this service's time is the run's: it ends the run, and each "
                                 "mode needs exactly one"),
+      text<&ServiceSpec::host>("host", std::string(), "string",
+                               "a graph over several machines: the one it runs on; `ddsbot "
+                               "launch --host NAME` starts only those of NAME (empty: started "
+                               "without --host only)",
+                               &check_host_label),
   });
   return table;
 }

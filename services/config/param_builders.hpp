@@ -162,17 +162,27 @@ auto text(const char* key, Default<std::string> def, const char* type, const cha
 }
 
 template <auto... M>
-auto text_list(const char* key, const char* description) {
+auto text_list(const char* key, const char* description,
+               std::string (*check)(const std::string&) = nullptr) {
   using Path = MemberPath<M...>;
   auto p = detail::leaf<Path>(key, Default<std::vector<std::string>>(std::vector<std::string>()),
                               "list of strings", "[]", "", description);
   p.set_default = [](typename Path::Owner& s) { Path::get(s).clear(); };
-  p.read = [](const Value& v, typename Path::Owner& s) {
+  p.read = [check](const Value& v, typename Path::Owner& s) {
     if (!v.expect_sequence()) return;
     std::vector<std::string>& out = Path::get(s);
     out.clear();
     for (const Value& item : v.items()) {
-      if (auto t = item.text()) out.push_back(*t);
+      auto t = item.text();
+      if (!t) continue;
+      if (check) {
+        const std::string problem = check(*t);
+        if (!problem.empty()) {
+          item.error(problem);
+          continue;
+        }
+      }
+      out.push_back(*t);
     }
   };
   p.write = [key](const typename Path::Owner& s, YAML::Emitter& out) {

@@ -5,7 +5,8 @@ add_library(ddsbot_dds STATIC
   src/qos.cpp
   src/waiter.cpp
   src/shutdown_signal.cpp
-  src/exclusive_writer_watch.cpp)
+  src/exclusive_writer_watch.cpp
+  src/network.cpp)
 target_include_directories(ddsbot_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ddsbot_dds PUBLIC fastrtps fastcdr Threads::Threads)
 ddsbot_warnings(ddsbot_dds)

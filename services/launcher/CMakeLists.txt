@@ -7,7 +7,8 @@ add_library(ddsbot_launcher STATIC
   run_summary.cpp
   recording_summary.cpp
   record_command.cpp
-  bench_command.cpp)
+  bench_command.cpp
+  scheduling.cpp)
 target_include_directories(ddsbot_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ddsbot_launcher PRIVATE DDSBOT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 target_link_libraries(ddsbot_launcher PUBLIC ddsbot_common)

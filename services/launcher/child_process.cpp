@@ -44,7 +44,8 @@ std::string LineSplitter::flush() {
   return rest;
 }
 
-ChildProcess::ChildProcess(const std::string& executable, const std::vector<std::string>& args) {
+ChildProcess::ChildProcess(const std::string& executable, const std::vector<std::string>& args,
+                           const PreparedScheduling* scheduling) {
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe: " + std::string(strerror(errno)));
   std::vector<std::string> argv_storage;
@@ -66,6 +67,7 @@ ChildProcess::ChildProcess(const std::string& executable, const std::vector<std:
     sigprocmask(SIG_SETMASK, &none, nullptr);
     dup2(fds[1], STDOUT_FILENO);
     dup2(fds[1], STDERR_FILENO);
+    if (scheduling != nullptr) scheduling->apply_in_child();
     execv(argv[0], argv.data());
     const char* message = "launcher: exec failed\n";
     (void)!write(STDERR_FILENO, message, std::strlen(message));

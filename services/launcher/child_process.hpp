@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "restart_policy.hpp"
+#include "scheduling.hpp"
 
 namespace ddsbot::launcher {
 
@@ -26,7 +27,8 @@ class LineSplitter {
 class ChildProcess {
  public:
   // Throws std::runtime_error if fork or pipe fail (exec failure shows as exit 127).
-  ChildProcess(const std::string& executable, const std::vector<std::string>& args);
+  ChildProcess(const std::string& executable, const std::vector<std::string>& args,
+               const PreparedScheduling* scheduling = nullptr);
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -14,6 +15,7 @@
 #include "config/config_loader.hpp"
 #include "config/tables.hpp"
 #include "ddsbot_common/service_main.hpp"
+#include "ddsbot_dds/network.hpp"
 
 namespace ddsbot::launcher {
 
@@ -40,7 +42,8 @@ std::string check_trace_dir(const std::string& dir) {
 
 // --out DIR: the recorder joins the graph like any service, not a clock and
 // never restarted (a restart would start an empty recording).
-void add_recorder(config::Config& config, const std::string& out_dir) {
+void add_recorder(config::Config& config, const std::string& out_dir,
+                  const std::optional<std::string>& host) {
   const std::string problem = check_trace_dir(out_dir);
   if (!problem.empty()) throw std::invalid_argument("--out: " + problem);
   for (const config::ServiceSpec& spec : config.services) {
@@ -55,10 +58,15 @@ void add_recorder(config::Config& config, const std::string& out_dir) {
   recorder.executable = "ddsbot-recorder";
   recorder.args = {"--out", std::filesystem::absolute(out_dir).lexically_normal().string()};
   recorder.restart = config::RestartPolicy::never;
+  if (host) recorder.host = *host;  // it records where it was asked for
   config.services.push_back(recorder);
 }
 
 }  // namespace
+
+std::string launcher_name(const std::optional<std::string>& host) {
+  return host ? "launcher@" + *host : "launcher";
+}
 
 std::string parse_declared_number(const std::string& option, const std::string& text,
                                   const config::ParamDoc& declared, double& out) {
@@ -88,12 +96,29 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
     if (!problem.empty()) throw std::invalid_argument(problem);
   }
   if (request.trace_dir) config.run.trace_dir = *request.trace_dir;
-  if (request.out_dir) add_recorder(config, *request.out_dir);
+  if (request.out_dir) add_recorder(config, *request.out_dir, request.host);
 
   std::vector<config::ConfigError> errors;
+  graph.host = request.host;
+  for (const config::ServiceSpec& spec : config.services) {
+    if (!config::runs_in_mode(spec, config.mode) || spec.host.empty()) continue;
+    if (std::find(graph.hosts.begin(), graph.hosts.end(), spec.host) == graph.hosts.end()) {
+      graph.hosts.push_back(spec.host);
+    }
+  }
+  if (request.host &&
+      std::find(graph.hosts.begin(), graph.hosts.end(), *request.host) == graph.hosts.end()) {
+    std::string known;
+    for (const std::string& h : graph.hosts) known += (known.empty() ? "" : ", ") + h;
+    throw std::invalid_argument("--host " + *request.host + ": no service of mode " +
+                                config::to_string(config.mode) + " has `host: " + *request.host +
+                                "` (hosts in the config: " + (known.empty() ? "none" : known) +
+                                ")");
+  }
   for (std::size_t i = 0; i < config.services.size(); ++i) {
     const config::ServiceSpec& spec = config.services[i];
     if (!config::runs_in_mode(spec, config.mode)) continue;
+    if (request.host && spec.host != *request.host) continue;
     const std::optional<std::string> path = find_executable(spec.executable);
     if (!path) {
       errors.push_back(error_at(config, spec, i, "executable",
@@ -110,6 +135,11 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
       errors.push_back(config::ConfigError{request.trace_dir ? "--trace-dir" : config.path, 0, 0,
                                            request.trace_dir ? "" : "run.trace_dir", problem});
     }
+  }
+  try {
+    dds::network_for(config.dds.peers);
+  } catch (const std::invalid_argument& e) {
+    errors.push_back(config::ConfigError{config.path, 0, 0, "", e.what()});
   }
   if (!errors.empty()) throw config::ConfigErrors(std::move(errors));
   return graph;

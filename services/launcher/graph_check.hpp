@@ -20,6 +20,7 @@ struct GraphRequest {
   std::optional<std::string> duration;   // --duration, as typed
   std::optional<std::string> trace_dir;  // --trace-dir
   std::optional<std::string> out_dir;    // --out: add a recorder writing there
+  std::optional<std::string> host;       // --host: only the services of this machine
 };
 
 // The name of the service that --out adds.
@@ -32,8 +33,14 @@ struct PreparedService {
 
 struct PreparedGraph {
   config::Config config;                  // effective: overrides applied
-  std::vector<PreparedService> services;  // those of the mode, in config order
+  std::vector<PreparedService> services;  // this launcher's: of the mode (and --host), in order
+  std::optional<std::string> host;        // --host: the graph spans machines
+  std::vector<std::string> hosts;         // then every host label of the mode, for the clock
 };
+
+// The launcher's name in the run's status: "launcher", or "launcher@HOST"
+// for one of several machines' launchers.
+std::string launcher_name(const std::optional<std::string>& host);
 
 // Throws config::ConfigErrors (all problems at once) or std::invalid_argument.
 PreparedGraph prepare_graph(const GraphRequest& request);

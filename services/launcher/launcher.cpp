@@ -35,12 +35,17 @@ void say(const char* format, ...) {
 }
 }  // namespace
 
-Launcher::Launcher(PreparedGraph graph, std::string run_id)
+Launcher::Launcher(PreparedGraph graph, std::string run_id, const Scheduling& scheduling)
     : config_(std::move(graph.config)),
+      host_(std::move(graph.host)),
+      hosts_(std::move(graph.hosts)),
       run_id_(std::move(run_id)),
+      scheduling_(scheduling),
+      prepared_scheduling_(scheduling),
       handoff_(config_),
       started_(std::chrono::steady_clock::now()) {
   for (PreparedService& prepared : graph.services) {
+    clock_here_ = clock_here_ || prepared.spec.clock;
     services_.push_back(Service{prepared.spec,
                                 prepared.executable,
                                 nullptr,
@@ -74,15 +79,20 @@ std::vector<std::string> Launcher::arguments(const Service& service) const {
     args.push_back(std::to_string(service.restarts.restarts()));
   }
   if (service.spec.clock) {
-    args.push_back("--wait-for");
-    args.push_back("launcher");
+    // Every machine's launcher, so that none of their summaries misses a tick.
+    for (const std::string& name : host_ ? hosts_ : std::vector<std::string>{""}) {
+      args.push_back("--wait-for");
+      args.push_back(launcher_name(host_ ? std::optional<std::string>(name) : std::nullopt));
+    }
   }
+  if (scheduling_.lock_memory) args.push_back("--lock-memory");
   args.insert(args.end(), service.spec.args.begin(), service.spec.args.end());
   return args;
 }
 
 void Launcher::start(Service& service) {
-  service.process = std::make_unique<ChildProcess>(service.executable, arguments(service));
+  service.process = std::make_unique<ChildProcess>(
+      service.executable, arguments(service), scheduling_.any() ? &prepared_scheduling_ : nullptr);
   service.restart_at_s.reset();
   service.reported_exit = false;
   say("started %s (pid %d)", service.spec.name.c_str(), service.process->pid());
@@ -227,6 +237,14 @@ Launcher::Outcome Launcher::supervise(Monitor& monitor, const dds::ShutdownSigna
       const Outcome exit_outcome = handle_exit(service, t_s, snap);
       if (exit_outcome != Outcome::running && outcome != Outcome::failed) outcome = exit_outcome;
     }
+    // The clock on another machine: its end, or a failure there, is this run's.
+    if (!clock_here_ && outcome == Outcome::running) {
+      if (snap.clock_finished) outcome = Outcome::finished;
+      if (!snap.failures.empty()) {
+        say("on another machine: %s", join(snap.failures).c_str());
+        outcome = Outcome::failed;
+      }
+    }
     if (outcome != Outcome::running) return outcome;
   }
   return Outcome::interrupted;
@@ -253,8 +271,9 @@ Launcher::Outcome Launcher::check_summary(Monitor& monitor, Outcome outcome) {
 
 int Launcher::run() {
   dds::ShutdownSignal shutdown;
-  dds::Participant participant(config_.dds.domain_id, "launcher", partition_of(run_id_));
-  auto monitor = std::make_unique<Monitor>(participant, shutdown, config_);
+  dds::Participant participant(config_.dds.domain_id, "launcher", partition_of(run_id_), false,
+                               dds::network_for(config_.dds.peers));
+  auto monitor = std::make_unique<Monitor>(participant, shutdown, config_, launcher_name(host_));
   const double duration_s = config_.run.duration_s;
   char span[64] = "until Ctrl-C";
   if (duration_s > 0.0) std::snprintf(span, sizeof span, "for %.2f simulated s", duration_s);
@@ -262,6 +281,7 @@ int Launcher::run() {
       partition_of(run_id_).c_str());
   say("%s: %zu services, mode %s, %s", config_.path.c_str(), services_.size(),
       config::to_string(config_.mode), span);
+  if (scheduling_.any()) say("every service: %s", scheduling_.describe().c_str());
   for (Service& service : services_) start(service);
 
   Outcome outcome = check_summary(*monitor, supervise(*monitor, shutdown));

@@ -24,7 +24,7 @@ inline constexpr int kExitServiceFailed = 1;
 class Launcher {
  public:
   // `graph` comes from prepare_graph(): validated, every program found.
-  Launcher(PreparedGraph graph, std::string run_id);
+  Launcher(PreparedGraph graph, std::string run_id, const Scheduling& scheduling = {});
   ~Launcher();
 
   int run();
@@ -57,7 +57,12 @@ class Launcher {
   double now_s() const;
 
   config::Config config_;
+  std::optional<std::string> host_;  // one of several machines' launchers
+  std::vector<std::string> hosts_;
+  bool clock_here_ = false;  // the clock is one of this launcher's services
   std::string run_id_;
+  Scheduling scheduling_;
+  PreparedScheduling prepared_scheduling_;
   ConfigHandoff handoff_;
   std::vector<Service> services_;
   std::vector<RestartRecord> restart_log_;

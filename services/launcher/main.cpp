@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <exception>
 
+#include "bench_command.hpp"
 #include "config/config_enums.hpp"
 #include "config/config_loader.hpp"
 #include "config/param_reference.hpp"
 #include "ddsbot_common/lifecycle.hpp"
 #include "ddsbot_common/run_id.hpp"
-#include "bench_command.hpp"
 #include "design_command.hpp"
 #include "graph_check.hpp"
 #include "launcher.hpp"
@@ -68,6 +68,25 @@ int main(int argc, char** argv) {
                          "(default: run.duration_s; 0: until Ctrl-C)");
   launch_cmd->add_option("--trace-dir", launch_request.trace_dir,
                          "services write CSV traces into this folder (default: run.trace_dir)");
+  launch_cmd->add_option("--host", launch_request.host,
+                         "a graph over several machines: start only the services with this "
+                         "`host:` label (needs --run-id, the same on every machine)");
+  launcher::Scheduling scheduling;
+  bool realtime = false;
+  int rt_priority = 20;
+  launch_cmd->add_flag("--rt", realtime,
+                       "run every service under SCHED_FIFO (needs root, CAP_SYS_NICE or an "
+                       "rtprio limit; said per service when refused)");
+  launch_cmd->add_option("--rt-priority", rt_priority, "the SCHED_FIFO priority of --rt")
+      ->check(CLI::Range(1, 98));
+  launch_cmd
+      ->add_option("--cpus", scheduling.cpus,
+                   "pin every service to these CPUs, e.g. --cpus 1 (the launcher stays free)")
+      ->delimiter(',')
+      ->check(CLI::Range(0, 1023));
+  launch_cmd->add_flag("--lock-memory", scheduling.lock_memory,
+                       "every service locks its memory (mlockall), so no page fault stalls a "
+                       "tick; needs an unlimited memlock limit (ulimit -l)");
   launch_cmd->add_option("-o,--out", launch_request.out_dir,
                          "record the run into this folder: recording.tsv, recording.mat (MATLAB "
                          "and Octave read both), for ddsbot sysid and ddsbot plot");
@@ -134,9 +153,16 @@ int main(int argc, char** argv) {
       return 0;
     });
   }
+  if (realtime) scheduling.fifo_priority = rt_priority;
+  if (launch_request.host && run_id.empty()) {
+    std::fprintf(stderr,
+                 "error: --host needs --run-id: every machine's launcher must join the same "
+                 "run (e.g. --run-id lab-1 on each)\n");
+    return kExitConfigError;
+  }
   return guarded([&] {
     launcher::Launcher launcher(launcher::prepare_graph(launch_request),
-                                run_id.empty() ? new_run_id() : run_id);
+                                run_id.empty() ? new_run_id() : run_id, scheduling);
     const int code = launcher.run();
     if (launch_request.out_dir) launcher::print_recording_summary(*launch_request.out_dir);
     return code;

@@ -8,10 +8,21 @@
 
 namespace ddsbot::launcher {
 
+namespace {
+
+std::string clock_of(const config::Config& config) {
+  for (const config::ServiceSpec& spec : config.services) {
+    if (spec.clock && config::runs_in_mode(spec, config.mode)) return spec.name;
+  }
+  return "";
+}
+
+}  // namespace
+
 using core::Side;
 
 Monitor::Monitor(dds::Participant& participant, dds::ShutdownSignal& shutdown,
-                 const config::Config& config)
+                 const config::Config& config, const std::string& name)
     : status_reader_(participant.make_reader<msg::ServiceStatusPubSubType>(topics::kStatus,
                                                                            dds::Channel::status)),
       odometry_reader_(participant.make_reader<msg::OdometryEstimatePubSubType>(
@@ -23,8 +34,9 @@ Monitor::Monitor(dds::Participant& participant, dds::ShutdownSignal& shutdown,
       resume_writer_(participant.make_writer<msg::OdometryEstimatePubSubType>(
           topics::kOdometryResume, dds::Channel::stream)),
       waiter_(shutdown),
-      status_(participant, "launcher"),
+      status_(participant, name),
       roster_(active_services(config)),
+      clock_name_(clock_of(config)),
       summary_(config) {
   for (Side side : core::kSides) {
     state_readers_[side] = participant.make_reader<msg::WheelStatePubSubType>(
@@ -58,6 +70,9 @@ void Monitor::drain() {
   msg::ServiceStatus status;
   while (status_reader_.take(status)) {
     roster_.on_status(status);
+    if (status.state() == msg::SERVICE_FINISHED && status.service() == clock_name_) {
+      snapshot_.clock_finished = true;
+    }
     if (status.state() == msg::SERVICE_FAILED) {
       // Once per failure, however often it is repeated.
       const std::string failure = status.service() + ": " + status.detail();

@@ -33,12 +33,13 @@ struct MonitorSnapshot {
   double sim_s = 0.0;                 // stamp of the newest state
   double wall_s = 0.0;                // from the first state to the newest
   std::vector<std::string> failures;  // FAILED statuses, "service: detail"
+  bool clock_finished = false;        // the graph's clock said FINISHED
 };
 
 class Monitor {
  public:
   Monitor(dds::Participant& participant, dds::ShutdownSignal& shutdown,
-          const config::Config& config);
+          const config::Config& config, const std::string& name = "launcher");
   ~Monitor();
 
   MonitorSnapshot snapshot() const;
@@ -69,6 +70,7 @@ class Monitor {
   dds::Waiter waiter_;
   StatusReporter status_;
   ServiceRoster roster_;
+  std::string clock_name_;
   Clock::time_point started_ = Clock::now();
   std::optional<std::int64_t> first_written_ns_;
   std::int64_t last_written_ns_ = 0;

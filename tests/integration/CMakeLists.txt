@@ -4,6 +4,12 @@ add_executable(ddsbot-test-node test_node/main.cpp)
 target_link_libraries(ddsbot-test-node PRIVATE ddsbot_common)
 ddsbot_warnings(ddsbot-test-node)
 
+# What a program outside the graph writes to read a topic: the idl/ types and
+# Fast DDS defaults, joined through config/fastdds_client.xml.
+add_executable(ddsbot-outside-client outside_client/main.cpp)
+target_link_libraries(ddsbot-outside-client PRIVATE ddsbot_msgs)
+ddsbot_warnings(ddsbot-outside-client)
+
 add_library(ddsbot_launch_harness STATIC launch_harness.cpp)
 target_link_libraries(ddsbot_launch_harness PUBLIC GTest::gtest)
 target_compile_definitions(ddsbot_launch_harness PUBLIC
@@ -21,7 +27,9 @@ add_executable(test_integration
   test_lifecycle.cpp
   test_command_line.cpp
   test_experiments.cpp
-  test_design_check.cpp)
+  test_across_hosts.cpp
+  test_design_check.cpp
+  test_outside_client.cpp)
 target_link_libraries(test_integration PRIVATE ddsbot_launch_harness ddsbot_recording
   GTest::gtest_main)
 ddsbot_warnings(test_integration)
@@ -36,10 +44,13 @@ ddsbot_warnings(test_hardware_integration)
 # The services must be built before these tests can run them.
 set(ddsbot_services ddsbot ddsbot-plant ddsbot-wheel-controller ddsbot-odometry
   ddsbot-scenario ddsbot-recorder ddsbot-test-node ddsbot-serial-gateway ddsbot-simavr firmware
-  firmware_wrong_version)
+  firmware_wrong_version ddsbot-outside-client)
 add_dependencies(test_integration ${ddsbot_services})
 add_dependencies(test_hardware_integration ${ddsbot_services})
-gtest_discover_tests(test_integration PROPERTIES LABELS integration TIMEOUT 120)
+# A test that cannot run here (no network namespaces without root) is
+# skipped, and ctest says so rather than counting it as passed.
+gtest_discover_tests(test_integration PROPERTIES LABELS integration TIMEOUT 120
+  SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 # The label matches -L integration too.
 gtest_discover_tests(test_hardware_integration
   PROPERTIES LABELS integration-hardware TIMEOUT 120 RUN_SERIAL TRUE)

@@ -134,3 +134,38 @@ TEST(CommandLine, ParamsPrintsEveryKeyAndCheckPrintsTheEffectiveConfig) {
 
 }  // namespace
 }  // namespace ddsbot::testing
+
+namespace ddsbot::testing {
+namespace {
+
+TEST(CommandLine, HostNeedsARunIdAndALabelTheConfigHas) {
+  const std::string dir = make_test_dir("host_option");
+  const std::string config = write_graph(dir, R"(
+services:
+  - { name: plant, executable: ddsbot-plant, clock: true, host: robot }
+  - { name: odometry, executable: ddsbot-odometry, host: laptop }
+)");
+  const LaunchResult no_id = ddsbot({"launch", config, "--host", "robot"});
+  EXPECT_EQ(no_id.exit_code, 2) << no_id.text();
+  EXPECT_TRUE(no_id.has_line("error: --host needs --run-id")) << no_id.text();
+  const LaunchResult unknown = ddsbot({"launch", config, "--host", "kitchen", "--run-id", "x1"});
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.text();
+  EXPECT_TRUE(unknown.has_line(
+      "error: --host kitchen: no service of mode simulated has `host: kitchen` (hosts in the "
+      "config: robot, laptop)"))
+      << unknown.text();
+}
+
+TEST(CommandLine, PeersWithoutThisHostAreRefusedBeforeAnythingStarts) {
+  const std::string dir = make_test_dir("peers_elsewhere");
+  const std::string config = write_graph(dir, std::string(R"(
+dds:
+  peers: [203.0.113.7, 203.0.113.8]
+)") + default_services("never", 0.2));
+  const LaunchResult run = ddsbot({"check", config});
+  EXPECT_EQ(run.exit_code, 2) << run.text();
+  EXPECT_TRUE(run.has_line("dds.peers: none of them is an address of this host")) << run.text();
+}
+
+}  // namespace
+}  // namespace ddsbot::testing

@@ -7,7 +7,9 @@
 
 #include "config/config_loader.hpp"
 #include "ddsbot_common/log.hpp"
+#include "ddsbot_common/memory_lock.hpp"
 #include "ddsbot_common/run_id.hpp"
+#include "ddsbot_dds/network.hpp"
 
 namespace ddsbot {
 
@@ -54,6 +56,8 @@ ServiceMain::ServiceMain(const std::string& description, const std::string& defa
                   "join this run's DDS partition (the launcher passes its run id; default: the "
                   "default partition)")
       ->check([](const std::string& id) { return check_run_id(id); });
+  app_.add_flag("--lock-memory", lock_memory_,
+                "lock this process's memory (mlockall), as `ddsbot launch --lock-memory` asks");
   app_.add_option("--restart", restart_,
                   "how many times the launcher restarted this service: traces are appended to, "
                   "state is resumed")
@@ -95,8 +99,18 @@ int ServiceMain::run(int argc, char** argv, const MakeNode& make) {
   for (const config::ServiceSpec& spec : config.services) {
     if (spec.name == name_ && config::runs_in_mode(spec, config.mode)) context.clock = spec.clock;
   }
+  if (lock_memory_) {
+    // Before the participant, so that Fast DDS's pools are locked as they are made.
+    const std::string refused = lock_memory();
+    if (refused.empty()) {
+      log::info("memory locked (mlockall)");
+    } else {
+      log::warn("--lock-memory: %s; running unlocked", refused.c_str());
+    }
+  }
   try {
-    dds::Participant participant(config.dds.domain_id, name_, partition_of(run_id_), restart_ > 0);
+    dds::Participant participant(config.dds.domain_id, name_, partition_of(run_id_), restart_ > 0,
+                                 dds::network_for(config.dds.peers));
     dds::Waiter waiter(shutdown_);
     waiter.attach(participant.conflict_condition());
     StatusReporter status(participant, name_);

@@ -39,7 +39,7 @@ class Participant {
   // name) may still seem to write its exclusive topics for a while.
   // Throws std::runtime_error if Fast DDS refuses (start-up only).
   Participant(int domain_id, const std::string& name, const std::string& partition,
-              bool restarted = false);
+              bool restarted = false, const Network& network = {});
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;

@@ -6,6 +6,8 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <string>
 
+#include "ddsbot_dds/network.hpp"
+
 namespace ddsbot::dds {
 
 enum class Channel {
@@ -16,10 +18,12 @@ enum class Channel {
   status,
 };
 
-// Participants talk over UDP on the loopback interface only, with unicast
-// discovery: no multicast leaves the machine, and, unlike the shared-memory
-// transport, a killed process leaves no segments behind in /dev/shm.
-eprosima::fastdds::dds::DomainParticipantQos participant_qos(const std::string& name);
+// Participants talk over UDP on one interface only (the loopback one unless
+// the graph spans hosts), with unicast discovery: no multicast leaves the
+// machine, and, unlike the shared-memory transport, a killed process leaves
+// no segments behind in /dev/shm.
+eprosima::fastdds::dds::DomainParticipantQos participant_qos(const std::string& name,
+                                                             const Network& network = {});
 eprosima::fastdds::dds::DataWriterQos writer_qos(Channel channel);
 eprosima::fastdds::dds::DataReaderQos reader_qos(Channel channel);
 

@@ -10,13 +10,13 @@ namespace ddsbot::dds {
 namespace fdds = eprosima::fastdds::dds;
 
 Participant::Participant(int domain_id, const std::string& name, const std::string& partition,
-                         bool restarted)
+                         bool restarted, const Network& network)
     : domain_id_(domain_id),
       partition_(partition),
       watch_(std::make_unique<ExclusiveWriterWatch>(partition, restarted ? name : "")) {
   // The listener only hears discovery; every data event goes to WaitSets.
   participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
-      static_cast<fdds::DomainId_t>(domain_id), participant_qos(name), watch_.get(),
+      static_cast<fdds::DomainId_t>(domain_id), participant_qos(name, network), watch_.get(),
       fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create a DDS participant on domain " +

@@ -23,9 +23,9 @@ constexpr int kStatusWriterDepth = 8;
 // joiner's backlog pushes an earlier READY out before it is taken.
 constexpr int kStatusReaderDepth = 256;  // within the default 400 samples per instance
 
-Locator_t loopback_locator() {
+Locator_t locator_at(const std::string& address) {
   Locator_t locator;
-  IPLocator::setIPv4(locator, 127, 0, 0, 1);
+  IPLocator::setIPv4(locator, address);
   locator.port = 0;  // 0: Fast DDS fills in the well-known port for our participant id
   return locator;
 }
@@ -40,22 +40,25 @@ void apply_channel(Qos& qos, Channel channel, int status_depth) {
 
 }  // namespace
 
-fdds::DomainParticipantQos participant_qos(const std::string& name) {
+fdds::DomainParticipantQos participant_qos(const std::string& name, const Network& network) {
   fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
   qos.name(name);
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-  udp->interfaceWhiteList.push_back("127.0.0.1");
+  udp->interfaceWhiteList.push_back(network.address);
   udp->maxInitialPeersRange = kMaxParticipantsPerHost;
   qos.transport().use_builtin_transports = false;
   qos.transport().user_transports.push_back(udp);
 
   auto& builtin = qos.wire_protocol().builtin;
   builtin.metatrafficUnicastLocatorList.clear();
-  builtin.metatrafficUnicastLocatorList.push_back(loopback_locator());
+  builtin.metatrafficUnicastLocatorList.push_back(locator_at(network.address));
   builtin.initialPeersList.clear();
-  builtin.initialPeersList.push_back(loopback_locator());
+  builtin.initialPeersList.push_back(locator_at(network.address));
+  for (const std::string& peer : network.peers) {
+    if (peer != network.address) builtin.initialPeersList.push_back(locator_at(peer));
+  }
   qos.wire_protocol().default_unicast_locator_list.clear();
-  qos.wire_protocol().default_unicast_locator_list.push_back(loopback_locator());
+  qos.wire_protocol().default_unicast_locator_list.push_back(locator_at(network.address));
   // Announce a little faster than the default so a graph matches quickly, and
   // keep announcing every 250 ms (default 3 s): a participant that missed the
   // first announcements, such as a restarted service on a busy machine, then

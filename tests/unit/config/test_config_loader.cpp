@@ -720,3 +720,30 @@ TEST_F(ConfigLoaderTest, EveryShippedExperimentLoads) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(ConfigLoaderTest, PeersAreIpv4AddressesAndHostsAreLabels) {
+  write_robot();
+  const cfg::Config c = cfg::load_config(write("ok.yaml", std::string(R"(robot: robot.yaml
+dds:
+  peers: [192.168.1.20, 192.168.1.21]
+services:
+  - { name: plant, executable: ddsbot-plant, clock: true, host: robot }
+)")));
+  EXPECT_EQ(c.dds.peers, (std::vector<std::string>{"192.168.1.20", "192.168.1.21"}));
+  EXPECT_EQ(c.services[0].host, "robot");
+  const std::string bad = write("bad.yaml", std::string(R"(robot: robot.yaml
+dds:
+  peers: [192.168.1.20, robot.local]
+services:
+  - { name: plant, executable: ddsbot-plant, clock: true, host: "my robot" }
+)"));
+  const std::vector<std::string> errors = errors_of(bad);
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[0], bad + ":3:25: dds.peers[1]: expected an IPv4 address such as 192.168.1.20 "
+                             "(got 'robot.local')");
+  EXPECT_NE(errors[1].find("services[0].host"), std::string::npos) << errors[1];
+}
+
+}  // namespace
