@@ -24,6 +24,8 @@ enum class RestartPolicy { never, on_failure };
 struct DdsSection {
   int domain_id{};
   std::vector<std::string> peers;  // IPv4: every host of the graph; empty: one host, loopback
+  std::string discovery_server;    // "IPv4:PORT" of a Fast DDS discovery server; "": none
+  bool start_discovery_server{};   // the launcher on the server's host starts it
 };
 
 struct PlantSection {

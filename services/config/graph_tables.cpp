@@ -24,6 +24,18 @@ std::string check_ipv4(const std::string& text) {
   return "expected an IPv4 address such as 192.168.1.20 (got '" + text + "')";
 }
 
+std::string check_server(const std::string& text) {
+  if (text.empty()) return "";
+  const auto colon = text.rfind(':');
+  const std::string port = colon == std::string::npos ? "" : text.substr(colon + 1);
+  if (colon == std::string::npos || !check_ipv4(text.substr(0, colon)).empty() || port.empty() ||
+      port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos ||
+      std::stoi(port) < 1 || std::stoi(port) > 65535) {
+    return "expected IPv4:PORT such as 192.168.1.20:11811 (got '" + text + "')";
+  }
+  return "";
+}
+
 }  // namespace
 
 const Table<DdsSection>& dds_table() {
@@ -37,6 +49,15 @@ const Table<DdsSection>& dds_table() {
           "a graph over several hosts: every host's IPv4 address, the same list on each; a "
           "host talks on the one that is its own; empty: one host, over loopback",
           &check_ipv4),
+      text<&DdsSection::discovery_server>(
+          "discovery_server", std::string(), "IPv4:PORT",
+          "a Fast DDS discovery server (`fastdds discovery`) that introduces every participant, "
+          "instead of unicast discovery among dds.peers; empty: none",
+          &check_server),
+      flag<&DdsSection::start_discovery_server>(
+          "start_discovery_server", false,
+          "the launcher of the host that owns discovery_server's address starts the server, "
+          "and stops it after the run"),
   });
   return table;
 }

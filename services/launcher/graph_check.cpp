@@ -137,7 +137,7 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
     }
   }
   try {
-    dds::network_for(config.dds.peers);
+    dds::network_for(config.dds.peers, config.dds.discovery_server);
   } catch (const std::invalid_argument& e) {
     errors.push_back(config::ConfigError{config.path, 0, 0, "", e.what()});
   }

@@ -5,6 +5,8 @@
 
 #include <cstdarg>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "config/config_enums.hpp"
@@ -269,10 +271,79 @@ Launcher::Outcome Launcher::check_summary(Monitor& monitor, Outcome outcome) {
   return outcome;
 }
 
+std::unique_ptr<ChildProcess> Launcher::start_discovery_server(const dds::Network& network) {
+  if (!config_.dds.start_discovery_server || network.discovery_server_port == 0) return nullptr;
+  if (network.discovery_server_address != network.address) {
+    say("the discovery server %s:%d is another host's: its launcher starts it",
+        network.discovery_server_address.c_str(), network.discovery_server_port);
+    return nullptr;
+  }
+  const std::optional<std::string> program = find_executable("fast-discovery-server");
+  if (!program) {
+    throw std::runtime_error(
+        "fast-discovery-server not found (Debian: apt-get install "
+        "fastdds-tools)");
+  }
+  // The server gets the graph's transport, UDPv4 on this host's address only.
+  // With every interface, Fast DDS would send to its local clients through
+  // 127.0.0.1 (a local address is reached over loopback), which their
+  // transport, limited to the graph's address, never hears.
+  discovery_profile_ = std::filesystem::temp_directory_path() /
+                       ("ddsbot-discovery-" + std::to_string(getpid()) + ".xml");
+  std::ofstream(discovery_profile_)
+      << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+         "<dds xmlns=\"http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles\">\n"
+         "  <profiles>\n"
+         "    <transport_descriptors>\n"
+         "      <transport_descriptor>\n"
+         "        <transport_id>ddsbot_udp</transport_id>\n"
+         "        <type>UDPv4</type>\n"
+         "        <interfaceWhiteList><address>"
+      << network.discovery_server_address
+      << "</address></interfaceWhiteList>\n"
+         "      </transport_descriptor>\n"
+         "    </transport_descriptors>\n"
+         "    <participant profile_name=\"ddsbot_discovery_server\" is_default_profile=\"true\">\n"
+         "      <rtps>\n"
+         "        <prefix>44.53.00.5f.45.50.52.4f.53.49.4d.41</prefix>\n"
+         "        <userTransports><transport_id>ddsbot_udp</transport_id></userTransports>\n"
+         "        <useBuiltinTransports>false</useBuiltinTransports>\n"
+         "        <builtin>\n"
+         "          <discovery_config><discoveryProtocol>SERVER</discoveryProtocol>"
+         "</discovery_config>\n"
+         "          <metatrafficUnicastLocatorList><locator><udpv4><address>"
+      << network.discovery_server_address << "</address><port>" << network.discovery_server_port
+      << "</port></udpv4></locator></metatrafficUnicastLocatorList>\n"
+         "        </builtin>\n"
+         "      </rtps>\n"
+         "    </participant>\n"
+         "  </profiles>\n"
+         "</dds>\n";
+  auto server = std::make_unique<ChildProcess>(
+      *program, std::vector<std::string>{"-i", "0", "-x", discovery_profile_.string()});
+  say("started the discovery server on %s:%d (pid %d)", network.discovery_server_address.c_str(),
+      network.discovery_server_port, server->pid());
+  return server;
+}
+
+void Launcher::stop_discovery_server(ChildProcess& server) {
+  server.send_signal(SIGINT);
+  const double deadline_s = now_s() + kStopGraceS;
+  std::vector<std::string> lines;
+  while (!server.poll_exit()) {
+    server.read_output(lines);
+    if (now_s() >= deadline_s) server.send_signal(SIGKILL);
+    poll(nullptr, 0, 20);
+  }
+}
+
 int Launcher::run() {
   dds::ShutdownSignal shutdown;
+  const dds::Network network = dds::network_for(config_.dds.peers, config_.dds.discovery_server);
+  // First, so that every client (this launcher's participant too) finds it.
+  const std::unique_ptr<ChildProcess> discovery_server = start_discovery_server(network);
   dds::Participant participant(config_.dds.domain_id, "launcher", partition_of(run_id_), false,
-                               dds::network_for(config_.dds.peers));
+                               network);
   auto monitor = std::make_unique<Monitor>(participant, shutdown, config_, launcher_name(host_));
   const double duration_s = config_.run.duration_s;
   char span[64] = "until Ctrl-C";
@@ -297,6 +368,11 @@ int Launcher::run() {
   const bool never_ready = !before_stop.ready_after_s && !before_stop.not_ready.empty() &&
                            now_s() >= config_.run.startup_timeout_s;
   stop_all();
+  if (discovery_server) {
+    stop_discovery_server(*discovery_server);
+    std::error_code ignored;
+    std::filesystem::remove(discovery_profile_, ignored);
+  }
   shutdown.request();
   const MonitorSnapshot snap = monitor->snapshot();
   std::string table;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -12,6 +13,7 @@
 #include "child_process.hpp"
 #include "config/config.hpp"
 #include "config_handoff.hpp"
+#include "ddsbot_dds/network.hpp"
 #include "ddsbot_dds/shutdown_signal.hpp"
 #include "graph_check.hpp"
 #include "monitor.hpp"
@@ -54,6 +56,8 @@ class Launcher {
   void start(Service& service);
   void forward_output(Service& service);
   void stop_all();
+  std::unique_ptr<ChildProcess> start_discovery_server(const dds::Network& network);
+  void stop_discovery_server(ChildProcess& server);
   double now_s() const;
 
   config::Config config_;
@@ -66,6 +70,7 @@ class Launcher {
   ConfigHandoff handoff_;
   std::vector<Service> services_;
   std::vector<RestartRecord> restart_log_;
+  std::filesystem::path discovery_profile_;  // the discovery server's XML, while it runs
   std::chrono::steady_clock::time_point started_;
   bool told_not_ready_ = false;
 };

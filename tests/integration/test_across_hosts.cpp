@@ -1,7 +1,8 @@
 // One graph over two machines: two network namespaces joined by a veth pair
 // stand in for the robot's computer (plant and controllers) and a laptop
 // (odometry and scenario), each with its own `ddsbot launch --host`, talking
-// by unicast over the pair's addresses (dds.peers). Lockstep makes the
+// over the pair's addresses (dds.peers): by unicast discovery, or through a
+// Fast DDS discovery server that the robot's launcher starts. Lockstep makes the
 // outcome exact, so it must equal the same graph's on one host, to the digit.
 // Creating namespaces needs root (CI is); without it the test says why and
 // is skipped, not passed.
@@ -59,6 +60,7 @@ class TwoHosts {
     return argv;
   }
   std::string peers() const { return "[" + robot_ip_ + ", " + laptop_ip_ + "]"; }
+  const std::string& robot_ip() const { return robot_ip_; }
 
  private:
   std::string robot_, laptop_, robot_ip_, laptop_ip_, problem_;
@@ -93,13 +95,13 @@ std::vector<std::string> summary_numbers(const LaunchResult& run) {
   return out;
 }
 
-TEST(AcrossHosts, TheStepAndThePathGiveTheSameNumbersAsOnOneHost) {
-  const TwoHosts hosts;
-  if (!hosts.problem().empty()) GTEST_SKIP() << hosts.problem();
-  const std::string dir = make_test_dir("across_hosts");
-  const std::string split =
-      write_graph(dir, std::string("dds:\n  peers: ") + hosts.peers() + "\n" + kSplitGraph);
-  const std::string run_id = "across-hosts-" + std::to_string(getpid());
+// Runs kSplitGraph with `dds` over the two hosts, and the same graph on one
+// host, and checks both machines' summaries equal the one host's.
+void expect_same_as_one_host(const TwoHosts& hosts, const std::string& name,
+                             const std::string& dds) {
+  const std::string dir = make_test_dir("across_hosts_" + name);
+  const std::string split = write_graph(dir, dds + kSplitGraph);
+  const std::string run_id = "across-" + name + "-" + std::to_string(getpid());
   const auto launch_on = [&](const std::string& host) {
     return run_program(hosts.in(host, {bin_path("ddsbot"), "launch", split, "--domain", "138",
                                        "--host", host, "--run-id", run_id}),
@@ -116,7 +118,7 @@ TEST(AcrossHosts, TheStepAndThePathGiveTheSameNumbersAsOnOneHost) {
   EXPECT_TRUE(laptop_run.has_line("[launch] started odometry")) << laptop_run.text();
 
   // The same graph on one host, over loopback.
-  const std::string one_dir = make_test_dir("across_hosts_one");
+  const std::string one_dir = make_test_dir("across_hosts_one_" + name);
   const LaunchResult one =
       run_launch(write_graph(one_dir, kSplitGraph), 138, {}, std::chrono::seconds(60));
   ASSERT_EQ(one.exit_code, 0) << one.text();
@@ -124,14 +126,28 @@ TEST(AcrossHosts, TheStepAndThePathGiveTheSameNumbersAsOnOneHost) {
   ASSERT_GT(expected.size(), 8u) << one.text();
   EXPECT_EQ(summary_numbers(robot), expected) << robot.text();
   EXPECT_EQ(summary_numbers(laptop_run), expected) << laptop_run.text();
-  // For the record (not asserted): the speed over the pair against loopback.
-  for (const auto* run : {&robot, &one}) {
-    for (const std::string& line : run->lines) {
-      if (line.rfind("sim time", 0) == 0 || line.rfind("graph matched", 0) == 0) {
-        std::cout << (run == &one ? "one host: " : "two hosts: ") << line << "\n";
-      }
+  // For the record (not asserted): the speed over the pair.
+  for (const std::string& line : robot.lines) {
+    if (line.rfind("sim time", 0) == 0 || line.rfind("graph matched", 0) == 0) {
+      std::cout << name << ", two hosts: " << line << "\n";
     }
   }
+}
+
+TEST(AcrossHosts, UnicastPeersGiveTheSameNumbersAsOneHost) {
+  const TwoHosts hosts;
+  if (!hosts.problem().empty()) GTEST_SKIP() << hosts.problem();
+  expect_same_as_one_host(hosts, "peers", "dds:\n  peers: " + hosts.peers() + "\n");
+}
+
+// The robot's launcher starts a Fast DDS discovery server on its address;
+// every participant on both machines is its client.
+TEST(AcrossHosts, ADiscoveryServerGivesTheSameNumbersAsOneHost) {
+  const TwoHosts hosts;
+  if (!hosts.problem().empty()) GTEST_SKIP() << hosts.problem();
+  expect_same_as_one_host(hosts, "server",
+                          "dds:\n  peers: " + hosts.peers() + "\n  discovery_server: \"" +
+                              hosts.robot_ip() + ":11811\"\n  start_discovery_server: true\n");
 }
 
 }  // namespace

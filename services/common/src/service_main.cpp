@@ -110,7 +110,7 @@ int ServiceMain::run(int argc, char** argv, const MakeNode& make) {
   }
   try {
     dds::Participant participant(config.dds.domain_id, name_, partition_of(run_id_), restart_ > 0,
-                                 dds::network_for(config.dds.peers));
+                                 dds::network_for(config.dds.peers, config.dds.discovery_server));
     dds::Waiter waiter(shutdown_);
     waiter.attach(participant.conflict_condition());
     StatusReporter status(participant, name_);

@@ -14,12 +14,22 @@ namespace ddsbot::dds {
 struct Network {
   std::string address = "127.0.0.1";  // this host's, on the graph's network
   std::vector<std::string> peers;     // every host's, this one included; empty: one host
+  // A Fast DDS discovery server instead of the peers' unicast discovery:
+  // every participant is its client. Port 0: none.
+  std::string discovery_server_address;
+  int discovery_server_port = 0;
 };
+
+// "10.0.0.1:11811" into address and port; "" if fine, else what is wrong.
+std::string parse_server(const std::string& text, std::string& address, int& port);
 
 // The network for `peers` (dds.peers): this host's address is the one of
 // them that belongs to one of its interfaces. Throws std::invalid_argument
 // naming the host's addresses when none does (start-up only).
-Network network_for(const std::vector<std::string>& peers);
+// With `discovery_server` ("IPv4:PORT", dds.discovery_server) the participants
+// are that server's clients; "" for none.
+Network network_for(const std::vector<std::string>& peers,
+                    const std::string& discovery_server = "");
 
 // This host's IPv4 addresses, for messages.
 std::vector<std::string> local_addresses();

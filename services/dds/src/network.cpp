@@ -23,7 +23,26 @@ std::vector<std::string> local_addresses() {
   return out;
 }
 
-Network network_for(const std::vector<std::string>& peers) {
+std::string parse_server(const std::string& text, std::string& address, int& port) {
+  const auto colon = text.rfind(':');
+  in_addr ip{};
+  if (colon == std::string::npos || inet_pton(AF_INET, text.substr(0, colon).c_str(), &ip) != 1) {
+    return "expected IPv4:PORT such as 192.168.1.20:11811 (got '" + text + "')";
+  }
+  const std::string digits = text.substr(colon + 1);
+  if (digits.empty() || digits.size() > 5 ||
+      digits.find_first_not_of("0123456789") != std::string::npos || std::stoi(digits) < 1 ||
+      std::stoi(digits) > 65535) {
+    return "the port must be 1-65535 (got '" + digits + "')";
+  }
+  address = text.substr(0, colon);
+  port = std::stoi(digits);
+  return "";
+}
+
+namespace {
+
+Network network_of_peers(const std::vector<std::string>& peers) {
   Network network;
   if (peers.empty()) return network;
   const std::vector<std::string> mine = local_addresses();
@@ -42,6 +61,18 @@ Network network_for(const std::vector<std::string>& peers) {
       listed +
       "); list every host's address, this "
       "one's included");
+}
+
+}  // namespace
+
+Network network_for(const std::vector<std::string>& peers, const std::string& discovery_server) {
+  Network network = network_of_peers(peers);
+  if (!discovery_server.empty()) {
+    const std::string problem = parse_server(discovery_server, network.discovery_server_address,
+                                             network.discovery_server_port);
+    if (!problem.empty()) throw std::invalid_argument("dds.discovery_server: " + problem);
+  }
+  return network;
 }
 
 }  // namespace ddsbot::dds

@@ -1,5 +1,6 @@
 #include "ddsbot_dds/qos.hpp"
 
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
@@ -59,6 +60,19 @@ fdds::DomainParticipantQos participant_qos(const std::string& name, const Networ
   }
   qos.wire_protocol().default_unicast_locator_list.clear();
   qos.wire_protocol().default_unicast_locator_list.push_back(locator_at(network.address));
+  if (network.discovery_server_port > 0) {
+    // A client of `fastdds discovery -i 0`: the server introduces everyone,
+    // so no participant needs to know another's address.
+    builtin.discovery_config.discoveryProtocol =
+        eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+    eprosima::fastdds::rtps::RemoteServerAttributes server;
+    eprosima::fastdds::rtps::get_server_client_default_guidPrefix(0, server.guidPrefix);
+    Locator_t locator = locator_at(network.discovery_server_address);
+    locator.port = static_cast<std::uint32_t>(network.discovery_server_port);
+    server.metatrafficUnicastLocatorList.push_back(locator);
+    builtin.discovery_config.m_DiscoveryServers.push_back(server);
+    builtin.initialPeersList.clear();
+  }
   // Announce a little faster than the default so a graph matches quickly, and
   // keep announcing every 250 ms (default 3 s): a participant that missed the
   // first announcements, such as a restarted service on a busy machine, then
