@@ -123,10 +123,10 @@ void RecorderNode::write_files() {
             c.states_lost);
 }
 
+// Every heartbeat asks for it: the two numbers it needs are kept as they come.
 std::string RecorderNode::status_detail() const {
-  const RecorderCounts c = recorder_.counts();
-  return "recorded " + std::to_string(c.rows) + " samples, " + std::to_string(c.states_lost) +
-         " lost";
+  return "recorded " + std::to_string(recorder_.rows()) + " samples, " +
+         std::to_string(recorder_.states_lost()) + " lost";
 }
 
 std::vector<std::string> RecorderNode::report() const {

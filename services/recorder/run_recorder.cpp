@@ -133,10 +133,8 @@ recording::Recording RunRecorder::table() const {
 RecorderCounts RunRecorder::counts() const {
   RecorderCounts c;
   c.rows = rows_.size();
-  for (Side side : core::kSides) {
-    c.states_lost += gaps_[side].lost;
-    c.restarts += gaps_[side].restarts;
-  }
+  c.states_lost = states_lost();
+  for (Side side : core::kSides) c.restarts += gaps_[side].restarts;
   for (const auto& [stamp_ns, row] : rows_) {
     (void)stamp_ns;
     for (Side side : core::kSides) {

@@ -66,7 +66,12 @@ class RunRecorder {
 
   // Every row in stamp order, t_s from the first; NaN where nothing came.
   recording::Recording table() const;
+  // All counts; a pass over every row (for the end of the run).
   RecorderCounts counts() const;
+  // Wheel states lost so far, without that pass (for the status heartbeat).
+  std::size_t states_lost() const {
+    return gaps_[core::Side::left].lost + gaps_[core::Side::right].lost;
+  }
   std::size_t rows() const { return rows_.size(); }
 
  private:

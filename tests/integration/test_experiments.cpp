@@ -27,6 +27,14 @@ void expect_no_temporary_files(const std::string& dir) {
   }
 }
 
+// A realtime graph with a step longer than any test's run, to be stopped.
+const std::string kRealtimeLongStep = std::string(R"(
+plant: { clock: realtime }
+scenario:
+  segments:
+    - { type: step, duration_s: 60.0, velocity_rad_s: 1.0 }
+)") + default_services("on-failure", 0.2);
+
 TEST(Recorder, SixtySecondsAtOneHundredHertzLoseNothing) {
   const std::string dir = make_test_dir("recorder_60s");
   const std::string out = dir + "/run";
@@ -66,12 +74,7 @@ TEST(Recorder, SixtySecondsAtOneHundredHertzLoseNothing) {
 TEST(Recorder, StoppedBySigtermLeavesValidFiles) {
   const std::string dir = make_test_dir("recorder_sigterm");
   const std::string out = dir + "/run";
-  const std::string config = write_graph(dir, std::string(R"(
-plant: { clock: realtime }
-scenario:
-  segments:
-    - { type: step, duration_s: 60.0, velocity_rad_s: 1.0 }
-)") + default_services("on-failure", 0.2));
+  const std::string config = write_graph(dir, kRealtimeLongStep);
   const LaunchResult run =
       run_launch(config, 125, {"--duration", "0", "--out", out}, std::chrono::seconds(60),
                  signal_service_at("recorder", "[plant] t=2.0 s", SIGTERM));
@@ -174,12 +177,7 @@ TEST(OpenLoopExperiment, CtrlCEndsItWithTheRecordingWhole) {
 TEST(Recorder, RecordJoinsARunningGraphByItsRunId) {
   const std::string dir = make_test_dir("record_joins");
   const std::string out = dir + "/run";
-  const std::string config = write_graph(dir, std::string(R"(
-plant: { clock: realtime }
-scenario:
-  segments:
-    - { type: step, duration_s: 60.0, velocity_rad_s: 1.0 }
-)") + default_services("on-failure", 0.2));
+  const std::string config = write_graph(dir, kRealtimeLongStep);
   const std::string run_id = "record-test-136";
   std::promise<pid_t> ready;
   std::future<pid_t> recorder_pid = ready.get_future();
