@@ -15,6 +15,7 @@
 #include "config/config_loader.hpp"
 #include "config/tables.hpp"
 #include "ddsbot_common/service_main.hpp"
+#include "ddsbot_common/service_roster.hpp"
 #include "ddsbot_dds/network.hpp"
 
 namespace ddsbot::launcher {
@@ -64,8 +65,10 @@ void add_recorder(config::Config& config, const std::string& out_dir,
 
 }  // namespace
 
-std::string launcher_name(const std::optional<std::string>& host) {
-  return host ? "launcher@" + *host : "launcher";
+std::string launcher_name(const std::optional<std::string>& host,
+                          const std::vector<std::string>& only) {
+  if (host) return "launcher@" + *host;
+  return only.empty() ? "launcher" : "launcher[" + join(only, ",") + "]";
 }
 
 std::string parse_declared_number(const std::string& option, const std::string& text,
@@ -115,10 +118,30 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
                                 "` (hosts in the config: " + (known.empty() ? "none" : known) +
                                 ")");
   }
+  const std::vector<std::string> known = active_services(config);
+  for (const std::string& name : request.only) {
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      throw std::invalid_argument("--only " + name + ": no service of mode " +
+                                  config::to_string(config.mode) + " is named '" + name +
+                                  "' (services: " + join(known) + ")");
+    }
+  }
+  const auto chosen = [&](const std::string& name) {
+    // --out's recorder records where it was asked for.
+    return request.only.empty() || (request.out_dir && name == kRecorderService) ||
+           std::find(request.only.begin(), request.only.end(), name) != request.only.end();
+  };
+  graph.launcher = launcher_name(request.host, request.only);
+  graph.clock_waits_for = {graph.launcher};
+  if (request.host) {
+    graph.clock_waits_for.clear();
+    for (const std::string& h : graph.hosts) graph.clock_waits_for.push_back(launcher_name(h));
+  }
   for (std::size_t i = 0; i < config.services.size(); ++i) {
     const config::ServiceSpec& spec = config.services[i];
     if (!config::runs_in_mode(spec, config.mode)) continue;
     if (request.host && spec.host != *request.host) continue;
+    if (!chosen(spec.name)) continue;
     const std::optional<std::string> path = find_executable(spec.executable);
     if (!path) {
       errors.push_back(error_at(config, spec, i, "executable",

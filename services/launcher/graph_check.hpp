@@ -21,6 +21,7 @@ struct GraphRequest {
   std::optional<std::string> trace_dir;  // --trace-dir
   std::optional<std::string> out_dir;    // --out: add a recorder writing there
   std::optional<std::string> host;       // --host: only the services of this machine
+  std::vector<std::string> only;         // --only: only these services (by name)
 };
 
 // The name of the service that --out adds.
@@ -32,15 +33,19 @@ struct PreparedService {
 };
 
 struct PreparedGraph {
-  config::Config config;                  // effective: overrides applied
-  std::vector<PreparedService> services;  // this launcher's: of the mode (and --host), in order
-  std::optional<std::string> host;        // --host: the graph spans machines
-  std::vector<std::string> hosts;         // then every host label of the mode, for the clock
+  config::Config config;                     // effective: overrides applied
+  std::vector<PreparedService> services;     // this launcher's: of the mode (and --host), in order
+  std::optional<std::string> host;           // --host: the graph spans machines
+  std::vector<std::string> hosts;            // then every host label of the mode, for the clock
+  std::string launcher;                      // this launcher's name in the run's status
+  std::vector<std::string> clock_waits_for;  // the launchers the clock waits for
 };
 
-// The launcher's name in the run's status: "launcher", or "launcher@HOST"
-// for one of several machines' launchers.
-std::string launcher_name(const std::optional<std::string>& host);
+// The launcher's name in the run's status: "launcher"; "launcher@HOST" for
+// one of several machines' launchers; "launcher[a,b]" for one started with
+// --only a,b.
+std::string launcher_name(const std::optional<std::string>& host,
+                          const std::vector<std::string>& only = {});
 
 // Throws config::ConfigErrors (all problems at once) or std::invalid_argument.
 PreparedGraph prepare_graph(const GraphRequest& request);

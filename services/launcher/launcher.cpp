@@ -39,8 +39,8 @@ void say(const char* format, ...) {
 
 Launcher::Launcher(PreparedGraph graph, std::string run_id, const Scheduling& scheduling)
     : config_(std::move(graph.config)),
-      host_(std::move(graph.host)),
-      hosts_(std::move(graph.hosts)),
+      name_(std::move(graph.launcher)),
+      clock_waits_for_(std::move(graph.clock_waits_for)),
       run_id_(std::move(run_id)),
       scheduling_(scheduling),
       prepared_scheduling_(scheduling),
@@ -82,9 +82,9 @@ std::vector<std::string> Launcher::arguments(const Service& service) const {
   }
   if (service.spec.clock) {
     // Every machine's launcher, so that none of their summaries misses a tick.
-    for (const std::string& name : host_ ? hosts_ : std::vector<std::string>{""}) {
+    for (const std::string& name : clock_waits_for_) {
       args.push_back("--wait-for");
-      args.push_back(launcher_name(host_ ? std::optional<std::string>(name) : std::nullopt));
+      args.push_back(name);
     }
   }
   if (scheduling_.lock_memory) args.push_back("--lock-memory");
@@ -344,7 +344,7 @@ int Launcher::run() {
   const std::unique_ptr<ChildProcess> discovery_server = start_discovery_server(network);
   dds::Participant participant(config_.dds.domain_id, "launcher", partition_of(run_id_), false,
                                network);
-  auto monitor = std::make_unique<Monitor>(participant, shutdown, config_, launcher_name(host_));
+  auto monitor = std::make_unique<Monitor>(participant, shutdown, config_, name_);
   const double duration_s = config_.run.duration_s;
   char span[64] = "until Ctrl-C";
   if (duration_s > 0.0) std::snprintf(span, sizeof span, "for %.2f simulated s", duration_s);

@@ -61,9 +61,9 @@ class Launcher {
   double now_s() const;
 
   config::Config config_;
-  std::optional<std::string> host_;  // one of several machines' launchers
-  std::vector<std::string> hosts_;
-  bool clock_here_ = false;  // the clock is one of this launcher's services
+  std::string name_;                          // in the run's status
+  std::vector<std::string> clock_waits_for_;  // if the clock is here
+  bool clock_here_ = false;                   // the clock is one of this launcher's services
   std::string run_id_;
   Scheduling scheduling_;
   PreparedScheduling prepared_scheduling_;

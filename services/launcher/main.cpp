@@ -68,9 +68,17 @@ int main(int argc, char** argv) {
                          "(default: run.duration_s; 0: until Ctrl-C)");
   launch_cmd->add_option("--trace-dir", launch_request.trace_dir,
                          "services write CSV traces into this folder (default: run.trace_dir)");
-  launch_cmd->add_option("--host", launch_request.host,
-                         "a graph over several machines: start only the services with this "
-                         "`host:` label (needs --run-id, the same on every machine)");
+  CLI::Option* host_opt =
+      launch_cmd->add_option("--host", launch_request.host,
+                             "a graph over several machines: start only the services with this "
+                             "`host:` label (needs --run-id, the same on every machine)");
+  launch_cmd
+      ->add_option("--only", launch_request.only,
+                   "start only these services, e.g. --only plant,scenario; the rest of the "
+                   "graph joins with the same --run-id (another launcher, or a service run by "
+                   "hand, in a debugger say)")
+      ->delimiter(',')
+      ->excludes(host_opt);
   launcher::Scheduling scheduling;
   bool realtime = false;
   int rt_priority = 20;
@@ -158,6 +166,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "error: --host needs --run-id: every machine's launcher must join the same "
                  "run (e.g. --run-id lab-1 on each)\n");
+    return kExitConfigError;
+  }
+  if (!launch_request.only.empty() && run_id.empty()) {
+    std::fprintf(stderr,
+                 "error: --only needs --run-id: the rest of the graph must join the same run "
+                 "(e.g. --run-id lab-1 here and for the other services)\n");
     return kExitConfigError;
   }
   return guarded([&] {

@@ -5,7 +5,8 @@
 // Fast DDS discovery server that the robot's launcher starts. Lockstep makes the
 // outcome exact, so it must equal the same graph's on one host, to the digit.
 // Creating namespaces needs root (CI is); without it the test says why and
-// is skipped, not passed.
+// is skipped, not passed. The same split by service names (`--only`) on one
+// machine needs no namespaces.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -148,6 +149,38 @@ TEST(AcrossHosts, ADiscoveryServerGivesTheSameNumbersAsOneHost) {
   expect_same_as_one_host(hosts, "server",
                           "dds:\n  peers: " + hosts.peers() + "\n  discovery_server: \"" +
                               hosts.robot_ip() + ":11811\"\n  start_discovery_server: true\n");
+}
+
+// One machine, two launchers: `--only` splits the same graph by service
+// names, and both summaries equal one launcher's, to the digit.
+TEST(SplitLaunch, TwoLaunchersWithOnlyGiveTheSameNumbersAsOne) {
+  const std::string dir = make_test_dir("split_only");
+  const std::string graph = write_graph(dir, kSplitGraph);
+  const std::string run_id = "only-" + std::to_string(getpid());
+  const auto launch_only = [&](const std::string& names) {
+    return run_program({bin_path("ddsbot"), "launch", graph, "--domain", "139", "--only", names,
+                        "--run-id", run_id},
+                       std::chrono::seconds(90));
+  };
+  auto wheels =
+      std::async(std::launch::async, launch_only, "controller_left,controller_right,odometry");
+  const LaunchResult clock = launch_only("plant,scenario");
+  const LaunchResult wheels_run = wheels.get();
+  ASSERT_EQ(clock.exit_code, 0) << clock.text();
+  ASSERT_EQ(wheels_run.exit_code, 0) << wheels_run.text();
+  EXPECT_TRUE(clock.has_line("[launch] started scenario")) << clock.text();
+  EXPECT_FALSE(clock.has_line("[launch] started odometry")) << clock.text();
+  EXPECT_TRUE(wheels_run.has_line("[launch] started controller_left")) << wheels_run.text();
+  EXPECT_FALSE(wheels_run.has_line("[launch] started plant")) << wheels_run.text();
+
+  const std::string one_dir = make_test_dir("split_only_one");
+  const LaunchResult one =
+      run_launch(write_graph(one_dir, kSplitGraph), 139, {}, std::chrono::seconds(60));
+  ASSERT_EQ(one.exit_code, 0) << one.text();
+  const std::vector<std::string> expected = summary_numbers(one);
+  ASSERT_GT(expected.size(), 8u) << one.text();
+  EXPECT_EQ(summary_numbers(clock), expected) << clock.text();
+  EXPECT_EQ(summary_numbers(wheels_run), expected) << wheels_run.text();
 }
 
 }  // namespace

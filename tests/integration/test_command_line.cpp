@@ -156,6 +156,28 @@ services:
       << unknown.text();
 }
 
+TEST(CommandLine, OnlyNeedsARunIdAndNamesOfTheGraphsServices) {
+  const std::string dir = make_test_dir("only_option");
+  const std::string config = write_graph(dir, default_services("never", 0.2));
+  const LaunchResult no_id = ddsbot({"launch", config, "--only", "plant"});
+  EXPECT_EQ(no_id.exit_code, 2) << no_id.text();
+  EXPECT_TRUE(
+      no_id.has_line("error: --only needs --run-id: the rest of the graph must join the "
+                     "same run (e.g. --run-id lab-1 here and for the other services)"))
+      << no_id.text();
+  const LaunchResult unknown =
+      ddsbot({"launch", config, "--only", "plant,planet", "--run-id", "x1"});
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.text();
+  EXPECT_TRUE(unknown.has_line(
+      "error: --only planet: no service of mode simulated is named 'planet' (services: plant, "
+      "controller_left, controller_right, odometry, scenario)"))
+      << unknown.text();
+  const LaunchResult both =
+      ddsbot({"launch", config, "--only", "plant", "--host", "robot", "--run-id", "x1"});
+  EXPECT_EQ(both.exit_code, 2) << both.text();
+  EXPECT_TRUE(both.has_line("--host excludes --only")) << both.text();
+}
+
 TEST(CommandLine, PeersWithoutThisHostAreRefusedBeforeAnythingStarts) {
   const std::string dir = make_test_dir("peers_elsewhere");
   const std::string config = write_graph(dir, std::string(R"(
