@@ -2,17 +2,16 @@
 
 #include <cstdio>
 
-namespace ddsbot::bench {
+#include "ddsbot_common/topics.hpp"
 
-namespace {
-const char* const kPing = "ddsbot/bench/ping";
-const char* const kPong = "ddsbot/bench/pong";
-}  // namespace
+namespace ddsbot::bench {
 
 PingPongNode::PingPongNode(const PingPongParams& params, NodeIo& io)
     : params_(params),
-      reader_(io.reader<msg::WheelStatePubSubType>(params.role == Role::ping ? kPong : kPing)),
-      writer_(io.writer<msg::WheelStatePubSubType>(params.role == Role::ping ? kPing : kPong)) {}
+      reader_(io.reader<msg::WheelStatePubSubType>(params.role == Role::ping ? topics::kBenchPong
+                                                                             : topics::kBenchPing)),
+      writer_(io.writer<msg::WheelStatePubSubType>(
+          params.role == Role::ping ? topics::kBenchPing : topics::kBenchPong)) {}
 
 void PingPongNode::send(std::uint64_t seq, Clock::time_point now) {
   msg::WheelState sample;

@@ -30,8 +30,9 @@ struct DdsSection {
 
 struct PlantSection {
   PlantClock clock{};
-  double lockstep_timeout_s{};  // waiting time without an answer before the plant gives up
-  double command_timeout_s{};   // realtime: older commands are replaced by 0 V (message time)
+  double lockstep_timeout_s{};     // waiting time without an answer before the plant gives up
+  double command_timeout_s{};      // realtime: older commands are replaced by 0 V (message time)
+  int lose_samples_every_ticks{};  // test aid: lockstep's repair of lost samples; 0: never
   core::SimulationParams simulation;
 };
 

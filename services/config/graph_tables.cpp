@@ -89,6 +89,10 @@ const Table<PlantSection>& plant_table() {
       number<&PlantSection::command_timeout_s>(
           "command_timeout_s", 0.05, "s", Range::above(0.0, 60.0),
           "realtime: a command older than this (message time) is replaced by 0 V"),
+      integer<&PlantSection::lose_samples_every_ticks>(
+          "lose_samples_every_ticks", 0, "ticks", 0, 1000000,
+          "test aid, lockstep: every Nth tick the plant acts as if the wire lost that tick's "
+          "states and then each wheel's first answer, so the re-send repairs both; 0: never"),
       integer<&PlantSection::simulation, &SimulationParams::ground_truth_substeps>(
           "ground_truth_substeps", 20, "", 1, 10000,
           "pose integration steps per tick for the true pose"),

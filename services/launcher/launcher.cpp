@@ -264,7 +264,7 @@ Launcher::Outcome Launcher::check_summary(Monitor& monitor, Outcome outcome) {
   const MonitorSnapshot snap = monitor.snapshot();
   // On hardware a gap can be a frame lost on the wire: the link's health counts those.
   if (snap.missed_states > 0 && config_.mode == config::Mode::simulated) {
-    say("the launcher missed %llu wheel states: the summary's means are incomplete",
+    say("the launcher missed %llu ticks: the summary's means are incomplete",
         static_cast<unsigned long long>(snap.missed_states));
     return Outcome::failed;
   }

@@ -25,10 +25,14 @@ Monitor::Monitor(dds::Participant& participant, dds::ShutdownSignal& shutdown,
                  const config::Config& config, const std::string& name)
     : status_reader_(participant.make_reader<msg::ServiceStatusPubSubType>(topics::kStatus,
                                                                            dds::Channel::status)),
+      tick_reader_(participant.make_reader<msg::TickDigestBatchPubSubType>(topics::kTickDigest,
+                                                                           dds::Channel::stream)),
       odometry_reader_(participant.make_reader<msg::OdometryEstimatePubSubType>(
           topics::kOdometry, dds::Channel::stream)),
-      truth_reader_(participant.make_reader<msg::Pose2DPubSubType>(topics::kGroundTruth,
-                                                                   dds::Channel::stream)),
+      truth_reader_(config.mode == config::Mode::hardware
+                        ? participant.make_reader<msg::Pose2DPubSubType>(topics::kGroundTruth,
+                                                                         dds::Channel::stream)
+                        : dds::Reader<msg::Pose2DPubSubType>()),
       health_reader_(participant.make_reader<msg::LinkHealthPubSubType>(topics::kLinkHealth,
                                                                         dds::Channel::stream)),
       resume_writer_(participant.make_writer<msg::OdometryEstimatePubSubType>(
@@ -38,14 +42,10 @@ Monitor::Monitor(dds::Participant& participant, dds::ShutdownSignal& shutdown,
       roster_(active_services(config)),
       clock_name_(clock_of(config)),
       summary_(config) {
-  for (Side side : core::kSides) {
-    state_readers_[side] = participant.make_reader<msg::WheelStatePubSubType>(
-        topics::wheel_state(side), dds::Channel::stream);
-    waiter_.attach(state_readers_[side].condition());
-  }
+  waiter_.attach(tick_reader_.condition());
   waiter_.attach(status_reader_.condition());
   waiter_.attach(odometry_reader_.condition());
-  waiter_.attach(truth_reader_.condition());
+  if (truth_reader_.entity() != nullptr) waiter_.attach(truth_reader_.condition());
   waiter_.attach(health_reader_.condition());
   // The plant starts its clock only after this, so no tick escapes the summary.
   status_.report(msg::SERVICE_READY);
@@ -87,7 +87,7 @@ void Monitor::drain() {
     snapshot_.ready_after_s = std::chrono::duration<double>(now - started_).count();
     summary_.set_ready_after_s(*snapshot_.ready_after_s);
   }
-  drain_states(now);
+  drain_ticks(now);
   msg::OdometryEstimate estimate;
   while (odometry_reader_.take(estimate)) {
     summary_.on_odometry(estimate.header().seq(), convert::to_core(estimate));
@@ -128,35 +128,38 @@ void Monitor::drain() {
   changed_.notify_all();
 }
 
-void Monitor::drain_states(Clock::time_point now) {
-  msg::WheelState state;
-  std::int64_t written_ns = 0;
-  for (Side side : core::kSides) {
-    while (state_readers_[side].take(state, &written_ns)) {
-      // Wall time by the plant's own write stamps: the same whether this
-      // monitor took the samples at once or a little later.
-      const std::uint64_t seq = state.header().seq();
-      // A replay (history sent again after rediscovery) must not count twice.
-      if (wheel_seq_[side] && seq <= *wheel_seq_[side]) continue;
-      if (!first_written_ns_ || written_ns < *first_written_ns_) first_written_ns_ = written_ns;
-      last_written_ns_ = std::max(last_written_ns_, written_ns);
-      summary_.on_wheel_state(side, state.header().stamp_ns(), state.velocity_rad_s());
-      // The summary's means are only right if every state arrived.
-      const std::uint64_t expected = wheel_seq_[side] ? *wheel_seq_[side] + 1 : 0;
-      if (seq > expected) snapshot_.missed_states += seq - expected;
-      wheel_seq_[side] = std::max(wheel_seq_[side].value_or(0), seq);
-      snapshot_.sim_s = std::max(snapshot_.sim_s, core::to_s(state.header().stamp_ns()));
-      snapshot_.wall_s = core::to_s(last_written_ns_ - *first_written_ns_);
-    }
+void Monitor::drain_ticks(Clock::time_point now) {
+  msg::TickDigestBatch batch;
+  while (tick_reader_.take(batch)) {
+    for (const msg::TickDigest& tick : batch.ticks()) on_tick(tick);
   }
-  if (wheel_seq_[Side::left] && wheel_seq_[Side::right]) {
-    snapshot_.last_state_seq = std::min(*wheel_seq_[Side::left], *wheel_seq_[Side::right]);
-    // Tick 1 exists only once the plant heard both controllers: the graph is matched.
-    if (!snapshot_.first_step_after_s && *snapshot_.last_state_seq >= 1) {
-      snapshot_.first_step_after_s = std::chrono::duration<double>(now - started_).count();
-      summary_.set_first_step_after_s(*snapshot_.first_step_after_s);
-    }
+  // Tick 1 exists only once the plant heard both controllers: the graph is matched.
+  if (!snapshot_.first_step_after_s && tick_seq_ && *tick_seq_ >= 1) {
+    snapshot_.first_step_after_s = std::chrono::duration<double>(now - started_).count();
+    summary_.set_first_step_after_s(*snapshot_.first_step_after_s);
   }
+}
+
+void Monitor::on_tick(const msg::TickDigest& tick) {
+  const std::uint64_t seq = tick.seq();
+  // A replay (history sent again after rediscovery) must not count twice.
+  if (tick_seq_ && seq <= *tick_seq_) return;
+  // Wall time by the clock's own write stamps: the same whether this monitor
+  // took the ticks at once or a batch later.
+  if (!first_written_ns_) first_written_ns_ = tick.written_ns();
+  last_written_ns_ = std::max(last_written_ns_, tick.written_ns());
+  summary_.on_wheel_state(Side::left, tick.stamp_ns(), tick.left_velocity_rad_s());
+  summary_.on_wheel_state(Side::right, tick.stamp_ns(), tick.right_velocity_rad_s());
+  if (tick.has_truth()) {
+    summary_.on_ground_truth(seq, core::Pose2D{tick.x_m(), tick.y_m(), tick.phi_rad()});
+  }
+  // The summary's means are only right if every tick arrived.
+  const std::uint64_t expected = tick_seq_ ? *tick_seq_ + 1 : 0;
+  if (seq > expected) snapshot_.missed_states += seq - expected;
+  tick_seq_ = seq;
+  snapshot_.last_state_seq = seq;
+  snapshot_.sim_s = std::max(snapshot_.sim_s, core::to_s(tick.stamp_ns()));
+  snapshot_.wall_s = core::to_s(last_written_ns_ - *first_written_ns_);
 }
 
 bool Monitor::offer_resume() {

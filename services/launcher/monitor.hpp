@@ -1,5 +1,6 @@
-// The launcher's window on the graph: a thread that listens to status, wheel
-// states, odometry and ground truth, and feeds the run summary. It also keeps
+// The launcher's window on the graph: a thread that listens to status, the
+// clock's ticks (in batches, off the critical path), odometry and, on
+// hardware, ground truth, and feeds the run summary. It also keeps
 // the graph's last odometry estimate, for a restarted estimator to resume from.
 #pragma once
 
@@ -17,6 +18,7 @@
 #include "ddsbot_dds/waiter.hpp"
 #include "msg/BodyPubSubTypes.h"
 #include "msg/LinkPubSubTypes.h"
+#include "msg/MonitorPubSubTypes.h"
 #include "msg/StatusPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
 #include "run_summary.hpp"
@@ -29,7 +31,7 @@ struct MonitorSnapshot {
   std::optional<double> first_step_after_s;     // until tick 1: every endpoint matched
   std::optional<std::uint64_t> last_state_seq;  // newest tick seen on both wheels
   std::optional<std::uint64_t> last_odometry_seq;
-  std::uint64_t missed_states = 0;    // wheel states never received (gaps in seq)
+  std::uint64_t missed_states = 0;    // ticks never received (gaps in seq)
   double sim_s = 0.0;                 // stamp of the newest state
   double wall_s = 0.0;                // from the first state to the newest
   std::vector<std::string> failures;  // FAILED statuses, "service: detail"
@@ -59,11 +61,14 @@ class Monitor {
   using Clock = std::chrono::steady_clock;
   void loop();
   void drain();
-  void drain_states(Clock::time_point now);
+  void drain_ticks(Clock::time_point now);
+  void on_tick(const msg::TickDigest& tick);
 
   dds::Reader<msg::ServiceStatusPubSubType> status_reader_;
-  core::PerWheel<dds::Reader<msg::WheelStatePubSubType>> state_readers_;
+  dds::Reader<msg::TickDigestBatchPubSubType> tick_reader_;
   dds::Reader<msg::OdometryEstimatePubSubType> odometry_reader_;
+  // Simulated, the plant's ticks carry the truth; on hardware the simulated
+  // Uno (if any) publishes it on its topic.
   dds::Reader<msg::Pose2DPubSubType> truth_reader_;
   dds::Reader<msg::LinkHealthPubSubType> health_reader_;
   dds::Writer<msg::OdometryEstimatePubSubType> resume_writer_;
@@ -78,7 +83,7 @@ class Monitor {
   mutable std::condition_variable changed_;
   RunSummary summary_;
   MonitorSnapshot snapshot_;
-  core::PerWheel<std::optional<std::uint64_t>> wheel_seq_;
+  std::optional<std::uint64_t> tick_seq_;
   std::optional<msg::OdometryEstimate> last_odometry_;
   std::thread thread_;
 };

@@ -15,6 +15,12 @@ namespace {
 constexpr std::int64_t kSlowWheelNoticeNs = 500'000'000;
 constexpr std::int64_t kTimeoutSliceNs = 100'000'000;  // see ProgressTimeout
 constexpr auto kFinalDeliveryTimeout = std::chrono::milliseconds(1000);
+// Lockstep: a tick unanswered this long (wall time; a tick takes well under a
+// millisecond) lost a sample on the best-effort control path, or has a
+// controller that just (re)started: its states go out again.
+constexpr std::int64_t kResendAfterNs = 20'000'000;
+// Tick 0 goes out as the graph starts, possibly before every endpoint matched.
+constexpr std::int64_t kFirstResendAfterNs = 5'000'000;
 const char* const kTraceHeader =
     "tick,t_s,left_requested_v,left_applied_v,left_counts,left_true_rad_s,left_true_rad,"
     "right_requested_v,right_applied_v,right_counts,right_true_rad_s,right_true_rad,"
@@ -44,6 +50,7 @@ PlantNode::PlantNode(const PlantParams& params, NodeIo& io)
       clock_(plant_.period_ns()),
       truth_writer_(
           io.writer<msg::Pose2DPubSubType>(topics::kGroundTruth, dds::Writers::exclusive)),
+      digest_(io),
       trace_(io.trace(kTraceHeader)) {
   for (Side side : core::kSides) {
     state_writers_[side] =
@@ -67,7 +74,7 @@ Verdict PlantNode::react(Clock::time_point now) {
 }
 
 std::optional<Node::Clock::time_point> PlantNode::deadline() const {
-  return at_ns(lockstep_ ? stall_.next_check_ns() : clock_.deadline_ns());
+  return at_ns(lockstep_ ? std::min(stall_.next_check_ns(), resend_at_ns_) : clock_.deadline_ns());
 }
 
 Verdict PlantNode::react_lockstep(Clock::time_point now) {
@@ -81,6 +88,7 @@ Verdict PlantNode::react_lockstep(Clock::time_point now) {
     stall_.progress(ns(now));
     told_slow_ = false;
   }
+  if (ns(now) >= resend_at_ns_) resend_unanswered(now);
   stall_.observe(ns(now));
   if (!told_slow_ && stall_.waited_ns() >= kSlowWheelNoticeNs) {
     told_slow_ = true;
@@ -116,14 +124,37 @@ Verdict PlantNode::react_realtime(Clock::time_point now) {
   return at_end() ? Verdict::finished() : Verdict::carry_on();
 }
 
+void PlantNode::write_states() {
+  for (Side side : core::kSides) {
+    msg::WheelState state = convert::to_msg(plant_.reading(side), plant_.tick(), plant_.stamp_ns());
+    state_writers_[side].write(state);
+  }
+}
+
+void PlantNode::resend_unanswered(Clock::time_point now) {
+  ++resends_;
+  if (resend_log_.allow()) {
+    log::info("lockstep: tick %llu unanswered by wheel %s for %.0f ms: its states go out again",
+              static_cast<unsigned long long>(plant_.tick()), missing_wheels().c_str(),
+              1e-6 * static_cast<double>(resend_after_ns()));
+  }
+  write_states();
+  resend_at_ns_ = ns(now) + resend_after_ns();
+}
+
+std::int64_t PlantNode::resend_after_ns() const {
+  return plant_.tick() == 0 ? kFirstResendAfterNs : kResendAfterNs;
+}
+
 void PlantNode::publish_tick(Clock::time_point now) {
   const std::uint64_t tick = plant_.tick();
   const std::int64_t stamp_ns = plant_.stamp_ns();
   const core::Pose2D& pose = plant_.true_pose();
-  for (Side side : core::kSides) {
-    msg::WheelState state = convert::to_msg(plant_.reading(side), tick, stamp_ns);
-    state_writers_[side].write(state);
-  }
+  const auto lose_every = static_cast<std::uint64_t>(params_.plant.lose_samples_every_ticks);
+  const bool lose = lockstep_ && lose_every > 0 && tick > 0 && tick % lose_every == 0;
+  for (Side side : core::kSides) lose_answer_[side] = lose;
+  if (!lose) write_states();
+  resend_at_ns_ = ns(now) + resend_after_ns();
   latency_.state_published(tick, now);
   if (lockstep_ && last_publish_) {
     tick_interval_.record(
@@ -135,6 +166,7 @@ void PlantNode::publish_tick(Clock::time_point now) {
 
   const core::WheelReading& l = plant_.reading(Side::left);
   const core::WheelReading& r = plant_.reading(Side::right);
+  digest_.add(tick, stamp_ns, l.velocity_rad_s, r.velocity_rad_s, pose);
   trace_.row({static_cast<double>(tick), core::to_s(stamp_ns), last_requested_v_[Side::left],
               l.applied_voltage_v, static_cast<double>(l.counts), l.true_velocity_rad_s,
               l.true_position_rad, last_requested_v_[Side::right], r.applied_voltage_v,
@@ -147,6 +179,10 @@ void PlantNode::drain_commands(Clock::time_point now) {
   msg::WheelCommand command;
   for (Side side : core::kSides) {
     while (command_readers_[side].take(command)) {
+      if (lose_answer_[side] && command.state_seq() == plant_.tick()) {
+        lose_answer_[side] = false;
+        continue;
+      }
       latency_.command_received(side, command.state_seq(), now);
       barrier_.offer(side, command.state_seq(), command.voltage_v());
       hold_.offer(side, command.header().stamp_ns(), command.voltage_v());
@@ -162,7 +198,8 @@ void PlantNode::step(const core::PerWheel<double>& requested_v) {
 void PlantNode::finish() {
   // The last ticks must reach every reader before this process, which alone
   // could retransmit them, goes away.
-  bool delivered = truth_writer_.wait_for_acknowledgments(kFinalDeliveryTimeout);
+  bool delivered = digest_.finish(kFinalDeliveryTimeout);
+  delivered = truth_writer_.wait_for_acknowledgments(kFinalDeliveryTimeout) && delivered;
   for (Side side : core::kSides) {
     delivered = state_writers_[side].wait_for_acknowledgments(kFinalDeliveryTimeout) && delivered;
   }
@@ -174,6 +211,16 @@ std::vector<std::string> PlantNode::report() const {
   std::vector<std::string> lines;
   const std::string latency = latency_.summary();
   if (!latency.empty()) lines.push_back(latency);
+  if (lockstep_ && resends_ > 0) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "lockstep: %llu re-sends of a tick left unanswered for %.0f ms (%.0f ms at "
+                  "tick 0): lost samples, or a controller starting",
+                  static_cast<unsigned long long>(resends_),
+                  1e-6 * static_cast<double>(kResendAfterNs),
+                  1e-6 * static_cast<double>(kFirstResendAfterNs));
+    lines.push_back(text);
+  }
   if (lockstep_ && tick_interval_.count() > 0) {
     char text[160];
     std::snprintf(text, sizeof text, "lockstep tick: n=%llu median %.0f us, p99 %.0f us",

@@ -13,6 +13,7 @@
 #include "ddsbot_common/log.hpp"
 #include "ddsbot_common/node.hpp"
 #include "ddsbot_common/node_io.hpp"
+#include "ddsbot_common/tick_digest.hpp"
 #include "ddsbot_core/cyclic_clock.hpp"
 #include "ddsbot_core/diff_drive_plant.hpp"
 #include "ddsbot_core/lockstep_barrier.hpp"
@@ -46,6 +47,9 @@ class PlantNode final : public Node {
   Verdict react_lockstep(Clock::time_point now);
   Verdict react_realtime(Clock::time_point now);
   void publish_tick(Clock::time_point now);
+  void write_states();
+  void resend_unanswered(Clock::time_point now);
+  std::int64_t resend_after_ns() const;
   void drain_commands(Clock::time_point now);
   void step(const core::PerWheel<double>& requested_v);
   bool at_end() const { return params_.last_tick && plant_.tick() >= *params_.last_tick; }
@@ -57,6 +61,13 @@ class PlantNode final : public Node {
   core::LockstepBarrier barrier_;
   core::ProgressTimeout stall_;  // lockstep: the wait for this tick's answers
   bool told_slow_ = false;
+  // Lockstep: when this tick's states go out again if still unanswered.
+  std::int64_t resend_at_ns_ = 0;
+  std::uint64_t resends_ = 0;
+  log::Throttle resend_log_;
+  // plant.lose_samples_every_ticks: this tick's first states were "lost",
+  // and so is the first answer from each wheel.
+  core::PerWheel<bool> lose_answer_;
   core::CommandHold hold_;
   core::CyclicClock clock_;  // realtime
   LatencyRecorder latency_;
@@ -68,6 +79,7 @@ class PlantNode final : public Node {
   core::PerWheel<Output<msg::WheelStatePubSubType>> state_writers_;
   core::PerWheel<dds::Reader<msg::WheelCommandPubSubType>> command_readers_;
   Output<msg::Pose2DPubSubType> truth_writer_;
+  TickDigestWriter digest_;
   CsvTrace trace_;
   log::Throttle stale_log_;
 };

@@ -30,15 +30,25 @@ Verdict ScenarioNode::start(Clock::time_point) {
 Verdict ScenarioNode::react(Clock::time_point) {
   msg::WheelState state;
   while (clock_reader_.take(state)) {
-    // A replayed state (history sent again after rediscovery) is no new tick.
-    if (last_clock_ns_ && state.header().stamp_ns() <= *last_clock_ns_) continue;
-    last_clock_ns_ = state.header().stamp_ns();
-    publish_for(state.header().stamp_ns() + period_ns_);
+    const std::int64_t stamp_ns = state.header().stamp_ns();
+    // The newest tick again is the plant's re-send of a tick left unanswered:
+    // the setpoint for it may have been lost, so both go out again. So too
+    // the first tick's, sent at start perhaps before the controllers matched.
+    if (!last_clock_ns_ || stamp_ns == *last_clock_ns_) {
+      publish_for(stamp_ns, false);
+      publish_for(stamp_ns + period_ns_, false);
+      last_clock_ns_ = stamp_ns;
+      continue;
+    }
+    // An older one (history sent again after rediscovery) is no new tick.
+    if (last_clock_ns_ && stamp_ns < *last_clock_ns_) continue;
+    last_clock_ns_ = stamp_ns;
+    publish_for(stamp_ns + period_ns_);
   }
   return Verdict::carry_on();
 }
 
-void ScenarioNode::publish_for(std::int64_t stamp_ns) {
+void ScenarioNode::publish_for(std::int64_t stamp_ns, bool announce) {
   const core::ScheduledReference ref = schedule_.at(core::to_s(stamp_ns));
   if (ref.is_body) {
     msg::BodyCommand command = convert::to_msg(ref.twist, seq_, stamp_ns);
@@ -52,7 +62,7 @@ void ScenarioNode::publish_for(std::int64_t stamp_ns) {
     }
   }
   ++seq_;
-  if (ref.segment_index != segment_) {
+  if (announce && ref.segment_index != segment_) {
     segment_ = ref.segment_index;
     if (segment_ >= 0) {
       log::info("t=%.2f s: segment %d", core::to_s(stamp_ns), segment_ + 1);

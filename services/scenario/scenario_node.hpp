@@ -26,7 +26,7 @@ class ScenarioNode final : public Node {
   Verdict react(Clock::time_point now) override;
 
  private:
-  void publish_for(std::int64_t stamp_ns);
+  void publish_for(std::int64_t stamp_ns, bool announce = true);  // announce: log a new segment
 
   core::Schedule schedule_;
   std::int64_t period_ns_;

@@ -51,6 +51,7 @@ GatewayNode::GatewayNode(const GatewayParams& params, NodeIo& io)
     : params_(params),
       mapper_(params.robot.sample_period_ns()),
       health_writer_(io.writer<msg::LinkHealthPubSubType>(topics::kLinkHealth)),
+      digest_(io),
       trace_(io.trace(kTraceHeader)),
       assembler_(core::to_ns(params.gateway.command_timeout_s)) {
   for (Side side : core::kSides) {
@@ -110,6 +111,7 @@ void GatewayNode::publish(const protocol::Telemetry& t, Clock::time_point now) {
   // long the counts took; across a board reset the counts started again.
   const bool consecutive = same_boot_ && last_seq_ && run.seq > *last_seq_;
   const double dt_s = core::to_s(run.stamp_ns - last_stamp_ns_);
+  core::PerWheel<double> velocity_rad_s;
   for (Side side : core::kSides) {
     const int i = side == Side::left ? 0 : 1;
     const std::int64_t counts = t.counts[i];
@@ -127,8 +129,10 @@ void GatewayNode::publish(const protocol::Telemetry& t, Clock::time_point now) {
     state.last_edge_counts(counts);
     state.edges(t.edges[i]);
     state_writers_[side].write(state);
+    velocity_rad_s[side] = state.velocity_rad_s();
     last_counts_[side] = counts;
   }
+  digest_.add(run.seq, run.stamp_ns, velocity_rad_s[Side::left], velocity_rad_s[Side::right]);
   last_seq_ = run.seq;
   same_boot_ = true;
   last_stamp_ns_ = run.stamp_ns;
@@ -224,6 +228,7 @@ void GatewayNode::publish_health() {
 }
 
 void GatewayNode::finish() {
+  digest_.finish(std::chrono::milliseconds(500));
   publish_health();
   health_writer_.wait_for_acknowledgments(std::chrono::milliseconds(500));
   for (Side side : core::kSides) {

@@ -15,6 +15,7 @@
 #include "ddsbot_common/csv_trace.hpp"
 #include "ddsbot_common/node.hpp"
 #include "ddsbot_common/node_io.hpp"
+#include "ddsbot_common/tick_digest.hpp"
 #include "ddsbot_core/latency_histogram.hpp"
 #include "msg/LinkPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
@@ -58,6 +59,7 @@ class GatewayNode final : public Node {
   core::PerWheel<Output<msg::WheelStatePubSubType>> state_writers_;
   core::PerWheel<dds::Reader<msg::WheelCommandPubSubType>> command_readers_;
   Output<msg::LinkHealthPubSubType> health_writer_;
+  TickDigestWriter digest_;
   CsvTrace trace_;
   CommandAssembler assembler_;
   std::optional<std::uint64_t> last_seq_;

@@ -45,6 +45,11 @@ void ControllerNode::drain_inputs() {
 }
 
 void ControllerNode::publish_ready_commands() {
+  // Not traced again: the trace holds each state's answer once.
+  if (auto repeat = loop_.take_repeat()) {
+    msg::WheelCommand out = convert::to_msg(*repeat, command_seq_++);
+    command_writer_.write(out);
+  }
   while (auto command = loop_.next_command()) {
     msg::WheelCommand out = convert::to_msg(*command, command_seq_++);
     command_writer_.write(out);

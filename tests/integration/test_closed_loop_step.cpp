@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "launch_harness.hpp"
 
@@ -88,6 +89,42 @@ TEST(Lockstep, TwoRunsProduceIdenticalOutputs) {
       }
     }
   }
+}
+
+// The control path is best effort; a sample lost on the wire leaves a tick
+// unanswered, and the plant sends that tick's states again. Every 50th tick
+// here loses its states and then both wheels' first answers (so the repair
+// takes two re-sends: one for the states, one for the commands, which the
+// controllers repeat), and the outputs stay those of a run that lost nothing.
+TEST(Lockstep, LostSamplesAreSentAgainAndChangeNothing) {
+  const std::string clean_dir = make_test_dir("lockstep_clean");
+  const std::string lossy_dir = make_test_dir("lockstep_lossy");
+  const std::string services = default_services("never", 0.2);
+  const std::string clean = write_graph(clean_dir, std::string(kNoisyLockstepPath) + services);
+  std::string lossy_text = std::string(kNoisyLockstepPath) + services;
+  const std::string clock_line = "  clock: lockstep\n";
+  lossy_text.replace(lossy_text.find(clock_line), clock_line.size(),
+                     clock_line + "  lose_samples_every_ticks: 50\n");
+  const std::string lossy = write_graph(lossy_dir, lossy_text);
+  const LaunchResult reference = run_launch(
+      clean, 141, {"--duration", "3", "--trace-dir", clean_dir}, std::chrono::seconds(60));
+  ASSERT_EQ(reference.exit_code, 0) << reference.text();
+  const LaunchResult run = run_launch(lossy, 141, {"--duration", "3", "--trace-dir", lossy_dir},
+                                      std::chrono::seconds(60));
+  ASSERT_EQ(run.exit_code, 0) << run.text();
+  for (const char* trace : {"plant", "controller_left", "controller_right", "odometry"}) {
+    const std::string expected = read_file(clean_dir + "/" + trace + ".csv");
+    ASSERT_GT(expected.size(), 1000u) << trace;
+    EXPECT_EQ(read_file(lossy_dir + "/" + trace + ".csv"), expected) << trace;
+  }
+  // Ticks 50, 100, ..., 300 (the last is answered too): two re-sends each,
+  // and perhaps a few more for tick 0 while the graph matches.
+  std::uint64_t resends = 0;
+  for (const std::string& line : run.lines) {
+    std::sscanf(line.c_str(), "[plant] lockstep: %lu re-sends", &resends);
+  }
+  EXPECT_GE(resends, 12u) << run.text();
+  EXPECT_LE(resends, 12u + 40u) << run.text();
 }
 
 }  // namespace

@@ -46,8 +46,16 @@ scenario:
   const std::string trace = read_file(dir + "/controller_left.csv");
   EXPECT_EQ(count_lines_starting(trace, "state_seq,"), 1u);
   const CsvTable table = read_csv(dir + "/controller_left.csv");
-  ASSERT_GT(table.rows.size(), 401u);  // the second instance answers from the replayed history too
-  EXPECT_EQ(table.rows.back()[table.column("state_seq")], 400.0);
+  // The states are best effort, with no history for a late joiner: the second
+  // instance starts at the tick the plant waits on, which it re-sends. So the
+  // ticks only go up, with a hole only where the killed instance's last rows
+  // were still in its buffer (a few), and none answered twice.
+  ASSERT_GT(table.rows.size(), 350u);
+  const std::size_t seq = table.column("state_seq");
+  for (std::size_t i = 1; i < table.rows.size(); ++i) {
+    ASSERT_GT(table.rows[i][seq], table.rows[i - 1][seq]) << "row " << i;
+  }
+  EXPECT_EQ(table.rows.back()[seq], 400.0);
   // The summary lists the restart and what ended the previous instance.
   EXPECT_TRUE(run.has_line("restarts")) << run.text();
   const std::regex restart_row(R"(^controller_left\s+\d+\.\d\d  killed by signal 9 \(Killed\)$)");

@@ -10,6 +10,7 @@
 
 #include "ddsbot_common/csv_trace.hpp"
 #include "ddsbot_common/log.hpp"
+#include "ddsbot_common/topics.hpp"
 #include "ddsbot_dds/participant.hpp"
 #include "ddsbot_dds/waiter.hpp"
 
@@ -62,20 +63,19 @@ class NodeIo {
       : participant_(participant), waiter_(waiter), context_(std::move(context)) {}
 
   template <typename PubSubType>
-  dds::Reader<PubSubType> reader(const std::string& topic,
-                                 dds::Channel channel = dds::Channel::stream) {
-    auto reader = participant_.make_reader<PubSubType>(topic, channel);
+  dds::Reader<PubSubType> reader(const std::string& topic) {
+    auto reader = participant_.make_reader<PubSubType>(topic, topics::channel_of(topic));
     waiter_.attach(reader.condition());
     reads_.push_back(topic);
     return reader;
   }
 
   template <typename PubSubType>
-  Output<PubSubType> writer(const std::string& topic, dds::Writers writers = dds::Writers::shared,
-                            dds::Channel channel = dds::Channel::stream) {
+  Output<PubSubType> writer(const std::string& topic, dds::Writers writers = dds::Writers::shared) {
     writes_.push_back(topic);
-    return Output<PubSubType>(participant_.make_writer<PubSubType>(topic, channel, writers), topic,
-                              &active_);
+    return Output<PubSubType>(
+        participant_.make_writer<PubSubType>(topic, topics::channel_of(topic), writers), topic,
+        &active_);
   }
 
   // A condition the node triggers from its own threads to be woken.

@@ -44,8 +44,9 @@ struct WheelControlLoopParams {
   ReferenceSource source = ReferenceSource::any;
   double reference_timeout_s{};
   VelocityControllerParams controller;
-  // Lockstep: answer a state only once a reference stamped at or after it has
-  // arrived, so the outcome does not depend on which message won the race.
+  // Lockstep: answer a state only once the reference stamped exactly at it
+  // has arrived, so the outcome depends neither on which message won the
+  // race nor on a lost one (a later reference alone would hide the loss).
   bool wait_for_reference = false;
 };
 
@@ -60,7 +61,8 @@ class WheelControlLoop {
   WheelControlLoop(const WheelControlLoopParams& params, const DiffDriveKinematics& kinematics,
                    std::unique_ptr<VelocityEstimator> estimator);
 
-  // States in sequence order; a replayed one is ignored.
+  // States in sequence order; a replayed one is ignored, except the newest
+  // one again once it was answered: that answer was lost, and is repeated.
   void on_state(const WheelStateSample& state);
   void on_wheel_setpoint(std::int64_t stamp_ns, double velocity_rad_s);
   void on_wheel_voltage(std::int64_t stamp_ns, double voltage_v);
@@ -68,6 +70,8 @@ class WheelControlLoop {
 
   // The next command that can be computed, in state order.
   std::optional<VoltageCommand> next_command();
+  // The last command again, once, if its state came again (see on_state).
+  std::optional<VoltageCommand> take_repeat();
   std::size_t pending_states() const { return pending_.size(); }
 
  private:
@@ -81,6 +85,8 @@ class WheelControlLoop {
   std::unique_ptr<VelocityEstimator> estimator_;
   std::deque<WheelStateSample> pending_;
   std::optional<std::uint64_t> newest_seq_;
+  std::optional<VoltageCommand> last_command_;
+  bool repeat_ = false;
   StampInterval interval_;
 };
 

@@ -53,4 +53,12 @@ std::optional<std::int64_t> ReferenceTracker::latest_stamp_ns() const {
   return history_.back().stamp_ns;
 }
 
+bool ReferenceTracker::has_stamp(std::int64_t stamp_ns) const {
+  for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
+    if (it->stamp_ns == stamp_ns) return true;
+    if (it->stamp_ns < stamp_ns) return false;
+  }
+  return false;
+}
+
 }  // namespace ddsbot::core

@@ -47,8 +47,13 @@ WheelControlLoop::WheelControlLoop(const WheelControlLoopParams& params,
 
 void WheelControlLoop::on_state(const WheelStateSample& state) {
   // A state at or before the newest one is a replay (a writer's history sent
-  // again after rediscovery): answering it twice would corrupt the estimate.
-  if (newest_seq_ && state.seq <= *newest_seq_) return;
+  // again after rediscovery, or a re-send): computing it twice would corrupt
+  // the estimate. The newest one again, already answered, asks for the
+  // answer again: the first was lost.
+  if (newest_seq_ && state.seq <= *newest_seq_) {
+    if (last_command_ && last_command_->state_seq == state.seq) repeat_ = true;
+    return;
+  }
   newest_seq_ = state.seq;
   if (pending_.size() >= kMaxPending) pending_.pop_front();
   pending_.push_back(state);
@@ -70,11 +75,18 @@ std::optional<VoltageCommand> WheelControlLoop::next_command() {
   if (pending_.empty()) return std::nullopt;
   const WheelStateSample state = pending_.front();
   if (params_.wait_for_reference) {
-    const auto latest = reference_.latest_stamp_ns();
-    if (!latest || *latest < state.stamp_ns) return std::nullopt;
+    if (!reference_.has_stamp(state.stamp_ns)) return std::nullopt;
   }
   pending_.pop_front();
-  return compute(state);
+  last_command_ = compute(state);
+  repeat_ = false;
+  return last_command_;
+}
+
+std::optional<VoltageCommand> WheelControlLoop::take_repeat() {
+  if (!repeat_) return std::nullopt;
+  repeat_ = false;
+  return last_command_;
 }
 
 VoltageCommand WheelControlLoop::compute(const WheelStateSample& state) {

@@ -11,8 +11,16 @@
 namespace ddsbot::dds {
 
 enum class Channel {
-  // Wheel states, commands, setpoints, odometry: reliable, and kept for late
-  // joiners so that a restarted controller catches up from the latest state.
+  // The samples of every tick on the control path (wheel states, commands,
+  // setpoints, body commands): best effort. A sample late is a sample
+  // superseded by the next tick's, and a reliable writer costs an extra
+  // wake-up of Fast DDS's event thread per write plus the acknowledgements:
+  // 33 % of a lockstep tick, measured. A loss on the wire is repaired by
+  // lockstep itself (the plant re-sends a tick left unanswered, see
+  // PlantNode) and in real time ends as 0 V (a stale command).
+  sample,
+  // Odometry, ground truth, the launcher's tick digests, link health:
+  // reliable, and kept for late joiners.
   stream,
   // Status and heartbeats: reliable; a late joiner gets each writer's last few.
   status,

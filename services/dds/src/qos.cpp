@@ -33,10 +33,11 @@ Locator_t locator_at(const std::string& address) {
 
 template <typename Qos>
 void apply_channel(Qos& qos, Channel channel, int status_depth) {
-  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  qos.reliability().kind = channel == Channel::sample ? fdds::BEST_EFFORT_RELIABILITY_QOS
+                                                      : fdds::RELIABLE_RELIABILITY_QOS;
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
-  qos.history().depth = channel == Channel::stream ? kStreamDepth : status_depth;
+  qos.history().depth = channel == Channel::status ? status_depth : kStreamDepth;
 }
 
 }  // namespace

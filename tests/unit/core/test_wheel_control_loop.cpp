@@ -191,11 +191,16 @@ TEST(WheelControlLoop, SourceFilterIgnoresTheOtherKind) {
   EXPECT_EQ(command_for(body_only, state(2, 0.0)).reason, CommandReason::no_reference);
 }
 
-TEST(WheelControlLoop, WaitForReferenceHoldsTheStateUntilAReferenceAtOrAfterIt) {
+TEST(WheelControlLoop, WaitForReferenceHoldsTheStateUntilTheReferenceStampedAtIt) {
   WheelControlLoop loop = make_loop(loop_params(Side::left, ReferenceSource::any, true));
   loop.on_state(state(1, 0.0));                   // stamp 10 ms
   EXPECT_FALSE(loop.next_command().has_value());  // no reference at all
   loop.on_wheel_setpoint(5 * kMs, 1.0);           // older than the state
+  EXPECT_FALSE(loop.next_command().has_value());
+  // A later one alone means the one for this state was lost on the way (the
+  // lockstep scenario stamps one per tick): answering with the 5 ms value
+  // would depend on that loss.
+  loop.on_wheel_setpoint(40 * kMs, 3.0);
   EXPECT_FALSE(loop.next_command().has_value());
   EXPECT_EQ(loop.pending_states(), 1u);
   loop.on_wheel_setpoint(10 * kMs, 1.0);  // stamped exactly at the state: answers it
@@ -222,6 +227,43 @@ TEST(WheelControlLoop, WaitForReferenceHoldsTheStateUntilAReferenceAtOrAfterIt) 
   EXPECT_EQ(third->state_seq, 3u);
   // measured (0.010 - 0.005)/0.01 = 0.5: u = 2*(1 - 0.5) = 1 V.
   EXPECT_NEAR(third->voltage_v, 1.0, 1e-12);
+}
+
+TEST(WheelControlLoop, TheNewestStateAgainRepeatsItsAnswerOnce) {
+  // Lockstep re-sends a tick whose answer was lost: the same command again,
+  // not computed twice (the estimator would see a zero-length interval).
+  WheelControlLoop loop = make_loop(loop_params(Side::left));
+  loop.on_wheel_setpoint(0, 2.0);
+  command_for(loop, state(1, 0.30));
+  // measured (0.31 - 0.30)/0.01 = 1 rad/s: u = 2*(2 - 1) = 2 V.
+  const VoltageCommand answer = command_for(loop, state(2, 0.31));
+  EXPECT_FALSE(loop.take_repeat().has_value());  // nothing asked again yet
+  loop.on_state(state(2, 0.31));
+  EXPECT_FALSE(loop.next_command().has_value());
+  const auto repeat = loop.take_repeat();
+  ASSERT_TRUE(repeat.has_value());
+  EXPECT_EQ(repeat->state_seq, 2u);
+  EXPECT_NEAR(repeat->voltage_v, 2.0, 1e-12);
+  EXPECT_EQ(repeat->voltage_v, answer.voltage_v);
+  EXPECT_FALSE(loop.take_repeat().has_value());  // once per arrival
+  // An older state again is a replay, not a question.
+  loop.on_state(state(1, 0.30));
+  EXPECT_FALSE(loop.take_repeat().has_value());
+  // And the next tick is computed from state 2, as without the repeat:
+  // measured (0.36 - 0.31)/0.01 = 5 rad/s: u = 2*(2 - 5) = -6 V.
+  const VoltageCommand third = command_for(loop, state(3, 0.36));
+  EXPECT_NEAR(third.voltage_v, -6.0, 1e-11);
+}
+
+TEST(WheelControlLoop, AStateAgainBeforeItsAnswerIsNoRepeat) {
+  WheelControlLoop loop = make_loop(loop_params(Side::left, ReferenceSource::any, true));
+  loop.on_state(state(1, 0.0));
+  loop.on_state(state(1, 0.0));  // re-sent while still waiting for its reference
+  EXPECT_FALSE(loop.take_repeat().has_value());
+  EXPECT_EQ(loop.pending_states(), 1u);
+  loop.on_wheel_setpoint(10 * kMs, 1.0);
+  ASSERT_TRUE(loop.next_command().has_value());
+  EXPECT_FALSE(loop.next_command().has_value());  // answered once
 }
 
 TEST(WheelControlLoop, WithoutWaitingStatesAreAnsweredInOrderImmediately) {
