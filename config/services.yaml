@@ -2,9 +2,9 @@
 # (`services: services.yaml`): one process each. Each mode needs exactly one
 # clock, the service whose end is the run's end.
 - { name: plant, executable: ddsbot-plant, only_in_mode: simulated, clock: true }
-- { name: controller_left, executable: ddsbot-wheel-controller, args: [--wheel, left],
+- { name: controller_left, executable: ddsbot-wheel-controller, args: [--wheel, left], control_path: true,
     restart: on-failure, max_restarts: 3, backoff_s: 0.2 }
-- { name: controller_right, executable: ddsbot-wheel-controller, args: [--wheel, right],
+- { name: controller_right, executable: ddsbot-wheel-controller, args: [--wheel, right], control_path: true,
     restart: on-failure, max_restarts: 3, backoff_s: 0.2 }
 - { name: odometry, executable: ddsbot-odometry, restart: on-failure }
 - { name: scenario, executable: ddsbot-scenario }

@@ -38,9 +38,9 @@ run:
 services:
   - { name: simavr, executable: ddsbot-simavr }
   - { name: gateway, executable: ddsbot-serial-gateway, clock: true, restart: never }
-  - { name: controller_left, executable: ddsbot-wheel-controller, args: [--wheel, left],
+  - { name: controller_left, executable: ddsbot-wheel-controller, args: [--wheel, left], control_path: true,
       restart: on-failure, max_restarts: 3, backoff_s: 0.2 }
-  - { name: controller_right, executable: ddsbot-wheel-controller, args: [--wheel, right],
+  - { name: controller_right, executable: ddsbot-wheel-controller, args: [--wheel, right], control_path: true,
       restart: on-failure, max_restarts: 3, backoff_s: 0.2 }
   - { name: odometry, executable: ddsbot-odometry, restart: on-failure }
   - { name: scenario, executable: ddsbot-scenario }

@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   service.cli()
       .add_option("--samples", params.samples, "round trips measured (ping)")
       ->check(CLI::Range(1, 10'000'000));
+  service.cli().add_flag("--reliable", params.reliable,
+                         "reliable QoS instead of the control path's best effort");
   service.cli()
       .add_option("--warmup", params.warmup, "round trips first, not measured (ping)")
       ->check(CLI::Range(0, 1'000'000));

@@ -8,10 +8,11 @@ namespace ddsbot::bench {
 
 PingPongNode::PingPongNode(const PingPongParams& params, NodeIo& io)
     : params_(params),
-      reader_(io.reader<msg::WheelStatePubSubType>(params.role == Role::ping ? topics::kBenchPong
-                                                                             : topics::kBenchPing)),
+      reader_(io.reader<msg::WheelStatePubSubType>(
+          topics::bench_topic(params.role == Role::ping ? "pong" : "ping", params.reliable),
+          params.reliable ? dds::Channel::stream : dds::Channel::latest)),
       writer_(io.writer<msg::WheelStatePubSubType>(
-          params.role == Role::ping ? topics::kBenchPing : topics::kBenchPong)) {}
+          topics::bench_topic(params.role == Role::ping ? "ping" : "pong", params.reliable))) {}
 
 void PingPongNode::send(std::uint64_t seq, Clock::time_point now) {
   msg::WheelState sample;

@@ -23,6 +23,7 @@ struct PingPongParams {
   Role role = Role::ping;
   std::uint64_t samples = 2000;  // measured
   std::uint64_t warmup = 200;    // sent first, not measured
+  bool reliable = false;         // reliable QoS, not the control path's best effort
 };
 
 class PingPongNode final : public Node {

@@ -92,8 +92,9 @@ struct ServiceSpec {
   int max_restarts{};
   double backoff_s{};
   std::optional<Mode> only_in_mode;
-  bool clock{};      // its end is the run's end
-  std::string host;  // the machine it runs on, when a graph spans several (launch --host)
+  bool clock{};         // its end is the run's end
+  bool control_path{};  // launch --rt: SCHED_FIFO (the clock too, one above)
+  std::string host;     // the machine it runs on, when a graph spans several (launch --host)
 
   std::string file;  // where the entry is, for messages after loading
   int line = 0;

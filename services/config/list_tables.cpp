@@ -138,6 +138,12 @@ const Table<ServiceSpec>& service_table() {
       flag<&ServiceSpec::clock>("clock", false,
                                 "this service's time is the run's: it ends the run, and each "
                                 "mode needs exactly one"),
+      flag<&ServiceSpec::control_path>(
+          "control_path", false,
+          "on the sample -> command path (the controllers; the clock always is): `ddsbot "
+          "launch --rt` runs it under SCHED_FIFO, the clock one priority above, and leaves "
+          "the rest (odometry, scenario, recorder) to the normal scheduler, so that none "
+          "of them delays the loop"),
       text<&ServiceSpec::host>("host", std::string(), "string",
                                "a graph over several machines: the one it runs on; `ddsbot "
                                "launch --host NAME` starts only those of NAME (empty: started "

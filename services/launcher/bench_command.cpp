@@ -1,6 +1,9 @@
 #include "bench_command.hpp"
 
 #include <poll.h>
+#include <pthread.h>
+#include <sched.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -11,10 +14,12 @@
 #include <regex>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "child_process.hpp"
 #include "ddsbot_common/lifecycle.hpp"
+#include "ddsbot_core/cyclic_clock.hpp"
 
 namespace ddsbot::launcher {
 
@@ -24,15 +29,24 @@ namespace {
 
 const char* const kHelp = R"(Each figure, and where it comes from:
   pingpong_p50_us, pingpong_p99_us   one WheelState there and back between two processes
-      (ddsbot-pingpong), the graph's QoS and loopback UDP transport: the bound of a tick
+      (ddsbot-pingpong), with the control path's QoS (a reliable writer, a best-effort
+      reader) and the loopback UDP transport: the bound of a tick
+  pingpong_reliable_p50_us, _p99_us  the same with a reliable reader, as every reader was
+      before the control path's became best effort
   lockstep_tick_p50_us, _p99_us      wall time from one tick's wheel states to the next's,
       measured by the plant over the default graph (config/sim.yaml) in lockstep
   lockstep_round_trips               lockstep_tick_p50 / pingpong_p50: a tick's cost in
       DDS round trips (the plant waits for one answer per tick; the rest is overhead)
+  lockstep_reliable_round_trips      lockstep_tick_p50 / pingpong_reliable_p50
   lockstep_speed                     simulated s per wall s of that run, launch included
   matched_ms                         launch until the first tick was stepped
   rt10_*, rt1_*                      realtime plant at 10 ms and 1 ms: the state -> command
       round trip p50, p99, max (us), the cyclic clock's overruns and skipped ticks
+  timer_1ms_*                        the platform's own floor: one thread of this process
+      sleeping to absolute 1 ms deadlines (SCHED_FIFO where permitted), as the plant's
+      clock does, with no DDS and no graph: its wake-up latency p99 and max (us), its
+      overruns and skipped ticks. A machine that misses here misses at 1 kHz whatever
+      the graph does (a virtual machine's vCPU can be descheduled for milliseconds)
   rss_mib                            each process's resident memory at the run's end)";
 
 struct Run {
@@ -142,6 +156,42 @@ Realtime realtime_run(const fs::path& work, const fs::path& config, double perio
   return Realtime{rt[0], rt[1], rt[2], clock[0], clock[1]};
 }
 
+struct TimerProbe {
+  double p99_us = 0, max_us = 0, overruns = 0, skipped = 0;
+  bool fifo = false;
+};
+
+// The plant's cyclic clock alone, in a thread of its own.
+TimerProbe timer_probe(double duration_s) {
+  TimerProbe probe;
+  std::thread thread([&] {
+    sched_param param{};
+    param.sched_priority = 20;
+    probe.fifo = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param) == 0;
+    const auto now_ns = [] {
+      timespec t{};
+      clock_gettime(CLOCK_MONOTONIC, &t);
+      return std::int64_t{t.tv_sec} * 1'000'000'000 + t.tv_nsec;
+    };
+    core::CyclicClock clock(1'000'000);
+    const std::int64_t start_ns = now_ns();
+    clock.start(start_ns);
+    const auto end_ns = start_ns + static_cast<std::int64_t>(duration_s * 1e9);
+    while (clock.deadline_ns() < end_ns) {
+      const timespec until{static_cast<time_t>(clock.deadline_ns() / 1'000'000'000),
+                           static_cast<long>(clock.deadline_ns() % 1'000'000'000)};
+      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &until, nullptr);
+      clock.tick(now_ns());
+    }
+    probe.p99_us = 1e-3 * static_cast<double>(clock.wake_latency().quantile_ns(0.99));
+    probe.max_us = 1e-3 * static_cast<double>(clock.wake_latency().max_ns());
+    probe.overruns = static_cast<double>(clock.overruns());
+    probe.skipped = static_cast<double>(clock.skipped());
+  });
+  thread.join();
+  return probe;
+}
+
 }  // namespace
 
 CLI::App* add_bench_command(CLI::App& app, BenchRequest& request) {
@@ -168,17 +218,20 @@ int run_bench(const BenchRequest& request) {
     if (!request.json_only) std::fprintf(stderr, "bench: %s\n", text);
   };
 
-  say("DDS ping-pong between two processes");
-  const std::string pingpong =
-      write(work / "pingpong.yaml",
-            "robot: " + (config / "robot.yaml").string() + "\nservices:\n" +
-                "  - { name: echo, executable: ddsbot-pingpong, args: [--role, echo] }\n" +
-                "  - { name: ping, executable: ddsbot-pingpong, clock: true, args: [--role, ping, "
-                "--samples, " +
-                std::to_string(request.samples) + "] }\n");
-  const Run ping = launch(pingpong, request.domain_id, 0.0);
-  const auto rtt = need(ping, R"(ping-pong round trip: n=\d+ median (\d+) us, p99 (\d+) us)",
-                        "ping-pong figure");
+  const auto ping_pong = [&](const char* name, const std::string& extra) {
+    const std::string pingpong = write(
+        work / name,
+        "robot: " + (config / "robot.yaml").string() + "\nservices:\n" +
+            "  - { name: echo, executable: ddsbot-pingpong, args: [--role, echo" + extra + "] }\n" +
+            "  - { name: ping, executable: ddsbot-pingpong, clock: true, args: [--role, ping, " +
+            "--samples, " + std::to_string(request.samples) + extra + "] }\n");
+    const Run ping = launch(pingpong, request.domain_id, 0.0);
+    return need(ping, R"(ping-pong round trip: n=\d+ median (\d+) us, p99 (\d+) us)",
+                "ping-pong figure");
+  };
+  say("DDS ping-pong between two processes, best effort and reliable");
+  const auto rtt = ping_pong("pingpong.yaml", "");
+  const auto reliable_rtt = ping_pong("pingpong_reliable.yaml", ", --reliable");
 
   say("the default graph in lockstep");
   const Run lockstep =
@@ -194,13 +247,21 @@ int run_bench(const BenchRequest& request) {
   const Realtime rt10 = realtime_run(work, config, 0.01, request.realtime_s, request.domain_id - 1);
   say("realtime at 1 ms");
   const Realtime rt1 = realtime_run(work, config, 0.001, request.realtime_s, request.domain_id - 2);
+  say("a bare 1 ms timer, for the platform's floor");
+  const TimerProbe timer = timer_probe(request.realtime_s);
   fs::remove_all(work);
 
   const double round_trips = tick[0] / rtt[0];
+  const double reliable_round_trips = tick[0] / reliable_rtt[0];
   if (!request.json_only) {
-    std::printf("DDS ping-pong             p50 %6.0f us   p99 %6.0f us\n", rtt[0], rtt[1]);
-    std::printf("lockstep tick             p50 %6.0f us   p99 %6.0f us   = %.2f round trips\n",
-                tick[0], tick[1], round_trips);
+    std::printf("DDS ping-pong             p50 %6.0f us   p99 %6.0f us  (best effort)\n", rtt[0],
+                rtt[1]);
+    std::printf("DDS ping-pong             p50 %6.0f us   p99 %6.0f us  (reliable)\n",
+                reliable_rtt[0], reliable_rtt[1]);
+    std::printf(
+        "lockstep tick             p50 %6.0f us   p99 %6.0f us   = %.2f round trips (%.2f "
+        "reliable ones)\n",
+        tick[0], tick[1], round_trips, reliable_round_trips);
     std::printf(
         "lockstep speed            %.2f simulated s per wall s (launch included), "
         "matched after %.0f ms\n",
@@ -212,6 +273,11 @@ int run_bench(const BenchRequest& request) {
           "%.0f skipped\n",
           name, rt.p50_us, rt.p99_us, rt.max_us, rt.overruns, rt.skipped);
     }
+    std::printf(
+        "bare 1 ms timer (%s)  wake-up p99 %6.0f us   max %6.0f us; %.0f overruns, %.0f "
+        "skipped\n",
+        timer.fifo ? "SCHED_FIFO" : "normal", timer.p99_us, timer.max_us, timer.overruns,
+        timer.skipped);
     for (const auto& [name, mib] : rss) std::printf("rss %-22s %6.1f MiB\n", name.c_str(), mib);
   }
   std::string rss_json;
@@ -222,14 +288,19 @@ int run_bench(const BenchRequest& request) {
     rss_json += item;
   }
   std::printf(
-      "{\"pingpong_p50_us\":%.0f,\"pingpong_p99_us\":%.0f,\"lockstep_tick_p50_us\":%.0f,"
-      "\"lockstep_tick_p99_us\":%.0f,\"lockstep_round_trips\":%.2f,\"lockstep_speed\":%.2f,"
+      "{\"pingpong_p50_us\":%.0f,\"pingpong_p99_us\":%.0f,\"pingpong_reliable_p50_us\":%.0f,"
+      "\"pingpong_reliable_p99_us\":%.0f,\"lockstep_tick_p50_us\":%.0f,"
+      "\"lockstep_tick_p99_us\":%.0f,\"lockstep_round_trips\":%.2f,"
+      "\"lockstep_reliable_round_trips\":%.2f,\"lockstep_speed\":%.2f,"
       "\"matched_ms\":%.0f,\"rt10_p50_us\":%.0f,\"rt10_p99_us\":%.0f,\"rt10_max_us\":%.0f,"
       "\"rt10_overruns\":%.0f,\"rt10_skipped\":%.0f,\"rt1_p50_us\":%.0f,\"rt1_p99_us\":%.0f,"
-      "\"rt1_max_us\":%.0f,\"rt1_overruns\":%.0f,\"rt1_skipped\":%.0f,\"rss_mib\":{%s}}\n",
-      rtt[0], rtt[1], tick[0], tick[1], round_trips, speed[0], matched[0], rt10.p50_us, rt10.p99_us,
-      rt10.max_us, rt10.overruns, rt10.skipped, rt1.p50_us, rt1.p99_us, rt1.max_us, rt1.overruns,
-      rt1.skipped, rss_json.c_str());
+      "\"rt1_max_us\":%.0f,\"rt1_overruns\":%.0f,\"rt1_skipped\":%.0f,\"timer_1ms_p99_us\":%.0f,"
+      "\"timer_1ms_max_us\":%.0f,\"timer_1ms_overruns\":%.0f,\"timer_1ms_skipped\":%.0f,"
+      "\"rss_mib\":{%s}}\n",
+      rtt[0], rtt[1], reliable_rtt[0], reliable_rtt[1], tick[0], tick[1], round_trips,
+      reliable_round_trips, speed[0], matched[0], rt10.p50_us, rt10.p99_us, rt10.max_us,
+      rt10.overruns, rt10.skipped, rt1.p50_us, rt1.p99_us, rt1.max_us, rt1.overruns, rt1.skipped,
+      timer.p99_us, timer.max_us, timer.overruns, timer.skipped, rss_json.c_str());
   return 0;
 }
 

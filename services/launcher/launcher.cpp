@@ -43,7 +43,9 @@ Launcher::Launcher(PreparedGraph graph, std::string run_id, const Scheduling& sc
       clock_waits_for_(std::move(graph.clock_waits_for)),
       run_id_(std::move(run_id)),
       scheduling_(scheduling),
-      prepared_scheduling_(scheduling),
+      prepared_scheduling_{PreparedScheduling(scheduling.for_role(SchedulingRole::off_path)),
+                           PreparedScheduling(scheduling.for_role(SchedulingRole::control_path)),
+                           PreparedScheduling(scheduling.for_role(SchedulingRole::clock))},
       handoff_(config_),
       started_(std::chrono::steady_clock::now()) {
   for (PreparedService& prepared : graph.services) {
@@ -94,7 +96,11 @@ std::vector<std::string> Launcher::arguments(const Service& service) const {
 
 void Launcher::start(Service& service) {
   service.process = std::make_unique<ChildProcess>(
-      service.executable, arguments(service), scheduling_.any() ? &prepared_scheduling_ : nullptr);
+      service.executable, arguments(service),
+      scheduling_.any() ? &prepared_scheduling_[service.spec.clock          ? 2
+                                                : service.spec.control_path ? 1
+                                                                            : 0]
+                        : nullptr);
   service.restart_at_s.reset();
   service.reported_exit = false;
   say("started %s (pid %d)", service.spec.name.c_str(), service.process->pid());

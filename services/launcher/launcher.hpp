@@ -3,6 +3,7 @@
 // everything on Ctrl-C, SIGTERM, a failure, or the end of the run.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -66,7 +67,8 @@ class Launcher {
   bool clock_here_ = false;                   // the clock is one of this launcher's services
   std::string run_id_;
   Scheduling scheduling_;
-  PreparedScheduling prepared_scheduling_;
+  // By SchedulingRole: off the control path, on it, the clock.
+  std::array<PreparedScheduling, 3> prepared_scheduling_;
   ConfigHandoff handoff_;
   std::vector<Service> services_;
   std::vector<RestartRecord> restart_log_;

@@ -83,9 +83,11 @@ int main(int argc, char** argv) {
   bool realtime = false;
   int rt_priority = 20;
   launch_cmd->add_flag("--rt", realtime,
-                       "run every service under SCHED_FIFO (needs root, CAP_SYS_NICE or an "
-                       "rtprio limit; said per service when refused)");
-  launch_cmd->add_option("--rt-priority", rt_priority, "the SCHED_FIFO priority of --rt")
+                       "run the control path under SCHED_FIFO: the services with "
+                       "`control_path: true`, and the clock one priority above; the rest keep "
+                       "the normal scheduler (needs root, CAP_SYS_NICE or an rtprio limit; said "
+                       "per service when refused)");
+  launch_cmd->add_option("--rt-priority", rt_priority, "the control path's SCHED_FIFO priority")
       ->check(CLI::Range(1, 98));
   launch_cmd
       ->add_option("--cpus", scheduling.cpus,

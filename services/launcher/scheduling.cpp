@@ -10,7 +10,10 @@ namespace ddsbot::launcher {
 std::string Scheduling::describe() const {
   std::string out;
   const auto add = [&out](const std::string& part) { out += (out.empty() ? "" : ", ") + part; };
-  if (fifo_priority > 0) add("SCHED_FIFO priority " + std::to_string(fifo_priority));
+  if (fifo_priority > 0) {
+    add("SCHED_FIFO priority " + std::to_string(fifo_priority) + " for the control path, " +
+        std::to_string(fifo_priority + 1) + " for the clock");
+  }
   if (!cpus.empty()) {
     std::string list;
     for (int cpu : cpus) list += (list.empty() ? "" : ",") + std::to_string(cpu);
@@ -18,6 +21,15 @@ std::string Scheduling::describe() const {
   }
   if (lock_memory) add("memory locked");
   return out.empty() ? "normal scheduling" : out;
+}
+
+Scheduling Scheduling::for_role(SchedulingRole role) const {
+  Scheduling out = *this;
+  if (fifo_priority > 0) {
+    if (role == SchedulingRole::off_path) out.fifo_priority = 0;
+    if (role == SchedulingRole::clock) out.fifo_priority = fifo_priority + 1;
+  }
+  return out;
 }
 
 PreparedScheduling::PreparedScheduling(const Scheduling& scheduling)

@@ -12,6 +12,11 @@
 
 namespace ddsbot::launcher {
 
+// --rt gives SCHED_FIFO to the control path only: the clock one priority
+// above the controllers (its deadline is the loop's), the rest of the graph
+// left to the normal scheduler, where it cannot delay either.
+enum class SchedulingRole { off_path, control_path, clock };
+
 struct Scheduling {
   int fifo_priority = 0;  // 1..99: SCHED_FIFO at this priority; 0: the normal scheduler
   std::vector<int> cpus;  // empty: any CPU
@@ -20,6 +25,8 @@ struct Scheduling {
   bool any() const { return fifo_priority > 0 || !cpus.empty() || lock_memory; }
   // "SCHED_FIFO 20, CPUs 1, memory locked", for the launcher's first lines.
   std::string describe() const;
+  // This scheduling as a service of that role gets it.
+  Scheduling for_role(SchedulingRole role) const;
 };
 
 // In the child, between fork and exec: only async-signal-safe calls. The

@@ -55,7 +55,8 @@ PlantNode::PlantNode(const PlantParams& params, NodeIo& io)
   for (Side side : core::kSides) {
     state_writers_[side] =
         io.writer<msg::WheelStatePubSubType>(topics::wheel_state(side), dds::Writers::exclusive);
-    command_readers_[side] = io.reader<msg::WheelCommandPubSubType>(topics::wheel_command(side));
+    command_readers_[side] =
+        io.reader<msg::WheelCommandPubSubType>(topics::wheel_command(side), dds::Channel::latest);
   }
 }
 

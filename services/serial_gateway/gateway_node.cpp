@@ -57,7 +57,8 @@ GatewayNode::GatewayNode(const GatewayParams& params, NodeIo& io)
   for (Side side : core::kSides) {
     state_writers_[side] =
         io.writer<msg::WheelStatePubSubType>(topics::wheel_state(side), dds::Writers::exclusive);
-    command_readers_[side] = io.reader<msg::WheelCommandPubSubType>(topics::wheel_command(side));
+    command_readers_[side] =
+        io.reader<msg::WheelCommandPubSubType>(topics::wheel_command(side), dds::Channel::latest);
   }
   io.wake_on(wake_);
   link_ = std::make_unique<SerialLink>(link_params(params), wake_);

@@ -13,10 +13,13 @@ ControllerNode::ControllerNode(const ControllerParams& params, NodeIo& io)
             core::DiffDriveKinematics(params.robot),
             core::make_velocity_estimator(params.settings.velocity_estimator,
                                           params.robot.counts_per_rev)),
-      state_reader_(io.reader<msg::WheelStatePubSubType>(topics::wheel_state(params.side))),
-      setpoint_reader_(
-          io.reader<msg::WheelSetpointPubSubType>(topics::wheel_setpoint(params.side))),
-      body_reader_(io.reader<msg::BodyCommandPubSubType>(topics::kBodyCommand)),
+      // The control path: best effort (see dds::Channel).
+      state_reader_(io.reader<msg::WheelStatePubSubType>(topics::wheel_state(params.side),
+                                                         dds::Channel::latest)),
+      setpoint_reader_(io.reader<msg::WheelSetpointPubSubType>(topics::wheel_setpoint(params.side),
+                                                               dds::Channel::latest)),
+      body_reader_(
+          io.reader<msg::BodyCommandPubSubType>(topics::kBodyCommand, dds::Channel::latest)),
       command_writer_(io.writer<msg::WheelCommandPubSubType>(topics::wheel_command(params.side))),
       trace_(io.trace("state_seq,t_s,reference_rad_s,measured_rad_s,voltage_v,reason")) {}
 

@@ -10,7 +10,6 @@
 
 #include "ddsbot_common/csv_trace.hpp"
 #include "ddsbot_common/log.hpp"
-#include "ddsbot_common/topics.hpp"
 #include "ddsbot_dds/participant.hpp"
 #include "ddsbot_dds/waiter.hpp"
 
@@ -62,9 +61,11 @@ class NodeIo {
   NodeIo(dds::Participant& participant, dds::Waiter& waiter, ServiceContext context)
       : participant_(participant), waiter_(waiter), context_(std::move(context)) {}
 
+  // Channel::latest for a reader on the control path (see dds::Channel).
   template <typename PubSubType>
-  dds::Reader<PubSubType> reader(const std::string& topic) {
-    auto reader = participant_.make_reader<PubSubType>(topic, topics::channel_of(topic));
+  dds::Reader<PubSubType> reader(const std::string& topic,
+                                 dds::Channel channel = dds::Channel::stream) {
+    auto reader = participant_.make_reader<PubSubType>(topic, channel);
     waiter_.attach(reader.condition());
     reads_.push_back(topic);
     return reader;
@@ -74,7 +75,7 @@ class NodeIo {
   Output<PubSubType> writer(const std::string& topic, dds::Writers writers = dds::Writers::shared) {
     writes_.push_back(topic);
     return Output<PubSubType>(
-        participant_.make_writer<PubSubType>(topic, topics::channel_of(topic), writers), topic,
+        participant_.make_writer<PubSubType>(topic, dds::Channel::stream, writers), topic,
         &active_);
   }
 

@@ -11,17 +11,19 @@
 namespace ddsbot::dds {
 
 enum class Channel {
-  // The samples of every tick on the control path (wheel states, commands,
-  // setpoints, body commands): best effort. A sample late is a sample
-  // superseded by the next tick's, and a reliable writer costs an extra
-  // wake-up of Fast DDS's event thread per write plus the acknowledgements:
-  // 33 % of a lockstep tick, measured. A loss on the wire is repaired by
-  // lockstep itself (the plant re-sends a tick left unanswered, see
-  // PlantNode) and in real time ends as 0 V (a stale command).
-  sample,
-  // Odometry, ground truth, the launcher's tick digests, link health:
-  // reliable, and kept for late joiners.
+  // Every topic's writers, and the readers that must see every sample
+  // (odometry, the recorder, the scenario's clock, the launcher): reliable,
+  // and kept for late joiners.
   stream,
+  // Readers on the control path that need only the newest sample: the
+  // controllers' states and references, the plant's or gateway's commands.
+  // Best effort: in real time a late sample is worthless, and a reliable
+  // reader costs a wake-up of Fast DDS's event thread and acknowledgements
+  // per sample (a third of a lockstep tick, measured). A loss on the wire
+  // is repaired by lockstep itself (the plant re-sends a tick left
+  // unanswered, see PlantNode) and in real time ends as 0 V (a stale
+  // command). A best-effort reader gets no history as a late joiner.
+  latest,
   // Status and heartbeats: reliable; a late joiner gets each writer's last few.
   status,
 };

@@ -33,7 +33,7 @@ Locator_t locator_at(const std::string& address) {
 
 template <typename Qos>
 void apply_channel(Qos& qos, Channel channel, int status_depth) {
-  qos.reliability().kind = channel == Channel::sample ? fdds::BEST_EFFORT_RELIABILITY_QOS
+  qos.reliability().kind = channel == Channel::latest ? fdds::BEST_EFFORT_RELIABILITY_QOS
                                                       : fdds::RELIABLE_RELIABILITY_QOS;
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
@@ -86,6 +86,8 @@ fdds::DomainParticipantQos participant_qos(const std::string& name, const Networ
 }
 
 fdds::DataWriterQos writer_qos(Channel channel) {
+  // Writers are reliable on every channel: a reader chooses.
+  if (channel == Channel::latest) channel = Channel::stream;
   fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
   apply_channel(qos, channel, kStatusWriterDepth);
   qos.data_sharing().off();  // data sharing would map segments in /dev/shm
