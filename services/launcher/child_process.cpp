@@ -45,7 +45,7 @@ std::string LineSplitter::flush() {
 }
 
 ChildProcess::ChildProcess(const std::string& executable, const std::vector<std::string>& args,
-                           const PreparedScheduling* scheduling) {
+                           const PreparedScheduling* scheduling, int inherit_fd) {
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe: " + std::string(strerror(errno)));
   std::vector<std::string> argv_storage;
@@ -67,6 +67,12 @@ ChildProcess::ChildProcess(const std::string& executable, const std::vector<std:
     sigprocmask(SIG_SETMASK, &none, nullptr);
     dup2(fds[1], STDOUT_FILENO);
     dup2(fds[1], STDERR_FILENO);
+    // Fast DDS opens its sockets without close-on-exec: a service must not
+    // inherit the launcher's (it would keep the launcher's ports open, and
+    // take its datagrams, after the launcher is gone). Only `inherit_fd`, the
+    // run's config, goes across.
+    if (inherit_fd > 3) close_range(3, static_cast<unsigned>(inherit_fd) - 1, 0);
+    close_range(inherit_fd >= 3 ? static_cast<unsigned>(inherit_fd) + 1 : 3, ~0U, 0);
     if (scheduling != nullptr) scheduling->apply_in_child();
     execv(argv[0], argv.data());
     const char* message = "launcher: exec failed\n";

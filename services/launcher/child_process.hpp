@@ -27,8 +27,10 @@ class LineSplitter {
 class ChildProcess {
  public:
   // Throws std::runtime_error if fork or pipe fail (exec failure shows as exit 127).
+  // The child gets stdin, its output pipe as stdout and stderr, and
+  // `inherit_fd` if one is given; no other descriptor of this process.
   ChildProcess(const std::string& executable, const std::vector<std::string>& args,
-               const PreparedScheduling* scheduling = nullptr);
+               const PreparedScheduling* scheduling = nullptr, int inherit_fd = -1);
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;

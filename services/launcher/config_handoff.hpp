@@ -21,6 +21,7 @@ class ConfigHandoff {
 
   // The path a child passes to --config.
   std::string path() const { return "/proc/self/fd/" + std::to_string(fd_); }
+  int fd() const { return fd_; }  // for the child to inherit
 
  private:
   int fd_ = -1;

@@ -100,7 +100,8 @@ void Launcher::start(Service& service) {
       scheduling_.any() ? &prepared_scheduling_[service.spec.clock          ? 2
                                                 : service.spec.control_path ? 1
                                                                             : 0]
-                        : nullptr);
+                        : nullptr,
+      handoff_.fd());
   service.restart_at_s.reset();
   service.reported_exit = false;
   say("started %s (pid %d)", service.spec.name.c_str(), service.process->pid());
