@@ -111,12 +111,10 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
   }
   if (request.host &&
       std::find(graph.hosts.begin(), graph.hosts.end(), *request.host) == graph.hosts.end()) {
-    std::string known;
-    for (const std::string& h : graph.hosts) known += (known.empty() ? "" : ", ") + h;
-    throw std::invalid_argument("--host " + *request.host + ": no service of mode " +
-                                config::to_string(config.mode) + " has `host: " + *request.host +
-                                "` (hosts in the config: " + (known.empty() ? "none" : known) +
-                                ")");
+    throw std::invalid_argument(
+        "--host " + *request.host + ": no service of mode " + config::to_string(config.mode) +
+        " has `host: " + *request.host +
+        "` (hosts in the config: " + (graph.hosts.empty() ? "none" : join(graph.hosts)) + ")");
   }
   const std::vector<std::string> known = active_services(config);
   for (const std::string& name : request.only) {
@@ -132,10 +130,11 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
            std::find(request.only.begin(), request.only.end(), name) != request.only.end();
   };
   graph.launcher = launcher_name(request.host, request.only);
-  graph.clock_waits_for = {graph.launcher};
+  // With --host, every machine's launcher; otherwise this one only.
   if (request.host) {
-    graph.clock_waits_for.clear();
     for (const std::string& h : graph.hosts) graph.clock_waits_for.push_back(launcher_name(h));
+  } else {
+    graph.clock_waits_for = {graph.launcher};
   }
   for (std::size_t i = 0; i < config.services.size(); ++i) {
     const config::ServiceSpec& spec = config.services[i];

@@ -20,6 +20,11 @@
 namespace ddsbot::launcher {
 
 namespace {
+SchedulingRole role_of(const config::ServiceSpec& spec) {
+  if (spec.clock) return SchedulingRole::clock;
+  return spec.control_path ? SchedulingRole::control_path : SchedulingRole::off_path;
+}
+
 constexpr double kStopGraceS = 1.5;  // SIGTERM, then SIGKILL: all gone within 2 s
 // The clock gives up on a silent service after run.startup_timeout_s and
 // says why; the launcher waits a little longer, then names them itself.
@@ -43,6 +48,7 @@ Launcher::Launcher(PreparedGraph graph, std::string run_id, const Scheduling& sc
       clock_waits_for_(std::move(graph.clock_waits_for)),
       run_id_(std::move(run_id)),
       scheduling_(scheduling),
+      // Indexed by SchedulingRole, in its order.
       prepared_scheduling_{PreparedScheduling(scheduling.for_role(SchedulingRole::off_path)),
                            PreparedScheduling(scheduling.for_role(SchedulingRole::control_path)),
                            PreparedScheduling(scheduling.for_role(SchedulingRole::clock))},
@@ -97,9 +103,7 @@ std::vector<std::string> Launcher::arguments(const Service& service) const {
 void Launcher::start(Service& service) {
   service.process = std::make_unique<ChildProcess>(
       service.executable, arguments(service),
-      scheduling_.any() ? &prepared_scheduling_[service.spec.clock          ? 2
-                                                : service.spec.control_path ? 1
-                                                                            : 0]
+      scheduling_.any() ? &prepared_scheduling_[static_cast<std::size_t>(role_of(service.spec))]
                         : nullptr,
       handoff_.fd());
   service.restart_at_s.reset();
@@ -359,7 +363,7 @@ int Launcher::run() {
       partition_of(run_id_).c_str());
   say("%s: %zu services, mode %s, %s", config_.path.c_str(), services_.size(),
       config::to_string(config_.mode), span);
-  if (scheduling_.any()) say("every service: %s", scheduling_.describe().c_str());
+  if (scheduling_.any()) say("scheduling: %s", scheduling_.describe().c_str());
   for (Service& service : services_) start(service);
 
   Outcome outcome = check_summary(*monitor, supervise(*monitor, shutdown));

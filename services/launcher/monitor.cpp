@@ -134,7 +134,8 @@ void Monitor::drain_ticks(Clock::time_point now) {
     for (const msg::TickDigest& tick : batch.ticks()) on_tick(tick);
   }
   // Tick 1 exists only once the plant heard both controllers: the graph is matched.
-  if (!snapshot_.first_step_after_s && tick_seq_ && *tick_seq_ >= 1) {
+  const std::optional<std::uint64_t>& newest = snapshot_.last_state_seq;
+  if (!snapshot_.first_step_after_s && newest && *newest >= 1) {
     snapshot_.first_step_after_s = std::chrono::duration<double>(now - started_).count();
     summary_.set_first_step_after_s(*snapshot_.first_step_after_s);
   }
@@ -143,7 +144,8 @@ void Monitor::drain_ticks(Clock::time_point now) {
 void Monitor::on_tick(const msg::TickDigest& tick) {
   const std::uint64_t seq = tick.seq();
   // A replay (history sent again after rediscovery) must not count twice.
-  if (tick_seq_ && seq <= *tick_seq_) return;
+  std::optional<std::uint64_t>& newest = snapshot_.last_state_seq;
+  if (newest && seq <= *newest) return;
   // Wall time by the clock's own write stamps: the same whether this monitor
   // took the ticks at once or a batch later.
   if (!first_written_ns_) first_written_ns_ = tick.written_ns();
@@ -154,10 +156,9 @@ void Monitor::on_tick(const msg::TickDigest& tick) {
     summary_.on_ground_truth(seq, core::Pose2D{tick.x_m(), tick.y_m(), tick.phi_rad()});
   }
   // The summary's means are only right if every tick arrived.
-  const std::uint64_t expected = tick_seq_ ? *tick_seq_ + 1 : 0;
+  const std::uint64_t expected = newest ? *newest + 1 : 0;
   if (seq > expected) snapshot_.missed_states += seq - expected;
-  tick_seq_ = seq;
-  snapshot_.last_state_seq = seq;
+  newest = seq;
   snapshot_.sim_s = std::max(snapshot_.sim_s, core::to_s(tick.stamp_ns()));
   snapshot_.wall_s = core::to_s(last_written_ns_ - *first_written_ns_);
 }

@@ -29,7 +29,7 @@ struct MonitorSnapshot {
   std::optional<double> ready_after_s;          // since the monitor started
   std::vector<std::string> not_ready;           // services not READY yet, and why
   std::optional<double> first_step_after_s;     // until tick 1: every endpoint matched
-  std::optional<std::uint64_t> last_state_seq;  // newest tick seen on both wheels
+  std::optional<std::uint64_t> last_state_seq;  // newest tick seen (both wheels')
   std::optional<std::uint64_t> last_odometry_seq;
   std::uint64_t missed_states = 0;    // ticks never received (gaps in seq)
   double sim_s = 0.0;                 // stamp of the newest state
@@ -83,7 +83,6 @@ class Monitor {
   mutable std::condition_variable changed_;
   RunSummary summary_;
   MonitorSnapshot snapshot_;
-  std::optional<std::uint64_t> tick_seq_;
   std::optional<msg::OdometryEstimate> last_odometry_;
   std::thread thread_;
 };

@@ -41,7 +41,7 @@ Verdict ScenarioNode::react(Clock::time_point) {
       continue;
     }
     // An older one (history sent again after rediscovery) is no new tick.
-    if (last_clock_ns_ && stamp_ns < *last_clock_ns_) continue;
+    if (stamp_ns < *last_clock_ns_) continue;
     last_clock_ns_ = stamp_ns;
     publish_for(stamp_ns + period_ns_);
   }

@@ -158,6 +158,15 @@ scenario:
     - { type: spin, duration_s: 1.0, angular_rad_s: 0.5 }
 )";
 
+std::string realtime_graph(const std::string& dir) {
+  return write_graph(dir, R"(
+plant: { clock: realtime }
+scenario:
+  segments:
+    - { type: step, duration_s: 600.0, velocity_rad_s: 1.0 }
+)" + default_services("never", 0.2));
+}
+
 LineHook signal_service_at(const std::string& service, const std::string& when, int signal_number) {
   return [service, when, signal_number, done = false](
              const std::string& line, pid_t,

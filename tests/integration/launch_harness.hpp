@@ -55,6 +55,10 @@ std::string write_graph(const std::string& dir, const std::string& sections);
 // nothing in two runs' outputs is trivially equal.
 extern const char* const kNoisyLockstepPath;
 
+// The default services with a realtime plant, stepping to 1 rad/s for 600 s:
+// a graph that runs until stopped. Written into `dir`; returns its path.
+std::string realtime_graph(const std::string& dir);
+
 // A hook that sends `signal_number` to the newest process of `service` once a
 // line containing `when` appears (once).
 LineHook signal_service_at(const std::string& service, const std::string& when, int signal_number);

@@ -96,6 +96,18 @@ std::vector<std::string> summary_numbers(const LaunchResult& run) {
   return out;
 }
 
+// kSplitGraph on one host with one launcher: the summary every split run
+// must print, to the digit.
+std::vector<std::string> one_launcher_summary(const std::string& name, int domain_id) {
+  const std::string dir = make_test_dir(name);
+  const LaunchResult one =
+      run_launch(write_graph(dir, kSplitGraph), domain_id, {}, std::chrono::seconds(60));
+  EXPECT_EQ(one.exit_code, 0) << one.text();
+  std::vector<std::string> expected = summary_numbers(one);
+  EXPECT_GT(expected.size(), 8u) << one.text();
+  return expected;
+}
+
 // Runs kSplitGraph with `dds` over the two hosts, and the same graph on one
 // host, and checks both machines' summaries equal the one host's.
 void expect_same_as_one_host(const TwoHosts& hosts, const std::string& name,
@@ -119,12 +131,8 @@ void expect_same_as_one_host(const TwoHosts& hosts, const std::string& name,
   EXPECT_TRUE(laptop_run.has_line("[launch] started odometry")) << laptop_run.text();
 
   // The same graph on one host, over loopback.
-  const std::string one_dir = make_test_dir("across_hosts_one_" + name);
-  const LaunchResult one =
-      run_launch(write_graph(one_dir, kSplitGraph), 138, {}, std::chrono::seconds(60));
-  ASSERT_EQ(one.exit_code, 0) << one.text();
-  const std::vector<std::string> expected = summary_numbers(one);
-  ASSERT_GT(expected.size(), 8u) << one.text();
+  const std::vector<std::string> expected = one_launcher_summary("across_hosts_one_" + name, 138);
+  ASSERT_FALSE(::testing::Test::HasFailure());
   EXPECT_EQ(summary_numbers(robot), expected) << robot.text();
   EXPECT_EQ(summary_numbers(laptop_run), expected) << laptop_run.text();
   // For the record (not asserted): the speed over the pair.
@@ -173,12 +181,8 @@ TEST(SplitLaunch, TwoLaunchersWithOnlyGiveTheSameNumbersAsOne) {
   EXPECT_TRUE(wheels_run.has_line("[launch] started controller_left")) << wheels_run.text();
   EXPECT_FALSE(wheels_run.has_line("[launch] started plant")) << wheels_run.text();
 
-  const std::string one_dir = make_test_dir("split_only_one");
-  const LaunchResult one =
-      run_launch(write_graph(one_dir, kSplitGraph), 139, {}, std::chrono::seconds(60));
-  ASSERT_EQ(one.exit_code, 0) << one.text();
-  const std::vector<std::string> expected = summary_numbers(one);
-  ASSERT_GT(expected.size(), 8u) << one.text();
+  const std::vector<std::string> expected = one_launcher_summary("split_only_one", 139);
+  ASSERT_FALSE(::testing::Test::HasFailure());
   EXPECT_EQ(summary_numbers(clock), expected) << clock.text();
   EXPECT_EQ(summary_numbers(wheels_run), expected) << wheels_run.text();
 }

@@ -13,16 +13,6 @@
 namespace ddsbot::testing {
 namespace {
 
-std::string realtime_graph(const std::string& dir) {
-  const std::string config = write_graph(dir, R"(
-plant: { clock: realtime }
-scenario:
-  segments:
-    - { type: step, duration_s: 600.0, velocity_rad_s: 1.0 }
-)" + default_services("never", 0.2));
-  return config;
-}
-
 std::vector<std::string> fastdds_shm_entries() {
   std::vector<std::string> names;
   for (const auto& entry : std::filesystem::directory_iterator("/dev/shm")) {

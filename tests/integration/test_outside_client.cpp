@@ -106,12 +106,7 @@ TEST(OutsideClient, JoinsARunningGraphWithTheShippedProfileAndNotWithFastDdsDefa
   const std::string shipped_profile = source_path("config/fastdds_client.xml");
   const std::string stock_profile = dir + "/stock_udp.xml";
   write_file(stock_profile, kStockUdpProfile);
-  const std::string config = write_graph(dir, R"(
-plant: { clock: realtime }
-scenario:
-  segments:
-    - { type: step, duration_s: 600.0, velocity_rad_s: 1.0 }
-)" + default_services("never", 0.2));
+  const std::string config = realtime_graph(dir);
 
   // Both clients start at t = 1 s of a 5 s run, so the stock one has its
   // whole 3 s to find the graph while the graph is publishing.

@@ -16,7 +16,6 @@ namespace ddsbot {
 
 class TickDigestWriter {
  public:
-  TickDigestWriter() = default;
   explicit TickDigestWriter(NodeIo& io);
 
   // One tick: both wheels' state at `stamp_ns`, and the truth where there is one.

@@ -39,8 +39,6 @@ class ReferenceTracker {
 
   // The reference in force at now_ns: stale when older than the timeout.
   Reference at(std::int64_t now_ns) const;
-  // Stamp of the newest reference received, if any (it may lie ahead of now).
-  std::optional<std::int64_t> latest_stamp_ns() const;
   // A reference stamped exactly then was received (and is still kept).
   bool has_stamp(std::int64_t stamp_ns) const;
 

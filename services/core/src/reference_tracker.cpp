@@ -48,11 +48,6 @@ Reference ReferenceTracker::at(std::int64_t now_ns) const {
   return Reference{ReferenceStatus::none};
 }
 
-std::optional<std::int64_t> ReferenceTracker::latest_stamp_ns() const {
-  if (history_.empty()) return std::nullopt;
-  return history_.back().stamp_ns;
-}
-
 bool ReferenceTracker::has_stamp(std::int64_t stamp_ns) const {
   for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
     if (it->stamp_ns == stamp_ns) return true;

@@ -30,13 +30,12 @@ std::string parse_server(const std::string& text, std::string& address, int& por
     return "expected IPv4:PORT such as 192.168.1.20:11811 (got '" + text + "')";
   }
   const std::string digits = text.substr(colon + 1);
-  if (digits.empty() || digits.size() > 5 ||
-      digits.find_first_not_of("0123456789") != std::string::npos || std::stoi(digits) < 1 ||
-      std::stoi(digits) > 65535) {
-    return "the port must be 1-65535 (got '" + digits + "')";
-  }
+  const bool numeric = !digits.empty() && digits.size() <= 5 &&
+                       digits.find_first_not_of("0123456789") == std::string::npos;
+  const int value = numeric ? std::stoi(digits) : 0;
+  if (value < 1 || value > 65535) return "the port must be 1-65535 (got '" + digits + "')";
   address = text.substr(0, colon);
-  port = std::stoi(digits);
+  port = value;
   return "";
 }
 
@@ -58,9 +57,7 @@ Network network_of_peers(const std::vector<std::string>& peers) {
   throw std::invalid_argument(
       "dds.peers: none of them is an address of this host (its IPv4 "
       "addresses: " +
-      listed +
-      "); list every host's address, this "
-      "one's included");
+      listed + "); list every host's address, this one's included");
 }
 
 }  // namespace
