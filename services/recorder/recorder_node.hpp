@@ -28,6 +28,8 @@ class RecorderNode final : public Node {
   RecorderNode(RecorderParams params, NodeIo& io);
 
   Verdict react(Clock::time_point now) override;
+  // Nine topics, none of whose writers waits for it: batched, off the receive thread.
+  Wake wake() const override { return Wake::batched; }
   void finish() override;
   void shutdown() override;
   std::string status_detail() const override;

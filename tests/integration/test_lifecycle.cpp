@@ -1,5 +1,6 @@
 // The service lifecycle, seen from the launcher: a node that throws reports
-// FAILED and exits non-zero; a node that never becomes ready is named.
+// FAILED and exits non-zero, in a reaction to time or to a sample; a node that never becomes ready
+// is named.
 #include <gtest/gtest.h>
 
 #include "launch_harness.hpp"
@@ -41,6 +42,47 @@ TEST(Lifecycle, ANodeThatThrowsWhileRunningReportsFailed) {
   EXPECT_TRUE(run.has_line("[launch] faulty exited with code 3")) << run.text();
   EXPECT_TRUE(run.has_line("[launch] reported failure: faulty: test node: thrown in react"))
       << run.text();
+}
+
+// A sample's reaction runs in Fast DDS's receive thread: what it throws must
+// end the run the same way, not take the process down from inside Fast DDS.
+TEST(Lifecycle, ANodeThatThrowsOnASampleReportsFailed) {
+  const std::string dir = make_test_dir("lifecycle_sample");
+  const LaunchResult run = run_launch(graph_with(dir, "--fail-at, sample"), 187, {"-d", "600"},
+                                      std::chrono::seconds(60));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 1) << run.text();
+  EXPECT_TRUE(run.has_line("[launch] faulty exited with code 3")) << run.text();
+  EXPECT_TRUE(run.has_line("[launch] reported failure: faulty: test node: thrown on a sample"))
+      << run.text();
+}
+
+// A deadline that a sample's reaction set (in the receive thread) wakes the
+// service's thread when due, not at its next heartbeat. The plant ticks once
+// a second, so no later sample wakes the node in time either.
+TEST(Lifecycle, ADeadlineSetOnASampleWakesTheServiceInTime) {
+  const std::string dir = make_test_dir("lifecycle_deadline");
+  std::string robot = read_file(source_path("config/robot.yaml"));
+  const std::string key = "sample_period_s: 0.01";
+  ASSERT_NE(robot.find(key), std::string::npos);
+  robot.replace(robot.find(key), key.size(), "sample_period_s: 1.0");
+  write_file(dir + "/robot.yaml", robot);
+  write_file(dir + "/graph.yaml", "robot: robot.yaml\nplant: { clock: realtime }\n" +
+                                      default_services("never", 0.2) +
+                                      "  - { name: faulty, executable: ddsbot-test-node, "
+                                      "args: [--fail-at, deadline] }\n");
+  const LaunchResult run =
+      run_launch(dir + "/graph.yaml", 189, {"-d", "600"}, std::chrono::seconds(60));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  const std::string prefix =
+      "[launch] reported failure: faulty: test node: woken for its deadline ";
+  const std::string line = line_starting(run, prefix);
+  ASSERT_FALSE(line.empty()) << run.text();
+  // Due 50 ms after the sample. Woken only by the heartbeat (once a second)
+  // or the next tick, it is up to 1000 ms late: without the re-look in
+  // Lifecycle::step it was 818-906 ms late in four runs out of four. 400 ms
+  // leaves a loaded machine its margin.
+  EXPECT_LT(std::stoi(line.substr(prefix.size())), 400) << line;
 }
 
 TEST(Lifecycle, ANodeThatNeverBecomesReadyIsNamed) {

@@ -3,12 +3,14 @@
 // Node, which only reacts to its inputs.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "config/config.hpp"
 #include "ddsbot_common/node.hpp"
 #include "ddsbot_common/node_io.hpp"
+#include "ddsbot_common/reactor.hpp"
 #include "ddsbot_common/status_reporter.hpp"
 #include "ddsbot_dds/participant.hpp"
 #include "ddsbot_dds/shutdown_signal.hpp"
@@ -22,8 +24,8 @@ inline constexpr int kExitRuntimeError = 3;
 class Lifecycle {
  public:
   Lifecycle(const config::Config& config, dds::Participant& participant,
-            dds::ShutdownSignal& shutdown, dds::Waiter& waiter, StatusReporter& status,
-            const NodeIo& io, std::vector<std::string> wait_for);
+            dds::ShutdownSignal& shutdown, dds::Waiter& waiter, Reactor& reactor,
+            StatusReporter& status, const NodeIo& io, std::vector<std::string> wait_for);
 
   // Runs the node to its end; returns the process exit code: 0 finished,
   // 3 failed, 128+N stopped by signal N (0 if stopped from inside).
@@ -48,15 +50,22 @@ class Lifecycle {
   static constexpr std::chrono::seconds kConflictLinger{2};
   void log_report(const Node& node) const;
   void report_detail(const Node& node);
+  void report_progress(const Node& node);  // RUNNING once active, and the detail
+  // One reaction and its reports, in whichever thread the reactor runs it.
+  Verdict step(Node& node);
 
   const config::Config& config_;
   dds::Participant& participant_;
   dds::ShutdownSignal& shutdown_;
   dds::Waiter& waiter_;
+  Reactor& reactor_;
   StatusReporter& status_;
   const NodeIo& io_;
   std::vector<std::string> wait_for_;
-  std::string detail_;  // the node's status detail last reported
+  std::string detail_;    // the node's status detail last reported
+  bool running_ = false;  // RUNNING reported
+  // The node's deadline this thread last went to sleep for (under the reactor's lock).
+  std::optional<Clock::time_point> sleeping_until_;
 };
 
 }  // namespace ddsbot

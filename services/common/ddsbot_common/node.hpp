@@ -26,6 +26,14 @@ class Node {
   using Clock = std::chrono::steady_clock;
   virtual ~Node() = default;
 
+  // Where a sample's reaction runs. On arrival: in Fast DDS's receive thread,
+  // a wake-up less per sample, for the nodes that answer (see Reactor).
+  // Batched: in the service's own thread, which takes what has come since it
+  // last woke; for a sink of many topics, whose reaction to every single
+  // sample would hold up the receive thread (the recorder).
+  enum class Wake { on_arrival, batched };
+  virtual Wake wake() const { return Wake::on_arrival; }
+
   // READY waits for this; asked again on every wake-up until true. A gateway
   // is ready once its hardware has answered, say.
   virtual bool ready() { return true; }

@@ -10,6 +10,7 @@
 
 #include "ddsbot_common/csv_trace.hpp"
 #include "ddsbot_common/log.hpp"
+#include "ddsbot_common/reactor.hpp"
 #include "ddsbot_dds/participant.hpp"
 #include "ddsbot_dds/waiter.hpp"
 
@@ -58,15 +59,19 @@ class Output {
 
 class NodeIo {
  public:
-  NodeIo(dds::Participant& participant, dds::Waiter& waiter, ServiceContext context)
-      : participant_(participant), waiter_(waiter), context_(std::move(context)) {}
+  NodeIo(dds::Participant& participant, dds::Waiter& waiter, Reactor& reactor,
+         ServiceContext context)
+      : participant_(participant),
+        waiter_(waiter),
+        reactor_(reactor),
+        context_(std::move(context)) {}
 
   // Channel::latest for a reader on the control path (see dds::Channel).
   template <typename PubSubType>
   dds::Reader<PubSubType> reader(const std::string& topic,
                                  dds::Channel channel = dds::Channel::stream) {
     auto reader = participant_.make_reader<PubSubType>(topic, channel);
-    waiter_.attach(reader.condition());
+    reactor_.listen(*reader.entity());
     reads_.push_back(topic);
     return reader;
   }
@@ -100,6 +105,7 @@ class NodeIo {
  private:
   dds::Participant& participant_;
   dds::Waiter& waiter_;
+  Reactor& reactor_;
   ServiceContext context_;
   std::vector<std::string> reads_;
   std::vector<std::string> writes_;

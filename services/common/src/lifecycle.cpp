@@ -23,22 +23,25 @@ std::int64_t ns(Node::Clock::time_point t) {
 }  // namespace
 
 Lifecycle::Lifecycle(const config::Config& config, dds::Participant& participant,
-                     dds::ShutdownSignal& shutdown, dds::Waiter& waiter, StatusReporter& status,
-                     const NodeIo& io, std::vector<std::string> wait_for)
+                     dds::ShutdownSignal& shutdown, dds::Waiter& waiter, Reactor& reactor,
+                     StatusReporter& status, const NodeIo& io, std::vector<std::string> wait_for)
     : config_(config),
       participant_(participant),
       shutdown_(shutdown),
       waiter_(waiter),
+      reactor_(reactor),
       status_(status),
       io_(io),
       wait_for_(std::move(wait_for)) {}
 
 Lifecycle::Wait Lifecycle::wait_until(std::optional<Clock::time_point> deadline) {
-  const Clock::time_point wake =
-      std::min(status_.next_due(), deadline.value_or(Clock::time_point::max()));
+  const Clock::time_point next_due = reactor_.exclusive([&] { return status_.next_due(); });
+  const Clock::time_point wake = std::min(next_due, deadline.value_or(Clock::time_point::max()));
   const auto left = std::max<Clock::duration>(wake - Clock::now(), Clock::duration::zero());
   const dds::WaitResult result = waiter_.wait(left);
-  status_.heartbeat();
+  // Before this thread reacts: what arrives from now on triggers it again.
+  reactor_.missed().set_trigger_value(false);
+  reactor_.exclusive([&] { status_.heartbeat(); });
   if (result == dds::WaitResult::stop) return Wait::stopped;
   return participant_.conflict() ? Wait::conflict : Wait::ok;
 }
@@ -94,22 +97,47 @@ Lifecycle::Wait Lifecycle::wait_for_graph(std::string& failure) {
   return wait;
 }
 
+Verdict Lifecycle::step(Node& node) {
+  const Verdict verdict = node.react(Clock::now());
+  report_progress(node);
+  // A reaction in the receive thread may have brought the node's deadline
+  // forward (a timeout that a sample started): this thread, asleep until the
+  // old one, must look again.
+  const std::optional<Clock::time_point> deadline = node.deadline();
+  if (deadline && (!sleeping_until_ || *deadline < *sleeping_until_)) {
+    reactor_.missed().set_trigger_value(true);
+  }
+  return verdict;
+}
+
+void Lifecycle::report_progress(const Node& node) {
+  if (!running_ && io_.active()) {
+    running_ = true;
+    status_.report(msg::SERVICE_RUNNING);
+  }
+  report_detail(node);
+}
+
 int Lifecycle::run(Node& node) {
   Wait wait = until_ready(node);
   std::string failure;
   if (wait == Wait::ok && io_.context().clock) wait = wait_for_graph(failure);
-  bool running = false;
   Verdict verdict = failure.empty() ? Verdict::carry_on() : Verdict::failed(failure);
-  if (wait == Wait::ok && failure.empty()) verdict = node.start(Clock::now());
-  while (wait == Wait::ok && verdict.kind == Verdict::Kind::carry_on) {
-    if (!running && io_.active()) {
-      running = true;
-      status_.report(msg::SERVICE_RUNNING);
-    }
-    wait = wait_until(node.deadline());
-    if (wait == Wait::ok) verdict = node.react(Clock::now());
-    report_detail(node);
+  if (wait == Wait::ok && failure.empty()) {
+    verdict = node.start(Clock::now());
+    report_progress(node);
   }
+  const Reactor::Step step_here = [this, &node] { return step(node); };
+  // However this ends, even by an exception, the receive thread must stop
+  // calling into the node before it is destroyed.
+  ReactorArmed armed(reactor_, node.wake() == Node::Wake::on_arrival ? step_here : nullptr);
+  // Samples may run the node in the receive thread now; this one reacts to
+  // deadlines, the node's own conditions and what the reactor left to it.
+  while (wait == Wait::ok && verdict.kind == Verdict::Kind::carry_on) {
+    wait = wait_until(reactor_.exclusive([&] { return sleeping_until_ = node.deadline(); }));
+    if (wait == Wait::ok) verdict = reactor_.react(step_here);
+  }
+  armed.disarm();
   if (wait == Wait::stopped) return stopped(node);
   if (wait == Wait::conflict) {
     verdict = Verdict::failed(*participant_.conflict());

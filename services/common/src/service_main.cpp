@@ -109,14 +109,16 @@ int ServiceMain::run(int argc, char** argv, const MakeNode& make) {
     }
   }
   try {
+    Reactor reactor;  // first, so that it outlives the readers it listens to
     dds::Participant participant(config.dds.domain_id, name_, partition_of(run_id_), restart_ > 0,
                                  dds::network_for(config.dds.peers, config.dds.discovery_server));
     dds::Waiter waiter(shutdown_);
     waiter.attach(participant.conflict_condition());
+    waiter.attach(reactor.missed());
     StatusReporter status(participant, name_);
     status.report(msg::SERVICE_STARTING);
-    NodeIo io(participant, waiter, context);
-    Lifecycle lifecycle(config, participant, shutdown_, waiter, status, io, wait_for_);
+    NodeIo io(participant, waiter, reactor, context);
+    Lifecycle lifecycle(config, participant, shutdown_, waiter, reactor, status, io, wait_for_);
     try {
       const std::unique_ptr<Node> node = make(config, io);
       return lifecycle.run(*node);

@@ -17,6 +17,7 @@ namespace {
 // Enough well-known ports to reach every participant of one graph on one host:
 // each process takes the next free participant id.
 constexpr std::uint32_t kMaxParticipantsPerHost = 32;
+constexpr std::uint32_t kReceiveBufferBytes = 4u << 20;
 // A late joiner learns each service's latest states, READY among them.
 constexpr int kStatusWriterDepth = 8;
 // Keep-last counts per instance, and the status topic has one instance for all
@@ -48,6 +49,11 @@ fdds::DomainParticipantQos participant_qos(const std::string& name, const Networ
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   udp->interfaceWhiteList.push_back(network.address);
   udp->maxInitialPeersRange = kMaxParticipantsPerHost;
+  // The kernel's default (212992 bytes, ~200 small datagrams) overflows when
+  // a busy machine leaves a receive thread unscheduled for a few ms of a fast
+  // lockstep run; a reliable reader's repair then comes too late for a
+  // keep-last writer. Linux caps this at net.core.rmem_max (see README).
+  udp->receiveBufferSize = kReceiveBufferBytes;
   qos.transport().use_builtin_transports = false;
   qos.transport().user_transports.push_back(udp);
 

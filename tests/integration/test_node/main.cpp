@@ -3,18 +3,33 @@
 //   --fail-at construct   throws while its node is being built
 //   --fail-at react       throws in a reaction half a second after it started
 //                         (by then the launcher hears its FAILED status)
+//   --fail-at sample      throws on the first left wheel state it takes half a
+//                         second after it started: in Fast DDS's receive
+//                         thread, where a sample's reaction runs
+//   --fail-at deadline    on its first left wheel state, sets itself a deadline
+//                         50 ms later, and fails when woken for it, saying how
+//                         late it was: a deadline that a reaction in the
+//                         receive thread set must wake the service's thread
 //   --never-ready         never becomes ready
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "ddsbot_common/service_main.hpp"
+#include "ddsbot_common/topics.hpp"
+#include "msg/WheelPubSubTypes.h"
 
 namespace {
 
 class TestNode final : public ddsbot::Node {
  public:
-  TestNode(std::string fail_at, bool never_ready)
+  TestNode(std::string fail_at, bool never_ready, ddsbot::NodeIo& io)
       : fail_at_(std::move(fail_at)), never_ready_(never_ready) {
     if (fail_at_ == "construct") throw std::runtime_error("test node: thrown in construction");
+    if (fail_at_ == "sample" || fail_at_ == "deadline") {
+      states_ = io.reader<ddsbot::msg::WheelStatePubSubType>(
+          ddsbot::topics::wheel_state(ddsbot::core::Side::left));
+    }
   }
   bool ready() override { return !never_ready_; }
   ddsbot::Verdict start(Clock::time_point now) override {
@@ -22,13 +37,29 @@ class TestNode final : public ddsbot::Node {
     return ddsbot::Verdict::carry_on();
   }
   ddsbot::Verdict react(Clock::time_point now) override {
-    if (fail_at_ == "react" && now - started_ >= std::chrono::milliseconds(500)) {
-      throw std::runtime_error("test node: thrown in react");
+    const bool late = now - started_ >= std::chrono::milliseconds(500);
+    if (fail_at_ == "react" && late) throw std::runtime_error("test node: thrown in react");
+    ddsbot::msg::WheelState state;
+    while (states_.take(state)) {
+      if (fail_at_ == "sample" && late) throw std::runtime_error("test node: thrown on a sample");
+      if (fail_at_ == "deadline" && !first_sample_) first_sample_ = now;
+    }
+    if (first_sample_ && now >= *first_sample_ + kDeadlineAfterSample) {
+      const auto late_ms =
+          std::chrono::duration_cast<std::chrono::milliseconds>(now - *first_sample_).count();
+      return ddsbot::Verdict::failed("test node: woken for its deadline " +
+                                     std::to_string(late_ms) + " ms after the sample");
     }
     return ddsbot::Verdict::carry_on();
   }
-  // Woken soon after start, so that a reaction happens without any input.
+  // Woken soon after start, so that a reaction happens without any input;
+  // failing on a sample, only by input.
   std::optional<Clock::time_point> deadline() const override {
+    if (fail_at_ == "sample") return std::nullopt;
+    if (fail_at_ == "deadline") {
+      if (!first_sample_) return std::nullopt;
+      return *first_sample_ + kDeadlineAfterSample;
+    }
     return Clock::now() + std::chrono::milliseconds(10);
   }
 
@@ -36,6 +67,9 @@ class TestNode final : public ddsbot::Node {
   std::string fail_at_;
   bool never_ready_;
   Clock::time_point started_;
+  ddsbot::dds::Reader<ddsbot::msg::WheelStatePubSubType> states_;
+  static constexpr std::chrono::milliseconds kDeadlineAfterSample{50};
+  std::optional<Clock::time_point> first_sample_;
 };
 
 }  // namespace
@@ -45,10 +79,10 @@ int main(int argc, char** argv) {
   std::string fail_at;
   bool never_ready = false;
   service.cli()
-      .add_option("--fail-at", fail_at, "construct | react")
-      ->check(CLI::IsMember({"construct", "react"}));
+      .add_option("--fail-at", fail_at, "construct | react | sample | deadline")
+      ->check(CLI::IsMember({"construct", "react", "sample", "deadline"}));
   service.cli().add_flag("--never-ready", never_ready, "never become ready");
-  return service.run(argc, argv, [&](const ddsbot::config::Config&, ddsbot::NodeIo&) {
-    return std::make_unique<TestNode>(fail_at, never_ready);
+  return service.run(argc, argv, [&](const ddsbot::config::Config&, ddsbot::NodeIo& io) {
+    return std::make_unique<TestNode>(fail_at, never_ready, io);
   });
 }
