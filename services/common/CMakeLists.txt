@@ -4,6 +4,7 @@ add_library(ddsbot_common STATIC
   src/convert.cpp
   src/lifecycle.cpp
   src/reactor.cpp
+  src/node_io.cpp
   src/service_main.cpp
   src/memory_lock.cpp
   src/status_reporter.cpp

@@ -18,7 +18,8 @@ OdometryNode::OdometryNode(const OdometryParams& params, NodeIo& io)
       odometry_writer_(io.writer<msg::OdometryEstimatePubSubType>(topics::kOdometry)),
       trace_(io.trace("seq,t_s,x_m,y_m,phi_rad,linear_m_s,angular_rad_s")) {
   for (Side side : core::kSides) {
-    state_readers_[side] = io.reader<msg::WheelStatePubSubType>(topics::wheel_state(side));
+    state_readers_[side] = io.reader<msg::WheelStatePubSubType>(
+        topics::wheel_state(side), dds::Channel::stream, Match::before_ready);
   }
   if (io.context().restart > 0) {
     resume_reader_ = io.reader<msg::OdometryEstimatePubSubType>(topics::kOdometryResume);

@@ -41,8 +41,11 @@ RecorderNode::RecorderNode(RecorderParams params, NodeIo& io)
     : params_(std::move(params)), io_(io), recorder_(params_.references) {
   std::filesystem::create_directories(params_.out_dir);  // throws with the reason
   for (Side side : core::kSides) {
-    states_[side] = io.reader<msg::WheelStatePubSubType>(topics::wheel_state(side));
-    commands_[side] = io.reader<msg::WheelCommandPubSubType>(topics::wheel_command(side));
+    // The control path's topics, which every graph has, from the first tick.
+    states_[side] = io.reader<msg::WheelStatePubSubType>(topics::wheel_state(side),
+                                                         dds::Channel::stream, Match::before_ready);
+    commands_[side] = io.reader<msg::WheelCommandPubSubType>(
+        topics::wheel_command(side), dds::Channel::stream, Match::before_ready);
     setpoints_[side] = io.reader<msg::WheelSetpointPubSubType>(topics::wheel_setpoint(side));
   }
   body_ = io.reader<msg::BodyCommandPubSubType>(topics::kBodyCommand);

@@ -71,6 +71,32 @@ TEST(Recorder, SixtySecondsAtOneHundredHertzLoseNothing) {
   expect_no_temporary_files(out);
 }
 
+// The clock starts once every service is READY, and a late-matching reader
+// gets only a writer's last 100 samples: the recorder is READY only once it
+// hears the plant's and the controllers' writers. Without controllers it
+// never is, and says what it waits for.
+TEST(Recorder, IsReadyOnlyOnceItHearsTheControlPath) {
+  const std::string dir = make_test_dir("recorder_unmatched");
+  const std::string config =
+      write_graph(dir,
+                  "run: { startup_timeout_s: 2.0 }\n"
+                  "services:\n"
+                  "  - { name: plant, executable: ddsbot-plant, clock: true }\n"
+                  "  - { name: scenario, executable: ddsbot-scenario }\n");
+  const LaunchResult run =
+      run_launch(config, 186, {"--duration", "5", "--out", dir + "/run"}, std::chrono::seconds(60));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 1) << run.text();
+  // By the time the launcher tells, the failed plant may have taken its
+  // state writers with it: only the commands are sure to be named.
+  std::string line;
+  for (const std::string& l : run.lines) {
+    if (l.rfind("[launch] never said READY: recorder (waiting for a writer of ", 0) == 0) line = l;
+  }
+  EXPECT_NE(line.find("ddsbot/wheel/left/command, "), std::string::npos) << run.text();
+  EXPECT_NE(line.find("ddsbot/wheel/right/command)"), std::string::npos) << run.text();
+}
+
 TEST(Recorder, StoppedBySigtermLeavesValidFiles) {
   const std::string dir = make_test_dir("recorder_sigterm");
   const std::string out = dir + "/run";
@@ -173,7 +199,9 @@ TEST(OpenLoopExperiment, CtrlCEndsItWithTheRecordingWhole) {
 }
 
 // `ddsbot record` joins a run that another `ddsbot launch` started, by its
-// run id, and records it until Ctrl-C.
+// run id, and records it until Ctrl-C. It is READY only once it hears the
+// graph's wheel states and commands, so it is started first and the graph
+// after it.
 TEST(Recorder, RecordJoinsARunningGraphByItsRunId) {
   const std::string dir = make_test_dir("record_joins");
   const std::string out = dir + "/run";
@@ -187,7 +215,7 @@ TEST(Recorder, RecordJoinsARunningGraphByItsRunId) {
         std::chrono::seconds(60),
         [&ready, told = false](const std::string& line, pid_t pid,
                                const std::map<std::string, std::vector<pid_t>>&) mutable {
-          if (!told && line.find("ready: reads") != std::string::npos) {
+          if (!told && line.find("recording into") != std::string::npos) {
             told = true;
             ready.set_value(pid);
           }

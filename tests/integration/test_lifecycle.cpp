@@ -74,8 +74,9 @@ TEST(Lifecycle, ADeadlineSetOnASampleWakesTheServiceInTime) {
   const LaunchResult run =
       run_launch(dir + "/graph.yaml", 189, {"-d", "600"}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
-  const std::string prefix =
-      "[launch] reported failure: faulty: test node: woken for its deadline ";
+  // Its own log line: it fails so soon after start that its FAILED status
+  // may be gone with it before the launcher has matched its writer.
+  const std::string prefix = "[faulty] error: test node: woken for its deadline ";
   const std::string line = line_starting(run, prefix);
   ASSERT_FALSE(line.empty()) << run.text();
   // Due 50 ms after the sample. Woken only by the heartbeat (once a second)

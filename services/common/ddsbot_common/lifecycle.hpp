@@ -50,6 +50,7 @@ class Lifecycle {
   static constexpr std::chrono::seconds kConflictLinger{2};
   void log_report(const Node& node) const;
   void report_detail(const Node& node);
+  void report_detail(std::string detail);
   void report_progress(const Node& node);  // RUNNING once active, and the detail
   // One reaction and its reports, in whichever thread the reactor runs it.
   Verdict step(Node& node);

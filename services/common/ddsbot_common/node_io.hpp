@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ddsbot_common/csv_trace.hpp"
@@ -57,6 +58,12 @@ class Output {
   log::Throttle throttle_;
 };
 
+// When a reader must have matched a writer. Before READY: it needs every
+// sample from the first tick. The clock starts once every service is READY,
+// and a writer keeps only its last 100 samples for a late joiner, which is
+// 25 ms of a fast lockstep run, less than endpoint matching may take.
+enum class Match { any_time, before_ready };
+
 class NodeIo {
  public:
   NodeIo(dds::Participant& participant, dds::Waiter& waiter, Reactor& reactor,
@@ -69,12 +76,16 @@ class NodeIo {
   // Channel::latest for a reader on the control path (see dds::Channel).
   template <typename PubSubType>
   dds::Reader<PubSubType> reader(const std::string& topic,
-                                 dds::Channel channel = dds::Channel::stream) {
+                                 dds::Channel channel = dds::Channel::stream,
+                                 Match match = Match::any_time) {
     auto reader = participant_.make_reader<PubSubType>(topic, channel);
     reactor_.listen(*reader.entity());
     reads_.push_back(topic);
+    if (match == Match::before_ready) must_match_.emplace_back(topic, reader.entity());
     return reader;
   }
+  // The topics of Match::before_ready readers that have no writer yet.
+  std::vector<std::string> unmatched() const;
 
   template <typename PubSubType>
   Output<PubSubType> writer(const std::string& topic, dds::Writers writers = dds::Writers::shared) {
@@ -109,6 +120,7 @@ class NodeIo {
   ServiceContext context_;
   std::vector<std::string> reads_;
   std::vector<std::string> writes_;
+  std::vector<std::pair<std::string, eprosima::fastdds::dds::DataReader*>> must_match_;
   bool active_ = false;
 };
 

@@ -33,7 +33,8 @@ class Reactor {
   Reactor(const Reactor&) = delete;
   Reactor& operator=(const Reactor&) = delete;
 
-  // Samples on this reader call the step once armed; until then they trigger missed().
+  // Samples on this reader call the step once armed; until then they trigger
+  // missed(), as a writer matched or lost does.
   void listen(eprosima::fastdds::dds::DataReader& reader);
   // Triggered for the service's thread: a sample it must react to, or a verdict.
   eprosima::fastdds::dds::GuardCondition& missed() { return missed_; }

@@ -47,8 +47,16 @@ Lifecycle::Wait Lifecycle::wait_until(std::optional<Clock::time_point> deadline)
 }
 
 Lifecycle::Wait Lifecycle::until_ready(Node& node) {
-  while (!node.ready()) {
-    report_detail(node);  // why it is not ready yet, say
+  for (;;) {
+    const bool node_ready = node.ready();
+    const std::vector<std::string> unmatched = io_.unmatched();
+    if (node_ready && unmatched.empty()) break;
+    // Why it is not ready yet, say.
+    if (unmatched.empty()) {
+      report_detail(node);
+    } else {
+      report_detail("waiting for a writer of " + join(unmatched));
+    }
     const Wait wait = wait_until(node.deadline());
     if (wait != Wait::ok) return wait;
   }
@@ -156,8 +164,9 @@ void Lifecycle::linger_for_conflict() {
   }
 }
 
-void Lifecycle::report_detail(const Node& node) {
-  std::string detail = node.status_detail();
+void Lifecycle::report_detail(const Node& node) { report_detail(node.status_detail()); }
+
+void Lifecycle::report_detail(std::string detail) {
   if (detail == detail_) return;
   detail_ = std::move(detail);
   status_.report(status_.state(), detail_);

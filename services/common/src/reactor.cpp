@@ -18,7 +18,9 @@ class InStep {
 };
 }  // namespace
 
-Reactor::Reactor() : listener_([this] { on_sample(); }) {}
+// A matched writer wakes the service's thread: READY may wait for one.
+Reactor::Reactor()
+    : listener_([this] { on_sample(); }, [this] { missed_.set_trigger_value(true); }) {}
 
 Reactor::~Reactor() { disarm(); }
 
