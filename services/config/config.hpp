@@ -20,6 +20,10 @@ namespace ddsbot::config {
 enum class Mode { simulated, hardware };
 enum class PlantClock { lockstep, realtime };
 enum class RestartPolicy { never, on_failure };
+// Where odometry reads the wheels' counts. Automatic: from the clock's tick
+// digests in lockstep, where nobody waits for odometry during a tick, and from
+// the wheel states otherwise.
+enum class OdometryInput { automatic, wheel_states };
 
 struct DdsSection {
   int domain_id{};
@@ -38,6 +42,7 @@ struct PlantSection {
 
 struct OdometrySection {
   core::IntegrationMethod method{};
+  OdometryInput input{};
 };
 
 struct ScenarioSection {

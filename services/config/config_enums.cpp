@@ -21,6 +21,12 @@ const std::vector<std::string>& enum_names<RestartPolicy>() {
 }
 
 template <>
+const std::vector<std::string>& enum_names<OdometryInput>() {
+  static const std::vector<std::string> names{"automatic", "wheel-states"};
+  return names;
+}
+
+template <>
 const std::vector<std::string>& enum_names<core::IntegrationMethod>() {
   static const std::vector<std::string> names{"exact", "euler"};
   return names;

@@ -20,6 +20,8 @@ const std::vector<std::string>& enum_names<PlantClock>();
 template <>
 const std::vector<std::string>& enum_names<RestartPolicy>();
 template <>
+const std::vector<std::string>& enum_names<OdometryInput>();
+template <>
 const std::vector<std::string>& enum_names<core::IntegrationMethod>();
 template <>
 const std::vector<std::string>& enum_names<core::SegmentKind>();

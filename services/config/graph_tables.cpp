@@ -143,6 +143,12 @@ const Table<OdometrySection>& odometry_table() {
       choice<&OdometrySection::method>(
           "method", core::IntegrationMethod::exact,
           "exact: constant-curvature arc per tick; euler: the seed's update (seed 4.1)"),
+      choice<&OdometrySection::input>(
+          "input", OdometryInput::automatic,
+          "where the wheels' counts come from. automatic: in lockstep the clock's tick "
+          "digests (64 ticks a sample, so odometry is off each tick's critical path; its "
+          "estimates come in bursts, every value the same), otherwise the wheel states; "
+          "wheel-states: always the wheel states, one sample per wheel and tick"),
   });
   return table;
 }

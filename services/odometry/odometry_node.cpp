@@ -17,9 +17,14 @@ OdometryNode::OdometryNode(const OdometryParams& params, NodeIo& io)
     : odometry_(params.robot, params.method),
       odometry_writer_(io.writer<msg::OdometryEstimatePubSubType>(topics::kOdometry)),
       trace_(io.trace("seq,t_s,x_m,y_m,phi_rad,linear_m_s,angular_rad_s")) {
-  for (Side side : core::kSides) {
-    state_readers_[side] = io.reader<msg::WheelStatePubSubType>(
-        topics::wheel_state(side), dds::Channel::stream, Match::before_ready);
+  if (params.from_tick_digests) {
+    digest_reader_ = io.reader<msg::TickDigestBatchPubSubType>(
+        topics::kTickDigest, dds::Channel::stream, Match::before_ready);
+  } else {
+    for (Side side : core::kSides) {
+      state_readers_[side] = io.reader<msg::WheelStatePubSubType>(
+          topics::wheel_state(side), dds::Channel::stream, Match::before_ready);
+    }
   }
   if (io.context().restart > 0) {
     resume_reader_ = io.reader<msg::OdometryEstimatePubSubType>(topics::kOdometryResume);
@@ -61,6 +66,13 @@ Verdict OdometryNode::react(Clock::time_point) {
   for (Side side : core::kSides) {
     while (state_readers_[side].take(state)) {
       pairer_.offer(side, state.header().seq(), Counts{state.counts(), state.header().stamp_ns()});
+    }
+  }
+  msg::TickDigestBatch batch;
+  while (digest_reader_.take(batch)) {
+    for (const msg::TickDigest& tick : batch.ticks()) {
+      pairer_.offer(Side::left, tick.seq(), Counts{tick.left_counts(), tick.stamp_ns()});
+      pairer_.offer(Side::right, tick.seq(), Counts{tick.right_counts(), tick.stamp_ns()});
     }
   }
   process_pairs();

@@ -1,5 +1,6 @@
-// The odometry estimator: pairs the wheels' states by sequence number and
-// integrates the pose. A restarted estimator first takes its predecessor's
+// The odometry estimator: pairs the wheels' counts by sequence number (from
+// their states, or in lockstep from the clock's tick digests) and integrates
+// the pose. A restarted estimator first takes its predecessor's
 // last estimate (pose and the counts it came from) from the launcher, and
 // continues from there rather than from pose 0.
 #pragma once
@@ -16,6 +17,7 @@
 #include "ddsbot_core/seq_pairer.hpp"
 #include "ddsbot_core/stamp.hpp"
 #include "msg/BodyPubSubTypes.h"
+#include "msg/MonitorPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
 
 namespace ddsbot::odometry {
@@ -24,6 +26,9 @@ namespace ddsbot::odometry {
 struct OdometryParams {
   core::RobotParams robot;
   core::IntegrationMethod method = core::IntegrationMethod::exact;
+  // The counts from the clock's tick digests, not from the wheel states
+  // (odometry.input; in lockstep, by default).
+  bool from_tick_digests = false;
 };
 
 class OdometryNode final : public Node {
@@ -47,6 +52,7 @@ class OdometryNode final : public Node {
   core::StampInterval interval_;
   std::optional<std::uint64_t> last_seq_;
   core::PerWheel<dds::Reader<msg::WheelStatePubSubType>> state_readers_;
+  dds::Reader<msg::TickDigestBatchPubSubType> digest_reader_;
   Output<msg::OdometryEstimatePubSubType> odometry_writer_;
   dds::Reader<msg::OdometryEstimatePubSubType> resume_reader_;
   std::optional<Clock::time_point> resume_deadline_;  // set while waiting for it

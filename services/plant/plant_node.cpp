@@ -167,7 +167,10 @@ void PlantNode::publish_tick(Clock::time_point now) {
 
   const core::WheelReading& l = plant_.reading(Side::left);
   const core::WheelReading& r = plant_.reading(Side::right);
-  digest_.add(tick, stamp_ns, l.velocity_rad_s, r.velocity_rad_s, pose);
+  core::PerWheel<TickDigestWriter::Wheel> wheels;
+  wheels[Side::left] = {l.velocity_rad_s, l.counts};
+  wheels[Side::right] = {r.velocity_rad_s, r.counts};
+  digest_.add(tick, stamp_ns, wheels, pose);
   trace_.row({static_cast<double>(tick), core::to_s(stamp_ns), last_requested_v_[Side::left],
               l.applied_voltage_v, static_cast<double>(l.counts), l.true_velocity_rad_s,
               l.true_position_rad, last_requested_v_[Side::right], r.applied_voltage_v,

@@ -112,7 +112,7 @@ void GatewayNode::publish(const protocol::Telemetry& t, Clock::time_point now) {
   // long the counts took; across a board reset the counts started again.
   const bool consecutive = same_boot_ && last_seq_ && run.seq > *last_seq_;
   const double dt_s = core::to_s(run.stamp_ns - last_stamp_ns_);
-  core::PerWheel<double> velocity_rad_s;
+  core::PerWheel<TickDigestWriter::Wheel> digest;
   for (Side side : core::kSides) {
     const int i = side == Side::left ? 0 : 1;
     const std::int64_t counts = t.counts[i];
@@ -130,10 +130,10 @@ void GatewayNode::publish(const protocol::Telemetry& t, Clock::time_point now) {
     state.last_edge_counts(counts);
     state.edges(t.edges[i]);
     state_writers_[side].write(state);
-    velocity_rad_s[side] = state.velocity_rad_s();
+    digest[side] = {state.velocity_rad_s(), counts};
     last_counts_[side] = counts;
   }
-  digest_.add(run.seq, run.stamp_ns, velocity_rad_s[Side::left], velocity_rad_s[Side::right]);
+  digest_.add(run.seq, run.stamp_ns, digest);
   last_seq_ = run.seq;
   same_boot_ = true;
   last_stamp_ns_ = run.stamp_ns;

@@ -2,6 +2,7 @@
 // graph, in lockstep; and lockstep's promise: two runs, identical outputs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -89,6 +90,33 @@ TEST(Lockstep, TwoRunsProduceIdenticalOutputs) {
       }
     }
   }
+}
+
+// In lockstep odometry reads the counts from the clock's tick digests, 64
+// ticks a sample, instead of both wheels' states every tick. Nothing may
+// change but when its estimates go out: its trace equals that of a run that
+// read the wheel states, to the byte.
+TEST(Lockstep, OdometryFromTickDigestsEqualsOdometryFromWheelStates) {
+  const std::string digests_dir = make_test_dir("odometry_from_digests");
+  const std::string states_dir = make_test_dir("odometry_from_states");
+  const std::string services = default_services("never", 0.2);
+  const std::string digests = write_graph(digests_dir, std::string(kNoisyLockstepPath) + services);
+  const std::string states =
+      write_graph(states_dir, std::string(kNoisyLockstepPath) +
+                                  "odometry: { input: wheel-states }\n" + services);
+  const LaunchResult from_digests = run_launch(
+      digests, 185, {"--duration", "3", "--trace-dir", digests_dir}, std::chrono::seconds(60));
+  ASSERT_EQ(from_digests.exit_code, 0) << from_digests.text();
+  EXPECT_TRUE(
+      from_digests.has_line("[odometry] ready: reads ddsbot/monitor/ticks; writes ddsbot/odometry"))
+      << from_digests.text();
+  const LaunchResult from_states = run_launch(
+      states, 185, {"--duration", "3", "--trace-dir", states_dir}, std::chrono::seconds(60));
+  ASSERT_EQ(from_states.exit_code, 0) << from_states.text();
+  const std::string expected = read_file(states_dir + "/odometry.csv");
+  // Ticks 0 .. 300, one row each, after the header.
+  EXPECT_EQ(std::count(expected.begin(), expected.end(), '\n'), 302) << expected.substr(0, 200);
+  EXPECT_EQ(read_file(digests_dir + "/odometry.csv"), expected);
 }
 
 // The control path is best effort; a sample lost on the wire leaves a tick

@@ -10,6 +10,7 @@
 
 #include "ddsbot_common/node_io.hpp"
 #include "ddsbot_core/pose.hpp"
+#include "ddsbot_core/side.hpp"
 #include "msg/MonitorPubSubTypes.h"
 
 namespace ddsbot {
@@ -18,9 +19,14 @@ class TickDigestWriter {
  public:
   explicit TickDigestWriter(NodeIo& io);
 
+  // What the digest keeps of one wheel's state.
+  struct Wheel {
+    double velocity_rad_s = 0.0;
+    std::int64_t counts = 0;
+  };
   // One tick: both wheels' state at `stamp_ns`, and the truth where there is one.
-  void add(std::uint64_t seq, std::int64_t stamp_ns, double left_velocity_rad_s,
-           double right_velocity_rad_s, const std::optional<core::Pose2D>& truth = std::nullopt);
+  void add(std::uint64_t seq, std::int64_t stamp_ns, const core::PerWheel<Wheel>& wheels,
+           const std::optional<core::Pose2D>& truth = std::nullopt);
   // Sends what is pending, then waits (bounded) until the launcher has it.
   bool finish(std::chrono::milliseconds timeout);
 

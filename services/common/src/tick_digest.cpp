@@ -14,16 +14,19 @@ TickDigestWriter::TickDigestWriter(NodeIo& io)
   batch_.ticks().reserve(kTicksPerBatch);
 }
 
-void TickDigestWriter::add(std::uint64_t seq, std::int64_t stamp_ns, double left_velocity_rad_s,
-                           double right_velocity_rad_s, const std::optional<core::Pose2D>& truth) {
+void TickDigestWriter::add(std::uint64_t seq, std::int64_t stamp_ns,
+                           const core::PerWheel<Wheel>& wheels,
+                           const std::optional<core::Pose2D>& truth) {
   msg::TickDigest tick;
   tick.seq(seq);
   tick.stamp_ns(stamp_ns);
   tick.written_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
                       std::chrono::system_clock::now().time_since_epoch())
                       .count());
-  tick.left_velocity_rad_s(left_velocity_rad_s);
-  tick.right_velocity_rad_s(right_velocity_rad_s);
+  tick.left_velocity_rad_s(wheels[core::Side::left].velocity_rad_s);
+  tick.right_velocity_rad_s(wheels[core::Side::right].velocity_rad_s);
+  tick.left_counts(wheels[core::Side::left].counts);
+  tick.right_counts(wheels[core::Side::right].counts);
   tick.has_truth(truth.has_value());
   if (truth) {
     tick.x_m(truth->x_m);
