@@ -1,6 +1,7 @@
-// What a node gets to wire itself up: readers (woken on data), writers (whose
-// failures are logged, throttled), its trace, and its place in the run. The
-// topics it asks for are its declared inputs and outputs, logged at READY.
+// What a node gets to wire itself up: readers (a sample runs its reaction, see
+// Reactor), writers (whose failures are logged, throttled), its trace, and its
+// place in the run. The topics it asks for are its declared inputs and
+// outputs, logged at READY.
 #pragma once
 
 #include <memory>
@@ -60,8 +61,8 @@ class Output {
 
 // When a reader must have matched a writer. Before READY: it needs every
 // sample from the first tick. The clock starts once every service is READY,
-// and a writer keeps only its last 100 samples for a late joiner, which is
-// 25 ms of a fast lockstep run, less than endpoint matching may take.
+// and a writer keeps only its last 100 samples for a late joiner, which a
+// fast lockstep run writes in about 20 ms, less than endpoint matching may take.
 enum class Match { any_time, before_ready };
 
 class NodeIo {
