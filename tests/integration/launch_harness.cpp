@@ -147,6 +147,15 @@ std::string write_graph(const std::string& dir, const std::string& sections) {
   return path;
 }
 
+void write_robot_with_period(const std::string& dir, const std::string& period_s) {
+  std::string robot = read_file(source_path("config/robot.yaml"));
+  const std::string key = "sample_period_s: 0.01";
+  const std::size_t at = robot.find(key);
+  if (at == std::string::npos) throw std::runtime_error("config/robot.yaml has no " + key);
+  robot.replace(at, key.size(), "sample_period_s: " + period_s);
+  write_file(dir + "/robot.yaml", robot);
+}
+
 const char* const kNoisyLockstepPath = R"(
 plant:
   clock: lockstep

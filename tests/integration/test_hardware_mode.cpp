@@ -95,11 +95,7 @@ TEST(HardwareMode, TheSeedsClosedLoopStepOnTheSimulatedArduino) {
 // The graph at `path` at 1 Mbaud, with the robot's sample period changed (its
 // robot file a copy in `dir`).
 void at_one_megabaud(const std::string& path, const std::string& dir, const std::string& period_s) {
-  std::string robot = read_file(source_path("config/robot.yaml"));
-  const std::string key = "sample_period_s: 0.01";
-  ASSERT_NE(robot.find(key), std::string::npos);
-  robot.replace(robot.find(key), key.size(), "sample_period_s: " + period_s);
-  write_file(dir + "/robot.yaml", robot);
+  write_robot_with_period(dir, period_s);
   std::string graph = read_file(path);
   const std::string line = "robot: " + source_path("config/robot.yaml");
   ASSERT_EQ(graph.rfind(line, 0), 0u);

@@ -32,29 +32,28 @@ TEST(Lifecycle, ANodeThatThrowsWhileBuiltReportsFailed) {
   EXPECT_TRUE(run.has_line("[launch] faulty exited with code 3")) << run.text();
 }
 
-TEST(Lifecycle, ANodeThatThrowsWhileRunningReportsFailed) {
-  const std::string dir = make_test_dir("lifecycle_react");
-  // A long run: the node fails half a second in, well before the end.
-  const LaunchResult run =
-      run_launch(graph_with(dir, "--fail-at, react"), 166, {"-d", "600"}, std::chrono::seconds(60));
+// A long run (600 s) that the faulty node ends, with `why` as the failure it
+// reported to the launcher.
+void expect_failure_while_running(const std::string& dir_name, const std::string& fail_at,
+                                  int domain_id, const std::string& why) {
+  const std::string dir = make_test_dir(dir_name);
+  const LaunchResult run = run_launch(graph_with(dir, "--fail-at, " + fail_at), domain_id,
+                                      {"-d", "600"}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
   EXPECT_TRUE(run.has_line("[launch] faulty exited with code 3")) << run.text();
-  EXPECT_TRUE(run.has_line("[launch] reported failure: faulty: test node: thrown in react"))
-      << run.text();
+  EXPECT_TRUE(run.has_line("[launch] reported failure: faulty: " + why)) << run.text();
+}
+
+// The node fails half a second in, well before the end.
+TEST(Lifecycle, ANodeThatThrowsWhileRunningReportsFailed) {
+  expect_failure_while_running("lifecycle_react", "react", 166, "test node: thrown in react");
 }
 
 // A sample's reaction runs in Fast DDS's receive thread: what it throws must
 // end the run the same way, not take the process down from inside Fast DDS.
 TEST(Lifecycle, ANodeThatThrowsOnASampleReportsFailed) {
-  const std::string dir = make_test_dir("lifecycle_sample");
-  const LaunchResult run = run_launch(graph_with(dir, "--fail-at, sample"), 187, {"-d", "600"},
-                                      std::chrono::seconds(60));
-  ASSERT_FALSE(run.timed_out) << run.text();
-  EXPECT_EQ(run.exit_code, 1) << run.text();
-  EXPECT_TRUE(run.has_line("[launch] faulty exited with code 3")) << run.text();
-  EXPECT_TRUE(run.has_line("[launch] reported failure: faulty: test node: thrown on a sample"))
-      << run.text();
+  expect_failure_while_running("lifecycle_sample", "sample", 187, "test node: thrown on a sample");
 }
 
 // A deadline that a sample's reaction set (in the receive thread) wakes the
@@ -62,11 +61,7 @@ TEST(Lifecycle, ANodeThatThrowsOnASampleReportsFailed) {
 // a second, so no later sample wakes the node in time either.
 TEST(Lifecycle, ADeadlineSetOnASampleWakesTheServiceInTime) {
   const std::string dir = make_test_dir("lifecycle_deadline");
-  std::string robot = read_file(source_path("config/robot.yaml"));
-  const std::string key = "sample_period_s: 0.01";
-  ASSERT_NE(robot.find(key), std::string::npos);
-  robot.replace(robot.find(key), key.size(), "sample_period_s: 1.0");
-  write_file(dir + "/robot.yaml", robot);
+  write_robot_with_period(dir, "1.0");
   write_file(dir + "/graph.yaml", "robot: robot.yaml\nplant: { clock: realtime }\n" +
                                       default_services("never", 0.2) +
                                       "  - { name: faulty, executable: ddsbot-test-node, "
