@@ -9,5 +9,5 @@
 - { name: odometry, executable: ddsbot-odometry, restart: on-failure }
 - { name: scenario, executable: ddsbot-scenario }
 # Hardware mode: the serial gateway to the Arduino takes the plant's place
-# (its port and rate: gateway.port, gateway.baud; see config/hardware.yaml).
+# (its port and rate: the robot file's hardware block, config/robot.yaml).
 - { name: gateway, executable: ddsbot-serial-gateway, only_in_mode: hardware, clock: true }

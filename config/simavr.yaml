@@ -5,7 +5,7 @@
 # publishes the true pose, so the summary compares odometry with it.
 #   ddsbot launch config/simavr.yaml
 mode: hardware
-robot: robot.yaml
+robot: simulated_uno.yaml     # its port is the pty's link; its right wheel mirrored
 
 dds:
   domain_id: 18
@@ -14,13 +14,6 @@ controller:
   kp_v_s_per_rad: 2.0
   setpoint_timeout_s: 0.5
   velocity_estimator: automatic   # edge timing on the hardware
-
-gateway:
-  port: /tmp/ddsbot-simavr-uno    # the simulated Uno's port (a symlink to a pty)
-  baud: 115200
-  # The right wheel is mounted mirrored, and so it is in the simulation:
-  invert_right_encoder: true
-  invert_right_motor: true
 
 simavr:
   mirrored_right: true

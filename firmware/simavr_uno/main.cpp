@@ -32,7 +32,12 @@ int main(int argc, char** argv) {
     options.elf = !elf.empty()                      ? elf
                   : !config.simavr.firmware.empty() ? config.simavr.firmware
                                                     : default_elf();
-    options.port = config.gateway.port;
+    if (!config.hardware) {
+      throw std::invalid_argument(
+          "the robot file has no hardware: block: its port is where the simulated Uno's "
+          "serial port goes");
+    }
+    options.port = config.hardware->port;
     options.robot = config.robot;
     options.simulation = config.plant.simulation;
     options.simavr = config.simavr;

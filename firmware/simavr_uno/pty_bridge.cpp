@@ -11,6 +11,9 @@
 #include <cstring>
 #include <thread>
 
+#include "ddsbot_common/log.hpp"
+#include "ddsbot_common/pty_link.hpp"
+
 extern "C" {
 #include "avr_uart.h"
 #include "sim_io.h"
@@ -69,6 +72,22 @@ void PtyBridge::feed() {
 }
 
 bool PtyBridge::connect(std::string& error) {
+  // Only a link of a simulated Uno may be replaced (this one's, or a killed
+  // run's: the node holds the port's claim); anything else at the path is the
+  // user's, such as a file or /dev/ttyACM0 itself. Checked before openpty,
+  // which may hand out the very number the old link points at.
+  const PtyLinkCheck there = check_pty_link(link_path_);
+  if (there.state == PtyLinkState::not_a_link) {
+    error = "will not replace " + link_path_ + ": " + there.why;
+    return false;
+  }
+  if (there.state == PtyLinkState::own_link) {
+    if (!replaced_stale_) {
+      log::info("%s: replacing the link a killed simulated Uno left", link_path_.c_str());
+      replaced_stale_ = true;
+    }
+    unlink(link_path_.c_str());
+  }
   int slave = -1;
   char name[64];
   if (openpty(&master_, &slave, name, nullptr, nullptr) != 0) {
@@ -83,7 +102,7 @@ bool PtyBridge::connect(std::string& error) {
   // Closed here, the master reports POLLHUP until a host opens the slave.
   close(slave);
   fcntl(master_, F_SETFL, fcntl(master_, F_GETFL) | O_NONBLOCK);
-  unlink(link_path_.c_str());
+  pty_name_ = name;
   if (symlink(name, link_path_.c_str()) != 0) {
     error = "cannot link " + link_path_ + " to " + name + ": " + std::strerror(errno);
     disconnect();
@@ -96,9 +115,17 @@ void PtyBridge::disconnect() {
   if (master_ < 0) return;
   close(master_);
   master_ = -1;
-  unlink(link_path_.c_str());
+  remove_own_link();
   to_host_.clear();
   to_avr_.clear();
+}
+
+void PtyBridge::remove_own_link() {
+  char target[4096];
+  const ssize_t n = readlink(link_path_.c_str(), target, sizeof target - 1);
+  if (n < 0) return;
+  target[n] = '\0';
+  if (pty_name_ == target) unlink(link_path_.c_str());
 }
 
 void PtyBridge::inject(const std::vector<std::uint8_t>& bytes) {

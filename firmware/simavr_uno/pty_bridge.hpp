@@ -27,9 +27,12 @@ class PtyBridge {
   PtyBridge(const PtyBridge&) = delete;
   PtyBridge& operator=(const PtyBridge&) = delete;
 
-  // Plugs in: a new pty, the symlink pointing at it. False with `error` set.
+  // Plugs in: a new pty, the symlink pointing at it. Replaces only a link to
+  // a pty (check_pty_link; the caller holds the port's PortClaim, so no live
+  // board owns it); false with `error` set when anything else is there.
   bool connect(std::string& error);
-  // Unplugs: the host's reads end, and the port's path disappears.
+  // Unplugs: the host's reads end, and the port's path disappears (if it is
+  // still our link: nothing else there is removed).
   void disconnect();
   bool connected() const { return master_ >= 0; }
   // Moves bytes both ways; call often (every simulated millisecond).
@@ -53,9 +56,12 @@ class PtyBridge {
   static void xon_hook(avr_irq_t* irq, std::uint32_t value, void* param);
   static void xoff_hook(avr_irq_t* irq, std::uint32_t value, void* param);
   void feed();
+  void remove_own_link();
 
   avr_t* avr_;
   std::string link_path_;
+  std::string pty_name_;  // the slave our link points at
+  bool replaced_stale_ = false;
   int master_ = -1;
   avr_irq_t* uart_in_ = nullptr;
   bool xon_ = false;

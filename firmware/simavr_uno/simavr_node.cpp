@@ -2,6 +2,7 @@
 #include "simavr_node.hpp"
 
 #include "ddsbot_common/convert.hpp"
+#include "ddsbot_common/pty_link.hpp"
 #include "ddsbot_common/topics.hpp"
 
 namespace ddsbot::simavr {
@@ -15,7 +16,19 @@ const char* const kTraceHeader =
 SimavrNode::SimavrNode(const SimulationOptions& options, NodeIo& io)
     : truth_writer_(
           io.writer<msg::Pose2DPubSubType>(topics::kGroundTruth, dds::Writers::exclusive)),
-      port_(options.port) {
+      port_(options.port),
+      claim_(std::make_unique<PortClaim>(options.port)) {
+  // Before anything runs: a path that is not ours is refused with exit 2.
+  if (!claim_->claimed()) {
+    throw ConfigRefused("hardware.port " + port_ +
+                        ": another simulated Uno (ddsbot-simavr) runs on this port");
+  }
+  const PtyLinkCheck there = check_pty_link(port_);
+  if (there.state == PtyLinkState::not_a_link) {
+    throw ConfigRefused("hardware.port " + port_ +
+                        ": the simulated Uno links its serial port there, but " + there.why +
+                        "; choose a path of its own (such as /tmp/ddsbot-simavr-uno)");
+  }
   io.wake_on(wake_);
   simulation_ = std::make_unique<UnoSimulation>(options, io.trace(kTraceHeader), wake_);
 }

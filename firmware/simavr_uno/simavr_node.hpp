@@ -8,6 +8,7 @@
 
 #include "ddsbot_common/node.hpp"
 #include "ddsbot_common/node_io.hpp"
+#include "ddsbot_common/pty_link.hpp"
 #include "msg/BodyPubSubTypes.h"
 #include "uno_simulation.hpp"
 
@@ -27,6 +28,7 @@ class SimavrNode final : public Node {
   eprosima::fastdds::dds::GuardCondition wake_;
   Output<msg::Pose2DPubSubType> truth_writer_;
   std::string port_;
+  std::unique_ptr<PortClaim> claim_;  // held while the simulation (and its link) lives
   std::unique_ptr<UnoSimulation> simulation_;
 };
 

@@ -55,20 +55,33 @@ struct RunSection {
   std::string trace_dir;       // empty: no CSV traces
 };
 
-// The serial gateway to the Arduino (hardware mode).
-struct GatewaySection {
-  std::string port;
+// How this robot is connected: facts of the robot, declared in its robot
+// file beside its constants (hardware:), so that every config that names the
+// robot file drives it with the same port, rate and wheel directions.
+struct RobotHardware {
+  std::string port;  // the Uno's serial port
   int baud{};
+  bool invert_left_encoder{};  // a wheel mounted mirrored counts and turns the other way
+  bool invert_right_encoder{};
+  bool invert_left_motor{};
+  bool invert_right_motor{};
+};
+
+// The robot file (config/robot.yaml): the constants, and how it is connected.
+struct RobotFile {
+  core::RobotParams constants;
+  std::optional<RobotHardware> hardware;  // absent: a robot that is only simulated
+};
+
+// The serial gateway to the Arduino (hardware mode): how it runs the link.
+struct GatewaySection {
   double command_timeout_s{};    // after a sample, wait this long for both wheels' commands
   double firmware_watchdog_s{};  // the firmware zeroes the motors without a command this long
   double hello_timeout_s{};      // after opening the port, wait this long for the firmware
   double link_timeout_s{};       // without telemetry this long, the link is down
   double reconnect_min_s{};      // the backoff between attempts, doubling up to the max
   double reconnect_max_s{};
-  bool invert_left_encoder{};  // a wheel mounted mirrored counts and turns the other way
-  bool invert_right_encoder{};
-  bool invert_left_motor{};
-  bool invert_right_motor{};
+  double max_outage_s{};  // the link down this long (wall time) fails the run
 };
 
 enum class FaultKind { unplug, reset, garbage, drop, driver };
@@ -106,10 +119,20 @@ struct ServiceSpec {
   int column = 0;
 };
 
+// Where a key was in its file, for messages after loading.
+struct SourcePlace {
+  std::string file;
+  int line = 0;
+  int column = 0;
+};
+
 struct Config {
   std::string path;  // the file that was loaded
   Mode mode{};
   core::RobotParams robot;
+  std::optional<RobotHardware> hardware;  // from the robot file; required in hardware mode
+  SourcePlace robot_place;                // the robot file's map (or the inline one)
+  SourcePlace baud_place;                 // its hardware.baud, or where it would be
   DdsSection dds;
   PlantSection plant;
   core::ControllerSettings controller;

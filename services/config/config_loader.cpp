@@ -96,9 +96,22 @@ void read_inline_or_file(const Value& value, const char* what, bool inline_is_ma
 
 namespace {
 
-void read_robot(const Value& robot, core::RobotParams& out) {
-  read_inline_or_file(robot, "robot constants", true,
-                      [&](const Value& v) { robot_table().read(MapReader(v), out); });
+void read_robot(const Value& robot, Config& out) {
+  read_inline_or_file(robot, "robot", true, [&](const Value& v) {
+    RobotFile file = robot_file_table().defaults();
+    robot_file_table().read(MapReader(v), file);
+    out.robot = file.constants;
+    out.hardware = file.hardware;
+    const auto place = [&](const YAML::Node& node) {
+      return SourcePlace{v.source().file, node.Mark().line + 1, node.Mark().column + 1};
+    };
+    out.robot_place = place(v.node());
+    out.baud_place = out.robot_place;
+    if (const YAML::Node hardware = v.node()["hardware"]) {
+      out.baud_place = place(hardware);
+      if (hardware.IsMap() && hardware["baud"]) out.baud_place = place(hardware["baud"]);
+    }
+  });
 }
 
 // Errors are found section by section (unknown keys last); listing them in
@@ -141,21 +154,22 @@ void check_graph(const Config& config, std::vector<ConfigError>& errors) {
           found});
 }
 
-// Across sections, so it cannot be one key's check. Reported at gateway.baud
-// (or where the gateway section would be).
-void check_hardware(const Config& config, const YAML::Node& root,
-                    std::vector<ConfigError>& errors) {
+// Across sections, so it cannot be one key's check. Reported in the robot
+// file, where its hardware block is (or would be).
+void check_hardware(const Config& config, std::vector<ConfigError>& errors) {
   if (config.mode != Mode::hardware) return;
+  if (!config.hardware) {
+    errors.push_back(ConfigError{
+        config.robot_place.file, config.robot_place.line, config.robot_place.column, "hardware",
+        "hardware mode needs the robot's hardware: block in its robot file (port, baud and "
+        "which wheels are mirrored: invert_left_encoder, invert_right_encoder, "
+        "invert_left_motor, invert_right_motor); see config/robot.yaml"});
+    return;
+  }
   const std::string problem = check_link_budget(config);
   if (problem.empty()) return;
-  YAML::Mark mark = root.Mark();
-  std::string key = "gateway.baud";
-  if (root.IsMap() && root["gateway"]) {
-    const YAML::Node gateway = root["gateway"];
-    mark = gateway.Mark();
-    if (gateway.IsMap() && gateway["baud"]) mark = gateway["baud"].Mark();
-  }
-  errors.push_back(ConfigError{config.path, mark.line + 1, mark.column + 1, key, problem});
+  errors.push_back(ConfigError{config.baud_place.file, config.baud_place.line,
+                               config.baud_place.column, "hardware.baud", problem});
 }
 
 }  // namespace
@@ -178,11 +192,12 @@ Param<Config> robot_param() {
   p.doc.type = "path or map";
   p.doc.required = true;
   p.doc.description =
-      "the robot constants file, relative to this file (below), or the constants inline";
-  p.read = [](const Value& v, Config& c) { read_robot(v, c.robot); };
+      "the robot file (its constants and how it is connected), relative to this file, or "
+      "the same keys inline";
+  p.read = [](const Value& v, Config& c) { read_robot(v, c); };
   p.write = [](const Config& c, YAML::Emitter& out) {
     out << YAML::Key << "robot" << YAML::Value;
-    robot_table().write(c.robot, out);
+    robot_file_table().write(RobotFile{c.robot, c.hardware}, out);
   };
   return p;
 }
@@ -200,7 +215,7 @@ Config load_config(const std::string& path, const Overrides& overrides) {
       graph_table().read(MapReader(Value(*root, "", source)), config);
       if (overrides.mode) config.mode = *overrides.mode;
       if (errors.empty()) check_graph(config, errors);
-      if (errors.empty()) check_hardware(config, *root, errors);
+      if (errors.empty()) check_hardware(config, errors);
     }
   } catch (const YAML::Exception& e) {
     // Not expected (every node access is checked), but a yaml-cpp exception

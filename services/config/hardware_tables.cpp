@@ -10,27 +10,13 @@
 
 namespace ddsbot::config {
 
-namespace {
-
-// The rates termios can set and a 16 MHz AVR can make (within 3.5 %).
-std::string check_baud(long long baud) {
-  for (long long rate :
-       {9600LL, 19200LL, 38400LL, 57600LL, 115200LL, 230400LL, 250000LL, 500000LL, 1000000LL}) {
-    if (baud == rate) return "";
-  }
-  return "must be one of 9600, 19200, 38400, 57600, 115200, 230400, 250000, 500000, 1000000 "
-         "(got " +
-         std::to_string(baud) + ")";
-}
-
-std::string check_port(const std::string& port) { return port.empty() ? "must not be empty" : ""; }
-
-}  // namespace
 
 std::string check_link_budget(const Config& config) {
   // 8N1: ten bits a byte. The frame must be on the wire before the next one
   // is due, or the firmware's loop blocks in Serial.write and skips samples.
-  const double frame_s = 10.0 * protocol::kMaxWire / config.gateway.baud;
+  if (!config.hardware) return "";  // reported on its own
+  const int baud = config.hardware->baud;
+  const double frame_s = 10.0 * protocol::kMaxWire / baud;
   const double period_s = config.robot.sample_period_s;
   if (frame_s < period_s) return "";
   char text[256];
@@ -38,19 +24,13 @@ std::string check_link_budget(const Config& config) {
                 "%d baud carries a %d-byte telemetry frame in %.2f ms, longer than the %.2f ms "
                 "sample period (robot.sample_period_s): raise the baud rate (1000000 takes "
                 "%.2f ms) or lengthen the period",
-                config.gateway.baud, protocol::kMaxWire, 1e3 * frame_s, 1e3 * period_s,
+                baud, protocol::kMaxWire, 1e3 * frame_s, 1e3 * period_s,
                 1e3 * 10.0 * protocol::kMaxWire / 1e6);
   return text;
 }
 
 const Table<GatewaySection>& gateway_table() {
   static const Table<GatewaySection> table({
-      text<&GatewaySection::port>("port", std::string("/dev/ttyACM0"), "path",
-                                  "the Arduino's serial port (--port)", &check_port),
-      integer<&GatewaySection::baud>("baud", 115200, "baud", 9600, 1000000,
-                                     "serial rate (--baud); the firmware boots at 115200 and "
-                                     "switches once set up",
-                                     &check_baud),
       number<&GatewaySection::command_timeout_s>(
           "command_timeout_s", 0.008, "s", Range::above(0.0, 1.0),
           "how long a sample waits for both wheels' commands before the gateway sends what "
@@ -69,14 +49,10 @@ const Table<GatewaySection>& gateway_table() {
                                                "the first wait before opening the port again"),
       number<&GatewaySection::reconnect_max_s>(
           "reconnect_max_s", 2.0, "s", Range::above(0.0, 600.0), "the wait doubles up to this"),
-      flag<&GatewaySection::invert_left_encoder>("invert_left_encoder", false,
-                                                 "the left encoder counts down going forward"),
-      flag<&GatewaySection::invert_right_encoder>("invert_right_encoder", false,
-                                                  "the right encoder counts down going forward"),
-      flag<&GatewaySection::invert_left_motor>("invert_left_motor", false,
-                                               "the left motor turns backwards on + volts"),
-      flag<&GatewaySection::invert_right_motor>("invert_right_motor", false,
-                                                "the right motor turns backwards on + volts"),
+      number<&GatewaySection::max_outage_s>(
+          "max_outage_s", 10.0, "s", Range::above(0.0, 3600.0),
+          "the link down this long (wall time: unplugged, a board that never answers) fails "
+          "the run, naming the outage; shorter outages are ridden out"),
   });
   return table;
 }
@@ -111,7 +87,7 @@ const Table<SimavrSection>& simavr_table() {
       flag<&SimavrSection::mirrored_right>(
           "mirrored_right", true,
           "the right wheel is mounted mirrored, as on the robot: its motor and encoder run the "
-          "other way (the gateway's invert_right_* flags undo it)"),
+          "other way (the robot file's hardware.invert_right_* flags undo it)"),
       item_list<&SimavrSection::faults>("faults", &fault_table, "list of faults", false),
   });
   return table;

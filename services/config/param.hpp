@@ -82,6 +82,7 @@ class Table {
   // Every key, nested ones flattened, with paths starting with `prefix`.
   std::vector<ParamDoc> docs(const std::string& prefix = "") const;
   const ParamDoc& doc(const std::string& key) const;
+  const std::vector<Param<S>>& params() const { return params_; }
 
  private:
   // A list item of a kind that does not use `p`: its message, else nullopt.

@@ -86,10 +86,10 @@ auto integer(const char* key, Default<long long> def, const char* unit, long lon
 }
 
 template <auto... M>
-auto flag(const char* key, bool def, const char* description) {
+auto flag(const char* key, Default<bool> def, const char* description) {
   using Path = MemberPath<M...>;
-  auto p =
-      detail::leaf<Path>(key, Default<bool>(def), "bool", def ? "true" : "false", "", description);
+  auto p = detail::leaf<Path>(key, def, "bool", def.value && *def.value ? "true" : "false", "",
+                              description);
   detail::set_default<Path>(p, def);
   p.read = [](const Value& v, typename Path::Owner& s) {
     if (auto b = v.flag()) Path::get(s) = *b;

@@ -33,8 +33,8 @@ std::vector<ParamGroup> param_reference() {
   return {
       {"Graph config", "the file given to `ddsbot launch`, e.g. config/sim.yaml",
        graph_table().docs()},
-      {"Robot constants", "the file named by `robot:`, e.g. config/robot.yaml",
-       robot_table().docs()},
+      {"Robot file", "the file named by `robot:`, e.g. config/robot.yaml: the robot's constants and how it is connected",
+       robot_file_table().docs()},
   };
 }
 

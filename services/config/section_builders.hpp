@@ -33,6 +33,63 @@ auto section(const char* key, const Table<typename MemberPath<M...>::Type>& (*ta
   return p;
 }
 
+// The same for a member std::optional<T>: absent unless given; given, its
+// keys are read as declared (required ones are required).
+template <auto... M>
+auto optional_section(const char* key,
+                      const Table<typename MemberPath<M...>::Type::value_type>& (*table)(),
+                      const char* description) {
+  using Path = MemberPath<M...>;
+  Param<typename Path::Owner> p;
+  p.key = key;
+  p.doc.path = key;
+  p.set_default = [](typename Path::Owner& s) { Path::get(s).reset(); };
+  p.read = [table](const Value& v, typename Path::Owner& s) {
+    auto& value = Path::get(s).emplace(table().defaults());
+    table().read(MapReader(v), value);
+  };
+  p.write = [key, table](const typename Path::Owner& s, YAML::Emitter& out) {
+    if (!Path::get(s)) return;
+    out << YAML::Key << key << YAML::Value;
+    table().write(*Path::get(s), out);
+  };
+  p.children = [key, table, description] {
+    std::vector<ParamDoc> docs = table().docs(std::string(key) + ".");
+    for (ParamDoc& d : docs) {
+      if (d.required) d.default_text = "(required in the block)";
+      d.required = false;
+      d.description += "; " + std::string(description);
+    }
+    return docs;
+  };
+  return p;
+}
+
+// Every declaration of `table` (of a struct T), as declarations of its owner
+// that holds a T at M: one file's keys that fill two structs (the robot
+// file's constants beside its hardware block) without declaring them twice.
+template <auto M>
+std::vector<Param<typename MemberPath<M>::Owner>> lifted(
+    const Table<typename MemberPath<M>::Type>& table) {
+  using Path = MemberPath<M>;
+  using Owner = typename Path::Owner;
+  std::vector<Param<Owner>> out;
+  for (const auto& inner : table.params()) {
+    Param<Owner> p;
+    p.key = inner.key;
+    p.doc = inner.doc;
+    p.read = [read = inner.read](const Value& v, Owner& s) { read(v, Path::get(s)); };
+    if (inner.set_default) {
+      p.set_default = [set = inner.set_default](Owner& s) { set(Path::get(s)); };
+    }
+    p.write = [write = inner.write](const Owner& s, YAML::Emitter& e) { write(Path::get(s), e); };
+    p.children = inner.children;
+    if (inner.text) p.text = [text = inner.text](const Owner& s) { return text(Path::get(s)); };
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
 namespace detail {
 
 template <class T>

@@ -11,6 +11,9 @@ namespace ddsbot::config {
 
 const Table<Config>& graph_table();
 const Table<core::RobotParams>& robot_table();
+const Table<RobotHardware>& robot_hardware_table();
+// The robot file: robot_table()'s keys and the hardware: block.
+const Table<RobotFile>& robot_file_table();
 const Table<core::MotorParams>& motor_table();
 const Table<DdsSection>& dds_table();
 const Table<PlantSection>& plant_table();
@@ -43,7 +46,7 @@ Param<Config> services_param();
 // file holding it, relative to the file that names it (robot: robot.yaml).
 void read_inline_or_file(const Value& value, const char* what, bool inline_is_map,
                          const std::function<void(const Value&)>& read);
-// Hardware mode: "" if a telemetry frame fits on the wire at gateway.baud
+// Hardware mode: "" if a telemetry frame fits on the wire at the robot's hardware.baud
 // within robot.sample_period_s, else why not.
 std::string check_link_budget(const Config& config);
 // A service name: letters, digits, '_' and '-'; "" if fine, else why not.

@@ -14,6 +14,7 @@
 #include "config/config_enums.hpp"
 #include "config/config_loader.hpp"
 #include "config/tables.hpp"
+#include "ddsbot_common/pty_link.hpp"
 #include "ddsbot_common/service_main.hpp"
 #include "ddsbot_common/service_roster.hpp"
 #include "ddsbot_dds/network.hpp"
@@ -21,6 +22,8 @@
 namespace ddsbot::launcher {
 
 namespace {
+
+const char* const kSimulatedUnoProgram = "ddsbot-simavr";
 
 config::ConfigError error_at(const config::Config& config, const config::ServiceSpec& spec,
                              std::size_t index, const std::string& key, const std::string& what) {
@@ -150,6 +153,23 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
       continue;
     }
     graph.services.push_back(PreparedService{spec, *path});
+    if (spec.executable == kSimulatedUnoProgram && config.hardware) {
+      // The simulated Uno links its port at hardware.port: refused now if
+      // something of the user's is there, not once half the graph runs.
+      const std::string& port = config.hardware->port;
+      const PtyLinkCheck there = check_pty_link(port);
+      std::string problem = there.state == PtyLinkState::not_a_link ? there.why : "";
+      if (problem.empty() && port_claimed_elsewhere(port)) {
+        problem = "another simulated Uno (ddsbot-simavr) runs on it";
+      }
+      if (!problem.empty()) {
+        errors.push_back(config::ConfigError{
+            config.robot_place.file, config.robot_place.line, config.robot_place.column,
+            "hardware.port",
+            "the simulated Uno (services[" + std::to_string(i) + "]) links its serial port at " +
+                port + ", but " + problem + "; give it a path of its own"});
+      }
+    }
   }
   if (!config.run.trace_dir.empty()) {
     const std::string problem = check_trace_dir(config.run.trace_dir);

@@ -17,7 +17,7 @@ constexpr auto kHealthPeriod = std::chrono::seconds(1);
 const char* const kTraceHeader =
     "seq,t_s,fw_seq,fw_time_us,left_counts,right_counts,left_pwm,right_pwm,command_delay_us,flags";
 
-std::uint8_t setup_flags(const config::GatewaySection& g) {
+std::uint8_t setup_flags(const config::RobotHardware& g) {
   std::uint8_t flags = 0;
   if (g.invert_left_encoder) flags |= protocol::kInvertLeftEncoder;
   if (g.invert_right_encoder) flags |= protocol::kInvertRightEncoder;
@@ -28,15 +28,15 @@ std::uint8_t setup_flags(const config::GatewaySection& g) {
 
 LinkParams link_params(const GatewayParams& p) {
   LinkParams link;
-  link.port = p.gateway.port;
-  link.baud = p.gateway.baud;
+  link.port = p.hardware.port;
+  link.baud = p.hardware.baud;
   link.session.sample_period_us =
       static_cast<std::uint32_t>(core::to_ns(p.robot.sample_period_s) / 1000);
   link.session.watchdog_ms =
       static_cast<std::uint16_t>(core::to_ns(p.gateway.firmware_watchdog_s) / 1'000'000);
-  link.session.flags = setup_flags(p.gateway);
+  link.session.flags = setup_flags(p.hardware);
   // The firmware boots at 115200 and switches once set up, as asked.
-  link.session.baud = static_cast<std::uint32_t>(p.gateway.baud);
+  link.session.baud = static_cast<std::uint32_t>(p.hardware.baud);
   link.session.hello_timeout_ns = core::to_ns(p.gateway.hello_timeout_s);
   link.session.ack_timeout_ns = core::to_ns(0.25);
   link.session.silence_timeout_ns = core::to_ns(p.gateway.link_timeout_s);
@@ -71,7 +71,7 @@ bool GatewayNode::ready() {
 
 std::string GatewayNode::status_detail() const {
   const LinkStatus status = link_->status();
-  if (status.state == LinkState::linked) return "linked on " + params_.gateway.port;
+  if (status.state == LinkState::linked) return "linked on " + params_.hardware.port;
   return std::string(describe(status.state)) + (status.why.empty() ? "" : ": " + status.why);
 }
 
@@ -204,7 +204,7 @@ void GatewayNode::publish_health() {
   msg::LinkHealth health;
   health.header().seq(commands_sent_);
   health.header().stamp_ns(last_stamp_ns_);
-  health.port(params_.gateway.port);
+  health.port(params_.hardware.port);
   health.linked(status.state == LinkState::linked);
   health.state(status_detail());
   health.frames_received(status.counters.frames);
@@ -260,7 +260,7 @@ std::vector<std::string> GatewayNode::report() const {
       "reconnects (longest outage %.2f s), %llu board resets; firmware: %u decoder "
       "errors, %u watchdog trips, %llu deadlines missed; round trip median %.0f us, p99 %.0f us "
       "(of which the graph: median %.0f us, p99 %.0f us)",
-      params_.gateway.port.c_str(), static_cast<unsigned long long>(status.counters.frames),
+      params_.hardware.port.c_str(), static_cast<unsigned long long>(status.counters.frames),
       static_cast<unsigned long long>(frames_lost()),
       static_cast<unsigned long long>(status.counters.crc_errors),
       static_cast<unsigned long long>(status.counters.framing_errors),

@@ -26,6 +26,7 @@ namespace ddsbot::gateway {
 
 struct GatewayParams {
   core::RobotParams robot;
+  config::RobotHardware hardware;  // port, rate, wheel directions
   config::GatewaySection gateway;
   std::optional<std::uint64_t> last_tick;  // as the clock, the run ends here
 };

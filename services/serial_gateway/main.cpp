@@ -9,14 +9,20 @@ int main(int argc, char** argv) {
                               "gateway");
   std::string port;
   int baud = 0;
-  service.cli().add_option("-p,--port", port, "serial port (default: gateway.port)");
+  service.cli().add_option("-p,--port", port,
+                           "serial port (default: the robot file's hardware.port)");
   service.cli()
-      .add_option("-b,--baud", baud, "baud rate (default: gateway.baud)")
+      .add_option("-b,--baud", baud, "baud rate (default: the robot file's hardware.baud)")
       ->check(CLI::IsMember({9600, 19200, 38400, 57600, 115200, 230400, 250000, 500000, 1000000}));
   return service.run(argc, argv, [&](const ddsbot::config::Config& config, ddsbot::NodeIo& io) {
-    ddsbot::gateway::GatewayParams params{config.robot, config.gateway, std::nullopt};
-    if (!port.empty()) params.gateway.port = port;
-    if (baud != 0) params.gateway.baud = baud;
+    if (!config.hardware) {
+      throw std::invalid_argument(
+          "the robot file has no hardware: block (port, baud, wheel directions)");
+    }
+    ddsbot::gateway::GatewayParams params{config.robot, *config.hardware, config.gateway,
+                                          std::nullopt};
+    if (!port.empty()) params.hardware.port = port;
+    if (baud != 0) params.hardware.baud = baud;
     if (io.context().clock && io.context().duration_s > 0.0) {
       params.last_tick =
           ddsbot::core::ticks_in(io.context().duration_s, config.robot.sample_period_ns());

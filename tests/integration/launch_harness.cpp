@@ -94,7 +94,10 @@ LaunchResult run_launch(const std::string& config_path, int domain_id,
 }
 
 std::string bin_path(const std::string& program) {
-  return std::string(DDSBOT_BIN_DIR) + "/" + program;
+  // DDSBOT_TEST_BIN_DIR runs the tests against other executables (an older
+  // build, to see a test fail before its fix).
+  const char* other = std::getenv("DDSBOT_TEST_BIN_DIR");
+  return std::string(other != nullptr && *other != '\0' ? other : DDSBOT_BIN_DIR) + "/" + program;
 }
 
 std::string source_path(const std::string& relative) {
@@ -147,13 +150,24 @@ std::string write_graph(const std::string& dir, const std::string& sections) {
   return path;
 }
 
-void write_robot_with_period(const std::string& dir, const std::string& period_s) {
+void write_robot(const std::string& dir, const RobotChanges& changes) {
   std::string robot = read_file(source_path("config/robot.yaml"));
-  const std::string key = "sample_period_s: 0.01";
-  const std::size_t at = robot.find(key);
-  if (at == std::string::npos) throw std::runtime_error("config/robot.yaml has no " + key);
-  robot.replace(at, key.size(), "sample_period_s: " + period_s);
+  const auto change = [&](const std::string& key, const std::string& value) {
+    if (value.empty()) return;
+    const std::size_t at = robot.find(key);
+    if (at == std::string::npos) throw std::runtime_error("config/robot.yaml has no " + key);
+    const std::size_t end = robot.find_first_of(" \n", at + key.size() + 1);
+    robot.replace(at, end - at, key + " " + value);
+  };
+  // Keys at the start of their line, so that no comment matches.
+  change("\nsample_period_s:", changes.sample_period_s);
+  change("\n  port:", changes.port);
+  change("\n  baud:", changes.baud);
   write_file(dir + "/robot.yaml", robot);
+}
+
+void write_robot_with_period(const std::string& dir, const std::string& period_s) {
+  write_robot(dir, RobotChanges{period_s, "", ""});
 }
 
 const char* const kNoisyLockstepPath = R"(

@@ -50,8 +50,16 @@ std::string graph_config(const std::string& sections);
 std::string default_services(const std::string& controller_restart, double backoff_s);
 // Writes graph_config(sections) to dir/graph.yaml and returns that path.
 std::string write_graph(const std::string& dir, const std::string& sections);
-// Writes dir/robot.yaml: config/robot.yaml with another sample period (a
-// YAML number such as "0.002"). A graph in `dir` uses it as `robot: robot.yaml`.
+// Writes dir/robot.yaml: config/robot.yaml with some values changed (as YAML
+// text, such as "0.002"; empty: as it is). A graph in `dir` uses it as
+// `robot: robot.yaml`.
+struct RobotChanges {
+  std::string sample_period_s;
+  std::string port;  // hardware.port
+  std::string baud;  // hardware.baud
+};
+void write_robot(const std::string& dir, const RobotChanges& changes);
+// The same with another sample period only.
 void write_robot_with_period(const std::string& dir, const std::string& period_s);
 
 // Lockstep sections with seeded noise and every kind of reference, so that

@@ -37,13 +37,51 @@ TEST(CommandLine, DurationIsCheckedAgainstItsDeclaration) {
   }
 }
 
+// The effective config's `robot:` block, every line of it (the constants
+// and the hardware block), as `check --effective` prints it.
+std::string robot_block(const LaunchResult& check) {
+  std::string block;
+  bool inside = false;
+  for (const std::string& line : check.lines) {
+    if (line == "robot:") inside = true;
+    else if (inside && !line.empty() && line[0] != ' ') break;
+    if (inside) block += line + "\n";
+  }
+  return block;
+}
+
+TEST(CommandLine, EveryShippedExperimentDrivesTheRobotOfHardwareYaml) {
+  // On the robot (--mode hardware) an experiment must use the robot's own
+  // port, rate, wheel directions and constants: those of hardware.yaml. An
+  // experiment that drops the inversions drives a mirrored robot in a spin
+  // while odometry reports a straight run.
+  const LaunchResult reference =
+      ddsbot({"check", source_path("config/hardware.yaml"), "--effective"});
+  ASSERT_EQ(reference.exit_code, 0) << reference.text();
+  const std::string robot = robot_block(reference);
+  ASSERT_NE(robot.find("    invert_right_motor: true\n"), std::string::npos) << robot;
+  ASSERT_NE(robot.find("    invert_right_encoder: true\n"), std::string::npos) << robot;
+  std::size_t experiments = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(source_path("config/experiments"))) {
+    if (entry.path().extension() != ".yaml") continue;
+    const LaunchResult check =
+        ddsbot({"check", entry.path().string(), "--mode", "hardware", "--effective"});
+    EXPECT_EQ(check.exit_code, 0) << entry.path() << "\n" << check.text();
+    EXPECT_EQ(robot_block(check), robot) << entry.path();
+    ++experiments;
+  }
+  EXPECT_GE(experiments, 4u);
+}
+
 TEST(CommandLine, EveryShippedGraphConfigChecks) {
   // Every config/*.yaml and config/experiments/*.yaml is a graph a user may
-  // launch, but the robot constants and the shared services list.
+  // launch, but the robot files and the shared services list.
   int checked = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(source_path("config"))) {
     const std::string name = entry.path().filename().string();
-    if (entry.path().extension() != ".yaml" || name == "robot.yaml" || name == "services.yaml") {
+    if (entry.path().extension() != ".yaml" || name == "robot.yaml" ||
+        name == "simulated_uno.yaml" || name == "services.yaml") {
       continue;
     }
     const LaunchResult run = ddsbot({"check", entry.path().string()});

@@ -4,9 +4,15 @@
 // user meets first. These run in real time, a few seconds each.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
 #include <regex>
+
+#include <functional>
 
 #include "launch_harness.hpp"
 
@@ -14,28 +20,27 @@ namespace ddsbot::testing {
 namespace {
 
 // Hardware mode on the simulated Uno, its port in the test's folder; its
-// right wheel is mirrored (simavr.mirrored_right's default), as on the robot.
+// right wheel is mirrored (simavr.mirrored_right's default), as on the robot,
+// and the robot file (config/robot.yaml's, copied with that port) inverts it.
 std::string hardware_graph(
     const std::string& dir, const std::string& sections,
     const std::string& gateway_entry =
         "  - { name: gateway, executable: ddsbot-serial-gateway, clock: "
         "true }\n",
-    const std::string& simavr_entry = "  - { name: simavr, executable: ddsbot-simavr }\n") {
-  return write_graph(dir,
-                     "mode: hardware\n"
-                     "gateway:\n"
-                     "  port: " +
-                         dir +
-                         "/uno\n"
-                         "  invert_right_encoder: true\n"
-                         "  invert_right_motor: true\n" +
-                         sections + "services:\n" + simavr_entry + gateway_entry +
+    const std::string& simavr_entry = "  - { name: simavr, executable: ddsbot-simavr }\n",
+    const std::string& period_s = "", const std::string& baud = "") {
+  write_robot(dir, RobotChanges{period_s, dir + "/uno", baud});
+  const std::string path = dir + "/graph.yaml";
+  write_file(path, "robot: robot.yaml\n"
+                   "mode: hardware\n" +
+                       sections + "services:\n" + simavr_entry + gateway_entry +
                          "  - { name: controller_left, executable: ddsbot-wheel-controller, "
                          "args: [--wheel, left] }\n"
                          "  - { name: controller_right, executable: ddsbot-wheel-controller, "
                          "args: [--wheel, right] }\n"
                          "  - { name: odometry, executable: ddsbot-odometry }\n"
-                         "  - { name: scenario, executable: ddsbot-scenario }\n");
+                       "  - { name: scenario, executable: ddsbot-scenario }\n");
+  return path;
 }
 
 // The number after `label` in the summary line that has it.
@@ -92,26 +97,18 @@ TEST(HardwareMode, TheSeedsClosedLoopStepOnTheSimulatedArduino) {
   EXPECT_LT(number_after(run, "cycles, p99"), 0.2 * 160000) << run.text();
 }
 
-// The graph at `path` at 1 Mbaud, with the robot's sample period changed (its
-// robot file a copy in `dir`).
-void at_one_megabaud(const std::string& path, const std::string& dir, const std::string& period_s) {
-  write_robot_with_period(dir, period_s);
-  std::string graph = read_file(path);
-  const std::string line = "robot: " + source_path("config/robot.yaml");
-  ASSERT_EQ(graph.rfind(line, 0), 0u);
-  graph.replace(0, line.size(), "robot: robot.yaml");
-  const std::string gateway = "gateway:\n";
-  ASSERT_NE(graph.find(gateway), std::string::npos);
-  graph.insert(graph.find(gateway) + gateway.size(), "  baud: 1000000\n");
-  write_file(path, graph);
+// The default hardware graph at 1 Mbaud, with the robot's sample period changed.
+std::string at_one_megabaud(const std::string& dir, const std::string& period_s) {
+  return hardware_graph(dir, kStep,
+                        "  - { name: gateway, executable: ddsbot-serial-gateway, clock: true }\n",
+                        "  - { name: simavr, executable: ddsbot-simavr }\n", period_s, "1000000");
 }
 
 TEST(HardwareMode, FiveHundredHertzOverOneMegabaud) {
   // A 55-byte frame is 0.55 ms at 1 Mbaud; the firmware's work per sample
   // (at most 26.4k cycles measured, 1.65 ms) fits in 2 ms.
   const std::string dir = make_test_dir("hw_500hz");
-  const std::string path = hardware_graph(dir, kStep);
-  at_one_megabaud(path, dir, "0.002");
+  const std::string path = at_one_megabaud(dir, "0.002");
   const LaunchResult run = run_launch(path, 174, {"--duration", "4"}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
@@ -128,8 +125,7 @@ TEST(HardwareMode, AFirmwareTooSlowForItsPeriodIsSaidAndItsSamplesStayTrue) {
   // skipped ones keep their numbers, so stamps stay true, odometry keeps up,
   // and the gateway says so.
   const std::string dir = make_test_dir("hw_1khz");
-  const std::string path = hardware_graph(dir, kStep);
-  at_one_megabaud(path, dir, "0.001");
+  const std::string path = at_one_megabaud(dir, "0.001");
   const LaunchResult run = run_launch(path, 169, {"--duration", "4"}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
@@ -284,6 +280,84 @@ TEST(HardwareMode, AFirmwareOfAnotherProtocolVersionIsRefusedClearly) {
       run.has_line("the firmware speaks protocol version 2, this gateway 1: flash "
                    "firmware/ddsbot_uno from this tree"))
       << run.text();
+}
+
+// What is at a path, without following a link: "absent", "file", "link to X", ...
+std::string what_is_at(const std::string& path) {
+  struct stat info {};
+  if (lstat(path.c_str(), &info) != 0) return "absent";
+  if (S_ISLNK(info.st_mode)) return "link to " + std::filesystem::read_symlink(path).string();
+  if (S_ISREG(info.st_mode)) return "file: " + read_file(path);
+  if (S_ISFIFO(info.st_mode)) return "fifo";
+  if (S_ISCHR(info.st_mode)) return "char device";
+  return "other";
+}
+
+TEST(HardwareMode, TheSimulatedUnoNeverReplacesWhatIsAtItsPort) {
+  // Whatever the user has at hardware.port (their data, /dev/ttyACM0 itself
+  // as a device node, a link to a device) stays: `launch` refuses with exit
+  // 2 before starting anything, and so does ddsbot-simavr started by hand.
+  const std::string dir = make_test_dir("hw_port_refused");
+  const std::string port = dir + "/uno";
+  const std::string graph = hardware_graph(dir, kStep);
+  struct Case {
+    const char* name;
+    std::function<void()> make;
+    std::string expected;  // what_is_at(port) afterwards
+    bool root_only;
+  };
+  const std::vector<Case> cases = {
+      {"a file with data", [&] { write_file(port, "my data\n"); }, "file: my data\n", false},
+      {"a named pipe", [&] { ASSERT_EQ(mkfifo(port.c_str(), 0600), 0); }, "fifo", false},
+      {"a link to a file",
+       [&] {
+         write_file(dir + "/target", "x");
+         std::filesystem::create_symlink(dir + "/target", port);
+       },
+       "link to " + dir + "/target", false},
+      {"a device node (mknod, as /dev/ttyACM0 is)",
+       [&] { ASSERT_EQ(mknod(port.c_str(), S_IFCHR | 0600, makedev(1, 3)), 0); }, "char device",
+       true},
+  };
+  int domain = 204;
+  for (const Case& c : cases) {
+    if (c.root_only && geteuid() != 0) continue;
+    std::filesystem::remove(port);
+    c.make();
+    const LaunchResult run = run_launch(graph, domain, {"--duration", "2"}, std::chrono::seconds(30));
+    EXPECT_EQ(run.exit_code, 2) << c.name << "\n" << run.text();
+    EXPECT_FALSE(run.has_line("[launch] started")) << c.name << "\n" << run.text();
+    EXPECT_EQ(what_is_at(port), c.expected) << c.name;
+    const LaunchResult simavr =
+        run_program({bin_path("ddsbot-simavr"), "--config", graph, "--domain",
+                     std::to_string(domain)},
+                    std::chrono::seconds(30));
+    EXPECT_EQ(simavr.exit_code, 2) << c.name << "\n" << simavr.text();
+    EXPECT_EQ(what_is_at(port), c.expected) << c.name;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HardwareMode, AKilledSimulatedUnosLinkIsCleanedByTheNextRunAndRemovedAtItsEnd) {
+  const std::string dir = make_test_dir("hw_port_stale");
+  const std::string port = dir + "/uno";
+  const std::string graph = hardware_graph(dir, kStep);
+  // SIGKILL leaves the link behind, pointing at a pty that no longer exists.
+  const LaunchResult killed =
+      run_launch(graph, 205, {"--duration", "4"}, std::chrono::seconds(60),
+                 kill_service_at("simavr", "[scenario] t=1.00 s"));
+  ASSERT_FALSE(killed.timed_out) << killed.text();
+  EXPECT_NE(killed.exit_code, 0) << killed.text();
+  const std::string stale = what_is_at(port);
+  ASSERT_EQ(stale.rfind("link to /dev/pts/", 0), 0u) << stale;
+  EXPECT_FALSE(std::filesystem::exists(port)) << "the pty is gone with its master";
+  // The next run recognises it as a simulated Uno's and replaces it...
+  const LaunchResult next = run_launch(graph, 205, {"--duration", "2"}, std::chrono::seconds(60));
+  ASSERT_FALSE(next.timed_out) << next.text();
+  EXPECT_EQ(next.exit_code, 0) << next.text();
+  // ...and removes its own link when it ends.
+  EXPECT_EQ(what_is_at(port), "absent");
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -159,7 +159,7 @@ TEST(CommandLine, HardwareModeIsOneFlagAway) {
   EXPECT_EQ(check.exit_code, 0) << check.text();
   EXPECT_TRUE(check.has_line("mode: hardware")) << check.text();
   EXPECT_TRUE(check.has_line("ok (5 services in mode hardware)")) << check.text();
-  EXPECT_TRUE(check.has_line("  port: \"/dev/ttyACM0\"")) << check.text();
+  EXPECT_TRUE(check.has_line("    port: \"/dev/ttyACM0\"")) << check.text();
 }
 
 }  // namespace

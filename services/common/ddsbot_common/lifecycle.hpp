@@ -30,8 +30,8 @@ class Lifecycle {
   // Runs the node to its end; returns the process exit code: 0 finished,
   // 3 failed, 128+N stopped by signal N (0 if stopped from inside).
   int run(Node& node);
-  // For a node that could not even be built.
-  int fail(const std::string& why);
+  // For a node that could not even be built: exits `code`.
+  int fail(const std::string& why, int code = kExitRuntimeError);
 
  private:
   using Clock = Node::Clock;

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,13 @@ struct Verdict {
   static Verdict carry_on() { return {}; }
   static Verdict finished() { return {Kind::finished, ""}; }
   static Verdict failed(std::string why) { return {Kind::failed, std::move(why)}; }
+};
+
+// Thrown while a node is built when its configuration cannot run here (a
+// port path that is not the service's to replace, say): the service exits 2,
+// as for a bad config, so that the launcher does not restart it.
+struct ConfigRefused : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 class Node {

@@ -185,11 +185,11 @@ int Lifecycle::end(Node& node, const Verdict& verdict) {
   return fail(verdict.why);
 }
 
-int Lifecycle::fail(const std::string& why) {
+int Lifecycle::fail(const std::string& why, int code) {
   log::error("%s", why.c_str());
   status_.report(msg::SERVICE_FAILED, why);
   status_.flush();
-  return kExitRuntimeError;
+  return code;
 }
 
 int Lifecycle::stopped(Node& node) {

@@ -122,6 +122,8 @@ int ServiceMain::run(int argc, char** argv, const MakeNode& make) {
     try {
       const std::unique_ptr<Node> node = make(config, io);
       return lifecycle.run(*node);
+    } catch (const ConfigRefused& e) {
+      return lifecycle.fail(e.what(), kExitConfigError);
     } catch (const std::exception& e) {
       return lifecycle.fail(e.what());
     }

@@ -15,4 +15,14 @@ motors:
   right: { gain_rad_per_v_s: 2.2, sigma_per_s: 5.0 }
 )";
 
+// A hardware block for the robot file above (config/robot.yaml's).
+inline constexpr const char* kRobotHardwareYaml = R"(hardware:
+  port: /dev/ttyACM0
+  baud: 115200
+  invert_left_encoder: false
+  invert_right_encoder: true
+  invert_left_motor: false
+  invert_right_motor: true
+)";
+
 }  // namespace ddsbot::testing

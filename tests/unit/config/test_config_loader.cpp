@@ -24,6 +24,7 @@ constexpr const char* kOneService =
     "services:\n"
     "  - { name: plant, executable: ddsbot-plant, clock: true }\n";
 
+using ddsbot::testing::kRobotHardwareYaml;
 using ddsbot::testing::kRobotYaml;
 
 class ConfigLoaderTest : public testing::Test {
@@ -50,7 +51,7 @@ class ConfigLoaderTest : public testing::Test {
   }
 
   // A valid robot file, so that main-file tests see only their own errors.
-  void write_robot() { write("robot.yaml", kRobotYaml); }
+  void write_robot() { write("robot.yaml", std::string(kRobotYaml) + kRobotHardwareYaml); }
 
   // The errors load_config() reports for `path`, as "file:line:column: ..." lines.
   static std::vector<std::string> errors_of(const std::string& path) {
@@ -221,7 +222,7 @@ TEST_F(ConfigLoaderTest, MissingRobotFileIsReportedAtTheRobotKey) {
       write("main.yaml", std::string("robot: missing/robot.yaml\n") + kOneService);
   const std::string robot = fs::absolute(dir_ / "missing/robot.yaml").lexically_normal().string();
   EXPECT_EQ(errors_of(path),
-            (std::vector<std::string>{path + ":1:8: robot: robot constants file '" + robot +
+            (std::vector<std::string>{path + ":1:8: robot: robot file '" + robot +
                                       "' does not exist"}));
 }
 
@@ -328,8 +329,8 @@ TEST_F(ConfigLoaderTest, RobotGivenAsSequenceIsATypeError) {
   const std::string path = write("main.yaml", std::string("robot: [0.035]\n") + kOneService);
   EXPECT_EQ(
       errors_of(path),
-      (std::vector<std::string>{path + ":1:8: robot: expected a path to the robot constants file, "
-                                       "or the robot constants as a map, got a sequence"}));
+      (std::vector<std::string>{path + ":1:8: robot: expected a path to the robot file, or "
+                                       "the robot as a map, got a sequence"}));
 }
 
 TEST_F(ConfigLoaderTest, OutOfRangeInBothFiles) {
@@ -504,31 +505,27 @@ services:
 }
 
 TEST_F(ConfigLoaderTest, HardwareModeNeedsTheTelemetryToFitOnTheWire) {
-  std::string robot_text = kRobotYaml;
+  std::string robot_text = std::string(kRobotYaml) + kRobotHardwareYaml;
   robot_text.replace(robot_text.find("sample_period_s: 0.01"), 21, "sample_period_s: 0.004");
-  write("robot.yaml", robot_text);
+  const std::string robot = write("robot.yaml", robot_text);
   const std::string slow = write("slow.yaml", R"(mode: hardware
 robot: robot.yaml
-gateway:
-  baud: 115200
 services:
   - { name: gateway, executable: ddsbot-serial-gateway, clock: true }
 )");
   // A 55-byte frame of 10-bit bytes: 550 / 115200 = 4.77 ms > 4 ms; at
-  // 1 Mbaud 0.55 ms.
+  // 1 Mbaud 0.55 ms. Reported at the robot file's hardware.baud (line 12).
   EXPECT_EQ(errors_of(slow),
             (std::vector<std::string>{
-                slow + ":4:9: gateway.baud: 115200 baud carries a 55-byte telemetry frame in "
-                       "4.77 ms, longer than the 4.00 ms sample period (robot.sample_period_s): "
-                       "raise the baud rate (1000000 takes 0.55 ms) or lengthen the period"}));
-  const std::string fast = write("fast.yaml", R"(mode: hardware
-robot: robot.yaml
-gateway: { baud: 1000000 }
-services:
-  - { name: gateway, executable: ddsbot-serial-gateway, clock: true }
-)");
-  EXPECT_NO_THROW(cfg::load_config(fast));
-  // Simulated mode has no wire: the same robot is fine with the default baud.
+                robot + ":12:9: hardware.baud: 115200 baud carries a 55-byte telemetry frame in "
+                        "4.77 ms, longer than the 4.00 ms sample period (robot.sample_period_s): "
+                        "raise the baud rate (1000000 takes 0.55 ms) or lengthen the period"}));
+  robot_text.replace(robot_text.find("baud: 115200"), 12, "baud: 1000000");
+  write("robot.yaml", robot_text);
+  EXPECT_NO_THROW(cfg::load_config(slow));
+  // Simulated mode has no wire: the same robot is fine at any rate.
+  robot_text.replace(robot_text.find("baud: 1000000"), 13, "baud: 115200");
+  write("robot.yaml", robot_text);
   const std::string simulated = write("simulated.yaml", R"(robot: robot.yaml
 services:
   - { name: plant, executable: ddsbot-plant, clock: true }
@@ -536,10 +533,56 @@ services:
   EXPECT_NO_THROW(cfg::load_config(simulated));
 }
 
+TEST_F(ConfigLoaderTest, HardwareModeTakesThePortAndTheWheelDirectionsFromTheRobotFile) {
+  const std::string robot = write("robot.yaml", std::string(kRobotYaml) + kRobotHardwareYaml);
+  const std::string graph = write("graph.yaml", R"(mode: hardware
+robot: robot.yaml
+services:
+  - { name: gateway, executable: ddsbot-serial-gateway, clock: true }
+)");
+  const cfg::Config c = cfg::load_config(graph);
+  ASSERT_TRUE(c.hardware.has_value());
+  EXPECT_EQ(c.hardware->port, "/dev/ttyACM0");
+  EXPECT_EQ(c.hardware->baud, 115200);
+  EXPECT_FALSE(c.hardware->invert_left_encoder);
+  EXPECT_TRUE(c.hardware->invert_right_encoder);
+  EXPECT_FALSE(c.hardware->invert_left_motor);
+  EXPECT_TRUE(c.hardware->invert_right_motor);
+  // The effective config carries the block inside robot:, so a service reads the same.
+  EXPECT_NE(cfg::to_yaml(c).find("invert_right_motor: true"), std::string::npos);
+  // Without the block, hardware mode is refused at the robot file's map.
+  write("robot.yaml", kRobotYaml);
+  EXPECT_EQ(errors_of(graph),
+            (std::vector<std::string>{
+                robot + ":1:1: hardware: hardware mode needs the robot's hardware: block in its "
+                        "robot file (port, baud and which wheels are mirrored: "
+                        "invert_left_encoder, invert_right_encoder, invert_left_motor, "
+                        "invert_right_motor); see config/robot.yaml"}));
+  // Simulated mode does not need it.
+  EXPECT_NO_THROW(cfg::load_config(graph, cfg::Overrides{cfg::Mode::simulated}));
+  // In the block, no wheel direction is defaulted: each missing one is named.
+  write("robot.yaml", std::string(kRobotYaml) + "hardware:\n  port: /dev/ttyACM0\n");
+  const std::vector<std::string> missing = errors_of(graph);
+  ASSERT_EQ(missing.size(), 4u);
+  EXPECT_NE(missing[0].find("hardware.invert_left_encoder"), std::string::npos) << missing[0];
+  // The old graph-config keys are unknown now, with their new place in the message's spirit.
+  write("robot.yaml", std::string(kRobotYaml) + kRobotHardwareYaml);
+  const std::string old = write("old.yaml", R"(mode: hardware
+robot: robot.yaml
+gateway: { port: /dev/ttyUSB0 }
+services:
+  - { name: gateway, executable: ddsbot-serial-gateway, clock: true }
+)");
+  const std::vector<std::string> old_errors = errors_of(old);
+  ASSERT_EQ(old_errors.size(), 1u);
+  EXPECT_NE(old_errors[0].find("gateway.port: unknown key 'port'"), std::string::npos)
+      << old_errors[0];
+}
+
 TEST_F(ConfigLoaderTest, OnlyRegularFilesOfBoundedSizeAreRead) {
   const std::string path = write("main.yaml", std::string("robot: /dev/zero\n") + kOneService);
   EXPECT_EQ(errors_of(path),
-            (std::vector<std::string>{path + ":1:8: robot: robot constants file "
+            (std::vector<std::string>{path + ":1:8: robot: robot file "
                                              "'/dev/zero' is not a regular file"}));
   EXPECT_EQ(errors_of(dir_.string()),
             (std::vector<std::string>{dir_.string() + ":0:0: config file '" + dir_.string() +

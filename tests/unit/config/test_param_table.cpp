@@ -91,7 +91,8 @@ class ParamTableTest : public testing::Test {
   std::vector<cfg::ConfigError> load_with(const std::string& group_file, const cfg::ParamDoc& doc,
                                           const YAML::Node& value) {
     YAML::Node graph = YAML::Load(kGraph);
-    YAML::Node robot = YAML::Load(ddsbot::testing::kRobotYaml);
+    YAML::Node robot = YAML::Load(std::string(ddsbot::testing::kRobotYaml) +
+                                  ddsbot::testing::kRobotHardwareYaml);
     concrete_path_ = set_at(group_file == "robot" ? robot : graph, doc, value);
     write("robot.yaml", robot);
     write("graph.yaml", graph);
@@ -114,7 +115,7 @@ class ParamTableTest : public testing::Test {
 };
 
 std::string file_of(const cfg::ParamGroup& group) {
-  return group.title == "Robot constants" ? "robot" : "graph";
+  return group.title == "Robot file" ? "robot" : "graph";
 }
 
 // A value inside the range, for keys without a default.
