@@ -68,7 +68,8 @@ UnoSimulation::UnoSimulation(const SimulationOptions& options, CsvTrace trace,
   std::string error;
   if (!bridge_.connect(error)) throw std::runtime_error(error);
   for (const config::Fault& fault : options_.simavr.faults) {
-    fault_events_.push_back(std::make_unique<FaultEvent>(FaultEvent{this, fault, false}));
+    const auto due = static_cast<std::uint64_t>(fault.at_s * AvrBoard::kHz);
+    fault_events_.push_back(std::make_unique<FaultEvent>(FaultEvent{this, fault, false, due}));
   }
   arm_timers();
   thread_ = std::thread([this] { run(); });
@@ -82,15 +83,21 @@ void UnoSimulation::stop() {
 }
 
 void UnoSimulation::arm_timers() {
-  // All relative to now; avr_reset() deletes every cycle timer, so a reset arms them again.
+  // All relative to now; avr_reset() deletes every cycle timer, so a reset
+  // arms them again: every fault event still to come, a fault's end
+  // included, at its own cycle. The cycle count runs on across resets, so a
+  // reset during an unplug or a drop leaves its end where it was.
   avr_t* avr = board_.avr();
   avr_cycle_timer_register(avr, step_cycles_, on_motor_step, this);
   avr_cycle_timer_register(avr, kCyclesPerMs, on_trace, this);
-  for (auto& event : fault_events_) {
-    const auto at = static_cast<std::uint64_t>(event->fault.at_s * AvrBoard::kHz);
-    if (event->ending || at <= board_.cycle()) continue;  // happened before a reset
-    avr_cycle_timer_register(avr, at - board_.cycle(), on_fault, event.get());
-  }
+  for (auto& event : fault_events_) arm(*event);
+}
+
+void UnoSimulation::arm(FaultEvent& event) {
+  if (event.done) return;
+  const std::uint64_t now = board_.cycle();
+  avr_cycle_timer_register(board_.avr(), event.due_cycle > now ? event.due_cycle - now : 1,
+                           on_fault, &event);
 }
 
 avr_cycle_count_t UnoSimulation::on_motor_step(avr_t*, avr_cycle_count_t when, void* param) {
@@ -172,6 +179,7 @@ avr_cycle_count_t UnoSimulation::on_trace(avr_t*, avr_cycle_count_t when, void* 
 
 avr_cycle_count_t UnoSimulation::on_fault(avr_t*, avr_cycle_count_t, void* param) {
   auto* event = static_cast<FaultEvent*>(param);
+  event->done = true;
   event->sim->apply_fault(event->fault, event->ending);
   return 0;
 }
@@ -179,10 +187,10 @@ avr_cycle_count_t UnoSimulation::on_fault(avr_t*, avr_cycle_count_t, void* param
 void UnoSimulation::apply_fault(const config::Fault& fault, bool ending) {
   const double t_s = static_cast<double>(board_.cycle()) / AvrBoard::kHz;
   const auto end_later = [&] {
-    fault_events_.push_back(std::make_unique<FaultEvent>(FaultEvent{this, fault, true}));
-    avr_cycle_timer_register(board_.avr(),
-                             static_cast<avr_cycle_count_t>(fault.duration_s * AvrBoard::kHz),
-                             on_fault, fault_events_.back().get());
+    const std::uint64_t due =
+        board_.cycle() + static_cast<std::uint64_t>(fault.duration_s * AvrBoard::kHz);
+    fault_events_.push_back(std::make_unique<FaultEvent>(FaultEvent{this, fault, true, due}));
+    arm(*fault_events_.back());
   };
   switch (fault.kind) {
     case config::FaultKind::unplug:

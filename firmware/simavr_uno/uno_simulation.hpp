@@ -108,7 +108,10 @@ class UnoSimulation {
     UnoSimulation* sim;
     config::Fault fault;
     bool ending;
+    std::uint64_t due_cycle;  // simulated cycles since the start: resets do not move it
+    bool done = false;
   };
+  void arm(FaultEvent& event);
   std::vector<std::unique_ptr<FaultEvent>> fault_events_;
   std::mt19937 random_{20261214};
   // A reset must not happen inside a cycle timer (it clears the timer pool

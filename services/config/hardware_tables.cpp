@@ -65,7 +65,8 @@ const Table<Fault>& fault_table() {
                                "random bytes towards the host; drop: bytes are lost; driver: the "
                                "motor driver flags a fault (nSF low) and switches off"),
           number<&Fault::at_s>("at_s", 1.0, "s", Range::between(0.0, 1e6),
-                               "when, in firmware time since boot"),
+                               "when, in simulated time since the simulated Uno started (a "
+                               "board reset does not restart it, nor move a fault's end)"),
           used_by(number<&Fault::duration_s>("duration_s", 1.0, "s", Range::above(0.0, 3600.0),
                                              "how long it lasts"),
                   {"unplug", "drop", "driver"}),

@@ -385,6 +385,7 @@ int Launcher::run() {
     std::filesystem::remove(discovery_profile_, ignored);
   }
   shutdown.request();
+  monitor->drain_now();
   const MonitorSnapshot snap = monitor->snapshot();
   std::string table;
   std::vector<std::string> non_finite;

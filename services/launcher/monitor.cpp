@@ -111,6 +111,8 @@ void Monitor::drain() {
     link.framing_errors = health.framing_errors();
     link.version_errors = health.version_errors();
     link.reconnects = health.reconnects();
+    link.outage_s = health.outage_s();
+    link.longest_outage_s = health.longest_outage_s();
     link.board_resets = health.board_resets();
     link.decoder_errors = health.decoder_errors();
     link.watchdog_trips = health.watchdog_trips();

@@ -45,6 +45,10 @@ class Monitor {
   ~Monitor();
 
   MonitorSnapshot snapshot() const;
+  // Takes what has arrived now: after a signal the monitor's own thread has
+  // stopped, and the services' last words (the gateway's final link health,
+  // a FAILED) come while they stop.
+  void drain_now() { drain(); }
   // Waits (bounded) until both wheels' tick `seq`, and its odometry if there
   // is any, were seen.
   bool wait_for_tick(std::uint64_t seq, std::chrono::milliseconds timeout) const;

@@ -205,6 +205,12 @@ std::string RunSummary::format() const {
         "  sample -> command at the firmware: median %.0f us, p99 %.0f us (the graph: "
         "median %.0f us, p99 %.0f us)",
         l.round_trip_p50_us, l.round_trip_p99_us, l.graph_p50_us, l.graph_p99_us);
+    if (l.outage_s > 0.0) {
+      out += line("  longest outage %.2f s; DOWN at the end, for %.2f s", l.longest_outage_s,
+                  l.outage_s);
+    } else {
+      out += line("  longest outage %.2f s", l.longest_outage_s);
+    }
   }
   if (!restarts_.empty()) {
     out += line("%-18s %10s  %s", "restarts", "at [s]", "after the previous instance");

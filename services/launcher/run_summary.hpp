@@ -52,6 +52,8 @@ struct LinkReport {
   std::uint64_t framing_errors = 0;
   std::uint64_t version_errors = 0;
   std::uint64_t reconnects = 0;
+  double outage_s = 0.0;  // down this long at the last report; 0: up
+  double longest_outage_s = 0.0;
   std::uint64_t board_resets = 0;
   std::uint64_t decoder_errors = 0;
   std::uint64_t watchdog_trips = 0;

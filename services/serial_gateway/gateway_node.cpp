@@ -103,6 +103,30 @@ Verdict GatewayNode::react(Clock::time_point now) {
     next_health_ = now + kHealthPeriod;
     publish_health();
   }
+  return check_outage();
+}
+
+Verdict GatewayNode::check_outage() {
+  const LinkStatus status = link_->status();
+  if (status.outage_s <= 0.0) {
+    next_outage_warning_s_ = 1.0;
+    return Verdict::carry_on();
+  }
+  char text[512];
+  if (status.outage_s > params_.gateway.max_outage_s) {
+    std::snprintf(text, sizeof text,
+                  "the link to %s has been down for %.1f s, longer than gateway.max_outage_s "
+                  "(%.1f s): %s",
+                  params_.hardware.port.c_str(), status.outage_s, params_.gateway.max_outage_s,
+                  status_detail().c_str());
+    return Verdict::failed(text);
+  }
+  // Said at 1, 2, 4, 8 ... s of the outage, so a long one is never silent.
+  if (status.outage_s >= next_outage_warning_s_) {
+    log::warn("link: down for %.0f s (%s); the run fails after %.1f s (gateway.max_outage_s)",
+              next_outage_warning_s_, status_detail().c_str(), params_.gateway.max_outage_s);
+    next_outage_warning_s_ *= 2.0;
+  }
   return Verdict::carry_on();
 }
 
@@ -215,6 +239,8 @@ void GatewayNode::publish_health() {
   health.framing_errors(status.counters.framing_errors);
   health.version_errors(status.counters.version_errors);
   health.reconnects(status.reconnects);
+  health.outage_s(status.outage_s);
+  health.longest_outage_s(status.longest_outage_s);
   health.board_resets(status.counters.board_resets);
   health.decoder_errors(last_telemetry_.decoder_errors);
   health.watchdog_trips(last_telemetry_.watchdog_trips);
@@ -243,6 +269,10 @@ void GatewayNode::shutdown() {
   stop.seq = ++command_seq_;
   stop.answers = last_telemetry_.seq;
   link_->send(stop);
+  // The last word on the link for the summary, however the run ends (an
+  // outage under way when the run was stopped is said as such).
+  publish_health();
+  health_writer_.wait_for_acknowledgments(std::chrono::milliseconds(200));
 }
 
 std::uint64_t GatewayNode::frames_lost() const {
@@ -257,7 +287,7 @@ std::vector<std::string> GatewayNode::report() const {
   std::snprintf(
       text, sizeof text,
       "link %s: %llu frames, %llu lost, %llu CRC and %llu framing errors, %llu "
-      "reconnects (longest outage %.2f s), %llu board resets; firmware: %u decoder "
+      "reconnects (longest outage %.2f s%s), %llu board resets; firmware: %u decoder "
       "errors, %u watchdog trips, %llu deadlines missed; round trip median %.0f us, p99 %.0f us "
       "(of which the graph: median %.0f us, p99 %.0f us)",
       params_.hardware.port.c_str(), static_cast<unsigned long long>(status.counters.frames),
@@ -265,6 +295,7 @@ std::vector<std::string> GatewayNode::report() const {
       static_cast<unsigned long long>(status.counters.crc_errors),
       static_cast<unsigned long long>(status.counters.framing_errors),
       static_cast<unsigned long long>(status.reconnects), status.longest_outage_s,
+      status.outage_s > 0.0 ? ", not over at the end" : "",
       static_cast<unsigned long long>(status.counters.board_resets), last_telemetry_.decoder_errors,
       last_telemetry_.watchdog_trips, static_cast<unsigned long long>(deadlines_missed_),
       1e-3 * static_cast<double>(round_trip_.quantile_ns(0.5)),

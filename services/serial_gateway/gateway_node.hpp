@@ -51,6 +51,8 @@ class GatewayNode final : public Node {
     return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
   }
   void publish_health();
+  // The link down longer than gateway.max_outage_s fails the run.
+  Verdict check_outage();
   std::uint64_t frames_lost() const;
 
   GatewayParams params_;
@@ -79,6 +81,7 @@ class GatewayNode final : public Node {
   std::uint64_t driver_fault_samples_ = 0;
   Clock::time_point next_missed_warning_{};
   Clock::time_point next_health_{};
+  double next_outage_warning_s_ = 1.0;
 };
 
 }  // namespace ddsbot::gateway

@@ -55,16 +55,28 @@ LinkStatus SerialLink::status() const {
   LinkStatus status = status_;
   status.state = session_.state();
   status.counters = session_.counters();
+  if (down_since_) {
+    // An outage that has not ended counts too: a summary after Ctrl-C during
+    // a long unplug says how long the link had been down.
+    status.outage_s = std::chrono::duration<double>(Clock::now() - *down_since_).count();
+    status.longest_outage_s = std::max(status.longest_outage_s, status.outage_s);
+  }
   return status;
 }
 
+void SerialLink::track_link_state() {
+  const bool linked = session_.state() == LinkState::linked;
+  if (was_linked_ && !linked) down_since_ = Clock::now();
+  was_linked_ = linked;
+}
+
 void SerialLink::close_port(const std::string& why) {
-  if (session_.state() == LinkState::linked) down_since_ = Clock::now();
   if (!heard_ && params_.session.baud != 0) {
     open_baud_ = open_baud_ == params_.baud ? static_cast<int>(params_.session.baud) : params_.baud;
   }
   port_.reset();
   session_.closed();
+  track_link_state();
   status_.why = why;
   retry_at_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                  std::chrono::duration<double>(backoff_s_));
@@ -111,6 +123,9 @@ void SerialLink::try_open() {
 
 void SerialLink::handle(const SessionOutput& out) {
   if (session_.counters().frames > frames_at_open_) heard_ = true;
+  const bool was_down = down_since_.has_value();
+  const std::optional<Clock::time_point> down_since = down_since_;
+  track_link_state();
   if (!out.send.empty() && port_) {
     std::string error;
     if (!port_->write_all(out.send.data(), out.send.size(), error)) return close_port(error);
@@ -139,16 +154,16 @@ void SerialLink::handle(const SessionOutput& out) {
     status_.ever_linked = true;
     wake_.set_trigger_value(true);  // the node becomes ready
   }
+  if (session_.state() == LinkState::linked && was_down) {
+    const double outage_s = std::chrono::duration<double>(Clock::now() - *down_since).count();
+    status_.longest_outage_s = std::max(status_.longest_outage_s, outage_s);
+    log::info("link: up again on %s after %.2f s down%s%s%s", params_.port.c_str(), outage_s,
+              status_.why.empty() ? "" : " (", status_.why.c_str(),
+              status_.why.empty() ? "" : ")");
+    down_since_.reset();
+  }
   if (session_.state() == LinkState::linked && !status_.why.empty()) {
-    if (down_since_) {
-      const double outage_s = std::chrono::duration<double>(Clock::now() - *down_since_).count();
-      status_.longest_outage_s = std::max(status_.longest_outage_s, outage_s);
-      log::info("link: up again on %s after %.2f s down (%s)", params_.port.c_str(), outage_s,
-                status_.why.c_str());
-      down_since_.reset();
-    } else {
-      log::info("link: up on %s (before: %s)", params_.port.c_str(), status_.why.c_str());
-    }
+    if (!was_down) log::info("link: up on %s (before: %s)", params_.port.c_str(), status_.why.c_str());
     status_.why.clear();
     backoff_s_ = params_.reconnect_min_s;
     wake_.set_trigger_value(true);
@@ -189,6 +204,7 @@ void SerialLink::run() {
       }
     }
     if (port_) handle(session_.on_tick(now_ns()));
+    track_link_state();
   }
 }
 

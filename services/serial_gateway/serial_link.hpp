@@ -34,7 +34,8 @@ struct LinkStatus {
   LinkCounters counters;
   std::uint64_t reconnects = 0;  // port opened again after a loss
   bool ever_linked = false;
-  double longest_outage_s = 0.0;  // from losing the link to having it again
+  double longest_outage_s = 0.0;  // from losing the link to having it again, or to now
+  double outage_s = 0.0;          // down this long now, having been linked; 0 while linked
 };
 
 class SerialLink {
@@ -57,6 +58,8 @@ class SerialLink {
   void try_open();
   void handle(const SessionOutput& out);
   void close_port(const std::string& why);
+  // Notes the link leaving or reaching the linked state (the outage clock).
+  void track_link_state();
   std::int64_t now_ns() const;
 
   LinkParams params_;
@@ -74,7 +77,8 @@ class SerialLink {
   // up. A board that kept running after the port went away is still at the
   // switched rate, so an attempt that hears nothing tries the other one next.
   int open_baud_;
-  std::optional<Clock::time_point> down_since_;
+  std::optional<Clock::time_point> down_since_;  // left the linked state then, not back yet
+  bool was_linked_ = false;
   bool heard_ = false;                 // a valid frame since the port was opened
   Clock::time_point problem_since_{};  // the port has failed to open with status_.why
   bool problem_warned_ = false;

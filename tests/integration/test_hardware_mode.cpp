@@ -360,5 +360,86 @@ TEST(HardwareMode, AKilledSimulatedUnosLinkIsCleanedByTheNextRunAndRemovedAtItsE
   std::filesystem::remove_all(dir);
 }
 
+TEST(HardwareMode, AResetDuringAnUnplugOrADropLeavesTheFaultsEndWhereTheyWere) {
+  // A board reset clears the simulator's timers; the end of an unplug or a
+  // drop under way must still come at its time, or the port never returns
+  // (the clock stopped at 1.29 s and the run hung) or every hello is cut.
+  const std::string dir = make_test_dir("hw_reset_in_fault");
+  const LaunchResult run = run_launch(hardware_graph(dir, std::string(R"(
+scenario:
+  segments:
+    - { type: step, duration_s: 30.0, velocity_rad_s: 1.0 }
+simavr:
+  faults:
+    - { kind: unplug, at_s: 1.5, duration_s: 1.0 }
+    - { kind: reset, at_s: 1.9 }
+    - { kind: drop, at_s: 3.5, duration_s: 0.5 }
+    - { kind: reset, at_s: 3.7 }
+)")),
+                                      206, {"--duration", "6"}, std::chrono::seconds(60));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 0) << run.text();
+  EXPECT_EQ(run.pids.at("gateway").size(), 1u);  // ridden out, no restart
+  // Both outages ended: the link is up at the end.
+  EXPECT_TRUE(run.has_line("  longest outage ")) << run.text();
+  EXPECT_FALSE(run.has_line("DOWN at the end")) << run.text();
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HardwareMode, ALinkDownLongerThanMaxOutageFailsTheRunNamingIt) {
+  const std::string dir = make_test_dir("hw_max_outage");
+  const LaunchResult run = run_launch(hardware_graph(dir, std::string(R"(
+gateway: { max_outage_s: 2.0 }
+scenario:
+  segments:
+    - { type: step, duration_s: 30.0, velocity_rad_s: 1.0 }
+simavr:
+  faults:
+    - { kind: unplug, at_s: 1.5, duration_s: 60.0 }
+)")),
+                                      207, {"--duration", "20"}, std::chrono::seconds(60));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 1) << run.text();
+  EXPECT_TRUE(run.has_line("[launch] reported failure: gateway: the link to " + dir +
+                           "/uno has been down for 2."))
+      << run.text();
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HardwareMode, ASummaryAfterCtrlCDuringAnUnplugSaysTheLinkIsStillDown) {
+  const std::string dir = make_test_dir("hw_outage_at_end");
+  const LineHook interrupt = [fired = false](const std::string& line, pid_t launcher,
+                                             const auto&) mutable {
+    if (!fired && line.find("[gateway] warning: link: down for 2 s") != std::string::npos) {
+      fired = true;
+      kill(launcher, SIGINT);
+    }
+  };
+  const LaunchResult run = run_launch(hardware_graph(dir, std::string(R"(
+scenario:
+  segments:
+    - { type: step, duration_s: 30.0, velocity_rad_s: 1.0 }
+simavr:
+  faults:
+    - { kind: unplug, at_s: 1.5, duration_s: 60.0 }
+)")),
+                                      208, {"--duration", "20"}, std::chrono::seconds(60),
+                                      interrupt);
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 130) << run.text();
+  // The outage under way is the longest, and is said to be still on.
+  const std::regex outage(R"(^  longest outage (\d+\.\d+) s; DOWN at the end, for (\d+\.\d+) s$)");
+  bool seen = false;
+  for (const std::string& line : run.lines) {
+    std::smatch match;
+    if (!std::regex_match(line, match, outage)) continue;
+    seen = true;
+    EXPECT_GE(std::stod(match[2]), 1.5) << run.text();
+    EXPECT_GE(std::stod(match[1]), std::stod(match[2])) << line;
+  }
+  EXPECT_TRUE(seen) << run.text();
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace ddsbot::testing
