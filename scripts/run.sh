@@ -10,7 +10,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 bin="${BUILD_DIR:-$root/build}/bin"
 out="${DDSBOT_RUN_DIR:-$root/runs/latest}"
 rc=0
-"$bin/ddsbot" launch "$root/config/sim.yaml" --out "$out" "$@" || rc=$?
+"$bin/ddsbot" launch "$root/config/sim.yaml" --out "$out" --force "$@" || rc=$?
 # Plot whatever was recorded, also after Ctrl-C.
 if [ -f "$out/recording.tsv" ]; then
   "$bin/ddsbot" plot "$out"

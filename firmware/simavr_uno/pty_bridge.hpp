@@ -28,7 +28,7 @@ class PtyBridge {
   PtyBridge& operator=(const PtyBridge&) = delete;
 
   // Plugs in: a new pty, the symlink pointing at it. Replaces only a link to
-  // a pty (check_pty_link; the caller holds the port's PortClaim, so no live
+  // a pty (check_pty_link; the caller holds the port's PathClaim, so no live
   // board owns it); false with `error` set when anything else is there.
   bool connect(std::string& error);
   // Unplugs: the host's reads end, and the port's path disappears (if it is

@@ -17,7 +17,7 @@ SimavrNode::SimavrNode(const SimulationOptions& options, NodeIo& io)
     : truth_writer_(
           io.writer<msg::Pose2DPubSubType>(topics::kGroundTruth, dds::Writers::exclusive)),
       port_(options.port),
-      claim_(std::make_unique<PortClaim>(options.port)) {
+      claim_(std::make_unique<PathClaim>(kPortClaim, options.port)) {
   // Before anything runs: a path that is not ours is refused with exit 2.
   if (!claim_->claimed()) {
     throw ConfigRefused("hardware.port " + port_ +

@@ -28,7 +28,7 @@ class SimavrNode final : public Node {
   eprosima::fastdds::dds::GuardCondition wake_;
   Output<msg::Pose2DPubSubType> truth_writer_;
   std::string port_;
-  std::unique_ptr<PortClaim> claim_;  // held while the simulation (and its link) lives
+  std::unique_ptr<PathClaim> claim_;  // held while the simulation (and its link) lives
   std::unique_ptr<UnoSimulation> simulation_;
 };
 

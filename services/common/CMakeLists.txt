@@ -13,7 +13,8 @@ add_library(ddsbot_common STATIC
   src/run_id.cpp
   src/service_roster.cpp
   src/tick_digest.cpp
-  src/pty_link.cpp)
+  src/pty_link.cpp
+  src/path_claim.cpp)
 target_include_directories(ddsbot_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ddsbot_common PUBLIC ddsbot_core ddsbot_config ddsbot_dds ddsbot_msgs CLI11::CLI11)
 ddsbot_warnings(ddsbot_common)

@@ -11,7 +11,7 @@ add_library(ddsbot_launcher STATIC
   scheduling.cpp)
 target_include_directories(ddsbot_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ddsbot_launcher PRIVATE DDSBOT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-target_link_libraries(ddsbot_launcher PUBLIC ddsbot_common)
+target_link_libraries(ddsbot_launcher PUBLIC ddsbot_common ddsbot_recording)
 ddsbot_warnings(ddsbot_launcher)
 
 add_executable(ddsbot main.cpp)

@@ -15,6 +15,7 @@
 #include "config/config_loader.hpp"
 #include "config/tables.hpp"
 #include "ddsbot_common/pty_link.hpp"
+#include "ddsbot_recording/recording_folder.hpp"
 #include "ddsbot_common/service_main.hpp"
 #include "ddsbot_common/service_roster.hpp"
 #include "ddsbot_dds/network.hpp"
@@ -46,9 +47,12 @@ std::string check_trace_dir(const std::string& dir) {
 
 // --out DIR: the recorder joins the graph like any service, not a clock and
 // never restarted (a restart would start an empty recording).
-void add_recorder(config::Config& config, const std::string& out_dir,
-                  const std::optional<std::string>& host) {
-  const std::string problem = check_trace_dir(out_dir);
+void add_recorder(config::Config& config, const GraphRequest& request) {
+  const std::string& out_dir = *request.out_dir;
+  std::string problem = claimed_elsewhere(recording::kFolderClaim, out_dir)
+                            ? "another recorder is recording into " + out_dir
+                            : recording::check_out_folder(out_dir, "", request.force);
+  if (problem.empty()) problem = check_trace_dir(out_dir);
   if (!problem.empty()) throw std::invalid_argument("--out: " + problem);
   for (const config::ServiceSpec& spec : config.services) {
     if (spec.name == kRecorderService) {
@@ -59,10 +63,12 @@ void add_recorder(config::Config& config, const std::string& out_dir,
   }
   config::ServiceSpec recorder;
   recorder.name = kRecorderService;
-  recorder.executable = "ddsbot-recorder";
+  recorder.executable = kRecorderProgram;
   recorder.args = {"--out", std::filesystem::absolute(out_dir).lexically_normal().string()};
+  if (request.force) recorder.args.push_back("--force");
+  if (request.lossless) recorder.args.push_back("--lossless");
   recorder.restart = config::RestartPolicy::never;
-  if (host) recorder.host = *host;  // it records where it was asked for
+  if (request.host) recorder.host = *request.host;  // it records where it was asked for
   config.services.push_back(recorder);
 }
 
@@ -102,7 +108,7 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
     if (!problem.empty()) throw std::invalid_argument(problem);
   }
   if (request.trace_dir) config.run.trace_dir = *request.trace_dir;
-  if (request.out_dir) add_recorder(config, *request.out_dir, request.host);
+  if (request.out_dir) add_recorder(config, request);
 
   std::vector<config::ConfigError> errors;
   graph.host = request.host;
@@ -159,7 +165,7 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
       const std::string& port = config.hardware->port;
       const PtyLinkCheck there = check_pty_link(port);
       std::string problem = there.state == PtyLinkState::not_a_link ? there.why : "";
-      if (problem.empty() && port_claimed_elsewhere(port)) {
+      if (problem.empty() && claimed_elsewhere(kPortClaim, port)) {
         problem = "another simulated Uno (ddsbot-simavr) runs on it";
       }
       if (!problem.empty()) {

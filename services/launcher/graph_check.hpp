@@ -20,12 +20,11 @@ struct GraphRequest {
   std::optional<std::string> duration;   // --duration, as typed
   std::optional<std::string> trace_dir;  // --trace-dir
   std::optional<std::string> out_dir;    // --out: add a recorder writing there
+  bool force = false;                    // --force: it may replace a recording there
+  bool lossless = false;                 // --lossless: a lost state fails the run
   std::optional<std::string> host;       // --host: only the services of this machine
   std::vector<std::string> only;         // --only: only these services (by name)
 };
-
-// The name of the service that --out adds.
-inline constexpr const char* kRecorderService = "recorder";
 
 struct PreparedService {
   config::ServiceSpec spec;

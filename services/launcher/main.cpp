@@ -100,6 +100,13 @@ int main(int argc, char** argv) {
   launch_cmd->add_option("-o,--out", launch_request.out_dir,
                          "record the run into this folder: recording.tsv, recording.mat (MATLAB "
                          "and Octave read both), for ddsbot sysid and ddsbot plot");
+  launch_cmd->add_flag("--force", launch_request.force,
+                       "with --out: replace a recording already in the folder (and the files "
+                       "derived from it: identified.yaml, the figures); without it such a "
+                       "folder is refused");
+  launch_cmd->add_flag("--lossless", launch_request.lossless,
+                       "with --out: a wheel state that never reached the recorder fails the "
+                       "run (in lockstep the clock waits for the recorder, so none should)");
   launch_cmd
       ->add_option("--run-id", run_id,
                    "name of this run and of its DDS partition, ddsbot-run-<id>, for outside "
@@ -176,11 +183,15 @@ int main(int argc, char** argv) {
                  "(e.g. --run-id lab-1 here and for the other services)\n");
     return kExitConfigError;
   }
+  if ((launch_request.force || launch_request.lossless) && !launch_request.out_dir) {
+    std::fprintf(stderr, "error: --force and --lossless go with --out DIR\n");
+    return kExitConfigError;
+  }
   return guarded([&] {
-    launcher::Launcher launcher(launcher::prepare_graph(launch_request),
-                                run_id.empty() ? new_run_id() : run_id, scheduling);
+    const std::string id = run_id.empty() ? new_run_id() : run_id;
+    launcher::Launcher launcher(launcher::prepare_graph(launch_request), id, scheduling);
     const int code = launcher.run();
-    if (launch_request.out_dir) launcher::print_recording_summary(*launch_request.out_dir);
+    if (launch_request.out_dir) launcher::print_recording_summary(*launch_request.out_dir, id);
     return code;
   });
 }

@@ -3,12 +3,14 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
 
 #include "child_process.hpp"
 #include "ddsbot_common/run_id.hpp"
+#include "ddsbot_common/service_roster.hpp"
 
 namespace ddsbot::launcher {
 
@@ -23,10 +25,21 @@ void add_record_options(CLI::App& command, RecordRequest& request) {
       ->required();
   command.add_option("--domain", request.domain_id, "DDS domain id, as given to launch")
       ->check(CLI::Range(0, 232));
+  command.add_flag("--force", request.force,
+                   "replace a recording already in the folder (and identified.yaml and the "
+                   "figures derived from it); without it such a folder is refused");
+  command.add_flag("--lossless", request.lossless,
+                   "a wheel state that never reached the recorder fails the recording");
+  command
+      .add_option("--timeout", request.timeout_s,
+                  "seconds to wait for the run (its wheel states and commands) before giving up, "
+                  "saying what was missing; 0: wait as long as it takes")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 3600.0));
 }
 
 int exec_recorder(const RecordRequest& request) {
-  const std::optional<std::string> program = find_executable("ddsbot-recorder");
+  const std::optional<std::string> program = find_executable(kRecorderProgram);
   if (!program) throw std::runtime_error("ddsbot-recorder not found next to ddsbot or on PATH");
   std::vector<std::string> args{*program,       "--config", request.config_path,
                                 "--name",       "recorder", "--run-id",
@@ -35,6 +48,17 @@ int exec_recorder(const RecordRequest& request) {
     args.push_back("--domain");
     args.push_back(std::to_string(*request.domain_id));
   }
+  if (request.force) args.push_back("--force");
+  if (request.lossless) args.push_back("--lossless");
+  args.push_back("--ready-timeout");
+  args.push_back(std::to_string(request.timeout_s));
+  std::printf("ddsbot record: waiting up to %s for run %s (partition %s) to be found%s\n",
+              request.timeout_s > 0.0 ? (std::to_string(static_cast<int>(request.timeout_s)) + " s").c_str()
+                                      : "forever",
+              request.run_id.c_str(), partition_of(request.run_id).c_str(),
+              request.domain_id ? (" on domain " + std::to_string(*request.domain_id)).c_str()
+                                : "");
+  std::fflush(stdout);
   std::vector<char*> argv;
   for (std::string& arg : args) argv.push_back(arg.data());
   argv.push_back(nullptr);

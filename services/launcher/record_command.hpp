@@ -13,6 +13,9 @@ struct RecordRequest {
   std::string run_id;
   std::string out_dir;
   std::optional<int> domain_id;
+  bool force = false;
+  bool lossless = false;
+  double timeout_s = 60.0;  // for the run to be found
 };
 
 void add_record_options(CLI::App& command, RecordRequest& request);

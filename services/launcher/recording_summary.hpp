@@ -5,8 +5,9 @@
 
 namespace ddsbot::launcher {
 
-// Prints "recording: N samples, M lost -> DIR/recording.{tsv,mat}", or says
-// that the recorder wrote nothing (it was killed, or never started).
-void print_recording_summary(const std::string& out_dir);
+// Prints "recording: N samples, M lost -> DIR/recording.{tsv,mat}" for run
+// `run_id`'s recording, or says that it wrote nothing (no sample came, it was
+// killed, or never started), leaving an older recording there as it was.
+void print_recording_summary(const std::string& out_dir, const std::string& run_id);
 
 }  // namespace ddsbot::launcher

@@ -4,6 +4,7 @@
 
 #include "config/config_enums.hpp"
 #include "ddsbot_common/convert.hpp"
+#include "ddsbot_common/service_roster.hpp"
 #include "ddsbot_common/topics.hpp"
 #include "ddsbot_core/stamp.hpp"
 
@@ -35,7 +36,7 @@ Node::Clock::time_point at_ns(std::int64_t t) {
 }  // namespace
 
 PlantParams plant_params(const config::Config& config, const ServiceContext& context) {
-  PlantParams p{config.robot, config.plant, std::nullopt};
+  PlantParams p{config.robot, config.plant, std::nullopt, config.lockstep() && has_recorder(config)};
   if (context.clock && context.duration_s > 0.0) {
     p.last_tick = core::ticks_in(context.duration_s, config.robot.sample_period_ns());
   }
@@ -58,6 +59,28 @@ PlantNode::PlantNode(const PlantParams& params, NodeIo& io)
     command_readers_[side] =
         io.reader<msg::WheelCommandPubSubType>(topics::wheel_command(side), dds::Channel::latest);
   }
+  if (params_.wait_for_recorder && lockstep_) {
+    progress_reader_ = io.reader<msg::RecorderProgressPubSubType>(topics::kRecorderProgress);
+    log::info("lockstep: at most %llu ticks ahead of the recorder, so that it loses nothing",
+              static_cast<unsigned long long>(kRecorderWindowTicks));
+  }
+}
+
+void PlantNode::drain_progress() {
+  msg::RecorderProgress progress;
+  while (progress_reader_.take(progress)) {
+    if (!recorded_through_ || progress.recorded_through() > *recorded_through_) {
+      recorded_through_ = progress.recorded_through();
+    }
+  }
+}
+
+bool PlantNode::recorder_keeps_up() const {
+  if (!params_.wait_for_recorder) return true;
+  // The next tick is plant_.tick() + 1; before any progress, seq -1.
+  const std::uint64_t next = plant_.tick() + 1;
+  return recorded_through_ ? next <= *recorded_through_ + kRecorderWindowTicks
+                           : next < kRecorderWindowTicks;
 }
 
 Verdict PlantNode::start(Clock::time_point now) {
@@ -71,6 +94,7 @@ Verdict PlantNode::start(Clock::time_point now) {
 
 Verdict PlantNode::react(Clock::time_point now) {
   drain_commands(now);
+  drain_progress();
   return lockstep_ ? react_lockstep(now) : react_realtime(now);
 }
 
@@ -83,25 +107,41 @@ Verdict PlantNode::react_lockstep(Clock::time_point now) {
   // the same tick in every run.
   while (barrier_.complete()) {
     if (at_end()) return Verdict::finished();
+    if (!recorder_keeps_up()) break;
     step(barrier_.voltages());
     barrier_.expect(plant_.tick());
     publish_tick(now);
     stall_.progress(ns(now));
     told_slow_ = false;
   }
-  if (ns(now) >= resend_at_ns_) resend_unanswered(now);
+  const bool answered = barrier_.complete();  // then it is the recorder it waits for
+  if (!answered && ns(now) >= resend_at_ns_) resend_unanswered(now);
   stall_.observe(ns(now));
   if (!told_slow_ && stall_.waited_ns() >= kSlowWheelNoticeNs) {
     told_slow_ = true;
-    log::warn("lockstep: tick %llu waits for wheel %s; the robot does not move meanwhile",
-              static_cast<unsigned long long>(plant_.tick()), missing_wheels().c_str());
+    if (answered) {
+      log::warn("lockstep: tick %llu waits for the recorder (recorded up to %s)",
+                static_cast<unsigned long long>(plant_.tick()), recorded_text().c_str());
+    } else {
+      log::warn("lockstep: tick %llu waits for wheel %s; the robot does not move meanwhile",
+                static_cast<unsigned long long>(plant_.tick()), missing_wheels().c_str());
+    }
   }
   if (!stall_.expired()) return Verdict::carry_on();
   char why[256];
-  std::snprintf(why, sizeof why,
-                "lockstep: no command from wheel %s for tick %llu (t=%.2f s) within %.1f s",
-                missing_wheels().c_str(), static_cast<unsigned long long>(plant_.tick()),
-                core::to_s(plant_.stamp_ns()), params_.plant.lockstep_timeout_s);
+  if (answered) {
+    std::snprintf(why, sizeof why,
+                  "lockstep: the recorder recorded nothing beyond %s for %.1f s (tick %llu, "
+                  "t=%.2f s); it must keep within %llu ticks",
+                  recorded_text().c_str(), params_.plant.lockstep_timeout_s,
+                  static_cast<unsigned long long>(plant_.tick()), core::to_s(plant_.stamp_ns()),
+                  static_cast<unsigned long long>(kRecorderWindowTicks));
+  } else {
+    std::snprintf(why, sizeof why,
+                  "lockstep: no command from wheel %s for tick %llu (t=%.2f s) within %.1f s",
+                  missing_wheels().c_str(), static_cast<unsigned long long>(plant_.tick()),
+                  core::to_s(plant_.stamp_ns()), params_.plant.lockstep_timeout_s);
+  }
   return Verdict::failed(why);
 }
 
@@ -248,6 +288,10 @@ std::vector<std::string> PlantNode::report() const {
     lines.push_back(text);
   }
   return lines;
+}
+
+std::string PlantNode::recorded_text() const {
+  return recorded_through_ ? "tick " + std::to_string(*recorded_through_) : "no tick";
 }
 
 std::string PlantNode::missing_wheels() const {

@@ -20,6 +20,7 @@
 #include "ddsbot_core/progress_timeout.hpp"
 #include "latency_recorder.hpp"
 #include "msg/BodyPubSubTypes.h"
+#include "msg/RecorderPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
 
 namespace ddsbot::plant {
@@ -29,7 +30,15 @@ struct PlantParams {
   core::RobotParams robot;
   config::PlantSection plant;
   std::optional<std::uint64_t> last_tick;  // as the clock, the run ends here
+  bool wait_for_recorder = false;          // lockstep: the graph has a recorder
 };
+
+// Lockstep: how far the clock may run ahead of the recorder's progress. The
+// writers keep their last dds::kStreamDepth samples for a reader's repair,
+// so the recorder misses nothing while it is no further behind than that;
+// half of it leaves room for the progress's own cadence
+// (recorder::kProgressEveryTicks) and the samples in flight.
+inline constexpr std::uint64_t kRecorderWindowTicks = 50;
 
 PlantParams plant_params(const config::Config& config, const ServiceContext& context);
 
@@ -53,7 +62,11 @@ class PlantNode final : public Node {
   void drain_commands(Clock::time_point now);
   void step(const core::PerWheel<double>& requested_v);
   bool at_end() const { return params_.last_tick && plant_.tick() >= *params_.last_tick; }
+  // Lockstep with a recorder: stepping to the next tick keeps it within the window.
+  bool recorder_keeps_up() const;
+  void drain_progress();
   std::string missing_wheels() const;
+  std::string recorded_text() const;
 
   PlantParams params_;
   bool lockstep_;
@@ -79,6 +92,8 @@ class PlantNode final : public Node {
   core::PerWheel<Output<msg::WheelStatePubSubType>> state_writers_;
   core::PerWheel<dds::Reader<msg::WheelCommandPubSubType>> command_readers_;
   Output<msg::Pose2DPubSubType> truth_writer_;
+  dds::Reader<msg::RecorderProgressPubSubType> progress_reader_;
+  std::optional<std::uint64_t> recorded_through_;
   TickDigestWriter digest_;
   CsvTrace trace_;
   log::Throttle stale_log_;

@@ -1,5 +1,5 @@
 # The pure part (rows from samples) is a library so the unit tests link it.
-add_library(ddsbot_recorder_core STATIC run_recorder.cpp)
+add_library(ddsbot_recorder_core STATIC run_recorder.cpp sequence_tracker.cpp)
 target_include_directories(ddsbot_recorder_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ddsbot_recorder_core PUBLIC ddsbot_core ddsbot_recording)
 ddsbot_warnings(ddsbot_recorder_core)

@@ -9,15 +9,34 @@ int main(int argc, char** argv) {
       "truth of a run into DIR/recording.tsv and DIR/recording.mat",
       "recorder");
   std::string out_dir;
+  bool force = false;
+  bool lossless = false;
   service.cli()
       .add_option("-o,--out", out_dir, "folder for the recording (created if missing)")
       ->required();
+  service.cli().add_flag("--force", force,
+                         "replace another run's recording in the folder (and the files derived "
+                         "from it: identified.yaml, the figures)");
+  service.cli().add_flag("--lossless", lossless,
+                         "a wheel state that never came fails the run (in lockstep the clock "
+                         "waits for the recorder, so none should)");
   return service.run(argc, argv, [&](const ddsbot::config::Config& config, ddsbot::NodeIo& io) {
+    // Part of the graph: there before tick 0, so a missing head is a loss
+    // (a restarted recorder's). Joining a running graph: it starts there.
     ddsbot::recorder::RecorderParams params{
         out_dir,
-        {ddsbot::core::DiffDriveKinematics(config.robot), config.controller.setpoint_source,
-         config.controller.setpoint_timeout_s},
-        ddsbot::config::to_yaml(config)};
+        {{ddsbot::core::DiffDriveKinematics(config.robot), config.controller.setpoint_source,
+          config.controller.setpoint_timeout_s},
+         config.robot.sample_period_ns(),
+         io.context().in_graph},
+        "",
+        "",
+        false,
+        false};
+    params.effective_config = ddsbot::config::to_yaml(config);
+    params.run_id = io.context().run_id;
+    params.force = force;
+    params.lossless = lossless;
     return std::make_unique<ddsbot::recorder::RecorderNode>(std::move(params), io);
   });
 }

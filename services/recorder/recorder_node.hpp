@@ -3,15 +3,22 @@
 // SIGTERM): DIR/recording.tsv, DIR/recording.mat, DIR/config.yaml (the
 // effective config, so the figures know the robot and the gains) and
 // DIR/recording_summary.yaml (rows and losses, for the launcher's summary).
-// It reads topics only, never another service's traces.
+// It reads topics only, never another service's traces. It writes nothing
+// where no sample came, and refuses a folder that holds another run's
+// recording unless told to replace it.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "ddsbot_common/log.hpp"
 #include "ddsbot_common/node.hpp"
 #include "ddsbot_common/node_io.hpp"
+#include "ddsbot_common/path_claim.hpp"
 #include "msg/BodyPubSubTypes.h"
+#include "msg/LinkPubSubTypes.h"
+#include "msg/RecorderPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
 #include "run_recorder.hpp"
 
@@ -19,16 +26,23 @@ namespace ddsbot::recorder {
 
 struct RecorderParams {
   std::string out_dir;
-  ReferenceSettings references;
+  RecorderSettings settings;
   std::string effective_config;  // YAML
+  std::string run_id;            // "" outside a launched run
+  bool force = false;            // replace another run's recording in out_dir
+  bool lossless = false;         // a lost sample fails the run
 };
+
+// Progress goes out every this many ticks: a lockstep clock lets the
+// recorder fall kRecorderWindowTicks behind (plant_node), well within it.
+inline constexpr std::uint64_t kProgressEveryTicks = 16;
 
 class RecorderNode final : public Node {
  public:
   RecorderNode(RecorderParams params, NodeIo& io);
 
   Verdict react(Clock::time_point now) override;
-  // Nine topics, none of whose writers waits for it: batched, off the receive thread.
+  // Ten topics, none of whose writers waits for it: batched, off the receive thread.
   Wake wake() const override { return Wake::batched; }
   void finish() override;
   void shutdown() override;
@@ -37,9 +51,12 @@ class RecorderNode final : public Node {
 
  private:
   void drain();
+  void on_arrival(core::Side side, SequenceTracker::Arrival arrival);
+  void publish_progress(bool always);
   void write_files();
 
   RecorderParams params_;
+  PathClaim claim_;
   NodeIo& io_;
   RunRecorder recorder_;
   core::PerWheel<dds::Reader<msg::WheelStatePubSubType>> states_;
@@ -48,8 +65,13 @@ class RecorderNode final : public Node {
   dds::Reader<msg::BodyCommandPubSubType> body_;
   dds::Reader<msg::OdometryEstimatePubSubType> odometry_;
   dds::Reader<msg::Pose2DPubSubType> truth_;
+  dds::Reader<msg::LinkHealthPubSubType> health_;
+  Output<msg::RecorderProgressPubSubType> progress_;
+  std::optional<std::uint64_t> progress_sent_;
+  std::uint64_t progress_count_ = 0;
+  log::Throttle loss_log_;
+  std::size_t lost_said_ = 0;
   bool written_ = false;
-  std::vector<std::string> written_files_;
 };
 
 }  // namespace ddsbot::recorder

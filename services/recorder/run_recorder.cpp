@@ -1,6 +1,8 @@
 #include "run_recorder.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "ddsbot_core/stamp.hpp"
 #include "ddsbot_recording/columns.hpp"
@@ -10,21 +12,43 @@ namespace ddsbot::recorder {
 using core::Side;
 namespace column = recording::column;
 
-void GapCounter::on_seq(std::uint64_t seq) {
-  ++received;
-  if (any_ && seq > last_ + 1) lost += seq - last_ - 1;
-  if (any_ && seq <= last_) ++restarts;
-  any_ = true;
-  last_ = seq;
-}
+RunRecorder::RunRecorder(const RecorderSettings& settings) : settings_(settings) {}
 
-RunRecorder::RunRecorder(const ReferenceSettings& references) : settings_(references) {}
-
-void RunRecorder::on_state(Side side, const StateSample& state) {
-  gaps_[side].on_seq(state.seq);
-  Wheel& wheel = rows_[state.stamp_ns].wheels[side];
+SequenceTracker::Arrival RunRecorder::on_state(Side side, const StateSample& state,
+                                               std::uint64_t writer) {
+  const SequenceTracker::Arrival arrival = sequences_[side].on_seq(state.seq, writer);
+  if (arrival == SequenceTracker::Arrival::duplicate) return arrival;
+  if (!origin_ns_) {
+    origin_ns_ = state.stamp_ns - static_cast<std::int64_t>(state.seq) * settings_.period_ns;
+  }
+  Row& row = rows_[state.stamp_ns];
+  if (!row.wheels[Side::left].has_state && !row.wheels[Side::right].has_state) ++state_rows_;
+  Wheel& wheel = row.wheels[side];
   wheel.has_state = true;
   wheel.state = state;
+  return arrival;
+}
+
+std::size_t RunRecorder::missed_head() const {
+  // Both wheels' numbers start at 0 in a run: a recorder there from the
+  // first tick that first hears seq N has lost N states of each wheel.
+  if (!settings_.from_the_first_tick) return 0;
+  std::size_t missed = 0;
+  for (Side side : core::kSides) {
+    if (const auto first = sequences_[side].first()) missed += static_cast<std::size_t>(*first);
+  }
+  return missed;
+}
+
+std::size_t RunRecorder::states_lost() const {
+  return sequences_[Side::left].lost() + sequences_[Side::right].lost() + missed_head();
+}
+
+std::optional<std::uint64_t> RunRecorder::recorded_through() const {
+  const auto left = sequences_[Side::left].last();
+  const auto right = sequences_[Side::right].last();
+  if (!left || !right) return std::nullopt;
+  return std::min(*left, *right);
 }
 
 void RunRecorder::on_command(Side side, std::int64_t state_stamp_ns, double voltage_v) {
@@ -32,20 +56,20 @@ void RunRecorder::on_command(Side side, std::int64_t state_stamp_ns, double volt
 }
 
 void RunRecorder::on_wheel_setpoint(Side side, std::int64_t stamp_ns, double velocity_rad_s) {
-  if (settings_.source == core::ReferenceSource::body) return;
+  if (settings_.references.source == core::ReferenceSource::body) return;
   references_[side][stamp_ns] = Reference{velocity_rad_s, false};
 }
 
 void RunRecorder::on_wheel_voltage(Side side, std::int64_t stamp_ns, double voltage_v) {
-  if (settings_.source == core::ReferenceSource::body) return;
+  if (settings_.references.source == core::ReferenceSource::body) return;
   references_[side][stamp_ns] = Reference{voltage_v, true};
 }
 
 void RunRecorder::on_body_command(std::int64_t stamp_ns, const core::BodyTwist& twist) {
-  if (settings_.source == core::ReferenceSource::wheel) return;
+  if (settings_.references.source == core::ReferenceSource::wheel) return;
   for (Side side : core::kSides) {
     references_[side][stamp_ns] =
-        Reference{settings_.kinematics.wheel_speed_rad_s(side, twist), false};
+        Reference{settings_.references.kinematics.wheel_speed_rad_s(side, twist), false};
   }
 }
 
@@ -63,12 +87,24 @@ double RunRecorder::setpoint_at(Side side, std::int64_t stamp_ns) const {
   if (it == history.begin()) return kNaN;
   --it;
   if (it->second.open_loop) return kNaN;
-  if (stamp_ns - it->first > core::to_ns(settings_.timeout_s)) return kNaN;
+  if (stamp_ns - it->first > core::to_ns(settings_.references.timeout_s)) return kNaN;
   return it->second.value;
 }
 
+RunRecorder::Window RunRecorder::window() const {
+  const auto has_state = [](const Row& row) {
+    return row.wheels[Side::left].has_state || row.wheels[Side::right].has_state;
+  };
+  auto begin = rows_.begin();
+  while (begin != rows_.end() && !has_state(begin->second)) ++begin;
+  auto end = rows_.end();
+  while (end != begin && !has_state(std::prev(end)->second)) --end;
+  return {begin, end};
+}
+
 recording::Recording RunRecorder::table() const {
-  const std::size_t n = rows_.size();
+  const auto [begin, end] = window();
+  const auto n = static_cast<std::size_t>(std::distance(begin, end));
   std::vector<double> t(n), seq(n);
   struct WheelColumns {
     std::vector<double> voltage, velocity, position, counts, command, setpoint;
@@ -82,10 +118,12 @@ recording::Recording RunRecorder::table() const {
   }
   std::vector<double> ox(n), oy(n), ophi(n), tx(n), ty(n), tphi(n);
 
-  const std::int64_t first_ns = rows_.empty() ? 0 : rows_.begin()->first;
+  const std::int64_t origin_ns = origin_ns_.value_or(0);
   std::size_t i = 0;
-  for (const auto& [stamp_ns, row] : rows_) {
-    t[i] = core::to_s(stamp_ns - first_ns);
+  for (auto it = begin; it != end; ++it) {
+    const std::int64_t stamp_ns = it->first;
+    const Row& row = it->second;
+    t[i] = core::to_s(stamp_ns - origin_ns);
     seq[i] = kNaN;
     for (Side side : core::kSides) {
       const Wheel& wheel = row.wheels[side];
@@ -132,11 +170,18 @@ recording::Recording RunRecorder::table() const {
 
 RecorderCounts RunRecorder::counts() const {
   RecorderCounts c;
-  c.rows = rows_.size();
+  const auto [begin, end] = window();
+  c.rows = static_cast<std::size_t>(std::distance(begin, end));
   c.states_lost = states_lost();
-  for (Side side : core::kSides) c.restarts += gaps_[side].restarts;
-  for (const auto& [stamp_ns, row] : rows_) {
-    (void)stamp_ns;
+  c.board_resets = board_resets_;
+  for (Side side : core::kSides) {
+    c.duplicates += sequences_[side].duplicates();
+    c.writer_restarts += sequences_[side].writer_restarts();
+    const auto first = sequences_[side].first();
+    if (first && (!c.first_seq || *first < *c.first_seq)) c.first_seq = first;
+  }
+  for (auto it = begin; it != end; ++it) {
+    const Row& row = it->second;
     for (Side side : core::kSides) {
       if (row.wheels[side].has_state && std::isnan(row.wheels[side].command_v)) {
         ++c.rows_without_command;

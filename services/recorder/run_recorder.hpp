@@ -1,12 +1,14 @@
 // What a recorder has seen of a run, framework-free: samples of every topic
 // in, one table row per sample time out. Rows are keyed by the wheel state's
 // stamp, which the commands, odometry and ground truth of that sample carry
-// too; a board reset restarts the sequence numbers but not the stamps.
+// too. The table holds the run's window only: from the first wheel state to
+// the last (a simulated Uno's ground truth goes on after the gateway ends).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,7 @@
 #include "ddsbot_core/reference_tracker.hpp"
 #include "ddsbot_core/side.hpp"
 #include "ddsbot_recording/recording.hpp"
+#include "sequence_tracker.hpp"
 
 namespace ddsbot::recorder {
 
@@ -27,23 +30,14 @@ struct StateSample {
   double applied_voltage_v = 0.0;
 };
 
-// Sequence gaps in one wheel's states, counted as they arrive.
-struct GapCounter {
-  std::size_t received = 0;
-  std::size_t lost = 0;      // seq numbers skipped
-  std::size_t restarts = 0;  // seq went back: the source restarted (a board reset)
-  void on_seq(std::uint64_t seq);
-
- private:
-  bool any_ = false;
-  std::uint64_t last_ = 0;
-};
-
 struct RecorderCounts {
   std::size_t rows = 0;
-  std::size_t states_lost = 0;  // both wheels' sequence gaps
-  std::size_t restarts = 0;
+  std::size_t states_lost = 0;  // both wheels' gaps, and a missing head (see missed_head)
+  std::size_t duplicates = 0;   // samples seen again (lockstep re-sends), dropped
+  std::size_t writer_restarts = 0;  // a new writer of the states numbering from lower down
+  std::size_t board_resets = 0;     // the gateway's count: the board restarted
   std::size_t rows_without_command = 0;  // a wheel's command never came
+  std::optional<std::uint64_t> first_seq;  // the first state recorded
 };
 
 struct ReferenceSettings {
@@ -52,27 +46,44 @@ struct ReferenceSettings {
   double timeout_s = 0.0;  // the controllers' setpoint timeout
 };
 
+struct RecorderSettings {
+  ReferenceSettings references;
+  std::int64_t period_ns = 0;  // the sample period: seq k is k periods into the run
+  // The recorder is part of the graph, so it was there before tick 0: states
+  // before the first it got are lost (a restarted recorder). False for one
+  // that joins a running graph (`ddsbot record`), which starts where it joins.
+  bool from_the_first_tick = true;
+};
+
 class RunRecorder {
  public:
-  explicit RunRecorder(const ReferenceSettings& references);
+  explicit RunRecorder(const RecorderSettings& settings);
 
-  void on_state(core::Side side, const StateSample& state);
+  // `writer` tells the state's DDS writers apart (SequenceTracker). A
+  // duplicate is dropped; the arrival says what it was, so that a gap can be
+  // warned of as it happens.
+  SequenceTracker::Arrival on_state(core::Side side, const StateSample& state,
+                                    std::uint64_t writer = 0);
   void on_command(core::Side side, std::int64_t state_stamp_ns, double voltage_v);
   void on_wheel_setpoint(core::Side side, std::int64_t stamp_ns, double velocity_rad_s);
   void on_wheel_voltage(core::Side side, std::int64_t stamp_ns, double voltage_v);
   void on_body_command(std::int64_t stamp_ns, const core::BodyTwist& twist);
   void on_odometry(std::int64_t stamp_ns, const core::Pose2D& pose);
   void on_truth(std::int64_t stamp_ns, const core::Pose2D& pose);
+  void on_board_resets(std::size_t board_resets) { board_resets_ = board_resets; }
 
-  // Every row in stamp order, t_s from the first; NaN where nothing came.
+  // The rows from the first wheel state to the last, in stamp order, t_s the
+  // run's time (seq 0 at 0); NaN where nothing came.
   recording::Recording table() const;
   // All counts; a pass over every row (for the end of the run).
   RecorderCounts counts() const;
   // Wheel states lost so far, without that pass (for the status heartbeat).
-  std::size_t states_lost() const {
-    return gaps_[core::Side::left].lost + gaps_[core::Side::right].lost;
-  }
-  std::size_t rows() const { return rows_.size(); }
+  std::size_t states_lost() const;
+  // The highest seq both wheels' states reached (what the lockstep clock may
+  // run ahead of); nullopt until both have one.
+  std::optional<std::uint64_t> recorded_through() const;
+  // Rows in the window so far (a state of either wheel at their stamp).
+  std::size_t rows() const { return state_rows_; }
 
  private:
   static constexpr double kNaN = __builtin_nan("");
@@ -94,10 +105,21 @@ class RunRecorder {
   // (newest at or before, stale after the timeout); NaN for none or open loop.
   double setpoint_at(core::Side side, std::int64_t stamp_ns) const;
 
-  ReferenceSettings settings_;
-  std::map<std::int64_t, Row> rows_;
+  std::size_t missed_head() const;
+  // The rows of the run's window: [first row with a state, last such row].
+  using Rows = std::map<std::int64_t, Row>;
+  struct Window {
+    Rows::const_iterator begin, end;
+  };
+  Window window() const;
+
+  RecorderSettings settings_;
+  Rows rows_;
+  std::size_t state_rows_ = 0;
+  std::optional<std::int64_t> origin_ns_;  // the stamp of seq 0
   core::PerWheel<std::map<std::int64_t, Reference>> references_;
-  core::PerWheel<GapCounter> gaps_;
+  core::PerWheel<SequenceTracker> sequences_;
+  std::size_t board_resets_ = 0;
 };
 
 }  // namespace ddsbot::recorder

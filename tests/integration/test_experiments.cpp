@@ -238,6 +238,162 @@ TEST(Recorder, RecordJoinsARunningGraphByItsRunId) {
   EXPECT_NE(read_file(out + "/recording_summary.yaml").find("states_lost: 0 "), std::string::npos);
 }
 
+// A folder that holds a recording is not overwritten by accident: `launch
+// --out` refuses it (exit 2, nothing started) unless --force; with --force a
+// run that fails before its first sample writes nothing (the old recording
+// stays as it was); one that records replaces it and removes what was
+// derived from the old one (identified.yaml).
+TEST(Recorder, AFolderWithARecordingIsRefusedAndAFailedRunWritesNothing) {
+  const std::string dir = make_test_dir("recorder_refuse");
+  const std::string out = dir + "/run";
+  const std::string good =
+      write_graph(dir, std::string(kNoisyLockstepPath) + default_services("never", 0.2));
+  const LaunchResult first = run_launch(good, 209, {"--duration", "1", "--out", out},
+                                        std::chrono::seconds(60));
+  ASSERT_EQ(first.exit_code, 0) << first.text();
+  const std::string tsv = read_file(out + "/recording.tsv");
+  write_file(out + "/identified.yaml", "motors: {}\n");
+
+  const LaunchResult refused = run_launch(good, 209, {"--duration", "1", "--out", out},
+                                          std::chrono::seconds(60));
+  EXPECT_EQ(refused.exit_code, 2) << refused.text();
+  EXPECT_FALSE(refused.has_line("[launch] started")) << refused.text();
+  EXPECT_EQ(read_file(out + "/recording.tsv"), tsv);
+
+  // A graph that never starts its clock: the scenario is missing, nobody
+  // answers... a service that is never ready fails the run at start-up.
+  const std::string failing_dir = dir + "/failing";
+  std::filesystem::create_directories(failing_dir);
+  const std::string failing = write_graph(failing_dir, std::string(R"(
+run: { startup_timeout_s: 1.0 }
+services:
+  - { name: plant, executable: ddsbot-plant, clock: true }
+  - { name: controller_left, executable: ddsbot-wheel-controller, args: [--wheel, left] }
+  - { name: controller_right, executable: ddsbot-wheel-controller, args: [--wheel, right] }
+  - { name: stuck, executable: ddsbot-test-node, args: [--never-ready] }
+)"));
+  const LaunchResult failed = run_launch(failing, 209, {"--duration", "1", "--out", out, "--force"},
+                                         std::chrono::seconds(60));
+  EXPECT_EQ(failed.exit_code, 1) << failed.text();
+  EXPECT_EQ(read_file(out + "/recording.tsv"), tsv) << "a failed run replaced the recording";
+  EXPECT_TRUE(std::filesystem::exists(out + "/identified.yaml"));
+
+  const LaunchResult replaced = run_launch(good, 209, {"--duration", "2", "--out", out, "--force"},
+                                           std::chrono::seconds(60));
+  EXPECT_EQ(replaced.exit_code, 0) << replaced.text();
+  EXPECT_EQ(recording::read_recording(out + "/recording.tsv").rows(), 201u);
+  EXPECT_FALSE(std::filesystem::exists(out + "/identified.yaml"))
+      << "identified.yaml described the recording that was replaced";
+  std::filesystem::remove_all(dir);
+}
+
+// In lockstep the clock holds back for the graph's recorder: stopped for a
+// while (SIGSTOP), the recorder falls behind by at most the writers'
+// repairable history, and loses nothing, however long the stop.
+TEST(Recorder, AStoppedRecorderHoldsTheLockstepClockBackAndLosesNothing) {
+  const std::string dir = make_test_dir("recorder_held");
+  const std::string out = dir + "/run";
+  const std::string config =
+      write_graph(dir, std::string(kNoisyLockstepPath) + default_services("never", 0.2));
+  pid_t stopped = 0;
+  const LineHook hook = [&](const std::string& line, pid_t,
+                            const std::map<std::string, std::vector<pid_t>>& pids) {
+    if (stopped == 0 && line.find("[plant] t=3.0 s") != std::string::npos) {
+      stopped = pids.at("recorder").back();
+      kill(stopped, SIGSTOP);
+    } else if (stopped > 0 && line.find("waits for the recorder") != std::string::npos) {
+      kill(stopped, SIGCONT);  // the clock noticed: it held still for half a second
+    }
+  };
+  const LaunchResult run = run_launch(config, 210, {"--duration", "20", "--out", out, "--lossless"},
+                                      std::chrono::seconds(100), hook);
+  if (stopped > 0) kill(stopped, SIGCONT);
+  ASSERT_FALSE(run.timed_out) << run.text();
+  ASSERT_EQ(run.exit_code, 0) << run.text();
+  const recording::Recording tsv = recording::read_recording(out + "/recording.tsv");
+  ASSERT_EQ(tsv.rows(), 2001u);
+  const auto& seq = tsv.at(column::kSeq);
+  for (std::size_t i = 0; i < tsv.rows(); ++i) ASSERT_EQ(seq[i], static_cast<double>(i));
+  const std::string summary = read_file(out + "/recording_summary.yaml");
+  EXPECT_NE(summary.find("states_lost: 0 "), std::string::npos) << summary;
+  EXPECT_NE(summary.find("rows_without_command: 0 "), std::string::npos) << summary;
+  std::filesystem::remove_all(dir);
+}
+
+// Where the pace cannot be held (real time), a loss is warned of as it
+// happens, and with --lossless it fails the run.
+TEST(Recorder, ALostSampleFailsALosslessRecording) {
+  const std::string dir = make_test_dir("recorder_lossless");
+  const std::string out = dir + "/run";
+  // At 1 kHz, so that a few seconds stopped are far more samples than the
+  // writers keep (100) and the recorder's socket buffer holds (4 MiB).
+  write_robot_with_period(dir, "0.001");
+  std::string graph = std::string("robot: robot.yaml\n") + kRealtimeLongStep;
+  write_file(dir + "/graph.yaml", graph);
+  const std::string config = dir + "/graph.yaml";
+  pid_t stopped = 0;
+  const LineHook hook = [&](const std::string& line, pid_t,
+                            const std::map<std::string, std::vector<pid_t>>& pids) {
+    if (stopped == 0 && line.find("[plant] t=1.0 s") != std::string::npos) {
+      stopped = pids.at("recorder").back();
+      kill(stopped, SIGSTOP);
+    } else if (stopped > 0 && line.find("[plant] t=4.0 s") != std::string::npos) {
+      kill(stopped, SIGCONT);  // 3000 ticks later
+    }
+  };
+  const LaunchResult run = run_launch(config, 211, {"--duration", "8", "--out", out, "--lossless"},
+                                      std::chrono::seconds(100), hook);
+  if (stopped > 0) kill(stopped, SIGCONT);
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 1) << run.text();
+  EXPECT_TRUE(run.has_line("[launch] reported failure: recorder: lossless recording: "))
+      << run.text();
+  // What it had is written, the loss counted.
+  const std::string summary = read_file(out + "/recording_summary.yaml");
+  EXPECT_EQ(summary.find("states_lost: 0 "), std::string::npos) << summary;
+  std::filesystem::remove_all(dir);
+}
+
+// `ddsbot record` of a run that is not there says what it waits for and
+// gives up after --timeout; into a folder another recorder is recording
+// into (the launcher's own --out), it is refused.
+TEST(Recorder, RecordSaysWhatItWaitsForTimesOutAndKeepsOutOfAnotherRecordersFolder) {
+  const std::string dir = make_test_dir("record_timeout");
+  const std::string config = write_graph(dir, kRealtimeLongStep);
+  const LaunchResult lonely =
+      run_program({bin_path("ddsbot"), "record", config, "--run-id", "no-such-run", "--out",
+                   dir + "/lonely", "--domain", "212", "--timeout", "2"},
+                  std::chrono::seconds(30));
+  EXPECT_NE(lonely.exit_code, 0) << lonely.text();
+  EXPECT_TRUE(lonely.has_line("waiting up to 2 s for run no-such-run")) << lonely.text();
+  EXPECT_TRUE(lonely.has_line("not ready within 2.0 s (--ready-timeout): waiting for a writer of "
+                              "ddsbot/wheel/left/state"))
+      << lonely.text();
+  EXPECT_FALSE(std::filesystem::exists(dir + "/lonely/recording.tsv"));
+
+  const std::string out = dir + "/run";
+  LaunchResult second;
+  const LineHook hook = [&, done = false](const std::string& line, pid_t launcher,
+                                          const std::map<std::string, std::vector<pid_t>>&) mutable {
+    if (done || line.find("[plant] t=1.0 s") == std::string::npos) return;
+    done = true;
+    second = run_program({bin_path("ddsbot"), "record", config, "--run-id", "record-212", "--out",
+                          out, "--domain", "212", "--timeout", "5"},
+                         std::chrono::seconds(30));
+    kill(launcher, SIGINT);
+  };
+  const LaunchResult run = run_launch(config, 212, {"--duration", "0", "--out", out, "--run-id",
+                                                    "record-212"},
+                                      std::chrono::seconds(60), hook);
+  EXPECT_EQ(run.exit_code, 130) << run.text();
+  EXPECT_EQ(second.exit_code, 2) << second.text();
+  EXPECT_TRUE(second.has_line("another recorder is recording into")) << second.text();
+  // The launcher's recording is its own: its config, its run.
+  EXPECT_NE(read_file(out + "/recording_summary.yaml").find("run_id: \"record-212\""),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 // K and sigma of one wheel from identified.yaml's motors block.
 std::pair<double, double> identified(const std::string& yaml, const std::string& wheel) {
   const std::regex line(wheel + R"(: \{ gain_rad_per_v_s: ([0-9.]+), sigma_per_s: ([0-9.]+) \})");

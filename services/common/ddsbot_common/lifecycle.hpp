@@ -39,7 +39,8 @@ class Lifecycle {
   // one of our exclusive topics.
   enum class Wait { ok, stopped, conflict };
 
-  Wait until_ready(Node& node);
+  // `failure` says why, when --ready-timeout passed first.
+  Wait until_ready(Node& node, std::string& failure);
   // The clock starts only once every other service is READY, so no tick
   // escapes anyone.
   Wait wait_for_graph(std::string& failure);

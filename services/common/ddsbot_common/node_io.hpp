@@ -21,10 +21,13 @@ namespace ddsbot {
 // This service's place in the run, from the launcher's command line.
 struct ServiceContext {
   std::string name;
+  std::string run_id;     // "" outside a launched run (the default partition)
+  bool in_graph = false;  // the config lists this service in its mode
   int restart = 0;        // 0 for the first start, then 1, 2, ...
   std::string trace_dir;  // "" for no trace
   bool clock = false;     // its end is the run's end
   double duration_s = 0;  // the run's length (run.duration_s); 0: until stopped
+  double ready_timeout_s = 0;  // --ready-timeout: not READY by then fails; 0: no limit
 };
 
 // A writer that counts as the node's output: its first successful write makes

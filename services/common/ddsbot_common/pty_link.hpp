@@ -7,6 +7,8 @@
 
 #include <string>
 
+#include "ddsbot_common/path_claim.hpp"
+
 namespace ddsbot {
 
 enum class PtyLinkState {
@@ -25,27 +27,11 @@ PtyLinkCheck check_pty_link(const std::string& path);
 // Whether `target` names a pseudo-terminal slave, /dev/pts/N.
 bool is_pty_name(const std::string& target);
 
-// One simulated Uno per port path: a claim held for the process's life, an
-// abstract Unix socket named after the path, which the kernel releases when
-// the process ends however it ends (SIGKILL too) and which leaves no file.
-// So a link to /dev/pts/N with no claim on it was left by a killed run (the
-// pty's number may have been given to another terminal since): replacing the
-// link is safe, and a live board's link is never taken over.
-class PortClaim {
- public:
-  explicit PortClaim(const std::string& port_path);
-  ~PortClaim();
-  PortClaim(const PortClaim&) = delete;
-  PortClaim& operator=(const PortClaim&) = delete;
-
-  // False: another process holds the claim (a simulated Uno on this port).
-  bool claimed() const { return fd_ >= 0; }
-
- private:
-  int fd_ = -1;
-};
-
-// Whether a live simulated Uno has claimed `port_path` (claims and releases it).
-bool port_claimed_elsewhere(const std::string& port_path);
+// One simulated Uno per port path: a PathClaim of kind "simavr-port" (see
+// path_claim.hpp). So a link to /dev/pts/N with no claim on it was left by a
+// killed run (the pty's number may have been given to another terminal
+// since): replacing the link is safe, and a live board's link is never
+// taken over.
+inline constexpr const char* kPortClaim = "simavr-port";
 
 }  // namespace ddsbot

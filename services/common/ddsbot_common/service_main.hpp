@@ -44,6 +44,7 @@ class ServiceMain {
   std::string trace_dir_;
   std::string run_id_;
   int restart_ = 0;
+  double ready_timeout_s_ = 0.0;
   bool lock_memory_ = false;
   std::vector<std::string> wait_for_;
 };

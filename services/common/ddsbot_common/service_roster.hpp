@@ -15,6 +15,12 @@ namespace ddsbot {
 // Names of the services that run in the config's mode, in config order.
 std::vector<std::string> active_services(const config::Config& config);
 
+// The recorder's program, and the name `launch --out` gives its recorder.
+inline constexpr const char* kRecorderProgram = "ddsbot-recorder";
+inline constexpr const char* kRecorderService = "recorder";
+// Whether the graph has a recorder in its mode (a lockstep clock waits for it).
+bool has_recorder(const config::Config& config);
+
 class ServiceRoster {
  public:
   explicit ServiceRoster(std::vector<std::string> expected) : expected_(std::move(expected)) {}

@@ -30,5 +30,7 @@ inline std::string bench_topic(const char* direction, bool reliable) {
 inline const char* const kLinkHealth = "ddsbot/gateway/health";
 // The clock's ticks in batches, for the launcher's summary (see Monitor.idl).
 inline const char* const kTickDigest = "ddsbot/monitor/ticks";
+// How far the graph's recorder has recorded (see Recorder.idl).
+inline const char* const kRecorderProgress = "ddsbot/recorder/progress";
 
 }  // namespace ddsbot::topics

@@ -46,18 +46,33 @@ Lifecycle::Wait Lifecycle::wait_until(std::optional<Clock::time_point> deadline)
   return participant_.conflict() ? Wait::conflict : Wait::ok;
 }
 
-Lifecycle::Wait Lifecycle::until_ready(Node& node) {
+Lifecycle::Wait Lifecycle::until_ready(Node& node, std::string& failure) {
+  const double limit_s = io_.context().ready_timeout_s;
+  core::ProgressTimeout timeout(core::to_ns(limit_s > 0.0 ? limit_s : 3600.0), kTimeoutSliceNs);
+  timeout.progress(ns(Clock::now()));
+  log::Throttle progress(std::chrono::seconds(5));
+  progress.allow();  // the first notice only after five seconds of waiting
   for (;;) {
     const bool node_ready = node.ready();
     const std::vector<std::string> unmatched = io_.unmatched();
     if (node_ready && unmatched.empty()) break;
-    // Why it is not ready yet, say.
+    // Why it is not ready yet, say: in the status, and now and then in the log.
     if (unmatched.empty()) {
       report_detail(node);
     } else {
       report_detail("waiting for a writer of " + join(unmatched));
     }
-    const Wait wait = wait_until(node.deadline());
+    timeout.observe(ns(Clock::now()));
+    if (limit_s > 0.0 && timeout.expired()) {
+      char why[512];
+      std::snprintf(why, sizeof why, "not ready within %.1f s (--ready-timeout): %s", limit_s,
+                    detail_.c_str());
+      failure = why;
+      return Wait::ok;
+    }
+    if (progress.allow()) log::info("not ready yet: %s", detail_.c_str());
+    const auto check = Clock::time_point(std::chrono::nanoseconds(timeout.next_check_ns()));
+    const Wait wait = wait_until(std::min(node.deadline().value_or(check), check));
     if (wait != Wait::ok) return wait;
   }
   const std::string wiring = "reads " + (io_.reads().empty() ? "nothing" : join(io_.reads())) +
@@ -127,7 +142,12 @@ void Lifecycle::report_progress(const Node& node) {
 }
 
 int Lifecycle::run(Node& node) {
-  Wait wait = until_ready(node);
+  std::string not_ready;
+  Wait wait = until_ready(node, not_ready);
+  if (wait == Wait::ok && !not_ready.empty()) {
+    node.shutdown();
+    return fail(not_ready);
+  }
   std::string failure;
   if (wait == Wait::ok && io_.context().clock) wait = wait_for_graph(failure);
   Verdict verdict = failure.empty() ? Verdict::carry_on() : Verdict::failed(failure);

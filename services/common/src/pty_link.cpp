@@ -1,14 +1,10 @@
 #include "ddsbot_common/pty_link.hpp"
 
-#include <sys/socket.h>
 #include <sys/stat.h>
-#include <sys/un.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
-#include <filesystem>
-#include <functional>
 
 namespace ddsbot {
 
@@ -44,41 +40,6 @@ PtyLinkCheck check_pty_link(const std::string& path) {
             std::string("it is a link to ") + target + ", not to a pseudo-terminal"};
   }
   return {PtyLinkState::own_link, ""};
-}
-
-namespace {
-
-// The claim's name: the absolute path, hashed to fit sun_path (108 bytes).
-std::string claim_name(const std::string& port_path) {
-  std::error_code ec;
-  const std::string absolute = std::filesystem::absolute(port_path, ec).lexically_normal().string();
-  return "ddsbot-simavr-port:" + std::to_string(std::hash<std::string>{}(absolute));
-}
-
-}  // namespace
-
-PortClaim::PortClaim(const std::string& port_path) {
-  const int fd = socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  if (fd < 0) return;
-  sockaddr_un address{};
-  address.sun_family = AF_UNIX;
-  const std::string name = claim_name(port_path);
-  // A leading NUL: the abstract namespace, no file on disk.
-  std::memcpy(address.sun_path + 1, name.data(), name.size());
-  const auto length = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + 1 + name.size());
-  if (bind(fd, reinterpret_cast<sockaddr*>(&address), length) != 0) {
-    close(fd);
-    return;
-  }
-  fd_ = fd;
-}
-
-PortClaim::~PortClaim() {
-  if (fd_ >= 0) close(fd_);
-}
-
-bool port_claimed_elsewhere(const std::string& port_path) {
-  return !PortClaim(port_path).claimed();
 }
 
 }  // namespace ddsbot

@@ -62,6 +62,10 @@ ServiceMain::ServiceMain(const std::string& description, const std::string& defa
                   "how many times the launcher restarted this service: traces are appended to, "
                   "state is resumed")
       ->check(CLI::NonNegativeNumber);
+  app_.add_option("--ready-timeout", ready_timeout_s_,
+                  "fail unless READY within this many seconds, saying what it waits for (0: "
+                  "wait as long as it takes)")
+      ->check(CLI::Range(0.0, 3600.0));
   app_.add_option("--wait-for", wait_for_,
                   "the clock also waits for READY from these services (the launcher passes "
                   "itself)");
@@ -93,11 +97,16 @@ int ServiceMain::run(int argc, char** argv, const MakeNode& make) {
   }
   ServiceContext context;
   context.name = name_;
+  context.run_id = run_id_;
+  context.ready_timeout_s = ready_timeout_s_;
   context.restart = restart_;
   context.trace_dir = trace_dir_.empty() ? config.run.trace_dir : trace_dir_;
   context.duration_s = config.run.duration_s;
   for (const config::ServiceSpec& spec : config.services) {
-    if (spec.name == name_ && config::runs_in_mode(spec, config.mode)) context.clock = spec.clock;
+    if (spec.name == name_ && config::runs_in_mode(spec, config.mode)) {
+      context.clock = spec.clock;
+      context.in_graph = true;
+    }
   }
   if (lock_memory_) {
     // Before the participant, so that Fast DDS's pools are locked as they are made.

@@ -19,4 +19,11 @@ std::string join(const std::vector<std::string>& names, const char* separator) {
   return text;
 }
 
+bool has_recorder(const config::Config& config) {
+  for (const config::ServiceSpec& spec : config.services) {
+    if (config::runs_in_mode(spec, config.mode) && spec.executable == kRecorderProgram) return true;
+  }
+  return false;
+}
+
 }  // namespace ddsbot

@@ -22,13 +22,15 @@ class Reader {
   }
 
   // Takes the next valid sample; false when there is none left (or no reader).
-  // If asked, also tells when the writer wrote it (wall clock, ns since the epoch).
-  bool take(Sample& sample, std::int64_t* written_ns = nullptr) {
+  // If asked, also tells when the writer wrote it (wall clock, ns since the
+  // epoch), and which writer it was (a number that differs between writers).
+  bool take(Sample& sample, std::int64_t* written_ns = nullptr, std::uint64_t* writer = nullptr) {
     if (reader_ == nullptr) return false;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
       if (!info.valid_data) continue;
       if (written_ns != nullptr) *written_ns = info.source_timestamp.to_ns();
+      if (writer != nullptr) *writer = writer_id(info.publication_handle);
       return true;
     }
     return false;
@@ -39,6 +41,14 @@ class Reader {
   eprosima::fastdds::dds::DataReader* entity() const { return reader_; }
 
  private:
+  static std::uint64_t writer_id(const eprosima::fastdds::dds::InstanceHandle_t& handle) {
+    // FNV-1a over the writer's GUID (the handle's 16 bytes).
+    std::uint64_t hash = 1469598103934665603ULL;
+    for (std::size_t i = 0; i < 16; ++i) {
+      hash = (hash ^ static_cast<std::uint8_t>(handle.value[i])) * 1099511628211ULL;
+    }
+    return hash;
+  }
   using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 };

@@ -7,7 +7,7 @@
 
 namespace ddsbot::recording::column {
 
-inline constexpr const char* kTime = "t_s";  // from the first recorded sample
+inline constexpr const char* kTime = "t_s";  // the run's time: seq k at k sample periods
 inline constexpr const char* kSeq = "seq";   // the wheel-state tick
 
 // Per wheel: "<left|right>_<what>".

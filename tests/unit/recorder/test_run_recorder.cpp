@@ -16,19 +16,25 @@ using ddsbot::core::DiffDriveKinematics;
 using ddsbot::core::Pose2D;
 using ddsbot::core::ReferenceSource;
 using ddsbot::core::Side;
-using ddsbot::recorder::GapCounter;
+using ddsbot::recorder::RecorderSettings;
 using ddsbot::recorder::ReferenceSettings;
 using ddsbot::recorder::RunRecorder;
+using ddsbot::recorder::SequenceTracker;
 using ddsbot::recorder::StateSample;
+using Arrival = SequenceTracker::Arrival;
 namespace column = ddsbot::recording::column;
 
 constexpr std::int64_t kMs = 1'000'000;
 constexpr std::int64_t kTick = 10 * kMs;
-// The run's first stamp is not 0 on hardware: t_s starts from it.
+// The run's first stamp is not 0 on hardware (the firmware's clock): t_s is
+// the run's time, seq k at k periods, whatever the stamps' origin.
 constexpr std::int64_t kStart = 5'000 * kMs;
 
-RunRecorder make_recorder(ReferenceSource source = ReferenceSource::any) {
-  return RunRecorder(ReferenceSettings{DiffDriveKinematics(0.035, 0.20), source, 0.5});
+RunRecorder make_recorder(ReferenceSource source = ReferenceSource::any,
+                          bool from_the_first_tick = true) {
+  return RunRecorder(RecorderSettings{
+      ReferenceSettings{DiffDriveKinematics(0.035, 0.20), source, 0.5}, kTick,
+      from_the_first_tick});
 }
 
 StateSample state(std::uint64_t seq, double velocity_rad_s = 0.0) {
@@ -44,13 +50,49 @@ StateSample state(std::uint64_t seq, double velocity_rad_s = 0.0) {
 
 std::int64_t stamp(std::uint64_t seq) { return kStart + static_cast<std::int64_t>(seq) * kTick; }
 
-TEST(GapCounter, CountsSkippedNumbersAndRestarts) {
-  GapCounter gaps;
-  for (std::uint64_t seq : {3u, 4u, 7u, 8u, 0u, 1u}) gaps.on_seq(seq);
-  // 3, 4, [5, 6 lost], 7, 8, then back to 0: a restart, not a gap.
-  EXPECT_EQ(gaps.received, 6u);
-  EXPECT_EQ(gaps.lost, 2u);
-  EXPECT_EQ(gaps.restarts, 1u);
+TEST(SequenceTracker, CountsSkippedNumbersAsLost) {
+  SequenceTracker seq;
+  std::vector<Arrival> arrivals;
+  for (std::uint64_t n : {3u, 4u, 7u, 8u}) arrivals.push_back(seq.on_seq(n, 1));
+  // 3, 4, [5, 6 lost], 7, 8
+  EXPECT_EQ(arrivals, (std::vector<Arrival>{Arrival::next, Arrival::next, Arrival::gap,
+                                            Arrival::next}));
+  EXPECT_EQ(seq.received(), 4u);
+  EXPECT_EQ(seq.lost(), 2u);
+  EXPECT_EQ(seq.gap_from(), 5u);
+  EXPECT_EQ(seq.gap_to(), 6u);
+  EXPECT_EQ(seq.first(), 3u);
+  EXPECT_EQ(seq.last(), 8u);
+}
+
+TEST(SequenceTracker, ARepeatedSampleIsADuplicateNotARestart) {
+  // A lockstep re-send repeats the unanswered tick's seq: 14 re-sends were
+  // once counted as 14 board resets ("source restarted").
+  SequenceTracker seq;
+  seq.on_seq(0, 1);
+  for (std::uint64_t tick = 1; tick <= 14; ++tick) {
+    EXPECT_EQ(seq.on_seq(tick, 1), Arrival::next);
+    EXPECT_EQ(seq.on_seq(tick, 1), Arrival::duplicate);  // re-sent
+  }
+  // A writer's history replayed after rediscovery: older numbers, same writer.
+  EXPECT_EQ(seq.on_seq(10, 1), Arrival::duplicate);
+  EXPECT_EQ(seq.duplicates(), 15u);
+  EXPECT_EQ(seq.writer_restarts(), 0u);
+  EXPECT_EQ(seq.lost(), 0u);
+  EXPECT_EQ(seq.received(), 15u);
+}
+
+TEST(SequenceTracker, AnotherWriterNumberingFromLowerDownIsARestart) {
+  SequenceTracker seq;
+  for (std::uint64_t n = 0; n < 5; ++n) seq.on_seq(n, 1);
+  // A restarted plant: a new writer, from 0 again.
+  EXPECT_EQ(seq.on_seq(0, 2), Arrival::writer_restart);
+  EXPECT_EQ(seq.on_seq(1, 2), Arrival::next);
+  // A restarted gateway goes on with the run's numbers: no restart then.
+  EXPECT_EQ(seq.on_seq(2, 3), Arrival::next);
+  EXPECT_EQ(seq.writer_restarts(), 1u);
+  EXPECT_EQ(seq.duplicates(), 0u);
+  EXPECT_EQ(seq.lost(), 0u);
 }
 
 TEST(RunRecorder, JoinsEveryTopicOnTheStatesStamp) {
@@ -143,6 +185,85 @@ TEST(RunRecorder, TheSetpointSourceIsHonoured) {
   wheel_only.on_body_command(stamp(0), BodyTwist{0.035, 0.0});
   wheel_only.on_state(Side::left, state(0));
   EXPECT_TRUE(std::isnan(wheel_only.table().at(column::wheel(Side::left, column::kSetpoint))[0]));
+}
+
+TEST(RunRecorder, DuplicatesAreDroppedAndCountedNotRecordedTwice) {
+  RunRecorder r = make_recorder();
+  for (std::uint64_t seq = 0; seq < 3; ++seq) {
+    for (int copy = 0; copy < 2; ++copy) {
+      r.on_state(Side::left, state(seq));
+      r.on_state(Side::right, state(seq));
+    }
+  }
+  const auto c = r.counts();
+  EXPECT_EQ(c.rows, 3u);
+  EXPECT_EQ(c.duplicates, 6u);
+  EXPECT_EQ(c.writer_restarts, 0u);
+  EXPECT_EQ(c.states_lost, 0u);
+}
+
+TEST(RunRecorder, TheTableHoldsTheRunsWindowOnly) {
+  // On the simulated Uno the ground truth goes on after the gateway's last
+  // state: 28 rows of truth only once ended a 4 s recording. Rows before the
+  // first state or after the last are not the run's.
+  RunRecorder r = make_recorder();
+  r.on_truth(stamp(0) - kTick, Pose2D{9.0, 9.0, 9.0});
+  for (std::uint64_t seq = 0; seq < 5; ++seq) {
+    r.on_state(Side::left, state(seq));
+    r.on_state(Side::right, state(seq));
+    r.on_truth(stamp(seq), Pose2D{0.1 * static_cast<double>(seq), 0.0, 0.0});
+  }
+  for (std::uint64_t seq = 5; seq < 33; ++seq) r.on_truth(stamp(seq), Pose2D{1.0, 0.0, 0.0});
+  const auto table = r.table();
+  ASSERT_EQ(table.rows(), 5u);
+  EXPECT_EQ(r.counts().rows, 5u);
+  EXPECT_EQ(table.at(column::kTruthX).back(), 0.4);
+  EXPECT_EQ(table.at(column::kTime).back(), 0.04);
+  // A lost state inside the window stays a row (its truth is the run's).
+  RunRecorder gap = make_recorder();
+  for (std::uint64_t seq : {0u, 1u, 3u}) {
+    gap.on_state(Side::left, state(seq));
+    gap.on_state(Side::right, state(seq));
+  }
+  gap.on_truth(stamp(2), Pose2D{0.2, 0.0, 0.0});
+  EXPECT_EQ(gap.table().rows(), 4u);
+  EXPECT_EQ(gap.counts().states_lost, 2u);  // seq 2 of both wheels
+}
+
+TEST(RunRecorder, ARestartedRecorderCountsWhatItMissedAsLostAndKeepsTheRunsTime) {
+  // Part of the graph, it was there from tick 0: started again, it hears
+  // seq 2669 first. Those 2669 ticks of both wheels are lost (it once said
+  // "0 lost"), and t_s is the run's time, not 0 again.
+  RunRecorder r = make_recorder();
+  for (std::uint64_t seq = 2669; seq < 2672; ++seq) {
+    r.on_state(Side::left, state(seq));
+    r.on_state(Side::right, state(seq));
+  }
+  EXPECT_EQ(r.counts().states_lost, 2u * 2669u);
+  EXPECT_EQ(r.counts().first_seq, 2669u);
+  const auto t = r.table().at(column::kTime);
+  EXPECT_NEAR(t.front(), 26.69, 1e-9);  // 2669 ticks of 10 ms
+  EXPECT_NEAR(t.back(), 26.71, 1e-9);
+}
+
+TEST(RunRecorder, ARecorderJoiningARunningGraphStartsWhereItJoins) {
+  // `ddsbot record` joins when it is started: what came before is not lost.
+  RunRecorder r = make_recorder(ReferenceSource::any, false);
+  for (std::uint64_t seq = 500; seq < 503; ++seq) {
+    r.on_state(Side::left, state(seq));
+    r.on_state(Side::right, state(seq));
+  }
+  EXPECT_EQ(r.counts().states_lost, 0u);
+  EXPECT_NEAR(r.table().at(column::kTime).front(), 5.0, 1e-9);
+}
+
+TEST(RunRecorder, RecordedThroughIsWhereBothWheelsAre) {
+  RunRecorder r = make_recorder();
+  EXPECT_FALSE(r.recorded_through().has_value());
+  for (std::uint64_t seq = 0; seq < 10; ++seq) r.on_state(Side::left, state(seq));
+  EXPECT_FALSE(r.recorded_through().has_value());
+  for (std::uint64_t seq = 0; seq < 7; ++seq) r.on_state(Side::right, state(seq));
+  EXPECT_EQ(r.recorded_through(), 6u);
 }
 
 }  // namespace
