@@ -86,16 +86,23 @@ Verdict RecorderNode::react(Clock::time_point) {
   return Verdict::carry_on();
 }
 
-void RecorderNode::on_arrival(Side side, SequenceTracker::Arrival arrival) {
+void RecorderNode::on_arrival(Side side, SequenceTracker::Arrival arrival,
+                              const SequenceTracker& sequence) {
   const std::size_t lost = recorder_.states_lost();
   if (lost == lost_said_) return;
-  // Said as it happens, not only at the end (at most once a second).
-  if (loss_log_.allow()) {
-    log::warn("lost %zu %s wheel state(s) so far%s", lost, core::name(side),
-              arrival == SequenceTracker::Arrival::gap ? " (a gap in the sequence)"
-                                                       : " (before the first recorded)");
-  }
   lost_said_ = lost;
+  // Said as it happens, not only at the end (at most once a second).
+  if (!loss_log_.allow()) return;
+  if (arrival == SequenceTracker::Arrival::gap) {
+    log::warn("lost the %s wheel's states seq %llu..%llu (%zu wheel states lost so far)",
+              core::name(side), static_cast<unsigned long long>(sequence.gap_from()),
+              static_cast<unsigned long long>(sequence.gap_to()), lost);
+  } else {
+    log::warn(
+        "the %s wheel's first recorded state is seq %llu: the earlier ones are lost (this "
+        "recorder started late, or again; %zu wheel states lost so far)",
+        core::name(side), static_cast<unsigned long long>(sequence.first().value_or(0)), lost);
+  }
 }
 
 void RecorderNode::drain() {
@@ -104,12 +111,11 @@ void RecorderNode::drain() {
     msg::WheelState state;
     std::uint64_t writer = 0;
     while (states_[side].take(state, nullptr, &writer)) {
-      on_arrival(side, recorder_.on_state(side,
-                                          StateSample{state.header().seq(),
-                                                      state.header().stamp_ns(), state.counts(),
-                                                      state.position_rad(), state.velocity_rad_s(),
-                                                      state.applied_voltage_v()},
-                                          writer));
+      const StateSample sample{state.header().seq(),    state.header().stamp_ns(),
+                               state.counts(),          state.position_rad(),
+                               state.velocity_rad_s(),  state.applied_voltage_v()};
+      const SequenceTracker::Arrival arrival = recorder_.on_state(side, sample, writer);
+      on_arrival(side, arrival, recorder_.sequence(side));
     }
     msg::WheelCommand command;
     while (commands_[side].take(command)) {

@@ -51,7 +51,8 @@ class RecorderNode final : public Node {
 
  private:
   void drain();
-  void on_arrival(core::Side side, SequenceTracker::Arrival arrival);
+  void on_arrival(core::Side side, SequenceTracker::Arrival arrival,
+                  const SequenceTracker& sequence);
   void publish_progress(bool always);
   void write_files();
 

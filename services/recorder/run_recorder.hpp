@@ -82,6 +82,7 @@ class RunRecorder {
   // The highest seq both wheels' states reached (what the lockstep clock may
   // run ahead of); nullopt until both have one.
   std::optional<std::uint64_t> recorded_through() const;
+  const SequenceTracker& sequence(core::Side side) const { return sequences_[side]; }
   // Rows in the window so far (a state of either wheel at their stamp).
   std::size_t rows() const { return state_rows_; }
 
