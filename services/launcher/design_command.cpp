@@ -8,6 +8,7 @@
 #include <string>
 
 #include "config/config_loader.hpp"
+#include "config/tables.hpp"
 #include "ddsbot_recording/recording.hpp"
 #include "ddsbot_sysid/design.hpp"
 #include "ddsbot_sysid/predict.hpp"
@@ -152,6 +153,34 @@ int run_design(const DesignRequest& request) {
   spec.steady_state_fraction = request.fraction;
   spec.pi = request.pi;
   spec.pi_time_constant_s = request.pi_time_constant_s;
+  // The gains' declared ranges: a proposal `check` would refuse is no proposal.
+  const sysid::DesignLimits limits{
+      *config::controller_table().doc("kp_v_s_per_rad").bounds->high,
+      *config::controller_table().doc("ki_v_per_rad").bounds->high};
+
+  // The controllers are configured with the model; the plant moves it too.
+  core::RobotParams robot = config.robot;
+  robot.motors = motors;
+  core::SimulationParams quiet = config.plant.simulation;
+  quiet.noise.enabled = false;
+  core::SimulationParams noisy = config.plant.simulation;
+  noisy.noise.enabled = true;
+  const auto segments = sysid::seed_step_segments();
+  const auto predict = [&](const sysid::Proposal& p, const core::SimulationParams& simulation) {
+    core::ControllerSettings settings = config.controller;
+    settings.kp_v_s_per_rad = p.kp_v_s_per_rad;
+    settings.ki_v_per_rad = p.ki_v_per_rad;
+    return sysid::predict_closed_loop(robot, motors, settings, simulation, segments,
+                                      sysid::kSeedStepDuration_s);
+  };
+  // Why the proposal for `fraction` cannot be used (empty: it can).
+  const auto refused = [&](double fraction) {
+    sysid::DesignSpec asked = spec;
+    asked.steady_state_fraction = fraction;
+    const sysid::Proposal p = sysid::propose(motors, config.robot.sample_period_s, asked);
+    return sysid::refusals(p, predict(p, quiet), spec.pi, limits);
+  };
+
   const sysid::Proposal proposal = sysid::propose(motors, config.robot.sample_period_s, spec);
   for (const std::string& line : proposal.reasoning) std::printf("%s\n", line.c_str());
   std::printf("\nproposal: Kp = %s V*s/rad, Ki = %s V/rad\n",
@@ -166,25 +195,13 @@ int run_design(const DesignRequest& request) {
   }
   for (const std::string& w : proposal.warnings) std::printf("warning: %s\n", w.c_str());
 
-  // The controllers are configured with the model; the plant moves it too.
-  core::RobotParams robot = config.robot;
-  robot.motors = motors;
-  core::ControllerSettings settings = config.controller;
-  settings.kp_v_s_per_rad = proposal.kp_v_s_per_rad;
-  settings.ki_v_per_rad = proposal.ki_v_per_rad;
-  core::SimulationParams quiet = config.plant.simulation;
-  quiet.noise.enabled = false;
-  core::SimulationParams noisy = config.plant.simulation;
-  noisy.noise.enabled = true;
   const auto start = std::chrono::steady_clock::now();
-  const auto segments = sysid::seed_step_segments();
-  const sysid::Prediction quiet_run = sysid::predict_closed_loop(
-      robot, motors, settings, quiet, segments, sysid::kSeedStepDuration_s);
-  const sysid::Prediction noisy_run = sysid::predict_closed_loop(
-      robot, motors, settings, noisy, segments, sysid::kSeedStepDuration_s);
+  const sysid::Prediction quiet_run = predict(proposal, quiet);
+  const sysid::Prediction noisy_run = predict(proposal, noisy);
   const double predict_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-
+  const std::vector<std::string> reasons =
+      sysid::refusals(proposal, quiet_run, spec.pi, limits);
   std::printf(
       "\npredicted: seed 3.5's step, 0 -> 1 rad/s at 1 s, to 4 s, sampled as the graph "
       "runs it (noise power %g at %g s, seed %llu), on the true speed; %.1f ms\n",
@@ -194,6 +211,34 @@ int run_design(const DesignRequest& request) {
   std::printf(
       "(with noise the speed keeps leaving the 5 %% band, so its settling time is when "
       "it last did; the spread says by how much)\n");
+  if (!reasons.empty()) {
+    std::printf("\nrefused: this proposal cannot run the robot as designed:\n");
+    for (const std::string& reason : reasons) std::printf("  %s\n", reason.c_str());
+    // The gain grows with the fraction, and with it every reason above: the
+    // largest fraction that works is found by bisection, to 0.001.
+    double works = 0.01;
+    if (!refused(works).empty()) {
+      std::printf(
+          "no fraction from %.2f up works with these motors and this battery: K = %.4g "
+          "rad/(V*s) needs a gain the loop cannot take (check the model's units)\n",
+          works,
+          std::min(motors[core::Side::left].gain_rad_per_v_s,
+                   motors[core::Side::right].gain_rad_per_v_s));
+      return 1;
+    }
+    double fails = request.fraction;
+    while (fails - works > 1e-3) {
+      const double middle = 0.5 * (works + fails);
+      (refused(middle).empty() ? works : fails) = middle;
+    }
+    const double largest = std::floor(works * 1000.0) / 1000.0;
+    sysid::DesignSpec asked = spec;
+    asked.steady_state_fraction = largest;
+    const sysid::Proposal best = sysid::propose(motors, config.robot.sample_period_s, asked);
+    std::printf("the largest fraction that works: --fraction %.3f (Kp = %s V*s/rad)\n", largest,
+                gain_text(best.kp_v_s_per_rad).c_str());
+    return 1;
+  }
   if (!request.prediction_out.empty()) {
     try {
       const recording::Recording table = sysid::prediction_table(noisy_run);

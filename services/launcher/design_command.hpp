@@ -21,7 +21,9 @@ struct DesignRequest {
 
 CLI::App* add_design_command(CLI::App& app, DesignRequest& request);
 
-// 0: proposed; 2: the model or the config cannot be read.
+// 0: proposed; 1: refused (unstable, saturating or out of range: the reason
+// and the largest fraction that works are said); 2: the model or the config
+// cannot be read.
 int run_design(const DesignRequest& request);
 
 }  // namespace ddsbot::launcher

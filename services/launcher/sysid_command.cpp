@@ -86,6 +86,14 @@ CLI::App* add_sysid_command(CLI::App& app, SysidRequest& request) {
   command->add_option("-o,--out", request.out,
                       "where to write identified.yaml (default: next to the recording)");
   command
+      ->add_option("--voltage-applied", request.voltage_applied,
+                   "how the voltage column is meant: until-sample (applied during the tick "
+                   "that ends at the row's time: ddsbot's recordings) or from-sample (set at "
+                   "the row's time and held to the next: the course's Arduino loop). Default: "
+                   "as the file says; a MAT `data` without ddsbot's mark, or three bare "
+                   "columns, are from-sample")
+      ->check(CLI::IsMember({"until-sample", "from-sample"}));
+  command
       ->add_option("--battery-v", request.battery_v,
                    "your battery voltage: a step that reaches it is flagged as saturated")
       ->check(CLI::PositiveNumber);
@@ -95,12 +103,31 @@ CLI::App* add_sysid_command(CLI::App& app, SysidRequest& request) {
   return command;
 }
 
-int run_sysid(const SysidRequest& request) {
+// A folder stands for the recording in it (recording.mat, else recording.tsv).
+std::string recording_in(const std::string& input) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(input, ec)) return input;
+  for (const char* name : {"recording.mat", "recording.tsv"}) {
+    if (fs::is_regular_file(fs::path(input) / name, ec)) return (fs::path(input) / name).string();
+  }
+  throw std::runtime_error(input + ": a folder without recording.mat or recording.tsv in it");
+}
+
+int run_sysid(const SysidRequest& given) {
   const Clock::time_point start = Clock::now();
+  SysidRequest request = given;
   recording::Recording recording;
   core::PerWheel<std::optional<sysid::WheelSeries>> series;
   try {
+    request.input = recording_in(given.input);
     recording = recording::read_recording(request.input);
+    if (!request.voltage_applied.empty()) {
+      recording.voltage_applied = request.voltage_applied == "from-sample"
+                                      ? recording::VoltageApplied::from_sample
+                                      : recording::VoltageApplied::until_sample;
+      recording.voltage_applied_because = "--voltage-applied";
+    }
     for (core::Side side : core::kSides) {
       if (sysid::has_wheel(recording, side)) series[side] = sysid::wheel_series(recording, side);
     }
@@ -128,6 +155,11 @@ int run_sysid(const SysidRequest& request) {
   const double fit_ms = ms_since(fit_start);
 
   std::printf("ddsbot sysid: %s, %zu samples\n", request.input.c_str(), recording.rows());
+  std::printf("voltage applied %s each sample (%s)\n",
+              recording.voltage_applied == recording::VoltageApplied::until_sample
+                  ? "until"
+                  : "from",
+              recording.voltage_applied_because.c_str());
   print_table(wheels);
   if (usable) {
     const std::filesystem::path input(request.input);

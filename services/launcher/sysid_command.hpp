@@ -11,6 +11,7 @@ struct SysidRequest {
   std::string input;
   std::string out;  // empty: identified.yaml next to the input
   double battery_v = 0.0;
+  std::string voltage_applied;  // "from-sample" | "until-sample"; empty: as the file says
 };
 
 CLI::App* add_sysid_command(CLI::App& app, SysidRequest& request);

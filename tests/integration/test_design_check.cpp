@@ -137,5 +137,34 @@ TEST(DesignCheck, RecordIdentifyDesignOnTheSimulatedRobot) {
   EXPECT_EQ(value_after(design, "kp_v_s_per_rad"), 2.1) << design.text();
 }
 
+TEST(DesignCheck, ARefusedProposalNamesTheLargestFractionThatWorks) {
+  const auto design = [](const std::vector<std::string>& args) {
+    std::vector<std::string> argv{bin_path("ddsbot"), "design", "--config",
+                                  source_path("config/sim.yaml")};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return run_program(argv, std::chrono::seconds(30));
+  };
+  const LaunchResult refused = design({"--gain", "2.2", "--sigma", "5", "--fraction", "0.99"});
+  EXPECT_EQ(refused.exit_code, 1) << refused.text();
+  EXPECT_FALSE(refused.has_line("paste into your graph config")) << refused.text();
+  std::string fraction;
+  for (const std::string& line : refused.lines) {
+    const std::string key = "the largest fraction that works: --fraction ";
+    if (line.rfind(key, 0) == 0) fraction = line.substr(key.size(), 5);
+  }
+  ASSERT_FALSE(fraction.empty()) << refused.text();
+  // Kp <= 7.8 V on a 1 rad/s error keeps the command below the battery:
+  // f/(1-f) <= 7.8*2.2/1.05 = 16.34, f <= 0.942.
+  EXPECT_LE(std::stod(fraction), 0.943);
+  EXPECT_GE(std::stod(fraction), 0.9);
+  const LaunchResult works = design({"--gain", "2.2", "--sigma", "5", "--fraction", fraction});
+  EXPECT_EQ(works.exit_code, 0) << works.text();
+  EXPECT_TRUE(works.has_line("paste into your graph config (e.g. config/sim.yaml):"));
+  const LaunchResult weak = design({"--gain", "1e-6", "--sigma", "5"});
+  EXPECT_EQ(weak.exit_code, 1) << weak.text();
+  EXPECT_TRUE(weak.has_line("  Kp = 4.2e+06 is above controller.kp_v_s_per_rad's range (<= 1000)"))
+      << weak.text();
+}
+
 }  // namespace
 }  // namespace ddsbot::testing

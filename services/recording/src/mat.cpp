@@ -4,6 +4,7 @@
 #include <matio.h>
 
 #include <cctype>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -113,11 +114,37 @@ void take_wheel_data(Recording& recording, const matvar_t& var, core::Side side,
   recording.add(column::wheel(side, column::kVelocity), column_of(2));
 }
 
+// The name of the MAT variable that says how the voltage is meant.
+const char* const kVoltageAppliedVariable = "voltage_applied";
+
+void write_text(mat_t* mat, const std::string& path, const char* name, const std::string& text) {
+  std::size_t dims[2] = {1, text.size()};
+  MatVar var(Mat_VarCreate(name, MAT_C_CHAR, MAT_T_UINT8, 2, dims,
+                           const_cast<char*>(text.data()), 0));
+  if (!var || Mat_VarWrite(mat, var.get(), MAT_COMPRESSION_NONE) != 0) {
+    throw std::runtime_error(path + ": matio could not write variable '" + name + "'");
+  }
+}
+
+// A char row vector's text (8- or 16-bit characters), "" for anything else.
+std::string text_of(const matvar_t& var) {
+  if (var.class_type != MAT_C_CHAR || var.rank != 2 || var.data == nullptr) return "";
+  const std::size_t n = var.dims[0] * var.dims[1];
+  std::string text;
+  for (std::size_t i = 0; i < n; ++i) {
+    const unsigned code = var.data_size == 2 ? static_cast<const std::uint16_t*>(var.data)[i]
+                                             : static_cast<const std::uint8_t*>(var.data)[i];
+    text += static_cast<char>(code < 128 ? code : '?');
+  }
+  return text;
+}
+
 }  // namespace
 
 void write_mat(const Recording& recording, const std::string& path) {
   for (const std::string& name : recording.names()) {
-    if (!valid_identifier(name) || name == "data" || name == "data_right") {
+    if (!valid_identifier(name) || name == "data" || name == "data_right" ||
+        name == kVoltageAppliedVariable) {
       throw std::runtime_error(path + ": column '" + name +
                                "' cannot be a MATLAB variable (a letter, then letters, digits "
                                "or '_'; not data or data_right)");
@@ -129,6 +156,7 @@ void write_mat(const Recording& recording, const std::string& path) {
     if (!mat) throw std::runtime_error(path + ": cannot create " + tmp_path);
     try {
       for (core::Side side : core::kSides) write_wheel_data(mat.get(), path, recording, side);
+      write_text(mat.get(), path, kVoltageAppliedVariable, to_string(recording.voltage_applied));
       for (std::size_t c = 0; c < recording.names().size(); ++c) {
         write_matrix(mat.get(), path, recording.names()[c].c_str(), recording.columns()[c],
                      recording.rows(), 1);
@@ -164,11 +192,17 @@ Recording read_mat(const std::string& path) {
       for (const MatVar& var : vars) {
         const std::string name = var->name != nullptr ? var->name : "";
         if (name == "data" || name == "data_right" || !is_vector(*var)) continue;
+        if (name == kVoltageAppliedVariable) continue;
         if (var->class_type != MAT_C_DOUBLE && var->class_type != MAT_C_SINGLE) continue;
         recording.add(name, real_values(*var, path));
       }
+      recording.voltage_applied_because = "ddsbot's MAT variables";
     } else {
       // MATLAB's: the seed's N x 3 matrices; other variables are the student's own.
+      recording.voltage_applied = VoltageApplied::from_sample;
+      recording.voltage_applied_because =
+          "a MAT `data` matrix without ddsbot's voltage_applied, as the course's Arduino loop "
+          "records it (the voltage just set)";
       for (core::Side side : core::kSides) {
         if (const matvar_t* data = named(data_name(side))) {
           take_wheel_data(recording, *data, side, path);
@@ -177,6 +211,18 @@ Recording read_mat(const std::string& path) {
     }
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(path + ": " + e.what());
+  }
+  if (const matvar_t* applied = named(kVoltageAppliedVariable)) {
+    const std::string text = text_of(*applied);
+    if (text == to_string(VoltageApplied::until_sample)) {
+      recording.voltage_applied = VoltageApplied::until_sample;
+    } else if (text == to_string(VoltageApplied::from_sample)) {
+      recording.voltage_applied = VoltageApplied::from_sample;
+    } else {
+      throw std::runtime_error(path + ": variable voltage_applied is '" + text +
+                               "', expected 'until-sample' or 'from-sample'");
+    }
+    recording.voltage_applied_because = "the file's voltage_applied variable";
   }
   if (recording.find(column::kTime) == nullptr) {
     throw std::runtime_error(path +

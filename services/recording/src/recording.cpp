@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <stdexcept>
 #include <utility>
 
@@ -43,7 +44,40 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
+const char* to_string(VoltageApplied applied) {
+  return applied == VoltageApplied::until_sample ? "until-sample" : "from-sample";
+}
+
+namespace {
+
+// Regular files of bounded size only: a device never ends, a folder is no
+// recording, and a wrong file of gigabytes would take the memory with it.
+void check_readable(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) {
+    throw std::runtime_error(path + ": no such file");
+  }
+  if (fs::is_directory(status)) {
+    throw std::runtime_error(path + ": is a folder; give the recording in it, such as " +
+                             (fs::path(path) / "recording.mat").string());
+  }
+  if (!fs::is_regular_file(status)) {
+    throw std::runtime_error(path + ": is not a regular file (a device or a pipe?)");
+  }
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > kMaxRecordingBytes) {
+    throw std::runtime_error(path + ": is " + std::to_string(size >> 20) +
+                             " MiB; a recording may have at most " +
+                             std::to_string(kMaxRecordingBytes >> 20) + " MiB");
+  }
+}
+
+}  // namespace
+
 Recording read_recording(const std::string& path) {
+  check_readable(path);
   const std::string ext = lower_extension(path);
   if (ext == ".mat") return read_mat(path);
   if (ext == ".tsv" || ext == ".txt" || ext == ".csv") return read_tsv(path);

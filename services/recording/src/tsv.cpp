@@ -124,10 +124,6 @@ void write_tsv(const Recording& recording, const std::string& path) {
 }
 
 Recording read_tsv(const std::string& path) {
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) {
-    throw std::runtime_error(path + ": is a folder, not a recording");
-  }
   std::ifstream in(path);
   if (!in) {
     throw std::runtime_error(path + ": cannot open the recording (" + std::strerror(errno) + ")");
@@ -156,6 +152,15 @@ Recording read_tsv(const std::string& path) {
     first_row = names;
     names.assign(std::begin(kSeedColumns), std::end(kSeedColumns));
   }
+  Recording recording;
+  if (!first_row.empty()) {
+    recording.voltage_applied = VoltageApplied::from_sample;
+    recording.voltage_applied_because =
+        "three columns without a header, as the course's serial monitor prints them (the "
+        "voltage just set)";
+  } else {
+    recording.voltage_applied_because = "ddsbot's column names";
+  }
   const auto take_row = [&](const std::vector<std::string>& fields) {
     if (fields.size() != names.size()) {
       throw std::runtime_error(path + ":" + std::to_string(line_number) + ": " +
@@ -176,7 +181,6 @@ Recording read_tsv(const std::string& path) {
     ++line_number;
     if (!skipped(line)) take_row(split(line, separator));
   }
-  Recording recording;
   try {
     for (std::size_t c = 0; c < names.size(); ++c) recording.add(names[c], std::move(columns[c]));
   } catch (const std::invalid_argument& e) {

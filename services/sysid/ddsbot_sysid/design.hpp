@@ -7,6 +7,7 @@
 
 #include "ddsbot_core/motor_model.hpp"
 #include "ddsbot_core/side.hpp"
+#include "ddsbot_sysid/predict.hpp"
 
 namespace ddsbot::sysid {
 
@@ -47,6 +48,20 @@ struct Proposal {
 
 Proposal propose(const core::PerWheel<core::MotorParams>& motors, double sample_period_s,
                  const DesignSpec& spec = {});
+
+// What no proposal may be, whatever the spec asks for.
+struct DesignLimits {
+  double kp_max_v_s_per_rad{};  // the controller's declared ranges
+  double ki_max_v_per_rad{};
+};
+
+// Why `proposal` cannot be used, one reason a line (empty: it can): its
+// sampled P loop is unstable (a contraction per tick at or below -1), its
+// predicted step without noise saturates the battery (or, for a PI loop,
+// never settles), or a gain is outside its declared range. `quiet` is the proposal's predicted
+// step without noise.
+std::vector<std::string> refusals(const Proposal& proposal, const Prediction& quiet,
+                                  bool pi, const DesignLimits& limits);
 
 // The smallest number of at most two significant digits that is >= value:
 // a gain a student types, and never below what was asked for.

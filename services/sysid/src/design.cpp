@@ -125,4 +125,39 @@ Proposal propose(const core::PerWheel<core::MotorParams>& motors, double sample_
   return p;
 }
 
+std::vector<std::string> refusals(const Proposal& proposal, const Prediction& quiet, bool pi,
+                                  const DesignLimits& limits) {
+  std::vector<std::string> out;
+  for (core::Side side : core::kSides) {
+    const WheelDesign& w = proposal.wheels[side];
+    const StepMetrics& m = quiet.wheels[side].metrics;
+    const std::string wheel = std::string(core::name(side)) + " wheel: ";
+    if (!pi && w.contraction <= -1.0) {
+      out.push_back(wheel + line("the sampled loop is unstable: the error is multiplied by "
+                                 "%.2f each tick (below -1 it grows, alternating in sign)",
+                                 w.contraction));
+    }
+    if (m.saturates) {
+      out.push_back(wheel + line("the 1 rad/s step saturates: the command reaches %.2f V, the "
+                                 "battery's voltage, so the loop no longer is the one designed",
+                                 m.peak_voltage_v));
+    }
+    // A PI loop has no closed form here: its predicted step stands for its
+    // stability (a P loop's contraction says it exactly).
+    if (pi && m.found && std::isnan(m.settling_time_s)) {
+      out.push_back(wheel +
+                    "the predicted step never settles within 5 % of its final speed (unstable?)");
+    }
+  }
+  if (!(proposal.kp_v_s_per_rad <= limits.kp_max_v_s_per_rad)) {
+    out.push_back(line("Kp = %.4g is above controller.kp_v_s_per_rad's range (<= %.4g)",
+                       proposal.kp_v_s_per_rad, limits.kp_max_v_s_per_rad));
+  }
+  if (!(proposal.ki_v_per_rad <= limits.ki_max_v_per_rad)) {
+    out.push_back(line("Ki = %.4g is above controller.ki_v_per_rad's range (<= %.4g)",
+                       proposal.ki_v_per_rad, limits.ki_max_v_per_rad));
+  }
+  return out;
+}
+
 }  // namespace ddsbot::sysid

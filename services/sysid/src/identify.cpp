@@ -82,6 +82,24 @@ Identification identify(const WheelSeries& s, const IdentifyOptions& options) {
   Identification id;
   id.samples = n;
   if (const auto why = unfit_data(s, options)) return unusable(id, *why);
+  if (s.setpoint_rows > 0) {
+    return unusable(id, format("no open-loop step in this recording: %.0f of its %.0f samples "
+                               "follow a speed setpoint (a closed-loop run); identify from an "
+                               "open-loop voltage step (config/experiments/open_loop_step.yaml)",
+                               static_cast<double>(s.setpoint_rows), static_cast<double>(n)));
+  }
+  std::size_t changes = 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    if (s.voltage_v[i] != s.voltage_v[i - 1]) ++changes;
+  }
+  // An open-loop experiment holds each voltage for many samples (a step: two
+  // changes); a velocity loop moves it nearly every sample.
+  if (changes > std::max<std::size_t>(10, n / 20)) {
+    return unusable(id, format("no open-loop step in this recording: the voltage changes on "
+                               "%.0f of %.0f samples, as a velocity loop's does; identify from "
+                               "an open-loop voltage step (config/experiments/open_loop_step.yaml)",
+                               static_cast<double>(changes), static_cast<double>(n)));
+  }
   const std::optional<StepGuess> guess = guess_step(s);
   if (!guess) {
     return unusable(id, format("no step: the voltage is %g V throughout; K and sigma show only "
@@ -90,7 +108,7 @@ Identification identify(const WheelSeries& s, const IdentifyOptions& options) {
   }
   if (s.skipped_rows > 0) {
     id.warnings.push_back(
-        format("%.0f rows had no sample of this wheel (lost states) and were "
+        format("%.0f rows had no value (NaN: a lost state) in a column used and were "
                "skipped",
                static_cast<double>(s.skipped_rows)));
   }

@@ -91,6 +91,31 @@ TEST(Mat, MatlabsDataMatrixAloneIsTheLeftWheel) {
   EXPECT_EQ(r.at("t_s"), (std::vector<double>{0.0, 0.01, 0.02}));
   EXPECT_EQ(r.at("left_voltage_v"), (std::vector<double>{0.0, 3.0, 3.0}));
   EXPECT_EQ(r.at("left_velocity_rad_s"), (std::vector<double>{0.0, 0.25, 0.5}));
+  // Without ddsbot's mark, the course's convention: the voltage just set.
+  EXPECT_EQ(r.voltage_applied, recording::VoltageApplied::from_sample);
+}
+
+TEST(Mat, OurFilesSayHowTheVoltageIsMeant) {
+  const std::string dir = fresh_dir("mat_convention");
+  Recording r = two_wheel_recording();
+  recording::write_mat(r, dir + "/ours.mat");
+  // A string variable MATLAB shows as 'until-sample'.
+  mat_t* mat = Mat_Open((dir + "/ours.mat").c_str(), MAT_ACC_RDONLY);
+  ASSERT_NE(mat, nullptr);
+  matvar_t* var = Mat_VarRead(mat, "voltage_applied");
+  ASSERT_NE(var, nullptr);
+  EXPECT_EQ(var->class_type, MAT_C_CHAR);
+  EXPECT_EQ(std::string(static_cast<const char*>(var->data), var->dims[1]), "until-sample");
+  Mat_VarFree(var);
+  Mat_Close(mat);
+  EXPECT_EQ(recording::read_recording(dir + "/ours.mat").voltage_applied,
+            recording::VoltageApplied::until_sample);
+  // Converted from the course's data, it says so, and reads back so.
+  r.voltage_applied = recording::VoltageApplied::from_sample;
+  recording::write_mat(r, dir + "/converted.mat");
+  EXPECT_EQ(recording::read_recording(dir + "/converted.mat").voltage_applied,
+            recording::VoltageApplied::from_sample);
+  std::filesystem::remove_all(dir);
 }
 
 void expect_error(const std::string& path, const std::string& fragment) {
@@ -105,7 +130,7 @@ void expect_error(const std::string& path, const std::string& fragment) {
 
 TEST(Mat, ErrorsNameTheFile) {
   const std::string dir = fresh_dir("mat_errors");
-  expect_error(dir + "/missing.mat", "cannot open");
+  expect_error(dir + "/missing.mat", "no such file");
   // Transposed: 3 x 4 is what data' would save.
   write_matrix(dir + "/transposed.mat", "data", 3, 4, std::vector<double>(12, 1.0));
   expect_error(dir + "/transposed.mat", "is 3 x 4, expected N x 3");

@@ -66,6 +66,13 @@ TEST(Tsv, HeaderlessThreeColumnsAreTheSeedsSerialMonitorCopy) {
   ASSERT_EQ(r.names(), (std::vector<std::string>{"t_s", "left_voltage_v", "left_velocity_rad_s"}));
   EXPECT_EQ(r.rows(), 3u);
   EXPECT_EQ(r.at("left_velocity_rad_s")[2], 0.589);
+  // The course's loop prints the voltage it has just set.
+  EXPECT_EQ(r.voltage_applied, recording::VoltageApplied::from_sample);
+  // With ddsbot's header, ddsbot's convention.
+  const std::string ours = fresh_dir("tsv_ours") + "/run.tsv";
+  recording::write_tsv(r, ours);
+  EXPECT_EQ(recording::read_recording(ours).voltage_applied,
+            recording::VoltageApplied::until_sample);
 }
 
 TEST(Tsv, CommasAndCarriageReturnsAreRead) {
@@ -89,7 +96,7 @@ void expect_error(const std::string& path, const std::string& fragment) {
 
 TEST(Tsv, ErrorsNameTheFile) {
   const std::string dir = fresh_dir("tsv_errors");
-  expect_error(dir + "/missing.tsv", "cannot open");
+  expect_error(dir + "/missing.tsv", "no such file");
   write_text(dir + "/short_row.tsv", "t_s\tleft_voltage_v\n0\t1\n0.01\n");
   expect_error(dir + "/short_row.tsv", ":3: 1 fields, the header has 2");
   write_text(dir + "/word.tsv", "t_s\tleft_voltage_v\n0\tfast\n");
@@ -98,7 +105,22 @@ TEST(Tsv, ErrorsNameTheFile) {
   expect_error(dir + "/empty.tsv", "empty");
   write_text(dir + "/two.tsv", "1\t2\n");
   expect_error(dir + "/two.tsv", "3 columns");
+  write_text(dir + "/run.xlsx", "PK");
   expect_error(dir + "/run.xlsx", "unknown recording type");
+}
+
+TEST(Recording, OnlyRegularFilesOfBoundedSizeAreRead) {
+  // A link to /dev/zero once took sysid to 8.4 GB of memory in 30 s.
+  const std::string dir = fresh_dir("recording_bounded");
+  std::filesystem::create_symlink("/dev/zero", dir + "/zero.tsv");
+  expect_error(dir + "/zero.tsv", "is not a regular file");
+  expect_error(dir, "is a folder; give the recording in it, such as");
+  // A sparse file just above the bound: refused before a byte is read.
+  const std::string big = dir + "/big.tsv";
+  write_text(big, "");
+  std::filesystem::resize_file(big, recording::kMaxRecordingBytes + 1);
+  expect_error(big, "a recording may have at most 512 MiB");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Recording, RefusesColumnsOfAnotherLengthOrName) {

@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "ddsbot_sysid/design.hpp"
+#include "ddsbot_sysid/predict.hpp"
+#include "seed_robot.hpp"
 
 namespace ddsbot::testing {
 namespace {
@@ -86,6 +88,57 @@ TEST(Design, RefusesMeaninglessInput) {
   sysid::DesignSpec spec;
   spec.steady_state_fraction = 1.0;
   EXPECT_THROW(sysid::propose(both({2.2, 5.0}), 0.01, spec), std::invalid_argument);
+}
+
+// The seed's step predicted without noise, for a proposal on motor m.
+sysid::Prediction quiet_step(const sysid::Proposal& p, MotorParams m) {
+  core::RobotParams robot = seed_robot();
+  robot.motors = both(m);
+  core::ControllerSettings settings;
+  settings.kp_v_s_per_rad = p.kp_v_s_per_rad;
+  settings.ki_v_per_rad = p.ki_v_per_rad;
+  settings.setpoint_timeout_s = 0.5;
+  core::SimulationParams quiet;
+  quiet.ground_truth_substeps = 1;
+  return sysid::predict_closed_loop(robot, both(m), settings, quiet, sysid::seed_step_segments(),
+                                    sysid::kSeedStepDuration_s);
+}
+
+const sysid::DesignLimits kLimits{1000.0, 10000.0};
+
+bool has(const std::vector<std::string>& lines, const std::string& fragment) {
+  for (const std::string& line : lines) {
+    if (line.find(fragment) != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(Design, AnUnstableOrSaturatingProposalIsRefused) {
+  // --gain 2.2 --sigma 5 --fraction 0.99 once proposed Kp = 48 and said
+  // "paste into your graph config". K*Kp = 99*1.05 -> Kp = 47.25, up: 48.
+  // a = exp(-0.05) = 0.9512294; 0.9512294 - 0.0487706*105.6 = -4.198943: the
+  // error grows fourfold a tick. And 48 V asked of a 7.8 V battery.
+  sysid::DesignSpec spec;
+  spec.steady_state_fraction = 0.99;
+  const MotorParams seed{2.2, 5.0};
+  const sysid::Proposal p = sysid::propose(both(seed), 0.01, spec);
+  EXPECT_NEAR(p.kp_v_s_per_rad, 48.0, 1e-9);
+  EXPECT_NEAR(p.wheels[core::Side::left].contraction, -4.198943, 1e-6);
+  const std::vector<std::string> why = sysid::refusals(p, quiet_step(p, seed), false, kLimits);
+  EXPECT_TRUE(has(why, "left wheel: the sampled loop is unstable")) << why.front();
+  EXPECT_TRUE(has(why, "left wheel: the 1 rad/s step saturates")) << why.front();
+  // The seed's own proposal (Kp = 2.0) is fine.
+  const sysid::Proposal fine = sysid::propose(both(seed), 0.01);
+  EXPECT_TRUE(sysid::refusals(fine, quiet_step(fine, seed), false, kLimits).empty());
+}
+
+TEST(Design, AGainOutsideItsDeclaredRangeIsRefused) {
+  // --gain 1e-6: Kp = 4/1e-6*1.05 = 4.2e6, far above the declared 1000.
+  const MotorParams weak{1e-6, 5.0};
+  const sysid::Proposal p = sysid::propose(both(weak), 0.01);
+  EXPECT_NEAR(p.kp_v_s_per_rad, 4.2e6, 1.0);
+  EXPECT_TRUE(has(sysid::refusals(p, quiet_step(p, weak), false, kLimits),
+                  "Kp = 4.2e+06 is above controller.kp_v_s_per_rad's range (<= 1000)"));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "ddsbot_recording/columns.hpp"
@@ -119,25 +120,46 @@ TEST(Identify, FindsTheDelayToAFractionOfASampleWithoutNoise) {
   }
 }
 
-TEST(Identify, VoltagePrintedOneSampleEarlyIsOneSampleOfDelay) {
-  // A sketch printing the voltage it just commanded, with the speed of the
-  // tick before: row i holds the voltage of the tick ending at t[i+1]. The
-  // model then needs a delay of one period, 10 ms (tolerance as above).
+// The course's own data: its Arduino loop prints, per row, the speed over
+// the last period and the voltage it has just set, which applies until the
+// next row. That is ddsbot's voltage column shifted one row early.
+recording::Recording course_layout(const StepRun& run, Side side) {
+  const recording::Recording original = record_step(run);
+  std::vector<double> just_set = original.at(col::wheel(side, col::kVoltage));
+  just_set.erase(just_set.begin());
+  just_set.push_back(just_set.back());
+  recording::Recording course;
+  course.add(col::kTime, original.at(col::kTime));
+  course.add("left_voltage_v", just_set);
+  course.add("left_velocity_rad_s", original.at(col::wheel(side, col::kVelocity)));
+  course.voltage_applied = recording::VoltageApplied::from_sample;
+  return course;
+}
+
+TEST(Identify, TheCoursesConventionShowsNoDelay) {
+  // The motors of a student's stepData.mat (K 1.7, sigma 7.5 and K 2.6,
+  // sigma 4.0, no delay): read with ddsbot's convention they showed 12.8 and
+  // 9.5 ms of delay. Read as they were written, none (quantization leaves
+  // 0.3 ms, as above), and the constants to 2 %.
   StepRun run;
   run.noise = false;
-  recording::Recording shifted;
-  const recording::Recording original = record_step(run);
-  std::vector<double> early = original.at(col::wheel(Side::left, col::kVoltage));
-  early.erase(early.begin());
-  early.push_back(early.back());
-  shifted.add(col::kTime, original.at(col::kTime));
-  shifted.add(col::wheel(Side::left, col::kVoltage), early);
-  shifted.add(col::wheel(Side::left, col::kPosition),
-              original.at(col::wheel(Side::left, col::kPosition)));
-  const sysid::Identification id = sysid::identify(sysid::wheel_series(shifted, Side::left));
-  EXPECT_NEAR(id.delay_s, 0.010, 5e-4);
-  EXPECT_NEAR(id.motor.gain_rad_per_v_s, 2.2, 0.02 * 2.2);
-  EXPECT_NEAR(id.motor.sigma_per_s, 5.0, 0.02 * 5.0);
+  run.motors = {{core::MotorParams{1.7, 7.5}, {2.6, 4.0}}};
+  for (Side side : core::kSides) {
+    const recording::Recording course = course_layout(run, side);
+    const sysid::Identification id = sysid::identify(sysid::wheel_series(course, Side::left));
+    EXPECT_LT(id.delay_s, 5e-4) << core::name(side);
+    EXPECT_NEAR(id.motor.gain_rad_per_v_s, run.motors[side].gain_rad_per_v_s,
+                0.02 * run.motors[side].gain_rad_per_v_s)
+        << core::name(side);
+    EXPECT_NEAR(id.motor.sigma_per_s, run.motors[side].sigma_per_s,
+                0.02 * run.motors[side].sigma_per_s)
+        << core::name(side);
+    // Read the other way, the same numbers need one sample of delay.
+    recording::Recording misread = course;
+    misread.voltage_applied = recording::VoltageApplied::until_sample;
+    const sysid::Identification wrong = sysid::identify(sysid::wheel_series(misread, Side::left));
+    EXPECT_NEAR(wrong.delay_s, 0.010, 1e-3) << core::name(side);
+  }
 }
 
 TEST(Identify, SeedLayoutWithVelocityOnly) {
@@ -245,7 +267,7 @@ TEST(Identify, SkipsLostStatesAndSaysSo) {
   EXPECT_EQ(series.rows[100], 102u);
   const sysid::Identification id = sysid::identify(series);
   EXPECT_TRUE(id.usable);
-  EXPECT_TRUE(has_warning(id, "3 rows had no sample"));
+  EXPECT_TRUE(has_warning(id, "3 rows had no value (NaN: a lost state)"));
   EXPECT_NEAR(id.motor.gain_rad_per_v_s, 2.2, 0.02 * 2.2);
   EXPECT_NEAR(id.motor.sigma_per_s, 5.0, 0.02 * 5.0);
 }
@@ -261,6 +283,72 @@ TEST(Identify, MissingColumnsAreNamed) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("left_position_rad"), std::string::npos) << e.what();
   }
+}
+
+TEST(Identify, ANaNInAnyColumnUsedSkipsTheRowAlike) {
+  // One NaN in the speed once became a speed of 0 (the fit fell from 94.95 %
+  // to 87.77 %): whichever column it is in, the row is skipped and counted.
+  const recording::Recording full = record_step(StepRun{});
+  const sysid::Identification clean = identify_wheel(StepRun{}, Side::left);
+  for (const char* column : {"left_velocity_rad_s", "left_position_rad", "left_voltage_v"}) {
+    recording::Recording holed;
+    for (const std::string& name : full.names()) {
+      std::vector<double> values = full.at(name);
+      if (name == column) values[200] = std::nan("");
+      holed.add(name, values);
+    }
+    const sysid::WheelSeries series = sysid::wheel_series(holed, Side::left);
+    EXPECT_EQ(series.skipped_rows, 1u) << column;
+    const sysid::Identification id = sysid::identify(series);
+    EXPECT_TRUE(has_warning(id, "1 rows had no value")) << column;
+    EXPECT_NEAR(id.velocity_fit_percent, clean.velocity_fit_percent, 1.0) << column;
+  }
+}
+
+TEST(Identify, AbsurdOrInfiniteValuesAreRefusedWithTheirRow) {
+  // The voltage scaled by 1e300 once gave K = 2.2e-300 "+- nan", and a file.
+  const recording::Recording full = record_step(StepRun{});
+  const auto refused = [&](const char* column, double value, std::size_t row) {
+    recording::Recording bad;
+    for (const std::string& name : full.names()) {
+      std::vector<double> values = full.at(name);
+      if (name == column) values[row] = value;
+      bad.add(name, values);
+    }
+    try {
+      sysid::wheel_series(bad, Side::left);
+      ADD_FAILURE() << column << " = " << value << " was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("row " + std::to_string(row + 1) + ": " + column),
+                std::string::npos)
+          << e.what();
+    }
+  };
+  refused("left_voltage_v", 3e300, 150);
+  refused("left_voltage_v", std::numeric_limits<double>::infinity(), 10);
+  refused("left_position_rad", -std::numeric_limits<double>::infinity(), 20);
+  refused("left_velocity_rad_s", 1e12, 30);
+  refused(col::kTime, 1e300, 40);
+}
+
+TEST(Identify, AClosedLoopRecordingHasNoOpenLoopStep) {
+  // A closed-loop run once got "too short: the step's voltage held 0.02 s".
+  const recording::Recording full = record_step(StepRun{});
+  // As the recorder writes a velocity loop's run: a setpoint in force, and a
+  // voltage that moves every sample.
+  recording::Recording closed;
+  std::vector<double> voltage = full.at("left_voltage_v");
+  for (std::size_t i = 0; i < voltage.size(); ++i) voltage[i] += 0.01 * static_cast<double>(i % 7);
+  for (const std::string& name : full.names()) {
+    closed.add(name, name == "left_voltage_v" ? voltage : full.at(name));
+  }
+  const sysid::Identification moving = sysid::identify(sysid::wheel_series(closed, Side::left));
+  EXPECT_FALSE(moving.usable);
+  EXPECT_TRUE(has_warning(moving, "no open-loop step in this recording: the voltage changes on"));
+  closed.add(col::wheel(Side::left, col::kSetpoint), std::vector<double>(voltage.size(), 1.0));
+  const sysid::Identification followed = sysid::identify(sysid::wheel_series(closed, Side::left));
+  EXPECT_FALSE(followed.usable);
+  EXPECT_TRUE(has_warning(followed, "follow a speed setpoint (a closed-loop run)"));
 }
 
 }  // namespace
