@@ -172,6 +172,19 @@ void check_hardware(const Config& config, std::vector<ConfigError>& errors) {
                                config.baud_place.column, "hardware.baud", problem});
 }
 
+// Across keys: a server to start needs its address.
+void check_dds(const Config& config, const YAML::Node& root, std::vector<ConfigError>& errors) {
+  if (!config.dds.start_discovery_server || !config.dds.discovery_server.empty()) return;
+  YAML::Mark mark = root.Mark();
+  if (root.IsMap() && root["dds"] && root["dds"].IsMap() && root["dds"]["start_discovery_server"]) {
+    mark = root["dds"]["start_discovery_server"].Mark();
+  }
+  errors.push_back(ConfigError{config.path, mark.line + 1, mark.column + 1,
+                               "dds.start_discovery_server",
+                               "true, but dds.discovery_server gives no address to start it on "
+                               "(IPv4:PORT, such as 192.168.1.20:11811)"});
+}
+
 }  // namespace
 
 std::string ConfigError::to_string() const {
@@ -216,6 +229,7 @@ Config load_config(const std::string& path, const Overrides& overrides) {
       if (overrides.mode) config.mode = *overrides.mode;
       if (errors.empty()) check_graph(config, errors);
       if (errors.empty()) check_hardware(config, errors);
+      if (errors.empty()) check_dds(config, *root, errors);
     }
   } catch (const YAML::Exception& e) {
     // Not expected (every node access is checked), but a yaml-cpp exception

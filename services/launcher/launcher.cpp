@@ -62,7 +62,7 @@ Launcher::Launcher(PreparedGraph graph, std::string run_id, const Scheduling& sc
                                 RestartTracker(prepared.spec),
                                 {},
                                 {},
-                                0,
+                                {},
                                 false});
   }
   if (services_.empty()) {
@@ -175,14 +175,13 @@ void Launcher::wait_for_output(int timeout_ms) {
 }
 
 void Launcher::sample_memory(double sim_s) {
-  const bool tenth_passed = config_.run.duration_s > 0.0 && sim_s >= 0.1 * config_.run.duration_s;
   for (Service& service : services_) {
     if (!service.process || !service.process->running()) continue;
     // A zombie reports no VmRSS: keep the last reading of the live process.
     if (auto reading = read_memory(service.process->pid()); reading && reading->rss_kib > 0) {
       service.memory.rss_kib = reading->rss_kib;
       service.memory.peak_rss_kib = std::max(service.memory.peak_rss_kib, reading->peak_rss_kib);
-      if (tenth_passed && service.early_rss_kib == 0) service.early_rss_kib = reading->rss_kib;
+      service.rss.add(sim_s, reading->rss_kib);
     }
   }
 }
@@ -371,7 +370,9 @@ int Launcher::run() {
   if (signal_number != 0) say("%s: stopping every service", strsignal(signal_number));
   std::vector<ProcessMemory> memory;
   for (const Service& service : services_) {
-    memory.push_back(ProcessMemory{service.spec.name, service.memory.rss_kib, service.early_rss_kib,
+    // At a tenth of the simulated time the run reached, whatever its length.
+    const long early_rss_kib = service.rss.at(0.1 * service.rss.last_sim_s());
+    memory.push_back(ProcessMemory{service.spec.name, service.memory.rss_kib, early_rss_kib,
                                    service.memory.peak_rss_kib});
   }
   // Before stopping them: a service's STOPPING would count as having been ready.
@@ -398,7 +399,17 @@ int Launcher::run() {
   monitor.reset();
   std::fputs(table.c_str(), stdout);
   for (const std::string& failure : snap.failures) say("reported failure: %s", failure.c_str());
-  if (never_ready) say("never said READY: %s", join(before_stop.not_ready).c_str());
+  if (never_ready) {
+    say("never said READY: %s", join(before_stop.not_ready).c_str());
+    if (before_stop.services_heard == 0 && !config_.dds.discovery_server.empty()) {
+      // Nobody was heard at all: the participants never met. With a
+      // discovery server, that is the server not running (or unreachable).
+      say("no service was heard at all: is the discovery server %s running and reachable? "
+          "(start it with `fastdds discovery -i 0 -l ADDRESS -p PORT` on its host, or set "
+          "dds.start_discovery_server: true)",
+          config_.dds.discovery_server.c_str());
+    }
+  }
   if (!non_finite.empty()) {
     say("the summary holds values that are not finite: %s", join(non_finite).c_str());
     outcome = Outcome::failed;

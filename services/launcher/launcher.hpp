@@ -19,6 +19,7 @@
 #include "graph_check.hpp"
 #include "monitor.hpp"
 #include "restart_policy.hpp"
+#include "rss_history.hpp"
 
 namespace ddsbot::launcher {
 
@@ -40,7 +41,7 @@ class Launcher {
     RestartTracker restarts;
     std::optional<double> restart_at_s;
     MemoryReading memory;
-    long early_rss_kib = 0;
+    RssHistory rss;  // for the RSS at a tenth of the run
     bool reported_exit = false;  // its exit was already said during the run
   };
 

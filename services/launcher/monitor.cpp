@@ -83,6 +83,7 @@ void Monitor::drain() {
     }
   }
   snapshot_.not_ready = roster_.missing_described();
+  snapshot_.services_heard = roster_.heard();
   if (!snapshot_.ready_after_s && roster_.all_ready()) {
     snapshot_.ready_after_s = std::chrono::duration<double>(now - started_).count();
     summary_.set_ready_after_s(*snapshot_.ready_after_s);

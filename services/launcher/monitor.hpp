@@ -36,6 +36,7 @@ struct MonitorSnapshot {
   double wall_s = 0.0;                // from the first state to the newest
   std::vector<std::string> failures;  // FAILED statuses, "service: detail"
   bool clock_finished = false;        // the graph's clock said FINISHED
+  std::size_t services_heard = 0;     // services whose status came, in any state
 };
 
 class Monitor {

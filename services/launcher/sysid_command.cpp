@@ -155,10 +155,10 @@ int run_sysid(const SysidRequest& given) {
   const double fit_ms = ms_since(fit_start);
 
   std::printf("ddsbot sysid: %s, %zu samples\n", request.input.c_str(), recording.rows());
-  std::printf("voltage applied %s each sample (%s)\n",
+  std::printf("voltage: applied %s; %s\n",
               recording.voltage_applied == recording::VoltageApplied::until_sample
-                  ? "until"
-                  : "from",
+                  ? "during the tick that ends at each row's time"
+                  : "from each row's time to the next",
               recording.voltage_applied_because.c_str());
   print_table(wheels);
   if (usable) {

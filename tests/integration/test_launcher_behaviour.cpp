@@ -162,5 +162,23 @@ TEST(CommandLine, HardwareModeIsOneFlagAway) {
   EXPECT_TRUE(check.has_line("    port: \"/dev/ttyACM0\"")) << check.text();
 }
 
+TEST(CommandLine, ADiscoveryServerThatIsNotRunningIsNamed) {
+  // Every participant waits for the server to introduce it: with none
+  // running, nobody hears anybody, and the launcher once named only the
+  // services that never said READY.
+  const std::string dir = make_test_dir("no_discovery_server");
+  const std::string config = write_graph(dir, R"(
+dds: { discovery_server: "127.0.0.1:11999" }
+run: { startup_timeout_s: 2.0 }
+)" + default_services("never", 0.2));
+  const LaunchResult run = run_launch(config, 213, {"--duration", "1"}, std::chrono::seconds(60));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 1) << run.text();
+  EXPECT_TRUE(run.has_line("[launch] no service was heard at all: is the discovery server "
+                           "127.0.0.1:11999 running and reachable?"))
+      << run.text();
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace ddsbot::testing

@@ -26,6 +26,7 @@ class ServiceRoster {
   explicit ServiceRoster(std::vector<std::string> expected) : expected_(std::move(expected)) {}
 
   void on_status(const msg::ServiceStatus& status) {
+    heard_.insert(status.service());
     if (status.state() != msg::SERVICE_STARTING) {
       ready_.insert(status.service());
     } else if (!status.detail().empty()) {
@@ -49,10 +50,18 @@ class ServiceRoster {
     return out;
   }
   bool all_ready() const { return missing().empty(); }
+  // Services whose status came at all (any state): none means the graph's
+  // participants never found each other (discovery).
+  std::size_t heard() const {
+    std::size_t n = 0;
+    for (const std::string& name : expected_) n += heard_.count(name);
+    return n;
+  }
 
  private:
   std::vector<std::string> expected_;
   std::set<std::string> ready_;
+  std::set<std::string> heard_;
   std::map<std::string, std::string> waiting_for_;  // the latest STARTING detail
 };
 

@@ -201,8 +201,8 @@ Recording read_mat(const std::string& path) {
       // MATLAB's: the seed's N x 3 matrices; other variables are the student's own.
       recording.voltage_applied = VoltageApplied::from_sample;
       recording.voltage_applied_because =
-          "a MAT `data` matrix without ddsbot's voltage_applied, as the course's Arduino loop "
-          "records it (the voltage just set)";
+          "a MAT `data` matrix without ddsbot's voltage_applied: the course's Arduino loop "
+          "records the voltage it just set";
       for (core::Side side : core::kSides) {
         if (const matvar_t* data = named(data_name(side))) {
           take_wheel_data(recording, *data, side, path);

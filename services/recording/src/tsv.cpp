@@ -156,8 +156,7 @@ Recording read_tsv(const std::string& path) {
   if (!first_row.empty()) {
     recording.voltage_applied = VoltageApplied::from_sample;
     recording.voltage_applied_because =
-        "three columns without a header, as the course's serial monitor prints them (the "
-        "voltage just set)";
+        "three bare columns, as the course's serial monitor prints the voltage it just set";
   } else {
     recording.voltage_applied_because = "ddsbot's column names";
   }

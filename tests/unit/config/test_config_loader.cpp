@@ -533,6 +533,21 @@ services:
   EXPECT_NO_THROW(cfg::load_config(simulated));
 }
 
+TEST_F(ConfigLoaderTest, StartingADiscoveryServerNeedsItsAddress) {
+  // Once accepted silently, and nothing started.
+  write_robot();
+  const std::string path = write("graph.yaml", R"(robot: robot.yaml
+dds:
+  start_discovery_server: true
+services:
+  - { name: plant, executable: ddsbot-plant, clock: true }
+)");
+  EXPECT_EQ(errors_of(path),
+            (std::vector<std::string>{
+                path + ":3:27: dds.start_discovery_server: true, but dds.discovery_server gives "
+                       "no address to start it on (IPv4:PORT, such as 192.168.1.20:11811)"}));
+}
+
 TEST_F(ConfigLoaderTest, HardwareModeTakesThePortAndTheWheelDirectionsFromTheRobotFile) {
   const std::string robot = write("robot.yaml", std::string(kRobotYaml) + kRobotHardwareYaml);
   const std::string graph = write("graph.yaml", R"(mode: hardware

@@ -10,6 +10,8 @@
 #include "config/config_loader.hpp"
 #include "ddsbot_sysid/identified_yaml.hpp"
 #include "model_file.hpp"
+#include "step_data.hpp"
+#include "sysid_command.hpp"
 
 namespace ddsbot::testing {
 namespace {
@@ -110,6 +112,18 @@ TEST(ModelFile, ErrorsNameTheFileAndTheKey) {
       EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
     }
   }
+}
+
+TEST(SysidCommand, AFolderStandsForTheRecordingInIt) {
+  // `ddsbot sysid DIR` once said "unknown recording type ''".
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("ddsbot_sysid_folder_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(::ddsbot::launcher::run_sysid(::ddsbot::launcher::SysidRequest{dir.string(), "", 0.0, ""}), 2);
+  recording::write_tsv(record_step(StepRun{}), (dir / "recording.tsv").string());
+  EXPECT_EQ(::ddsbot::launcher::run_sysid(::ddsbot::launcher::SysidRequest{dir.string(), "", 0.0, ""}), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "identified.yaml"));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
