@@ -6,7 +6,8 @@ add_library(ddsbot_plot STATIC
   src/time_figures.cpp
   src/path_figures.cpp
   src/html.cpp
-  src/figures.cpp)
+  src/figures.cpp
+  src/envelope.cpp)
 target_include_directories(ddsbot_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ddsbot_plot PUBLIC ddsbot_recording ddsbot_core)
 ddsbot_warnings(ddsbot_plot)

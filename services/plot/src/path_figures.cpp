@@ -72,6 +72,9 @@ std::string xy_block(const std::string& name, const Track& track) {
   return detail::datablock(name, {&track.x, &track.y});
 }
 
+// Poses drawn in path.png: ten per pixel of its width and more.
+constexpr std::size_t kPathPoints = 20000;
+
 // Every stride-th sample and the last: a GIF frame's cost grows with the
 // number of segments drawn (thick lines especially), its look does not.
 Track thin(const Track& track, std::size_t max_points) {
@@ -110,8 +113,10 @@ std::vector<std::string> path(const Recording& recording, const std::string& dir
   const std::string heading =
       truth.empty() ? "Path: odometry (no ground truth)" : "Path: odometry vs ground truth";
 
-  std::string data = xy_block("odom", odometry);
-  if (!truth.empty()) data += xy_block("truth", truth);
+  // A path is smooth at the figure's scale: every stride-th pose (and the
+  // last) draws the same line as all of a million.
+  std::string data = xy_block("odom", thin(odometry, kPathPoints));
+  if (!truth.empty()) data += xy_block("truth", thin(truth, kPathPoints));
   data +=
       "$start << EOD\n" + number(odometry.x.front()) + " " + number(odometry.y.front()) + "\nEOD\n";
   data += "$end << EOD\n" + number(odometry.x.back()) + " " + number(odometry.y.back()) + "\nEOD\n";

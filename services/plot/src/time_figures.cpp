@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "ddsbot_plot/envelope.hpp"
 #include "ddsbot_core/side.hpp"
 #include "ddsbot_plot/gnuplot.hpp"
 #include "ddsbot_plot/plot.hpp"
@@ -144,8 +145,13 @@ std::vector<std::string> stacked(const Recording& recording, const std::string& 
   body += "set format x '%g'\nset xlabel 'time t [s]'\nset ylabel " + quote(bottom_label) + "\n";
   body += plot(bottom);
   body += "unset multiplot\n";
-  return detail::render_static(dir, file, options.time_size, detail::datablock("data", columns),
-                               body, options);
+  // The data as the figure can show it: per pixel column of the plot area,
+  // every series' extremes (a million rows once took 192 s).
+  const auto plot_px = static_cast<std::size_t>(std::max(1.0, (right_edge - left_edge) * width));
+  const std::vector<const Column*> drawn(columns.begin() + 1, columns.end());
+  const std::vector<std::size_t> rows = envelope_rows(t, drawn, plot_px);
+  return detail::render_static(dir, file, options.time_size,
+                               detail::datablock("data", columns, rows), body, options);
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "ddsbot_core/side.hpp"
+#include "ddsbot_plot/envelope.hpp"
 #include "ddsbot_plot/gnuplot.hpp"
 #include "ddsbot_plot/plot.hpp"
 #include "ddsbot_recording/columns.hpp"
@@ -380,6 +381,65 @@ TEST_F(PlotTest, ClosedLoopFigure) {
   ASSERT_EQ(files, (std::vector<std::string>{file("closed_loop.png"), file("closed_loop.svg")}));
   expect_figure_png(files[0], 1000, 700);
   expect_svg(files[1]);
+}
+
+TEST(PlotEnvelope, KeepsEverySeriesExtremesPerPixelColumn) {
+  // 10^6 rows of two series: a slow sine with one-row spikes in it, and a
+  // square wave. 1000 columns: at most 2 + 2*2 rows per column.
+  const std::size_t n = 1'000'000;
+  std::vector<double> t(n), a(n), b(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    t[i] = 0.001 * static_cast<double>(i);
+    a[i] = std::sin(t[i] / 50.0);
+    b[i] = (i / 7000) % 2 == 0 ? 1.0 : -1.0;
+  }
+  a[123'457] = 50.0;   // a spike of one row
+  a[876'543] = -40.0;  // and one down
+  b[500'000] = std::nan("");
+  const std::vector<std::size_t> rows = plot::envelope_rows(t, {&a, &b}, 1000);
+  EXPECT_LE(rows.size(), 1000u * 6u);
+  EXPECT_GE(rows.size(), 1000u * 2u);
+  EXPECT_TRUE(std::is_sorted(rows.begin(), rows.end()));
+  EXPECT_EQ(std::adjacent_find(rows.begin(), rows.end()), rows.end()) << "a row twice";
+  EXPECT_EQ(rows.front(), 0u);
+  EXPECT_EQ(rows.back(), n - 1);
+  const auto kept = [&](std::size_t row) {
+    return std::binary_search(rows.begin(), rows.end(), row);
+  };
+  EXPECT_TRUE(kept(123'457));
+  EXPECT_TRUE(kept(876'543));
+  // Per column, each series' min and max over the column are in the rows:
+  // the drawn line covers the same range as all the data.
+  for (std::size_t column = 0; column < 1000; ++column) {
+    const std::size_t begin = column * 1000;
+    const std::size_t end = begin + 1000;
+    for (const std::vector<double>* series : {&a, &b}) {
+      double low = INFINITY, high = -INFINITY, kept_low = INFINITY, kept_high = -INFINITY;
+      for (std::size_t i = begin; i < end; ++i) {
+        if (std::isnan((*series)[i])) continue;
+        low = std::min(low, (*series)[i]);
+        high = std::max(high, (*series)[i]);
+        if (kept(i)) {
+          kept_low = std::min(kept_low, (*series)[i]);
+          kept_high = std::max(kept_high, (*series)[i]);
+        }
+      }
+      ASSERT_EQ(kept_low, low) << "column " << column;
+      ASSERT_EQ(kept_high, high) << "column " << column;
+    }
+  }
+  // Short series are drawn whole.
+  const std::vector<double> few{0.0, 1.0, 2.0};
+  EXPECT_EQ(plot::envelope_rows(few, {&few}, 1000), (std::vector<std::size_t>{0, 1, 2}));
+}
+
+TEST_F(PlotTest, AMillionRowsPlotAsTheFigureCanShowThem) {
+  // Once 192 s and a 42 MB SVG. The SVG's size now follows the figure's
+  // width, not the recording's length.
+  const Recording run = scenario_run(1'000'000);
+  const auto files = plot::closed_loop(run, dir_);
+  expect_figure_png(files.at(0), 1000, 700);
+  EXPECT_LT(fs::file_size(files.at(1)), 4'000'000u);
 }
 
 TEST_F(PlotTest, PathWithTruth) {
