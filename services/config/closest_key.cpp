@@ -4,7 +4,14 @@
 
 namespace ddsbot::config {
 
+namespace {
+thread_local std::size_t distances_computed = 0;
+}  // namespace
+
+std::size_t edit_distances_computed() { return distances_computed; }
+
 std::size_t edit_distance(const std::string& a, const std::string& b) {
+  ++distances_computed;
   // Three rolling rows: the transposition step looks two rows back.
   const std::size_t n = b.size();
   std::vector<std::size_t> two_back(n + 1), prev(n + 1), cur(n + 1);

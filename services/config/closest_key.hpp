@@ -19,4 +19,9 @@ std::size_t edit_distance(const std::string& a, const std::string& b);
 std::optional<std::string> closest_key(const std::string& key,
                                        const std::vector<std::string>& candidates);
 
+// How many distances this thread has computed: the work behind unknown-key
+// suggestions, which the tests count (a count holds on a busy machine, where
+// a time does not) to show it grows linearly with the keys.
+std::size_t edit_distances_computed();
+
 }  // namespace ddsbot::config

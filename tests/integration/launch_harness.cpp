@@ -1,5 +1,7 @@
 #include "launch_harness.hpp"
 
+#include "scratch_dir.hpp"
+
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <poll.h>
@@ -104,13 +106,7 @@ std::string source_path(const std::string& relative) {
   return std::string(DDSBOT_SOURCE_DIR) + "/" + relative;
 }
 
-std::string make_test_dir(const std::string& name) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::path(::testing::TempDir()) / ("ddsbot_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
+std::string make_test_dir(const std::string& name) { return scratch_dir(name); }
 
 void write_file(const std::string& path, const std::string& text) {
   std::ofstream out(path);

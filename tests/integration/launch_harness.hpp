@@ -38,7 +38,7 @@ LaunchResult run_launch(const std::string& config_path, int domain_id,
 std::string bin_path(const std::string& program);
 std::string source_path(const std::string& relative);
 
-// A fresh folder for one test's files.
+// A fresh folder for one test's files, removed when the test ends.
 std::string make_test_dir(const std::string& name);
 void write_file(const std::string& path, const std::string& text);
 std::string read_file(const std::string& path);

@@ -94,7 +94,7 @@ TEST(CommandLine, EveryShippedGraphConfigChecks) {
 
 TEST(CommandLine, CheckRefusesWhatLaunchRefuses) {
   const std::string dir = make_test_dir("check_agrees");
-  std::filesystem::create_directories(dir + "_modes");
+  const std::string modes_dir = make_test_dir("check_agrees_modes");
   const std::string unknown = write_graph(dir, R"(
 services:
   - { name: plant, executable: ddsbot-plant, clock: true }
@@ -112,7 +112,7 @@ services:
     EXPECT_TRUE(run.has_line(expected)) << run.text();
   }
   // A program only hardware mode starts is checked in that mode, by both.
-  const std::string modes = write_graph(dir + "_modes", R"(
+  const std::string modes = write_graph(modes_dir, R"(
 services:
   - { name: plant, executable: ddsbot-plant, clock: true, only_in_mode: simulated }
   - { name: gateway, executable: ddsbot-no-such-gateway, clock: true, only_in_mode: hardware }

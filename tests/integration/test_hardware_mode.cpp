@@ -115,9 +115,12 @@ TEST(HardwareMode, FiveHundredHertzOverOneMegabaud) {
   // The same static gain as at 100 Hz, within the same bound (the count is
   // the same 1/1 s; the PWM step the same): 0.8148 +- 0.0094.
   expect_p_steady_state(run, 0.0094);
-  // 4 s at 2 ms: 2000 samples, none skipped by the firmware.
-  EXPECT_GE(number_after(run, "frames"), 2000) << run.text();
-  EXPECT_TRUE(run.has_line("bad frames received, 0 deadlines missed")) << run.text();
+  // 4 s at 2 ms: 2000 samples, every one either received or a deadline the
+  // firmware skipped (which a busy machine can make it do: the deadlines
+  // are a benchmark's, scripts/bench.sh), and none lost or garbled.
+  EXPECT_GE(number_after(run, "frames") + number_after(run, "bad frames received,"), 2000)
+      << run.text();
+  EXPECT_TRUE(run.has_line(" received, 0 lost; 0 CRC, 0 framing, 0 version errors")) << run.text();
 }
 
 TEST(HardwareMode, AFirmwareTooSlowForItsPeriodIsSaidAndItsSamplesStayTrue) {

@@ -82,7 +82,9 @@ Identification identify(const WheelSeries& s, const IdentifyOptions& options) {
   Identification id;
   id.samples = n;
   if (const auto why = unfit_data(s, options)) return unusable(id, *why);
-  if (s.setpoint_rows > 0) {
+  // An open-loop experiment may end on a speed setpoint (the scenario's
+  // stop): a closed-loop run follows one throughout.
+  if (10 * s.setpoint_rows > n) {
     return unusable(id, format("no open-loop step in this recording: %.0f of its %.0f samples "
                                "follow a speed setpoint (a closed-loop run); identify from an "
                                "open-loop voltage step (config/experiments/open_loop_step.yaml)",

@@ -13,6 +13,7 @@
 #include "config/closest_key.hpp"
 #include "config/config_enums.hpp"
 #include "config/config_loader.hpp"
+#include "config/tables.hpp"
 #include "robot_text.hpp"
 
 namespace {
@@ -608,36 +609,34 @@ TEST_F(ConfigLoaderTest, OnlyRegularFilesOfBoundedSizeAreRead) {
                                                       "most 1048576"}));
 }
 
-TEST_F(ConfigLoaderTest, ManyUnknownKeysCostLinearTime) {
-  // Four times the keys must cost about four times the time, not sixteen (as
-  // when each key was compared with every other). A ratio, not a time, so the
-  // machine's speed does not matter; the best of two runs damps the noise.
+TEST_F(ConfigLoaderTest, ManyUnknownKeysCostLinearWork) {
+  // Four times the keys must cost four times the work, not sixteen (as when
+  // each key was compared with every other). The work is counted, not
+  // timed: a time ratio once failed (9.08 against 8) while apt ran beside.
   write_robot();
-  const auto seconds_for = [&](int keys) {
+  const auto work_for = [&](int keys) {
     std::string text = std::string("robot: robot.yaml\n") + kOneService;
     for (int i = 0; i < keys; ++i) text += "k" + std::to_string(i) + ": 1\n";
     const std::string path = write("many" + std::to_string(keys) + ".yaml", text);
-    double best = 1e9;
-    for (int attempt = 0; attempt < 2; ++attempt) {
-      const auto start = std::chrono::steady_clock::now();
-      try {
-        cfg::load_config(path);
-        ADD_FAILURE() << "unknown keys were accepted";
-      } catch (const cfg::ConfigErrors& e) {
-        EXPECT_EQ(e.errors().size(), static_cast<std::size_t>(keys));
-        // The message lists the first 50 and counts the rest.
-        EXPECT_NE(
-            std::string(e.what()).find("... and " + std::to_string(keys - 50) + " more errors"),
-            std::string::npos);
-      }
-      best = std::min(
-          best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    const std::size_t before = cfg::edit_distances_computed();
+    try {
+      cfg::load_config(path);
+      ADD_FAILURE() << "unknown keys were accepted";
+    } catch (const cfg::ConfigErrors& e) {
+      EXPECT_EQ(e.errors().size(), static_cast<std::size_t>(keys));
+      // The message lists the first 50 and counts the rest.
+      EXPECT_NE(
+          std::string(e.what()).find("... and " + std::to_string(keys - 50) + " more errors"),
+          std::string::npos);
     }
-    return best;
+    return cfg::edit_distances_computed() - before;
   };
-  const double small = seconds_for(10000);
-  const double large = seconds_for(40000);
-  EXPECT_LT(large / small, 8.0) << small << " s for 10k keys, " << large << " s for 40k";
+  const std::size_t small = work_for(10000);
+  const std::size_t large = work_for(40000);
+  // Each unknown key is compared with the top level's declared keys only.
+  const std::size_t declared = cfg::graph_table().params().size();
+  EXPECT_EQ(small, 10000u * declared);
+  EXPECT_EQ(large, 4 * small);
 }
 
 TEST_F(ConfigLoaderTest, TheEffectiveConfigReadsBackAsItself) {

@@ -10,15 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "scratch_dir.hpp"
+
 namespace ddsbot::testing {
 
-inline std::string fresh_dir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("ddsbot_recording_" + std::to_string(getpid()) + "_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+inline std::string fresh_dir(const std::string& name) { return scratch_dir("recording_" + name); }
 
 // Bit for bit: an exact round trip keeps -0.0 and the last digit; NaN is NaN.
 inline void expect_same_bits(const std::vector<double>& expected, const std::vector<double>& got,

@@ -10,19 +10,14 @@
 #include "config/config_loader.hpp"
 #include "ddsbot_sysid/identified_yaml.hpp"
 #include "model_file.hpp"
+#include "scratch_dir.hpp"
 #include "step_data.hpp"
 #include "sysid_command.hpp"
 
 namespace ddsbot::testing {
 namespace {
 
-std::string fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("ddsbot_sysid_" + std::to_string(getpid()) + "_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+std::string fresh_dir(const std::string& name) { return scratch_dir("sysid_" + name); }
 
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
@@ -116,9 +111,7 @@ TEST(ModelFile, ErrorsNameTheFileAndTheKey) {
 
 TEST(SysidCommand, AFolderStandsForTheRecordingInIt) {
   // `ddsbot sysid DIR` once said "unknown recording type ''".
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("ddsbot_sysid_folder_" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = fresh_dir("folder");
   EXPECT_EQ(::ddsbot::launcher::run_sysid(::ddsbot::launcher::SysidRequest{dir.string(), "", 0.0, ""}), 2);
   recording::write_tsv(record_step(StepRun{}), (dir / "recording.tsv").string());
   EXPECT_EQ(::ddsbot::launcher::run_sysid(::ddsbot::launcher::SysidRequest{dir.string(), "", 0.0, ""}), 0);
