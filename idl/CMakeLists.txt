@@ -15,9 +15,12 @@ foreach(name IN LISTS DDSBOT_IDL_FILES)
     ${gen_dir}/${name}.h ${gen_dir}/${name}PubSubTypes.h)
 endforeach()
 
+# Its preprocessed copies go to the build tree, not /tmp.
+set(gen_tmp ${CMAKE_CURRENT_BINARY_DIR}/fastddsgen-tmp)
+file(MAKE_DIRECTORY ${gen_tmp})
 add_custom_command(
   OUTPUT ${gen_sources}
-  COMMAND ${FASTDDSGEN} -replace -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${gen_dir} ${idl_paths}
+  COMMAND ${FASTDDSGEN} -replace -t ${gen_tmp} -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${gen_dir} ${idl_paths}
   DEPENDS ${idl_paths}
   COMMENT "fastddsgen: generating DDS types from idl/*.idl"
   VERBATIM)
