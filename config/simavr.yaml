@@ -36,4 +36,4 @@ services:
   - { name: controller_right, executable: ddsbot-wheel-controller, args: [--wheel, right], control_path: true,
       restart: on-failure, max_restarts: 3, backoff_s: 0.2 }
   - { name: odometry, executable: ddsbot-odometry, restart: on-failure }
-  - { name: scenario, executable: ddsbot-scenario }
+  - { name: scenario, executable: ddsbot-scenario, control_path: true }

@@ -1,8 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "uno_simulation.hpp"
 
+#include <poll.h>
 #include <pthread.h>
 #include <sched.h>
+#include <sys/eventfd.h>
+#include <unistd.h>
+
+#include <cerrno>
 
 #include <algorithm>
 #include <chrono>
@@ -25,6 +30,13 @@ using core::Side;
 namespace {
 
 constexpr std::uint64_t kCyclesPerMs = AvrBoard::kHz / 1000;
+
+// This thread's CPU time, s.
+double thread_cpu_s() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
 
 // The quadrature levels of a count: (A, B) = 00, 10, 11, 01 going up.
 void levels_of(std::int64_t counts, bool& a, bool& b) {
@@ -72,14 +84,21 @@ UnoSimulation::UnoSimulation(const SimulationOptions& options, CsvTrace trace,
     fault_events_.push_back(std::make_unique<FaultEvent>(FaultEvent{this, fault, false, due}));
   }
   arm_timers();
+  truth_ready_ = ::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
+  if (truth_ready_ < 0) throw std::runtime_error(std::string("eventfd: ") + std::strerror(errno));
+  relay_ = std::thread([this] { relay(); });
   thread_ = std::thread([this] { run(); });
 }
 
-UnoSimulation::~UnoSimulation() { stop(); }
+UnoSimulation::~UnoSimulation() {
+  stop();
+  if (truth_ready_ >= 0) ::close(truth_ready_);
+}
 
 void UnoSimulation::stop() {
   stop_.store(true);
   if (thread_.joinable()) thread_.join();
+  if (relay_.joinable()) relay_.join();
 }
 
 void UnoSimulation::arm_timers() {
@@ -253,9 +272,13 @@ void UnoSimulation::on_avr_byte(std::uint8_t byte) {
   const std::uint64_t cycle =
       board_.boot_cycle() + std::uint64_t{t.time_us} * (AvrBoard::kHz / 1'000'000);
   const gateway::RunSample run = mapper_.map(t.seq, t.time_us);
-  std::lock_guard<std::mutex> lock(mutex_);
-  truth_.push_back(TruthSample{run.seq, run.stamp_ns, pose_at(cycle)});
-  wake_.set_trigger_value(true);
+  // No lock and no DDS call on this real-time thread: the sample goes into a
+  // lock-free ring, and an eventfd wakes the relay thread, which wakes the node.
+  truth_.push(TruthSample{run.seq, run.stamp_ns, pose_at(cycle)});
+  const std::uint64_t one = 1;
+  if (::write(truth_ready_, &one, sizeof one) < 0) {
+    // Only EAGAIN (the counter is saturated): the relay has a wake-up pending anyway.
+  }
 }
 
 void UnoSimulation::on_host_byte(std::uint8_t byte) {
@@ -276,24 +299,32 @@ core::Pose2D UnoSimulation::pose_at(std::uint64_t cycle) const {
 }
 
 std::vector<TruthSample> UnoSimulation::take_truth() {
-  std::lock_guard<std::mutex> lock(mutex_);
   std::vector<TruthSample> out;
-  out.swap(truth_);
+  while (const std::optional<TruthSample> sample = truth_.pop()) out.push_back(*sample);
   return out;
+}
+
+void UnoSimulation::relay() {
+  // Normal priority: it may wait for the DDS side as long as it takes.
+  pollfd pfd{truth_ready_, POLLIN, 0};
+  while (!stop_.load()) {
+    if (::poll(&pfd, 1, 100) <= 0) continue;
+    std::uint64_t count = 0;
+    if (::read(truth_ready_, &count, sizeof count) > 0) wake_.set_trigger_value(true);
+  }
 }
 
 void UnoSimulation::run() {
   using Clock = std::chrono::steady_clock;
   raise_priority();
-  const auto wall_start = Clock::now();
+  auto wall_start = Clock::now();
   const std::uint64_t cycle_start = board_.cycle();
   running_.store(true);
   wake_.set_trigger_value(true);
   auto window_start = wall_start;
-  Clock::duration window_busy{};
+  double window_cpu_start_s = thread_cpu_s();
   int window_ms = 0;
   while (!stop_.load()) {
-    const auto busy_from = Clock::now();
     const std::uint64_t target = board_.cycle() + kCyclesPerMs;
     if (!board_.run_until(target)) arm_timers();  // it crashed and was reset
     if (reset_pending_) {
@@ -302,28 +333,34 @@ void UnoSimulation::run() {
     }
     bridge_.poll();
     // Paced to the wall clock: the firmware's real-time behaviour is the point.
-    const auto due = wall_start + std::chrono::nanoseconds((board_.cycle() - cycle_start) * 1000 /
-                                                           (AvrBoard::kHz / 1'000'000));
+    auto due = wall_start + std::chrono::nanoseconds((board_.cycle() - cycle_start) * 1000 /
+                                                     (AvrBoard::kHz / 1'000'000));
     const auto now = Clock::now();
     const auto lag = now - due;
-    lower_priority_if_behind(lag);
-    window_busy += now - busy_from;
-    if (++window_ms == 100) {
-      // How much of a core it takes, over 100 simulated milliseconds.
-      const double busy = std::chrono::duration<double>(window_busy).count() /
-                          std::max(1e-9, std::chrono::duration<double>(now - window_start).count());
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        busiest_ = std::max(busiest_, busy);
-      }
-      window_start = now;
-      window_busy = {};
-      window_ms = 0;
+    lag_.record(std::max<std::int64_t>(
+        0, std::chrono::duration_cast<std::chrono::nanoseconds>(lag).count()));
+    if (lag > kMaxLag) {
+      // Behind (this process was not scheduled): the board pauses, it never
+      // sprints. Catching up would run firmware time ahead of the host's
+      // replies, as no real board's is, and turn a busy machine's delay into
+      // commands that come too late for the firmware.
+      wall_start += lag;
+      due = now;
+      ++pauses_;
+      paused_ += lag;
     }
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      lag_.record(std::max<std::int64_t>(
-          0, std::chrono::duration_cast<std::chrono::nanoseconds>(lag).count()));
+    if (++window_ms == 100) {
+      // How much of a core it takes, over 100 simulated milliseconds: its
+      // own CPU time, so that time it was set aside for others (a busy
+      // machine) does not count as its need.
+      const double cpu_s = thread_cpu_s();
+      const double busy = (cpu_s - window_cpu_start_s) /
+                          std::max(1e-9, std::chrono::duration<double>(now - window_start).count());
+      window_cpu_start_s = cpu_s;
+      busiest_ = std::max(busiest_, busy);
+      lower_priority_if_too_busy(busy);
+      window_start = now;
+      window_ms = 0;
     }
     bridge_.wait_until(due);
     bridge_.poll();  // what the host wrote while we waited
@@ -350,26 +387,26 @@ void UnoSimulation::raise_priority() {
   real_time_ = rc == 0;
 }
 
-void UnoSimulation::lower_priority_if_behind(std::chrono::steady_clock::duration lag) {
-  // This far behind even at real-time priority, it cannot keep up on this
-  // machine (other simulated boards, a slow core); catching up at that
-  // priority it would take the cores from the graph: three of them on two
-  // cores starved their graphs to a tenth of the step's speed. Keeping up,
-  // it lags at most a few milliseconds.
-  constexpr std::chrono::milliseconds kGiveUp{20};
-  if (!real_time_ || lag < kGiveUp) return;
+void UnoSimulation::lower_priority_if_too_busy(double busy) {
+  // Near a whole core even at real-time priority, it cannot keep up on this
+  // machine (other simulated boards, a slow core), and at that priority it
+  // would take the core from the graph: three of them on two cores starved
+  // their graphs to a tenth of the step's speed. Keeping up, it is busy
+  // about a fifth of each millisecond.
+  constexpr double kGiveUp = 0.9;
+  if (!real_time_ || busy < kGiveUp) return;
   sched_param param{};
   pthread_setschedparam(pthread_self(), SCHED_OTHER, &param);
   real_time_ = false;
   log::warn(
-      "the simulated Uno fell %.0f ms behind the wall clock at real-time priority: this machine "
-      "cannot run it in real time; back to normal priority (its timings are now the machine's, "
-      "not the firmware's)",
-      1e3 * std::chrono::duration<double>(lag).count());
+      "the simulated Uno needs %.0f %% of a core at real-time priority: this machine cannot "
+      "run it in real time; back to normal priority (its timings are now the machine's, not "
+      "the firmware's)",
+      100.0 * busy);
 }
 
 std::vector<std::string> UnoSimulation::report() const {
-  std::lock_guard<std::mutex> lock(mutex_);
+  // After stop(): the simulation thread, which alone writes these, has ended.
   const core::LatencyHistogram& busy = board_.busy_cycles();
   const double period_cycles = options_.robot.sample_period_s * AvrBoard::kHz;
   char text[400];
@@ -386,14 +423,16 @@ std::vector<std::string> UnoSimulation::report() const {
       text, sizeof text,
       "simulated Uno: %llu resets (%llu crashes), %llu unplugs, %llu garbage bytes, "
       "%llu bytes dropped; %llu steps with more than one edge; behind the wall clock: "
-      "median %.0f us, p99 %.0f us, max %.0f us; up to %.0f %% of a core",
+      "median %.0f us, p99 %.0f us, max %.0f us (%llu pauses, %.1f ms in all); up to %.0f %% "
+      "of a core",
       static_cast<unsigned long long>(resets_), static_cast<unsigned long long>(board_.crashes()),
       static_cast<unsigned long long>(unplugs_), static_cast<unsigned long long>(garbage_bytes_),
       static_cast<unsigned long long>(bridge_.dropped()),
       static_cast<unsigned long long>(edges_late_),
       1e-3 * static_cast<double>(lag_.quantile_ns(0.5)),
       1e-3 * static_cast<double>(lag_.quantile_ns(0.99)), 1e-3 * static_cast<double>(lag_.max_ns()),
-      100.0 * busiest_);
+      static_cast<unsigned long long>(pauses_),
+      1e3 * std::chrono::duration<double>(paused_).count(), 100.0 * busiest_);
   lines.push_back(text);
   return lines;
 }

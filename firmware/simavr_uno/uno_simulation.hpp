@@ -22,6 +22,7 @@
 #include "config/config.hpp"
 #include "ddsbot_common/csv_trace.hpp"
 #include "ddsbot_core/diff_drive_plant.hpp"
+#include "ddsbot_core/spsc_ring.hpp"
 #include "ddsbot_protocol.h"
 #include "pty_bridge.hpp"
 #include "stamp_mapper.hpp"
@@ -55,6 +56,7 @@ class UnoSimulation {
   // Stops the simulation thread (the board and the pty stay until destruction).
   void stop();
   std::vector<TruthSample> take_truth();
+  // After stop() only: the simulation thread's figures.
   std::vector<std::string> report() const;
 
  private:
@@ -77,7 +79,9 @@ class UnoSimulation {
 
   void run();
   void raise_priority();
-  void lower_priority_if_behind(std::chrono::steady_clock::duration lag);
+  void lower_priority_if_too_busy(double busy);
+  // Further behind the wall clock than this, the board pauses (see run()).
+  static constexpr std::chrono::milliseconds kMaxLag{2};
   void arm_timers();
   void step_motors(avr_cycle_count_t when);
   void schedule_edge(int wheel, std::int64_t pin_counts, avr_cycle_count_t at);
@@ -123,13 +127,18 @@ class UnoSimulation {
   std::uint64_t edges_late_ = 0;  // more than one edge in a step: spread evenly
   bool real_time_ = false;        // the simulation thread runs at SCHED_FIFO
   core::LatencyHistogram lag_;
+  std::uint64_t pauses_ = 0;                 // times it fell behind and paused
+  std::chrono::steady_clock::duration paused_{};
   double busiest_ = 0.0;  // the largest share of a core over 100 simulated ms    // of each
                           // simulated millisecond's end behind the wall clock
 
-  mutable std::mutex mutex_;  // the truth queue and the report's numbers
-  std::vector<TruthSample> truth_;
+  // From the real-time simulation thread to the node, without a lock.
+  core::SpscRing<TruthSample, 4096> truth_;
+  int truth_ready_ = -1;  // an eventfd the simulation thread writes when it pushed
+  void relay();           // wakes the node for what arrived in truth_
   std::atomic<bool> running_{false};
   std::atomic<bool> stop_{false};
+  std::thread relay_;
   std::thread thread_;
 };
 

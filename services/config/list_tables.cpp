@@ -140,10 +140,10 @@ const Table<ServiceSpec>& service_table() {
                                 "mode needs exactly one"),
       flag<&ServiceSpec::control_path>(
           "control_path", false,
-          "on the sample -> command path (the controllers; the clock always is): `ddsbot "
-          "launch --rt` runs it under SCHED_FIFO, the clock one priority above, and leaves "
-          "the rest (odometry, scenario, recorder) to the normal scheduler, so that none "
-          "of them delays the loop"),
+          "on the sample -> command path (the controllers, and the scenario whose references "
+          "they need; the clock always is): `ddsbot launch --rt` runs it under SCHED_FIFO, "
+          "the clock one priority above, and leaves the rest (odometry, recorder) to the "
+          "normal scheduler, so that none of them delays the loop"),
       text<&ServiceSpec::host>("host", std::string(), "string",
                                "a graph over several machines: the one it runs on; `ddsbot "
                                "launch --host NAME` starts only those of NAME (empty: started "

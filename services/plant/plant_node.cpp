@@ -14,7 +14,6 @@ using core::Side;
 
 namespace {
 constexpr std::int64_t kSlowWheelNoticeNs = 500'000'000;
-constexpr std::int64_t kTimeoutSliceNs = 100'000'000;  // see ProgressTimeout
 constexpr auto kFinalDeliveryTimeout = std::chrono::milliseconds(1000);
 // Lockstep: a tick unanswered this long (wall time; a tick takes well under a
 // millisecond) lost a sample on the best-effort control path, or has a
@@ -47,7 +46,7 @@ PlantNode::PlantNode(const PlantParams& params, NodeIo& io)
     : params_(params),
       lockstep_(params.plant.clock == config::PlantClock::lockstep),
       plant_(params.robot, params.plant.simulation),
-      stall_(core::to_ns(params.plant.lockstep_timeout_s), kTimeoutSliceNs),
+      stall_(core::to_ns(params.plant.lockstep_timeout_s), core::kTimeoutSliceNs),
       clock_(plant_.period_ns()),
       truth_writer_(
           io.writer<msg::Pose2DPubSubType>(topics::kGroundTruth, dds::Writers::exclusive)),

@@ -36,7 +36,8 @@ const char* describe(LinkState state) {
   return "?";
 }
 
-void Session::opened(std::int64_t now_ns) {
+void Session::opened(std::int64_t wall_ns) {
+  const std::int64_t now_ns = clock_.advance(wall_ns);
   decoder_ = protocol::FrameDecoder();
   state_ = LinkState::waiting_hello;
   since_ns_ = now_ns;
@@ -70,7 +71,8 @@ void Session::lose(SessionOutput& out, const std::string& why) {
   state_ = LinkState::closed;
 }
 
-SessionOutput Session::on_bytes(const std::uint8_t* data, std::size_t size, std::int64_t now_ns) {
+SessionOutput Session::on_bytes(const std::uint8_t* data, std::size_t size, std::int64_t wall_ns) {
+  const std::int64_t now_ns = clock_.advance(wall_ns);
   SessionOutput out;
   for (std::size_t i = 0; i < size && !out.close; ++i) {
     switch (decoder_.feed(data[i])) {
@@ -144,7 +146,8 @@ void Session::on_frame(SessionOutput& out, std::int64_t now_ns) {
   }
 }
 
-SessionOutput Session::on_tick(std::int64_t now_ns) {
+SessionOutput Session::on_tick(std::int64_t wall_ns) {
+  const std::int64_t now_ns = clock_.advance(wall_ns);
   SessionOutput out;
   const std::int64_t in_state = now_ns - since_ns_;
   switch (state_) {

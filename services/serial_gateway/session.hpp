@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ddsbot_core/progress_timeout.hpp"
 #include "ddsbot_protocol.h"
 
 namespace ddsbot::gateway {
@@ -67,10 +68,14 @@ class Session {
   void lose(SessionOutput& out, const std::string& why);
 
   SessionParams params_;
+  // The timeouts run on the gateway's own waking time: a machine that stops
+  // every process for a second (a loaded virtual machine, Ctrl-Z) stops the
+  // board's simulator too, and that is no silence of the firmware.
+  core::OwnClock clock_;
   protocol::FrameDecoder decoder_;
   LinkState state_ = LinkState::closed;
-  std::int64_t since_ns_ = 0;    // entered the current state
-  std::int64_t last_rx_ns_ = 0;  // last valid frame
+  std::int64_t since_ns_ = 0;    // entered the current state (own time)
+  std::int64_t last_rx_ns_ = 0;  // last valid frame (own time)
   int setups_sent_ = 0;
   bool seen_hello_ = false;
   protocol::Hello hello_{};

@@ -22,6 +22,8 @@ namespace {
 // Hardware mode on the simulated Uno, its port in the test's folder; its
 // right wheel is mirrored (simavr.mirrored_right's default), as on the robot,
 // and the robot file (config/robot.yaml's, copied with that port) inverts it.
+// The controllers and the scenario, whose references they need within
+// setpoint_timeout_s, are the control path (launch --rt).
 std::string hardware_graph(
     const std::string& dir, const std::string& sections,
     const std::string& gateway_entry =
@@ -34,12 +36,12 @@ std::string hardware_graph(
   write_file(path, "robot: robot.yaml\n"
                    "mode: hardware\n" +
                        sections + "services:\n" + simavr_entry + gateway_entry +
-                         "  - { name: controller_left, executable: ddsbot-wheel-controller, "
-                         "args: [--wheel, left] }\n"
-                         "  - { name: controller_right, executable: ddsbot-wheel-controller, "
-                         "args: [--wheel, right] }\n"
-                         "  - { name: odometry, executable: ddsbot-odometry }\n"
-                       "  - { name: scenario, executable: ddsbot-scenario }\n");
+                       "  - { name: controller_left, executable: ddsbot-wheel-controller, "
+                       "args: [--wheel, left], control_path: true }\n"
+                       "  - { name: controller_right, executable: ddsbot-wheel-controller, "
+                       "args: [--wheel, right], control_path: true }\n"
+                       "  - { name: odometry, executable: ddsbot-odometry }\n"
+                       "  - { name: scenario, executable: ddsbot-scenario, control_path: true }\n");
   return path;
 }
 
@@ -77,11 +79,17 @@ void expect_p_steady_state(const LaunchResult& run, double tolerance) {
   EXPECT_EQ(rows, 2) << run.text();
 }
 
+// The control path under SCHED_FIFO (launch --rt), as on the robot: a busy
+// machine then cannot make the graph miss the gateway's 8 ms command
+// deadline, which sends 0 V (the fail-safe) and lowers the step's mean. (A
+// run without the permission is said and goes on without it.)
+const char* const kRealtime = "--rt";
+
 TEST(HardwareMode, TheSeedsClosedLoopStepOnTheSimulatedArduino) {
   const std::string dir = make_test_dir("hw_step");
-  const LaunchResult run =
-      run_launch(hardware_graph(dir, kStep), 175, {"--duration", "4", "--trace-dir", dir},
-                 std::chrono::seconds(60));
+  const LaunchResult run = run_launch(hardware_graph(dir, kStep), 175,
+                                      {"--duration", "4", "--trace-dir", dir, kRealtime},
+                                      std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
   // As in simulated mode: K*Kp/(1+K*Kp) = 4.4/5.4 = 0.8148 rad/s. The mean
@@ -109,7 +117,8 @@ TEST(HardwareMode, FiveHundredHertzOverOneMegabaud) {
   // (at most 26.4k cycles measured, 1.65 ms) fits in 2 ms.
   const std::string dir = make_test_dir("hw_500hz");
   const std::string path = at_one_megabaud(dir, "0.002");
-  const LaunchResult run = run_launch(path, 174, {"--duration", "4"}, std::chrono::seconds(60));
+  const LaunchResult run =
+      run_launch(path, 174, {"--duration", "4", kRealtime}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
   // The same static gain as at 100 Hz, within the same bound (the count is

@@ -13,9 +13,6 @@
 namespace ddsbot {
 
 namespace {
-// The waiting process checks its timeouts at least this often, so a pause of
-// the whole graph (Ctrl-Z) costs at most this much of any timeout.
-constexpr std::int64_t kTimeoutSliceNs = 100'000'000;
 
 std::int64_t ns(Node::Clock::time_point t) {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
@@ -48,7 +45,7 @@ Lifecycle::Wait Lifecycle::wait_until(std::optional<Clock::time_point> deadline)
 
 Lifecycle::Wait Lifecycle::until_ready(Node& node, std::string& failure) {
   const double limit_s = io_.context().ready_timeout_s;
-  core::ProgressTimeout timeout(core::to_ns(limit_s > 0.0 ? limit_s : 3600.0), kTimeoutSliceNs);
+  core::ProgressTimeout timeout(core::to_ns(limit_s > 0.0 ? limit_s : 3600.0), core::kTimeoutSliceNs);
   timeout.progress(ns(Clock::now()));
   log::Throttle progress(std::chrono::seconds(5));
   progress.allow();  // the first notice only after five seconds of waiting
@@ -91,7 +88,7 @@ Lifecycle::Wait Lifecycle::wait_for_graph(std::string& failure) {
   auto reader =
       participant_.make_reader<msg::ServiceStatusPubSubType>(topics::kStatus, dds::Channel::status);
   waiter_.attach(reader.condition());
-  core::ProgressTimeout timeout(core::to_ns(config_.run.startup_timeout_s), kTimeoutSliceNs);
+  core::ProgressTimeout timeout(core::to_ns(config_.run.startup_timeout_s), core::kTimeoutSliceNs);
   timeout.progress(ns(Clock::now()));
   log::Throttle progress(std::chrono::seconds(2));
   progress.allow();  // the first notice only after two seconds of waiting

@@ -11,6 +11,29 @@
 
 namespace ddsbot::core {
 
+// The slice every waiter of the graph uses: it checks its timeouts at least
+// this often, so a pause of the whole graph (Ctrl-Z, or a virtual machine
+// the host stopped for a second) costs at most this much of any timeout.
+inline constexpr std::int64_t kTimeoutSliceNs = 100'000'000;
+
+// A clock of a process's own waking time: the wall clock's advance, at most
+// a slice per reading.
+class OwnClock {
+ public:
+  std::int64_t advance(std::int64_t now_ns) {
+    if (any_) own_ns_ += std::clamp<std::int64_t>(now_ns - seen_ns_, 0, kTimeoutSliceNs);
+    seen_ns_ = now_ns;
+    any_ = true;
+    return own_ns_;
+  }
+  std::int64_t now() const { return own_ns_; }
+
+ private:
+  bool any_ = false;
+  std::int64_t seen_ns_ = 0;
+  std::int64_t own_ns_ = 0;
+};
+
 class ProgressTimeout {
  public:
   ProgressTimeout(std::int64_t timeout_ns, std::int64_t slice_ns)

@@ -37,6 +37,22 @@ SessionOutput feed(Session& s, const std::vector<std::uint8_t>& bytes, std::int6
   return s.on_bytes(bytes.data(), bytes.size(), now_ns);
 }
 
+// The link thread ticks the session every 10 ms: from (exclusive) to `to_ns`
+// (inclusive), the outputs merged (bytes sent in order, the first close).
+SessionOutput tick_until(Session& s, std::int64_t from_ns, std::int64_t to_ns) {
+  SessionOutput merged;
+  for (std::int64_t t = std::min(from_ns + 10 * kMs, to_ns); t <= to_ns;
+       t = t == to_ns ? to_ns + 1 : std::min(t + 10 * kMs, to_ns)) {
+    const SessionOutput out = s.on_tick(t);
+    merged.send.insert(merged.send.end(), out.send.begin(), out.send.end());
+    if (out.close && !merged.close) {
+      merged.close = true;
+      merged.why = out.why;
+    }
+  }
+  return merged;
+}
+
 // The frame types a firmware would decode from `bytes`.
 std::vector<std::uint8_t> sent_types(const std::vector<std::uint8_t>& bytes,
                                      protocol::Setup* setup = nullptr) {
@@ -149,26 +165,39 @@ TEST(Session, AnotherProtocolVersionClosesWithTheReason) {
 TEST(Session, SilenceEndsEachState) {
   Session quiet(params());
   quiet.opened(0);
-  EXPECT_FALSE(quiet.on_tick(3000 * kMs).close);  // the Uno's bootloader may take a while
+  EXPECT_FALSE(tick_until(quiet, 0, 3000 * kMs).close);  // the Uno's bootloader may take a while
   const SessionOutput no_hello = quiet.on_tick(3001 * kMs);
   EXPECT_TRUE(no_hello.close);
   EXPECT_EQ(no_hello.why,
             "no hello from the firmware: is firmware/ddsbot_uno flashed, and is this its port?");
 
   Session s = linked_session();  // linked at 2 ms
-  EXPECT_FALSE(s.on_tick(502 * kMs).close);
+  EXPECT_FALSE(tick_until(s, 2 * kMs, 502 * kMs).close);
   const SessionOutput lost = s.on_tick(503 * kMs);
   EXPECT_TRUE(lost.close);
   EXPECT_EQ(s.counters().link_losses, 1u);
+}
+
+TEST(Session, AStoppedMachineIsNoSilenceOfTheFirmware) {
+  // A loaded virtual machine stopped every process for a second (the
+  // simulated board too): 1 s between two ticks counts as one 100 ms slice
+  // of the 500 ms silence allowed, so the link stays up. Silence that the
+  // gateway lives through, tick by tick, still ends it.
+  Session s = linked_session();  // linked at 2 ms
+  EXPECT_FALSE(s.on_tick(1002 * kMs).close);
+  EXPECT_FALSE(tick_until(s, 1002 * kMs, 1302 * kMs).close);  // 100 + 300 ms of silence
+  EXPECT_TRUE(tick_until(s, 1302 * kMs, 1412 * kMs).close);   // past 500 ms
 }
 
 TEST(Session, AnUnansweredSetupIsSentThreeTimesThenGivenUp) {
   Session s(params());
   s.opened(0);
   feed(s, frame(protocol::kHello, protocol::Hello{1, 0, 0, protocol::kMaxPayload}), 0);
-  EXPECT_EQ(sent_types(s.on_tick(201 * kMs).send), std::vector<std::uint8_t>{protocol::kSetup});
-  EXPECT_EQ(sent_types(s.on_tick(402 * kMs).send), std::vector<std::uint8_t>{protocol::kSetup});
-  const SessionOutput out = s.on_tick(603 * kMs);
+  EXPECT_EQ(sent_types(tick_until(s, 0, 201 * kMs).send),
+            std::vector<std::uint8_t>{protocol::kSetup});
+  EXPECT_EQ(sent_types(tick_until(s, 201 * kMs, 402 * kMs).send),
+            std::vector<std::uint8_t>{protocol::kSetup});
+  const SessionOutput out = tick_until(s, 402 * kMs, 603 * kMs);
   EXPECT_TRUE(out.close);
   EXPECT_EQ(out.why, "the firmware did not acknowledge the setup");
 }
