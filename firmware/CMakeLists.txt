@@ -24,4 +24,3 @@ if(DDSBOT_BUILD_TESTS)
   add_custom_target(firmware_wrong_version ALL DEPENDS ${firmware_out}/wrong_version/ddsbot_uno.elf)
 endif()
 
-add_subdirectory(simavr_uno)

@@ -26,6 +26,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(ddsbot_msgs STATIC ${gen_sources})
+add_library(ddsbot::msgs ALIAS ddsbot_msgs)
 # Consumers write #include "msg/Wheel.h".
 target_include_directories(ddsbot_msgs SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(ddsbot_msgs PUBLIC fastrtps fastcdr)

@@ -24,7 +24,7 @@ echo "== core (Google Benchmark)"
 
 echo
 echo "== sysid and design (Google Benchmark): a 3 s step identified (goal < 50 ms), a step predicted"
-"$bin/bench_sysid" --benchmark_min_time=0.2 2>/dev/null | grep -E '^(BM_|Benchmark|-)'
+"$bin/bench_identification" --benchmark_min_time=0.2 2>/dev/null | grep -E '^(BM_|Benchmark|-)'
 
 echo
 echo "== ddsbot bench: DDS round trip, lockstep tick, realtime loop at 10 and 1 ms, memory"

@@ -9,8 +9,8 @@ build_dir=${SANITIZE_BUILD_DIR:-$root/build-sanitize}
 flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
 cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Debug -DDDSBOT_BUILD_BENCHMARKS=OFF \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
-tests=(test_core test_config_loader test_common test_launcher_units test_firmware test_gateway
-  test_recording test_recorder test_sysid test_plot)
+tests=(test_core test_config_loader test_node test_ddsbot test_firmware test_uno_link
+  test_recording_files test_recorder test_identification test_figures)
 cmake --build "$build_dir" -j "${BUILD_JOBS:-2}" --target "${tests[@]}"
 # Fast DDS 2.9 itself deletes an RTPSReader through a base of another size;
 # that report is the library's, not ours.

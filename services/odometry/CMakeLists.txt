@@ -1,3 +1,3 @@
 add_executable(ddsbot-odometry main.cpp odometry_node.cpp)
-target_link_libraries(ddsbot-odometry PRIVATE ddsbot_common)
+target_link_libraries(ddsbot-odometry PRIVATE ddsbot::node)
 ddsbot_warnings(ddsbot-odometry)

@@ -1,5 +1,5 @@
 // ddsbot-odometry: dead reckoning from the wheel encoders.
-#include "ddsbot_common/service_main.hpp"
+#include "ddsbot_node/service_main.hpp"
 #include "odometry_node.hpp"
 
 int main(int argc, char** argv) {

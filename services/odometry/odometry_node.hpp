@@ -8,11 +8,11 @@
 #include <optional>
 #include <string>
 
-#include "config/config.hpp"
-#include "ddsbot_common/csv_trace.hpp"
-#include "ddsbot_common/log.hpp"
-#include "ddsbot_common/node.hpp"
-#include "ddsbot_common/node_io.hpp"
+#include "ddsbot_config/config.hpp"
+#include "ddsbot_node/csv_trace.hpp"
+#include "ddsbot_node/log.hpp"
+#include "ddsbot_node/node.hpp"
+#include "ddsbot_node/node_io.hpp"
 #include "ddsbot_core/odometry.hpp"
 #include "ddsbot_core/seq_pairer.hpp"
 #include "ddsbot_core/stamp.hpp"

@@ -1,5 +1,5 @@
 // ddsbot-plant: the simulated robot, standing in for the serial hardware gateway.
-#include "ddsbot_common/service_main.hpp"
+#include "ddsbot_node/service_main.hpp"
 #include "plant_node.hpp"
 
 int main(int argc, char** argv) {

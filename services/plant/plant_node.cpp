@@ -2,10 +2,10 @@
 
 #include <cstdio>
 
-#include "config/config_enums.hpp"
-#include "ddsbot_common/convert.hpp"
-#include "ddsbot_common/service_roster.hpp"
-#include "ddsbot_common/topics.hpp"
+#include "ddsbot_config/config_enums.hpp"
+#include "ddsbot_node/convert.hpp"
+#include "ddsbot_node/service_roster.hpp"
+#include "ddsbot_node/topics.hpp"
 #include "ddsbot_core/stamp.hpp"
 
 namespace ddsbot::plant {

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "config/config.hpp"
-#include "ddsbot_common/csv_trace.hpp"
-#include "ddsbot_common/log.hpp"
-#include "ddsbot_common/node.hpp"
-#include "ddsbot_common/node_io.hpp"
-#include "ddsbot_common/tick_digest.hpp"
+#include "ddsbot_config/config.hpp"
+#include "ddsbot_node/csv_trace.hpp"
+#include "ddsbot_node/log.hpp"
+#include "ddsbot_node/node.hpp"
+#include "ddsbot_node/node_io.hpp"
+#include "ddsbot_node/tick_digest.hpp"
 #include "ddsbot_core/cyclic_clock.hpp"
 #include "ddsbot_core/diff_drive_plant.hpp"
 #include "ddsbot_core/lockstep_barrier.hpp"

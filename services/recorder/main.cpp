@@ -1,6 +1,6 @@
 // ddsbot-recorder: records a run's topics into TSV and MAT files.
-#include "config/config_loader.hpp"
-#include "ddsbot_common/service_main.hpp"
+#include "ddsbot_config/config_loader.hpp"
+#include "ddsbot_node/service_main.hpp"
 #include "recorder_node.hpp"
 
 int main(int argc, char** argv) {

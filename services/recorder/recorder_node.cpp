@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include "ddsbot_common/convert.hpp"
-#include "ddsbot_common/topics.hpp"
-#include "ddsbot_recording/recording_folder.hpp"
+#include "ddsbot_node/convert.hpp"
+#include "ddsbot_node/topics.hpp"
+#include "ddsbot_recording_files/recording_folder.hpp"
 
 namespace ddsbot::recorder {
 

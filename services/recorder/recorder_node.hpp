@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "ddsbot_common/log.hpp"
-#include "ddsbot_common/node.hpp"
-#include "ddsbot_common/node_io.hpp"
-#include "ddsbot_common/path_claim.hpp"
+#include "ddsbot_node/log.hpp"
+#include "ddsbot_node/node.hpp"
+#include "ddsbot_node/node_io.hpp"
+#include "ddsbot_node/path_claim.hpp"
 #include "msg/BodyPubSubTypes.h"
 #include "msg/LinkPubSubTypes.h"
 #include "msg/RecorderPubSubTypes.h"

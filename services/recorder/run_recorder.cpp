@@ -5,7 +5,7 @@
 #include <iterator>
 
 #include "ddsbot_core/stamp.hpp"
-#include "ddsbot_recording/columns.hpp"
+#include "ddsbot_recording_files/columns.hpp"
 
 namespace ddsbot::recorder {
 

@@ -16,7 +16,7 @@
 #include "ddsbot_core/pose.hpp"
 #include "ddsbot_core/reference_tracker.hpp"
 #include "ddsbot_core/side.hpp"
-#include "ddsbot_recording/recording.hpp"
+#include "ddsbot_recording_files/recording.hpp"
 #include "sequence_tracker.hpp"
 
 namespace ddsbot::recorder {

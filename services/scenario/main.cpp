@@ -1,5 +1,5 @@
 // ddsbot-scenario: publishes setpoints and body commands on the config's schedule.
-#include "ddsbot_common/service_main.hpp"
+#include "ddsbot_node/service_main.hpp"
 #include "scenario_node.hpp"
 
 int main(int argc, char** argv) {

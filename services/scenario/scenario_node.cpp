@@ -2,9 +2,9 @@
 
 #include <utility>
 
-#include "ddsbot_common/convert.hpp"
-#include "ddsbot_common/log.hpp"
-#include "ddsbot_common/topics.hpp"
+#include "ddsbot_node/convert.hpp"
+#include "ddsbot_node/log.hpp"
+#include "ddsbot_node/topics.hpp"
 #include "ddsbot_core/stamp.hpp"
 
 namespace ddsbot::scenario {

@@ -9,8 +9,8 @@
 #include <optional>
 #include <vector>
 
-#include "ddsbot_common/node.hpp"
-#include "ddsbot_common/node_io.hpp"
+#include "ddsbot_node/node.hpp"
+#include "ddsbot_node/node_io.hpp"
 #include "ddsbot_core/robot.hpp"
 #include "ddsbot_core/schedule.hpp"
 #include "msg/BodyPubSubTypes.h"

@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
-#include "ddsbot_common/log.hpp"
-#include "ddsbot_common/topics.hpp"
+#include "ddsbot_node/log.hpp"
+#include "ddsbot_node/topics.hpp"
 #include "ddsbot_core/encoder.hpp"
 #include "ddsbot_core/pwm.hpp"
 #include "ddsbot_core/stamp.hpp"

@@ -10,17 +10,17 @@
 #include <string>
 #include <vector>
 
-#include "command_assembler.hpp"
-#include "config/config.hpp"
-#include "ddsbot_common/csv_trace.hpp"
-#include "ddsbot_common/node.hpp"
-#include "ddsbot_common/node_io.hpp"
-#include "ddsbot_common/tick_digest.hpp"
+#include "ddsbot_uno_link/command_assembler.hpp"
+#include "ddsbot_config/config.hpp"
+#include "ddsbot_node/csv_trace.hpp"
+#include "ddsbot_node/node.hpp"
+#include "ddsbot_node/node_io.hpp"
+#include "ddsbot_node/tick_digest.hpp"
 #include "ddsbot_core/latency_histogram.hpp"
 #include "msg/LinkPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
 #include "serial_link.hpp"
-#include "stamp_mapper.hpp"
+#include "ddsbot_uno_link/stamp_mapper.hpp"
 
 namespace ddsbot::gateway {
 

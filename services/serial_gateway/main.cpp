@@ -1,6 +1,6 @@
 // ddsbot-serial-gateway: the Arduino's serial link as the graph's wheel states
 // and commands, standing in for the plant in hardware mode.
-#include "ddsbot_common/service_main.hpp"
+#include "ddsbot_node/service_main.hpp"
 #include "ddsbot_core/stamp.hpp"
 #include "gateway_node.hpp"
 

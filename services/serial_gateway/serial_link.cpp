@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "ddsbot_common/log.hpp"
+#include "ddsbot_node/log.hpp"
 
 namespace ddsbot::gateway {
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "serial_port.hpp"
-#include "session.hpp"
+#include "ddsbot_uno_link/session.hpp"
 
 namespace ddsbot::gateway {
 

@@ -1,7 +1,7 @@
 #include "controller_node.hpp"
 
-#include "ddsbot_common/convert.hpp"
-#include "ddsbot_common/topics.hpp"
+#include "ddsbot_node/convert.hpp"
+#include "ddsbot_node/topics.hpp"
 #include "ddsbot_core/stamp.hpp"
 
 namespace ddsbot::controller {

@@ -1,11 +1,11 @@
 // One wheel's velocity controller: event-driven on that wheel's state.
 #pragma once
 
-#include "config/config.hpp"
-#include "ddsbot_common/csv_trace.hpp"
-#include "ddsbot_common/log.hpp"
-#include "ddsbot_common/node.hpp"
-#include "ddsbot_common/node_io.hpp"
+#include "ddsbot_config/config.hpp"
+#include "ddsbot_node/csv_trace.hpp"
+#include "ddsbot_node/log.hpp"
+#include "ddsbot_node/node.hpp"
+#include "ddsbot_node/node_io.hpp"
 #include "ddsbot_core/wheel_control_loop.hpp"
 #include "msg/BodyPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"

@@ -1,6 +1,6 @@
 // ddsbot-wheel-controller: one wheel's velocity controller (one process per wheel).
 #include "controller_node.hpp"
-#include "ddsbot_common/service_main.hpp"
+#include "ddsbot_node/service_main.hpp"
 
 int main(int argc, char** argv) {
   ddsbot::ServiceMain service("ddsbot-wheel-controller: one wheel's velocity controller",

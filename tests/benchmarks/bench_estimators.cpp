@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 
-#include "ddsbot_core/estimator_trial.hpp"
+#include "estimator_trial.hpp"
 #include "seed_robot.hpp"
 
 int main() {

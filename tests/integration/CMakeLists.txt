@@ -1,13 +1,13 @@
 # Multi-process tests: the real executables, started through the launcher, each
 # test on its own DDS domain so that ctest can run them in parallel.
 add_executable(ddsbot-test-node test_node/main.cpp)
-target_link_libraries(ddsbot-test-node PRIVATE ddsbot_common)
+target_link_libraries(ddsbot-test-node PRIVATE ddsbot::node)
 ddsbot_warnings(ddsbot-test-node)
 
 # What a program outside the graph writes to read a topic: the idl/ types and
 # Fast DDS defaults, joined through config/fastdds_client.xml.
 add_executable(ddsbot-outside-client outside_client/main.cpp)
-target_link_libraries(ddsbot-outside-client PRIVATE ddsbot_msgs)
+target_link_libraries(ddsbot-outside-client PRIVATE ddsbot::msgs)
 ddsbot_warnings(ddsbot-outside-client)
 
 add_library(ddsbot_launch_harness STATIC launch_harness.cpp)
@@ -30,7 +30,7 @@ add_executable(test_integration
   test_across_hosts.cpp
   test_design_check.cpp
   test_outside_client.cpp)
-target_link_libraries(test_integration PRIVATE ddsbot_launch_harness ddsbot_recording
+target_link_libraries(test_integration PRIVATE ddsbot_launch_harness ddsbot::recording_files
   GTest::gtest_main)
 ddsbot_warnings(test_integration)
 

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <string>
 
-#include "ddsbot_recording/columns.hpp"
-#include "ddsbot_recording/recording.hpp"
+#include "ddsbot_recording_files/columns.hpp"
+#include "ddsbot_recording_files/recording.hpp"
 #include "launch_harness.hpp"
 
 namespace ddsbot::testing {

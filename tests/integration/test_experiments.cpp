@@ -10,8 +10,8 @@
 #include <regex>
 #include <thread>
 
-#include "ddsbot_recording/columns.hpp"
-#include "ddsbot_recording/recording.hpp"
+#include "ddsbot_recording_files/columns.hpp"
+#include "ddsbot_recording_files/recording.hpp"
 #include "launch_harness.hpp"
 
 namespace ddsbot::testing {

@@ -15,8 +15,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "ddsbot_common/service_main.hpp"
-#include "ddsbot_common/topics.hpp"
+#include "ddsbot_node/service_main.hpp"
+#include "ddsbot_node/topics.hpp"
 #include "msg/WheelPubSubTypes.h"
 
 namespace {

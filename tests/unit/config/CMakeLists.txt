@@ -1,5 +1,5 @@
 add_executable(test_config_loader test_config_loader.cpp test_param_table.cpp)
-target_link_libraries(test_config_loader PRIVATE ddsbot_config GTest::gtest_main)
+target_link_libraries(test_config_loader PRIVATE ddsbot::config GTest::gtest_main)
 # The tests also load the real config/sim.yaml and read README.md from the source tree.
 target_compile_definitions(test_config_loader PRIVATE DDSBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 ddsbot_warnings(test_config_loader)

@@ -10,10 +10,10 @@
 #include <system_error>
 #include <vector>
 
-#include "config/closest_key.hpp"
-#include "config/config_enums.hpp"
-#include "config/config_loader.hpp"
-#include "config/tables.hpp"
+#include "ddsbot_config/closest_key.hpp"
+#include "ddsbot_config/config_enums.hpp"
+#include "ddsbot_config/config_loader.hpp"
+#include "ddsbot_config/tables.hpp"
 #include "robot_text.hpp"
 
 namespace {

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "config/config_loader.hpp"
-#include "config/param_reference.hpp"
-#include "config/tables.hpp"
+#include "ddsbot_config/config_loader.hpp"
+#include "ddsbot_config/param_reference.hpp"
+#include "ddsbot_config/tables.hpp"
 #include "robot_text.hpp"
 
 namespace {

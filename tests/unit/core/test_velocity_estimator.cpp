@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "ddsbot_core/estimator_trial.hpp"
+#include "estimator_trial.hpp"
 #include "ddsbot_core/velocity_estimator.hpp"
 #include "seed_robot.hpp"
 

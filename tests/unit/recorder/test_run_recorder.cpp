@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "ddsbot_recording/columns.hpp"
+#include "ddsbot_recording_files/columns.hpp"
 #include "run_recorder.hpp"
 
 namespace {

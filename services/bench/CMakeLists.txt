@@ -1,3 +1,0 @@
-add_executable(ddsbot-pingpong main.cpp pingpong_node.cpp)
-target_link_libraries(ddsbot-pingpong PRIVATE ddsbot_common)
-ddsbot_warnings(ddsbot-pingpong)

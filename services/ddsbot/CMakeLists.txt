@@ -1,0 +1,37 @@
+# ddsbot, the command-line tool: main.cpp dispatches to one file per
+# subcommand (commands/); launch/ is the launcher those of them that start
+# a graph share. Everything but main is a library, so that the tests reach it.
+add_library(ddsbot_cli STATIC
+  commands/launch.cpp
+  commands/check.cpp
+  commands/params.cpp
+  commands/record.cpp
+  commands/sysid.cpp
+  commands/design.cpp
+  commands/plot.cpp
+  commands/bench.cpp
+  commands/model_file.cpp
+  commands/shipped_config.cpp
+  launch/launcher.cpp
+  launch/child_process.cpp
+  launch/config_handoff.cpp
+  launch/graph_check.cpp
+  launch/monitor.cpp
+  launch/run_summary.cpp
+  launch/recording_summary.cpp
+  launch/scheduling.cpp)
+add_library(ddsbot::cli ALIAS ddsbot_cli)
+target_include_directories(ddsbot_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ddsbot_cli PUBLIC ddsbot::node ddsbot::recording_files ddsbot::identification
+  ddsbot::figures CLI11::CLI11)
+ddsbot_warnings(ddsbot_cli)
+
+add_executable(ddsbot main.cpp)
+target_link_libraries(ddsbot PRIVATE ddsbot::cli)
+ddsbot_warnings(ddsbot)
+
+# The shipped configs beside the programs (build/config), so that a copied
+# build finds them relative to itself (commands/shipped_config.hpp).
+add_custom_target(shipped_config ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/config ${PROJECT_BINARY_DIR}/config
+  COMMENT "config: copying the shipped configs beside the programs")

@@ -1,0 +1,303 @@
+#include "commands/bench.hpp"
+#include "commands/shipped_config.hpp"
+
+#include <poll.h>
+#include <pthread.h>
+#include <sched.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "launch/child_process.hpp"
+#include "ddsbot_node/lifecycle.hpp"
+#include "ddsbot_core/cyclic_clock.hpp"
+
+namespace ddsbot::launcher {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* const kHelp = R"(Each figure, and where it comes from:
+  pingpong_p50_us, pingpong_p99_us   one WheelState there and back between two processes
+      (ddsbot-pingpong), with the control path's QoS (a reliable writer, a best-effort
+      reader) and the loopback UDP transport: the bound of a tick
+  pingpong_reliable_p50_us, _p99_us  the same with a reliable reader, as every reader was
+      before the control path's became best effort
+  lockstep_tick_p50_us, _p99_us      wall time from one tick's wheel states to the next's,
+      measured by the plant over the default graph (config/sim.yaml) in lockstep
+  lockstep_round_trips               lockstep_tick_p50 / pingpong_p50: a tick's cost in
+      DDS round trips (the plant waits for one answer per tick; the rest is overhead)
+  lockstep_reliable_round_trips      lockstep_tick_p50 / pingpong_reliable_p50
+  lockstep_speed                     simulated s per wall s of that run, launch included
+  matched_ms                         launch until the first tick was stepped
+  rt10_*, rt1_*                      realtime plant at 10 ms and 1 ms: the state -> command
+      round trip p50, p99, max (us), the cyclic clock's overruns and skipped ticks
+  timer_1ms_*                        the platform's own floor: one thread of this process
+      sleeping to absolute 1 ms deadlines (SCHED_FIFO where permitted), as the plant's
+      clock does, with no DDS and no graph: its wake-up latency p99 and max (us), its
+      overruns and skipped ticks. A machine that misses here misses at 1 kHz whatever
+      the graph does (a virtual machine's vCPU can be descheduled for milliseconds)
+  rss_mib                            each process's resident memory at the run's end)";
+
+struct Run {
+  int exit_code = -1;
+  std::vector<std::string> lines;
+};
+
+// One `ddsbot launch` of `config`, its output kept.
+Run launch(const std::string& config, int domain_id, double duration_s) {
+  const std::optional<std::string> self = find_executable("ddsbot");
+  if (!self) throw std::runtime_error("ddsbot not found next to itself");
+  ChildProcess child(*self, {"launch", config, "--domain", std::to_string(domain_id), "--duration",
+                             std::to_string(duration_s)});
+  Run run;
+  while (child.read_output(run.lines)) {
+    pollfd fd{child.output_fd(), POLLIN, 0};
+    poll(&fd, 1, 200);
+  }
+  while (!child.poll_exit()) usleep(10'000);  // the pipe closed: it is exiting
+  run.exit_code = child.exit_info()->code;
+  return run;
+}
+
+// The first match of `pattern` in the run's lines: its captures as numbers.
+std::optional<std::vector<double>> find(const Run& run, const std::string& pattern) {
+  const std::regex re(pattern);
+  for (const std::string& line : run.lines) {
+    std::smatch m;
+    if (!std::regex_search(line, m, re)) continue;
+    std::vector<double> values;
+    for (std::size_t i = 1; i < m.size(); ++i) values.push_back(std::stod(m[i]));
+    return values;
+  }
+  return std::nullopt;
+}
+
+std::vector<double> need(const Run& run, const std::string& pattern, const char* what) {
+  auto values = find(run, pattern);
+  if (!values) {
+    std::string tail;
+    for (std::size_t i = run.lines.size() > 5 ? run.lines.size() - 5 : 0; i < run.lines.size();
+         ++i) {
+      tail += "\n  " + run.lines[i];
+    }
+    throw std::runtime_error(std::string("bench: no ") + what + " in the run's output:" + tail);
+  }
+  return *values;
+}
+
+std::map<std::string, double> memory_table(const Run& run) {
+  std::map<std::string, double> rss;
+  const std::regex row(R"(^(\S+)\s+([\d.]+)\s+([\d.]+)\s+([\d.]+)$)");
+  bool in_table = false;
+  for (const std::string& line : run.lines) {
+    if (line.rfind("memory", 0) == 0) {
+      in_table = true;
+      continue;
+    }
+    std::smatch m;
+    if (in_table && std::regex_match(line, m, row)) {
+      rss[m[1]] = std::stod(m[3]);
+    } else if (in_table) {
+      in_table = false;
+    }
+  }
+  return rss;
+}
+
+// The shipped config folder, where sim.yaml and robot.yaml are.
+fs::path config_dir() { return shipped_config_dir(); }
+
+std::string write(const fs::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+struct Realtime {
+  double p50_us, p99_us, max_us, overruns, skipped;
+};
+
+Realtime realtime_run(const fs::path& work, const fs::path& config, double period_s,
+                      double duration_s, int domain_id) {
+  const std::string tag = std::to_string(static_cast<int>(period_s * 1e3 + 0.5)) + "ms";
+  // The robot with this period; the default graph with a realtime plant.
+  std::ifstream robot_in(config / "robot.yaml");
+  std::ostringstream robot_text;
+  robot_text << robot_in.rdbuf();
+  std::string robot = robot_text.str();
+  robot = std::regex_replace(robot, std::regex(R"(sample_period_s: [0-9.eE+-]+)"),
+                             "sample_period_s: " + std::to_string(period_s));
+  const std::string robot_path = write(work / ("robot_" + tag + ".yaml"), robot);
+  const std::string graph =
+      write(work / ("realtime_" + tag + ".yaml"),
+            "robot: " + robot_path + "\nplant: { clock: realtime }\nscenario:\n  segments:\n" +
+                "    - { type: step, duration_s: 1.0e6, velocity_rad_s: 1.0 }\n" +
+                "services: " + (config / "services.yaml").string() + "\n");
+  const Run run = launch(graph, domain_id, duration_s);
+  if (run.exit_code != 0) throw std::runtime_error("bench: the realtime run at " + tag + " failed");
+  const auto rt = need(run, R"(round trip: n=\d+ median (\d+) us, p99 (\d+) us, max (\d+) us)",
+                       "state -> command round trip");
+  const auto clock = need(run, R"((\d+) overruns, (\d+) ticks skipped)", "realtime clock line");
+  return Realtime{rt[0], rt[1], rt[2], clock[0], clock[1]};
+}
+
+struct TimerProbe {
+  double p99_us = 0, max_us = 0, overruns = 0, skipped = 0;
+  bool fifo = false;
+};
+
+// The plant's cyclic clock alone, in a thread of its own.
+TimerProbe timer_probe(double duration_s) {
+  TimerProbe probe;
+  std::thread thread([&] {
+    sched_param param{};
+    param.sched_priority = 20;
+    probe.fifo = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param) == 0;
+    const auto now_ns = [] {
+      timespec t{};
+      clock_gettime(CLOCK_MONOTONIC, &t);
+      return std::int64_t{t.tv_sec} * 1'000'000'000 + t.tv_nsec;
+    };
+    core::CyclicClock clock(1'000'000);
+    const std::int64_t start_ns = now_ns();
+    clock.start(start_ns);
+    const auto end_ns = start_ns + static_cast<std::int64_t>(duration_s * 1e9);
+    while (clock.deadline_ns() < end_ns) {
+      const timespec until{static_cast<time_t>(clock.deadline_ns() / 1'000'000'000),
+                           static_cast<long>(clock.deadline_ns() % 1'000'000'000)};
+      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &until, nullptr);
+      clock.tick(now_ns());
+    }
+    probe.p99_us = 1e-3 * static_cast<double>(clock.wake_latency().quantile_ns(0.99));
+    probe.max_us = 1e-3 * static_cast<double>(clock.wake_latency().max_ns());
+    probe.overruns = static_cast<double>(clock.overruns());
+    probe.skipped = static_cast<double>(clock.skipped());
+  });
+  thread.join();
+  return probe;
+}
+
+}  // namespace
+
+CLI::App* add_bench_command(CLI::App& app, BenchRequest& request) {
+  CLI::App* command = app.add_subcommand(
+      "bench", "measure this machine: DDS round trip, lockstep tick, realtime loop, memory");
+  command->footer(kHelp);
+  command->add_option("--lockstep-s", request.lockstep_s, "simulated seconds of the lockstep run")
+      ->check(CLI::Range(1.0, 3600.0));
+  command->add_option("--realtime-s", request.realtime_s, "wall seconds of each realtime run")
+      ->check(CLI::Range(1.0, 3600.0));
+  command->add_option("--samples", request.samples, "ping-pong round trips measured")
+      ->check(CLI::Range(100, 1'000'000));
+  command->add_option("--domain", request.domain_id, "DDS domain of the runs (and the next two)")
+      ->check(CLI::Range(0, 230));
+  command->add_flag("--json", request.json_only, "print only the JSON line");
+  return command;
+}
+
+int run_bench(const BenchRequest& request) {
+  const fs::path config = config_dir();
+  const fs::path work = fs::temp_directory_path() / ("ddsbot-bench-" + std::to_string(getpid()));
+  fs::create_directories(work);
+  const auto say = [&](const char* text) {
+    if (!request.json_only) std::fprintf(stderr, "bench: %s\n", text);
+  };
+
+  const auto ping_pong = [&](const char* name, const std::string& extra) {
+    const std::string pingpong = write(
+        work / name,
+        "robot: " + (config / "robot.yaml").string() + "\nservices:\n" +
+            "  - { name: echo, executable: ddsbot-pingpong, args: [--role, echo" + extra + "] }\n" +
+            "  - { name: ping, executable: ddsbot-pingpong, clock: true, args: [--role, ping, " +
+            "--samples, " + std::to_string(request.samples) + extra + "] }\n");
+    const Run ping = launch(pingpong, request.domain_id, 0.0);
+    return need(ping, R"(ping-pong round trip: n=\d+ median (\d+) us, p99 (\d+) us)",
+                "ping-pong figure");
+  };
+  say("DDS ping-pong between two processes, best effort and reliable");
+  const auto rtt = ping_pong("pingpong.yaml", "");
+  const auto reliable_rtt = ping_pong("pingpong_reliable.yaml", ", --reliable");
+
+  say("the default graph in lockstep");
+  const Run lockstep =
+      launch((config / "sim.yaml").string(), request.domain_id, request.lockstep_s);
+  if (lockstep.exit_code != 0) throw std::runtime_error("bench: the lockstep run failed");
+  const auto tick = need(lockstep, R"(lockstep tick: n=\d+ median (\d+) us, p99 (\d+) us)",
+                         "lockstep tick figure");
+  const auto speed = need(lockstep, R"(sim/wall ([\d.]+))", "sim/wall figure");
+  const auto matched = need(lockstep, R"(first tick stepped\) (\d+) ms)", "matching time");
+  const auto rss = memory_table(lockstep);
+
+  say("realtime at 10 ms");
+  const Realtime rt10 = realtime_run(work, config, 0.01, request.realtime_s, request.domain_id - 1);
+  say("realtime at 1 ms");
+  const Realtime rt1 = realtime_run(work, config, 0.001, request.realtime_s, request.domain_id - 2);
+  say("a bare 1 ms timer, for the platform's floor");
+  const TimerProbe timer = timer_probe(request.realtime_s);
+  fs::remove_all(work);
+
+  const double round_trips = tick[0] / rtt[0];
+  const double reliable_round_trips = tick[0] / reliable_rtt[0];
+  if (!request.json_only) {
+    std::printf("DDS ping-pong             p50 %6.0f us   p99 %6.0f us  (best effort)\n", rtt[0],
+                rtt[1]);
+    std::printf("DDS ping-pong             p50 %6.0f us   p99 %6.0f us  (reliable)\n",
+                reliable_rtt[0], reliable_rtt[1]);
+    std::printf(
+        "lockstep tick             p50 %6.0f us   p99 %6.0f us   = %.2f round trips (%.2f "
+        "reliable ones)\n",
+        tick[0], tick[1], round_trips, reliable_round_trips);
+    std::printf(
+        "lockstep speed            %.2f simulated s per wall s (launch included), "
+        "matched after %.0f ms\n",
+        speed[0], matched[0]);
+    for (const auto& [name, rt] : {std::pair<const char*, Realtime>{"realtime 10 ms", rt10},
+                                   std::pair<const char*, Realtime>{"realtime 1 ms", rt1}}) {
+      std::printf(
+          "%-14s state->cmd p50 %6.0f us   p99 %6.0f us   max %6.0f us; %.0f overruns, "
+          "%.0f skipped\n",
+          name, rt.p50_us, rt.p99_us, rt.max_us, rt.overruns, rt.skipped);
+    }
+    std::printf(
+        "bare 1 ms timer (%s)  wake-up p99 %6.0f us   max %6.0f us; %.0f overruns, %.0f "
+        "skipped\n",
+        timer.fifo ? "SCHED_FIFO" : "normal", timer.p99_us, timer.max_us, timer.overruns,
+        timer.skipped);
+    for (const auto& [name, mib] : rss) std::printf("rss %-22s %6.1f MiB\n", name.c_str(), mib);
+  }
+  std::string rss_json;
+  for (const auto& [name, mib] : rss) {
+    char item[96];
+    std::snprintf(item, sizeof item, "%s\"%s\":%.1f", rss_json.empty() ? "" : ",", name.c_str(),
+                  mib);
+    rss_json += item;
+  }
+  std::printf(
+      "{\"pingpong_p50_us\":%.0f,\"pingpong_p99_us\":%.0f,\"pingpong_reliable_p50_us\":%.0f,"
+      "\"pingpong_reliable_p99_us\":%.0f,\"lockstep_tick_p50_us\":%.0f,"
+      "\"lockstep_tick_p99_us\":%.0f,\"lockstep_round_trips\":%.2f,"
+      "\"lockstep_reliable_round_trips\":%.2f,\"lockstep_speed\":%.2f,"
+      "\"matched_ms\":%.0f,\"rt10_p50_us\":%.0f,\"rt10_p99_us\":%.0f,\"rt10_max_us\":%.0f,"
+      "\"rt10_overruns\":%.0f,\"rt10_skipped\":%.0f,\"rt1_p50_us\":%.0f,\"rt1_p99_us\":%.0f,"
+      "\"rt1_max_us\":%.0f,\"rt1_overruns\":%.0f,\"rt1_skipped\":%.0f,\"timer_1ms_p99_us\":%.0f,"
+      "\"timer_1ms_max_us\":%.0f,\"timer_1ms_overruns\":%.0f,\"timer_1ms_skipped\":%.0f,"
+      "\"rss_mib\":{%s}}\n",
+      rtt[0], rtt[1], reliable_rtt[0], reliable_rtt[1], tick[0], tick[1], round_trips,
+      reliable_round_trips, speed[0], matched[0], rt10.p50_us, rt10.p99_us, rt10.max_us,
+      rt10.overruns, rt10.skipped, rt1.p50_us, rt1.p99_us, rt1.max_us, rt1.overruns, rt1.skipped,
+      timer.p99_us, timer.max_us, timer.overruns, timer.skipped, rss_json.c_str());
+  return 0;
+}
+
+}  // namespace ddsbot::launcher

@@ -1,0 +1,102 @@
+#include "commands/launch.hpp"
+
+#include <cstdio>
+
+#include "ddsbot_node/lifecycle.hpp"
+#include "ddsbot_node/run_id.hpp"
+#include "launch/launcher.hpp"
+#include "launch/recording_summary.hpp"
+
+namespace ddsbot::launcher {
+
+void add_graph_options(CLI::App& command, GraphRequest& request) {
+  command.add_option("config", request.config_path, "graph config, e.g. config/sim.yaml")
+      ->required();
+  command.add_option("--mode", request.mode, "override the config's mode")
+      ->check(CLI::IsMember({"simulated", "hardware"}));
+  command
+      .add_option("--domain", request.domain_id,
+                  "DDS domain id (default: DDSBOT_DOMAIN_ID, else the config's dds.domain_id)")
+      ->check(CLI::Range(0, 232));
+}
+
+CLI::App* add_launch_command(CLI::App& app, LaunchRequest& request) {
+  CLI::App* launch = app.add_subcommand("launch", "start every service of a config");
+  GraphRequest& graph = request.graph;
+  add_graph_options(*launch, graph);
+  launch->add_option("-d,--duration", graph.duration,
+                     "simulated seconds to run, then print the summary and exit "
+                     "(default: run.duration_s; 0: until Ctrl-C)");
+  launch->add_option("--trace-dir", graph.trace_dir,
+                     "services write CSV traces into this folder (default: run.trace_dir)");
+  CLI::Option* host =
+      launch->add_option("--host", graph.host,
+                         "a graph over several machines: start only the services with this "
+                         "`host:` label (needs --run-id, the same on every machine)");
+  launch
+      ->add_option("--only", graph.only,
+                   "start only these services, e.g. --only plant,scenario; the rest of the "
+                   "graph joins with the same --run-id (another launcher, or a service run by "
+                   "hand, in a debugger say)")
+      ->delimiter(',')
+      ->excludes(host);
+  launch->add_flag("--rt", request.realtime,
+                   "run the control path under SCHED_FIFO: the services with "
+                   "`control_path: true`, and the clock one priority above; the rest keep "
+                   "the normal scheduler (needs root, CAP_SYS_NICE or an rtprio limit; said "
+                   "per service when refused)");
+  launch->add_option("--rt-priority", request.rt_priority, "the control path's SCHED_FIFO priority")
+      ->check(CLI::Range(1, 98));
+  launch
+      ->add_option("--cpus", request.scheduling.cpus,
+                   "pin every service to these CPUs, e.g. --cpus 1 (the launcher stays free)")
+      ->delimiter(',')
+      ->check(CLI::Range(0, 1023));
+  launch->add_flag("--lock-memory", request.scheduling.lock_memory,
+                   "every service locks its memory (mlockall), so no page fault stalls a "
+                   "tick; needs an unlimited memlock limit (ulimit -l)");
+  launch->add_option("-o,--out", graph.out_dir,
+                     "record the run into this folder: recording.tsv, recording.mat (MATLAB "
+                     "and Octave read both), for ddsbot sysid and ddsbot plot");
+  launch->add_flag("--force", graph.force,
+                   "with --out: replace a recording already in the folder (and the files "
+                   "derived from it: identified.yaml, the figures); without it such a "
+                   "folder is refused");
+  launch->add_flag("--lossless", graph.lossless,
+                   "with --out: a wheel state that never reached the recorder fails the "
+                   "run (in lockstep the clock waits for the recorder, so none should)");
+  launch
+      ->add_option("--run-id", request.run_id,
+                   "name of this run and of its DDS partition, ddsbot-run-<id>, for outside "
+                   "tools to join (default: date, time and pid)")
+      ->check([](const std::string& id) { return check_run_id(id); });
+  return launch;
+}
+
+int run_launch(LaunchRequest request) {
+  if (request.realtime) request.scheduling.fifo_priority = request.rt_priority;
+  const GraphRequest& graph = request.graph;
+  if (graph.host && request.run_id.empty()) {
+    std::fprintf(stderr,
+                 "error: --host needs --run-id: every machine's launcher must join the same "
+                 "run (e.g. --run-id lab-1 on each)\n");
+    return kExitConfigError;
+  }
+  if (!graph.only.empty() && request.run_id.empty()) {
+    std::fprintf(stderr,
+                 "error: --only needs --run-id: the rest of the graph must join the same run "
+                 "(e.g. --run-id lab-1 here and for the other services)\n");
+    return kExitConfigError;
+  }
+  if ((graph.force || graph.lossless) && !graph.out_dir) {
+    std::fprintf(stderr, "error: --force and --lossless go with --out DIR\n");
+    return kExitConfigError;
+  }
+  const std::string id = request.run_id.empty() ? new_run_id() : request.run_id;
+  Launcher launcher(prepare_graph(graph), id, request.scheduling);
+  const int code = launcher.run();
+  if (graph.out_dir) print_recording_summary(*graph.out_dir, id);
+  return code;
+}
+
+}  // namespace ddsbot::launcher

@@ -1,0 +1,189 @@
+#include "commands/plot.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "ddsbot_config/config_loader.hpp"
+#include "ddsbot_node/lifecycle.hpp"
+#include "ddsbot_figures/plot.hpp"
+#include "ddsbot_recording_files/columns.hpp"
+#include "ddsbot_identification/identify.hpp"
+#include "ddsbot_identification/open_loop.hpp"
+#include "ddsbot_identification/predict.hpp"
+#include "commands/model_file.hpp"
+
+namespace ddsbot::launcher {
+
+namespace fs = std::filesystem;
+namespace column = recording::column;
+using core::Side;
+
+namespace {
+
+constexpr double kNaN = __builtin_nan("");
+
+std::string recording_file(const fs::path& dir) {
+  for (const char* name : {"recording.tsv", "recording.mat"}) {
+    if (fs::exists(dir / name)) return (dir / name).string();
+  }
+  throw std::invalid_argument("no recording.tsv or recording.mat in " + dir.string() +
+                              " (record one with: ddsbot launch CONFIG --out " + dir.string() +
+                              ")");
+}
+
+// The recorder's copy of the effective config: the robot, gains, scenario.
+std::optional<config::Config> run_config(const fs::path& dir) {
+  const fs::path path = dir / "config.yaml";
+  if (!fs::exists(path)) return std::nullopt;
+  return config::load_config(path.string());
+}
+
+// Open loop: each wheel's model identified from this very recording.
+std::string add_open_loop_model(recording::Recording& recording, double battery_v) {
+  std::string subtitle;
+  for (Side side : core::kSides) {
+    if (!sysid::has_wheel(recording, side)) continue;
+    const sysid::WheelSeries series = sysid::wheel_series(recording, side);
+    sysid::IdentifyOptions options;
+    options.battery_v = battery_v;
+    const sysid::Identification id = sysid::identify(series, options);
+    if (!id.usable) {
+      std::fprintf(stderr, "plot: %s wheel: no model to draw (%s)\n", core::name(side),
+                   id.warnings.empty() ? "fit unusable" : id.warnings.front().c_str());
+      continue;
+    }
+    // The series skips rows whose state was lost: put the model back on the
+    // recording's rows, NaN where the wheel has no sample.
+    const std::vector<double> model = sysid::simulate_open_loop(id.motor, id.delay_s, series);
+    std::vector<double> column(recording.rows(), kNaN);
+    for (std::size_t i = 0; i < model.size() && i < series.rows.size(); ++i) {
+      column[series.rows[i]] = model[i];
+    }
+    recording.add(column::wheel(side, column::kModelVelocity), std::move(column));
+    char text[160];
+    std::snprintf(text, sizeof text, "%s%s K = %.3f, σ = %.2f (fit %.1f %%)",
+                  subtitle.empty() ? "identified: " : ";  ", core::name(side),
+                  id.motor.gain_rad_per_v_s, id.motor.sigma_per_s, id.fit_percent);
+    subtitle += text;
+  }
+  return subtitle;
+}
+
+// Closed loop: the run's controller on the model, noise off (the expected
+// response), tick for tick as the lockstep plant steps it.
+std::string add_closed_loop_prediction(recording::Recording& recording,
+                                       const config::Config& config,
+                                       const std::optional<std::string>& model_file) {
+  core::PerWheel<core::MotorParams> motors = config.robot.motors;
+  if (model_file) motors = read_motors(*model_file);
+  core::SimulationParams simulation = config.plant.simulation;
+  simulation.noise.enabled = false;
+  simulation.true_motors.reset();
+  const auto& t = recording.at(column::kTime);
+  const double duration_s = t.empty() ? 0.0 : t.back();
+  const sysid::Prediction prediction = sysid::predict_closed_loop(
+      config.robot, motors, config.controller, simulation, config.scenario.segments, duration_s);
+  for (Side side : core::kSides) {
+    const auto& predicted = prediction.wheels[side].true_velocity_rad_s;
+    const auto& predicted_t = prediction.wheels[side].t_s;
+    // Rows by time: the recording starts at tick 0 in simulated mode, and on
+    // hardware at its first sample; match each row to the nearest tick.
+    std::vector<double> column(t.size(), kNaN);
+    const double period_s = config.robot.sample_period_s;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const auto k = static_cast<std::size_t>(std::llround(t[i] / period_s));
+      if (k < predicted.size() && std::fabs(predicted_t[k] - t[i]) < 0.5 * period_s) {
+        column[i] = predicted[k];
+      }
+    }
+    recording.add(column::wheel(side, column::kPredictedVelocity), std::move(column));
+  }
+  char text[160];
+  std::snprintf(text, sizeof text, "prediction: Kp = %.3g, Ki = %.3g on K = %.3g, σ = %.3g%s",
+                config.controller.kp_v_s_per_rad, config.controller.ki_v_per_rad,
+                motors[Side::left].gain_rad_per_v_s, motors[Side::left].sigma_per_s,
+                model_file ? " (--model)" : " (the robot model)");
+  return text;
+}
+
+}  // namespace
+
+CLI::App* add_plot_command(CLI::App& app, PlotRequest& request) {
+  CLI::App* command = app.add_subcommand(
+      "plot",
+      "draw a recorded run's figures into its folder: open_loop.png (step against the "
+      "identified model, seed 3.3), closed_loop.png (step against setpoint and prediction, "
+      "seed 3.5), path.png, and the localization animation path.gif and path.html (seed 4.2)");
+  command->add_option("dir", request.dir, "the folder `ddsbot launch --out` recorded into")
+      ->required();
+  command->add_option("--model", request.model,
+                      "motors for the closed-loop prediction: identified.yaml or a robot file "
+                      "(default: the run's own robot model)");
+  command->add_flag("!--no-svg", request.svg, "PNG only");
+  command->add_flag("!--no-animation", request.animation, "skip path.gif and path.html");
+  return command;
+}
+
+int run_plot(const PlotRequest& request) {
+  const auto started = std::chrono::steady_clock::now();
+  const fs::path dir(request.dir);
+  const std::string source = recording_file(dir);
+  recording::Recording recording = recording::read_recording(source);
+  const std::optional<config::Config> config = run_config(dir);
+  if (!config) {
+    std::fprintf(stderr, "plot: no config.yaml in %s: no closed-loop prediction\n",
+                 dir.string().c_str());
+  }
+
+  const plot::Figures which = plot::supported_figures(recording);
+  plot::Options options;
+  options.svg = request.svg;
+  options.progress = &std::cout;
+  if (config) {
+    options.robot.wheel_base_m = config->robot.wheel_base_m;
+    options.robot.wheel_radius_m = config->robot.wheel_radius_m;
+  }
+  // Each figure's second title line says which model it shows.
+  plot::Options open_loop_options = options;
+  plot::Options closed_loop_options = options;
+  if (which.open_loop) {
+    open_loop_options.subtitle =
+        add_open_loop_model(recording, config ? config->robot.pwm.battery_v : 0.0);
+  }
+  if (which.closed_loop && config) {
+    const std::optional<std::string> model =
+        request.model.empty() ? std::nullopt : std::optional<std::string>(request.model);
+    closed_loop_options.subtitle = add_closed_loop_prediction(recording, *config, model);
+  }
+
+  std::vector<std::string> files;
+  const auto add = [&files](const std::vector<std::string>& more) {
+    files.insert(files.end(), more.begin(), more.end());
+  };
+  if (which.open_loop) add(plot::open_loop(recording, dir.string(), open_loop_options));
+  if (which.closed_loop) add(plot::closed_loop(recording, dir.string(), closed_loop_options));
+  if (which.path) {
+    add(plot::path(recording, dir.string(), options));
+    if (request.animation) {
+      files.push_back(plot::path_animation_gif(recording, dir.string(), options));
+      files.push_back(plot::path_animation_html(recording, dir.string(), options));
+    }
+  }
+  if (files.empty()) {
+    std::fprintf(stderr, "plot: %s has nothing to draw (no voltage step, setpoint or odometry)\n",
+                 source.c_str());
+    return kExitConfigError;
+  }
+  const double took_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::printf("plot: %zu files from %s (%zu samples) in %.2f s:\n", files.size(), source.c_str(),
+              recording.rows(), took_s);
+  for (const std::string& f : files) std::printf("  %s\n", f.c_str());
+  return 0;
+}
+
+}  // namespace ddsbot::launcher

@@ -1,0 +1,170 @@
+#include "launch/child_process.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace ddsbot::launcher {
+
+std::string ExitInfo::describe() const {
+  if (signaled)
+    return std::string("killed by signal ") + std::to_string(code) + " (" + strsignal(code) + ")";
+  if (code > 128 && code < 128 + 65) {
+    return "stopped on signal " + std::to_string(code - 128) + " (" + strsignal(code - 128) +
+           "), exit code " + std::to_string(code);
+  }
+  return "exited with code " + std::to_string(code);
+}
+
+std::vector<std::string> LineSplitter::feed(const char* data, std::size_t size) {
+  std::vector<std::string> lines;
+  partial_.append(data, size);
+  std::size_t start = 0;
+  for (std::size_t newline; (newline = partial_.find('\n', start)) != std::string::npos;) {
+    lines.push_back(partial_.substr(start, newline - start));
+    start = newline + 1;
+  }
+  partial_.erase(0, start);
+  return lines;
+}
+
+std::string LineSplitter::flush() {
+  std::string rest;
+  rest.swap(partial_);
+  return rest;
+}
+
+ChildProcess::ChildProcess(const std::string& executable, const std::vector<std::string>& args,
+                           const PreparedScheduling* scheduling, int inherit_fd) {
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe: " + std::string(strerror(errno)));
+  std::vector<std::string> argv_storage;
+  argv_storage.push_back(executable);
+  argv_storage.insert(argv_storage.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& arg : argv_storage) argv.push_back(arg.data());
+  argv.push_back(nullptr);
+
+  const pid_t parent = getpid();
+  pid_ = fork();
+  if (pid_ < 0) throw std::runtime_error("fork: " + std::string(strerror(errno)));
+  if (pid_ == 0) {
+    // Child: only async-signal-safe calls until exec.
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(1);  // the launcher died before prctl took effect
+    sigset_t none;
+    sigemptyset(&none);
+    sigprocmask(SIG_SETMASK, &none, nullptr);
+    dup2(fds[1], STDOUT_FILENO);
+    dup2(fds[1], STDERR_FILENO);
+    // Fast DDS opens its sockets without close-on-exec: a service must not
+    // inherit the launcher's (it would keep the launcher's ports open, and
+    // take its datagrams, after the launcher is gone). Only `inherit_fd`, the
+    // run's config, goes across.
+    if (inherit_fd > 3) close_range(3, static_cast<unsigned>(inherit_fd) - 1, 0);
+    close_range(inherit_fd >= 3 ? static_cast<unsigned>(inherit_fd) + 1 : 3, ~0U, 0);
+    if (scheduling != nullptr) scheduling->apply_in_child();
+    execv(argv[0], argv.data());
+    const char* message = "launcher: exec failed\n";
+    (void)!write(STDERR_FILENO, message, std::strlen(message));
+    _exit(127);
+  }
+  close(fds[1]);
+  output_fd_ = fds[0];
+  fcntl(output_fd_, F_SETFL, fcntl(output_fd_, F_GETFL) | O_NONBLOCK);
+}
+
+ChildProcess::~ChildProcess() {
+  if (running()) {
+    send_signal(SIGKILL);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+  }
+  if (output_fd_ >= 0) close(output_fd_);
+}
+
+bool ChildProcess::read_output(std::vector<std::string>& lines) {
+  if (output_fd_ < 0) return false;
+  char buffer[4096];
+  for (;;) {
+    const ssize_t n = read(output_fd_, buffer, sizeof buffer);
+    if (n > 0) {
+      for (std::string& line : splitter_.feed(buffer, static_cast<std::size_t>(n))) {
+        lines.push_back(std::move(line));
+      }
+      continue;
+    }
+    if (n < 0 && (errno == EAGAIN || errno == EINTR)) return true;
+    std::string rest = splitter_.flush();  // n == 0: end of stream
+    if (!rest.empty()) lines.push_back(std::move(rest));
+    close(output_fd_);
+    output_fd_ = -1;
+    return false;
+  }
+}
+
+void ChildProcess::send_signal(int signal_number) const {
+  if (pid_ > 0 && !exit_) kill(pid_, signal_number);
+}
+
+bool ChildProcess::poll_exit() {
+  if (exit_) return true;
+  int status = 0;
+  if (waitpid(pid_, &status, WNOHANG) != pid_) return false;
+  ExitInfo info;
+  info.signaled = WIFSIGNALED(status);
+  info.code = info.signaled ? WTERMSIG(status) : WEXITSTATUS(status);
+  exit_ = info;
+  return true;
+}
+
+std::optional<MemoryReading> read_memory(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  if (!status) return std::nullopt;
+  MemoryReading reading;
+  std::string key;
+  while (status >> key) {
+    if (key == "VmRSS:")
+      status >> reading.rss_kib;
+    else if (key == "VmHWM:")
+      status >> reading.peak_rss_kib;
+    status.ignore(1 << 12, '\n');
+  }
+  return reading;
+}
+
+std::optional<std::string> find_executable(const std::string& name) {
+  namespace fs = std::filesystem;
+  if (name.find('/') != std::string::npos) {
+    if (access(name.c_str(), X_OK) == 0) return fs::absolute(name).string();
+    return std::nullopt;
+  }
+  std::error_code error;
+  const fs::path self = fs::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const fs::path beside = self.parent_path() / name;
+    if (access(beside.c_str(), X_OK) == 0) return beside.string();
+  }
+  const char* path = std::getenv("PATH");
+  std::string dirs = path != nullptr ? path : "";
+  std::size_t start = 0;
+  while (start <= dirs.size()) {
+    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
+    const fs::path candidate = fs::path(dirs.substr(start, end - start)) / name;
+    if (end > start && access(candidate.c_str(), X_OK) == 0) return candidate.string();
+    start = end + 1;
+  }
+  return std::nullopt;
+}
+
+}  // namespace ddsbot::launcher

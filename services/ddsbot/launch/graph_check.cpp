@@ -1,0 +1,196 @@
+#include "launch/graph_check.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <system_error>
+
+#include "launch/child_process.hpp"
+#include "ddsbot_config/config_enums.hpp"
+#include "ddsbot_config/config_loader.hpp"
+#include "ddsbot_config/tables.hpp"
+#include "ddsbot_node/pty_link.hpp"
+#include "ddsbot_recording_files/recording_folder.hpp"
+#include "ddsbot_node/service_main.hpp"
+#include "ddsbot_node/service_roster.hpp"
+#include "ddsbot_dds/network.hpp"
+
+namespace ddsbot::launcher {
+
+namespace {
+
+const char* const kSimulatedUnoProgram = "ddsbot-simavr";
+
+config::ConfigError error_at(const config::Config& config, const config::ServiceSpec& spec,
+                             std::size_t index, const std::string& key, const std::string& what) {
+  return config::ConfigError{spec.file.empty() ? config.path : spec.file, spec.line, spec.column,
+                             "services[" + std::to_string(index) + "]." + key, what};
+}
+
+// The folder exists (or is made) and a file can be created in it.
+std::string check_trace_dir(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return "cannot create folder '" + dir + "': " + ec.message();
+  if (!fs::is_directory(dir, ec)) return "'" + dir + "' is not a folder";
+  if (access(dir.c_str(), W_OK) != 0) {
+    return "cannot write into folder '" + dir + "': " + std::strerror(errno);
+  }
+  return "";
+}
+
+// --out DIR: the recorder joins the graph like any service, not a clock and
+// never restarted (a restart would start an empty recording).
+void add_recorder(config::Config& config, const GraphRequest& request) {
+  const std::string& out_dir = *request.out_dir;
+  std::string problem = claimed_elsewhere(recording::kFolderClaim, out_dir)
+                            ? "another recorder is recording into " + out_dir
+                            : recording::check_out_folder(out_dir, "", request.force);
+  if (problem.empty()) problem = check_trace_dir(out_dir);
+  if (!problem.empty()) throw std::invalid_argument("--out: " + problem);
+  for (const config::ServiceSpec& spec : config.services) {
+    if (spec.name == kRecorderService) {
+      throw std::invalid_argument("--out: the config already has a service named '" + spec.name +
+                                  "' (" + spec.file + ":" + std::to_string(spec.line) +
+                                  "); give it --out in its args instead");
+    }
+  }
+  config::ServiceSpec recorder;
+  recorder.name = kRecorderService;
+  recorder.executable = kRecorderProgram;
+  recorder.args = {"--out", std::filesystem::absolute(out_dir).lexically_normal().string()};
+  if (request.force) recorder.args.push_back("--force");
+  if (request.lossless) recorder.args.push_back("--lossless");
+  recorder.restart = config::RestartPolicy::never;
+  if (request.host) recorder.host = *request.host;  // it records where it was asked for
+  config.services.push_back(recorder);
+}
+
+}  // namespace
+
+std::string launcher_name(const std::optional<std::string>& host,
+                          const std::vector<std::string>& only) {
+  if (host) return "launcher@" + *host;
+  return only.empty() ? "launcher" : "launcher[" + join(only, ",") + "]";
+}
+
+std::string parse_declared_number(const std::string& option, const std::string& text,
+                                  const config::ParamDoc& declared, double& out) {
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value)) {
+    return option + ": expected a finite number (" + declared.unit + "), got '" + text + "'";
+  }
+  if (!declared.bounds->contains(value)) {
+    return option + ": " + declared.bounds->describe() + " " + declared.unit + ", like " +
+           declared.path + " (got " + text + ")";
+  }
+  out = value;
+  return "";
+}
+
+PreparedGraph prepare_graph(const GraphRequest& request) {
+  PreparedGraph graph;
+  graph.config = load_effective_config(request.config_path, request.mode, request.domain_id);
+  config::Config& config = graph.config;
+  if (request.duration) {
+    config::ParamDoc declared = config::run_table().doc("duration_s");
+    declared.path = "run.duration_s";
+    const std::string problem =
+        parse_declared_number("--duration", *request.duration, declared, config.run.duration_s);
+    if (!problem.empty()) throw std::invalid_argument(problem);
+  }
+  if (request.trace_dir) config.run.trace_dir = *request.trace_dir;
+  if (request.out_dir) add_recorder(config, request);
+
+  std::vector<config::ConfigError> errors;
+  graph.host = request.host;
+  for (const config::ServiceSpec& spec : config.services) {
+    if (!config::runs_in_mode(spec, config.mode) || spec.host.empty()) continue;
+    if (std::find(graph.hosts.begin(), graph.hosts.end(), spec.host) == graph.hosts.end()) {
+      graph.hosts.push_back(spec.host);
+    }
+  }
+  if (request.host &&
+      std::find(graph.hosts.begin(), graph.hosts.end(), *request.host) == graph.hosts.end()) {
+    throw std::invalid_argument(
+        "--host " + *request.host + ": no service of mode " + config::to_string(config.mode) +
+        " has `host: " + *request.host +
+        "` (hosts in the config: " + (graph.hosts.empty() ? "none" : join(graph.hosts)) + ")");
+  }
+  const std::vector<std::string> known = active_services(config);
+  for (const std::string& name : request.only) {
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      throw std::invalid_argument("--only " + name + ": no service of mode " +
+                                  config::to_string(config.mode) + " is named '" + name +
+                                  "' (services: " + join(known) + ")");
+    }
+  }
+  const auto chosen = [&](const std::string& name) {
+    // --out's recorder records where it was asked for.
+    return request.only.empty() || (request.out_dir && name == kRecorderService) ||
+           std::find(request.only.begin(), request.only.end(), name) != request.only.end();
+  };
+  graph.launcher = launcher_name(request.host, request.only);
+  // With --host, every machine's launcher; otherwise this one only.
+  if (request.host) {
+    for (const std::string& h : graph.hosts) graph.clock_waits_for.push_back(launcher_name(h));
+  } else {
+    graph.clock_waits_for = {graph.launcher};
+  }
+  for (std::size_t i = 0; i < config.services.size(); ++i) {
+    const config::ServiceSpec& spec = config.services[i];
+    if (!config::runs_in_mode(spec, config.mode)) continue;
+    if (request.host && spec.host != *request.host) continue;
+    if (!chosen(spec.name)) continue;
+    const std::optional<std::string> path = find_executable(spec.executable);
+    if (!path) {
+      errors.push_back(error_at(config, spec, i, "executable",
+                                "program '" + spec.executable +
+                                    "' not found next to the launcher or on PATH (mode " +
+                                    config::to_string(config.mode) + ")"));
+      continue;
+    }
+    graph.services.push_back(PreparedService{spec, *path});
+    if (spec.executable == kSimulatedUnoProgram && config.hardware) {
+      // The simulated Uno links its port at hardware.port: refused now if
+      // something of the user's is there, not once half the graph runs.
+      const std::string& port = config.hardware->port;
+      const PtyLinkCheck there = check_pty_link(port);
+      std::string problem = there.state == PtyLinkState::not_a_link ? there.why : "";
+      if (problem.empty() && claimed_elsewhere(kPortClaim, port)) {
+        problem = "another simulated Uno (ddsbot-simavr) runs on it";
+      }
+      if (!problem.empty()) {
+        errors.push_back(config::ConfigError{
+            config.robot_place.file, config.robot_place.line, config.robot_place.column,
+            "hardware.port",
+            "the simulated Uno (services[" + std::to_string(i) + "]) links its serial port at " +
+                port + ", but " + problem + "; give it a path of its own"});
+      }
+    }
+  }
+  if (!config.run.trace_dir.empty()) {
+    const std::string problem = check_trace_dir(config.run.trace_dir);
+    if (!problem.empty()) {
+      errors.push_back(config::ConfigError{request.trace_dir ? "--trace-dir" : config.path, 0, 0,
+                                           request.trace_dir ? "" : "run.trace_dir", problem});
+    }
+  }
+  try {
+    dds::network_for(config.dds.peers, config.dds.discovery_server);
+  } catch (const std::invalid_argument& e) {
+    errors.push_back(config::ConfigError{config.path, 0, 0, "", e.what()});
+  }
+  if (!errors.empty()) throw config::ConfigErrors(std::move(errors));
+  return graph;
+}
+
+}  // namespace ddsbot::launcher

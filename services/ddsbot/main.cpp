@@ -1,0 +1,79 @@
+// ddsbot: the command-line front end. Each subcommand is a file of
+// commands/; this only dispatches, and turns start-up errors into messages
+// and exit codes.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "commands/bench.hpp"
+#include "commands/check.hpp"
+#include "commands/design.hpp"
+#include "commands/launch.hpp"
+#include "commands/params.hpp"
+#include "commands/plot.hpp"
+#include "commands/record.hpp"
+#include "commands/sysid.hpp"
+#include "ddsbot_config/config_loader.hpp"
+#include "ddsbot_node/lifecycle.hpp"
+
+namespace {
+
+using namespace ddsbot;
+
+// Runs `body`, turning start-up errors into messages and exit codes.
+template <typename Body>
+int guarded(Body body) {
+  try {
+    return body();
+  } catch (const config::ConfigErrors& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitConfigError;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitConfigError;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitRuntimeError;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // SIGCHLD is reaped by polling; block nothing else here: the launcher's
+  // ShutdownSignal takes SIGINT and SIGTERM.
+  CLI::App app("ddsbot: a differential-drive robot as a graph of Fast DDS services");
+  app.require_subcommand(1);
+  launcher::LaunchRequest launch;
+  CLI::App* launch_cmd = launcher::add_launch_command(app, launch);
+  launcher::CheckRequest check;
+  CLI::App* check_cmd = launcher::add_check_command(app, check);
+  launcher::RecordRequest record;
+  CLI::App* record_cmd = launcher::add_record_command(app, record);
+  launcher::ParamsRequest params;
+  CLI::App* params_cmd = launcher::add_params_command(app, params);
+  launcher::SysidRequest sysid;
+  CLI::App* sysid_cmd = launcher::add_sysid_command(app, sysid);
+  launcher::DesignRequest design;
+  CLI::App* design_cmd = launcher::add_design_command(app, design);
+  launcher::PlotRequest plot;
+  CLI::App* plot_cmd = launcher::add_plot_command(app, plot);
+  launcher::BenchRequest bench;
+  CLI::App* bench_cmd = launcher::add_bench_command(app, bench);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitConfigError;
+  }
+  if (*launch_cmd) return guarded([&] { return launcher::run_launch(launch); });
+  if (*check_cmd) return guarded([&] { return launcher::run_check(check); });
+  if (*record_cmd) return guarded([&] { return launcher::exec_recorder(record); });
+  if (*params_cmd) return guarded([&] { return launcher::run_params(params); });
+  if (*sysid_cmd) return guarded([&] { return launcher::run_sysid(sysid); });
+  if (*design_cmd) return guarded([&] { return launcher::run_design(design); });
+  if (*plot_cmd) return guarded([&] { return launcher::run_plot(plot); });
+  if (*bench_cmd) return guarded([&] { return launcher::run_bench(bench); });
+  return kExitConfigError;
+}

@@ -1,0 +1,15 @@
+// The reference of every parameter, rendered from the declaration tables for
+// `ddsbot params` (text) and for the README (Markdown).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ddsbot_config/tables.hpp"
+
+namespace ddsbot::config {
+
+std::string render_reference_text(const std::vector<ParamGroup>& groups);
+std::string render_reference_markdown(const std::vector<ParamGroup>& groups);
+
+}  // namespace ddsbot::config

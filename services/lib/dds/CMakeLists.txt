@@ -1,0 +1,13 @@
+# The one thin DDS layer: participant, typed writer and reader, QoS chosen in
+# one place, and waiting through WaitSets with a stop guard.
+add_library(ddsbot_dds STATIC
+  src/participant.cpp
+  src/qos.cpp
+  src/waiter.cpp
+  src/shutdown_signal.cpp
+  src/exclusive_writer_watch.cpp
+  src/network.cpp)
+add_library(ddsbot::dds ALIAS ddsbot_dds)
+target_include_directories(ddsbot_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ddsbot_dds PUBLIC fastrtps fastcdr Threads::Threads)
+ddsbot_warnings(ddsbot_dds)

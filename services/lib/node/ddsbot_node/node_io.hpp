@@ -1,0 +1,131 @@
+// What a node gets to wire itself up: readers (a sample runs its reaction, see
+// Reactor), writers (whose failures are logged, throttled), its trace, and its
+// place in the run. The topics it asks for are its declared inputs and
+// outputs, logged at READY.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ddsbot_node/csv_trace.hpp"
+#include "ddsbot_node/log.hpp"
+#include "ddsbot_node/reactor.hpp"
+#include "ddsbot_dds/participant.hpp"
+#include "ddsbot_dds/waiter.hpp"
+
+namespace ddsbot {
+
+// This service's place in the run, from the launcher's command line.
+struct ServiceContext {
+  std::string name;
+  std::string run_id;     // "" outside a launched run (the default partition)
+  bool in_graph = false;  // the config lists this service in its mode
+  int restart = 0;        // 0 for the first start, then 1, 2, ...
+  std::string trace_dir;  // "" for no trace
+  bool clock = false;     // its end is the run's end
+  double duration_s = 0;  // the run's length (run.duration_s); 0: until stopped
+  double ready_timeout_s = 0;  // --ready-timeout: not READY by then fails; 0: no limit
+};
+
+// A writer that counts as the node's output: its first successful write makes
+// the service RUNNING, and a refused sample is logged, at most once a second.
+template <typename PubSubType>
+class Output {
+ public:
+  using Sample = typename PubSubType::type;
+  Output() = default;
+  Output(dds::Writer<PubSubType> writer, std::string topic, bool* active)
+      : writer_(writer), topic_(std::move(topic)), active_(active) {}
+
+  bool write(Sample& sample) {
+    if (writer_.write(sample)) {
+      if (active_ != nullptr) *active_ = true;
+      return true;
+    }
+    if (throttle_.allow()) {
+      log::warn("DDS refused a sample on %s (%llu more not logged)", topic_.c_str(),
+                static_cast<unsigned long long>(throttle_.suppressed()));
+    }
+    return false;
+  }
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+    return writer_.wait_for_acknowledgments(timeout);
+  }
+
+ private:
+  dds::Writer<PubSubType> writer_;
+  std::string topic_;
+  bool* active_ = nullptr;
+  log::Throttle throttle_;
+};
+
+// When a reader must have matched a writer. Before READY: it needs every
+// sample from the first tick. The clock starts once every service is READY,
+// and a writer keeps only its last 100 samples for a late joiner, which a
+// fast lockstep run writes in about 20 ms, less than endpoint matching may take.
+enum class Match { any_time, before_ready };
+
+class NodeIo {
+ public:
+  NodeIo(dds::Participant& participant, dds::Waiter& waiter, Reactor& reactor,
+         ServiceContext context)
+      : participant_(participant),
+        waiter_(waiter),
+        reactor_(reactor),
+        context_(std::move(context)) {}
+
+  // Channel::latest for a reader on the control path (see dds::Channel).
+  template <typename PubSubType>
+  dds::Reader<PubSubType> reader(const std::string& topic,
+                                 dds::Channel channel = dds::Channel::stream,
+                                 Match match = Match::any_time) {
+    auto reader = participant_.make_reader<PubSubType>(topic, channel);
+    reactor_.listen(*reader.entity());
+    reads_.push_back(topic);
+    if (match == Match::before_ready) must_match_.emplace_back(topic, reader.entity());
+    return reader;
+  }
+  // The topics of Match::before_ready readers that have no writer yet.
+  std::vector<std::string> unmatched() const;
+
+  template <typename PubSubType>
+  Output<PubSubType> writer(const std::string& topic, dds::Writers writers = dds::Writers::shared) {
+    writes_.push_back(topic);
+    return Output<PubSubType>(
+        participant_.make_writer<PubSubType>(topic, dds::Channel::stream, writers), topic,
+        &active_);
+  }
+
+  // A condition the node triggers from its own threads to be woken.
+  void wake_on(eprosima::fastdds::dds::Condition& condition) { waiter_.attach(condition); }
+
+  // This service's CSV trace, or a disabled one; a restart appends to it.
+  CsvTrace trace(const std::string& header) const {
+    const std::string path = trace_path(context_.trace_dir, context_.name);
+    if (path.empty()) return CsvTrace();
+    return CsvTrace(path, header,
+                    context_.restart > 0 ? CsvTrace::Mode::append : CsvTrace::Mode::truncate);
+  }
+
+  const ServiceContext& context() const { return context_; }
+  const std::vector<std::string>& reads() const { return reads_; }
+  const std::vector<std::string>& writes() const { return writes_; }
+  bool active() const { return active_; }  // has written anything yet
+  // A sink that writes nothing is RUNNING once it processes its first sample.
+  void mark_active() { active_ = true; }
+
+ private:
+  dds::Participant& participant_;
+  dds::Waiter& waiter_;
+  Reactor& reactor_;
+  ServiceContext context_;
+  std::vector<std::string> reads_;
+  std::vector<std::string> writes_;
+  std::vector<std::pair<std::string, eprosima::fastdds::dds::DataReader*>> must_match_;
+  bool active_ = false;
+};
+
+}  // namespace ddsbot

@@ -1,0 +1,63 @@
+// The one way a ddsbot service runs: its main() names the service, adds its
+// own options, and says how to build its node; ServiceMain owns signals, the
+// command line, the config (validated once: any error exits 2 before
+// anything starts), the participant, the lifecycle and the try/catch.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ddsbot_config/config.hpp"
+#include "ddsbot_node/lifecycle.hpp"
+#include "ddsbot_node/node.hpp"
+#include "ddsbot_node/node_io.hpp"
+#include "ddsbot_dds/shutdown_signal.hpp"
+
+namespace ddsbot {
+
+class ServiceMain {
+ public:
+  // Builds the node from the validated config; may throw (start-up only).
+  using MakeNode = std::function<std::unique_ptr<Node>(const config::Config&, NodeIo&)>;
+
+  // Construct it first thing in main(): it blocks SIGINT and SIGTERM before
+  // any thread exists.
+  ServiceMain(const std::string& description, const std::string& default_name);
+
+  // Add service-specific options before run().
+  CLI::App& cli() { return app_; }
+  int run(int argc, char** argv, const MakeNode& make);
+
+ private:
+  std::optional<int> parse(int argc, char** argv);
+
+  dds::ShutdownSignal shutdown_;
+  CLI::App app_;
+  std::string config_path_;
+  std::string name_;
+  std::optional<int> domain_override_;
+  std::optional<std::string> mode_override_;
+  std::string trace_dir_;
+  std::string run_id_;
+  int restart_ = 0;
+  double ready_timeout_s_ = 0.0;
+  bool lock_memory_ = false;
+  std::vector<std::string> wait_for_;
+};
+
+// DDSBOT_DOMAIN_ID if set; nullopt if unset; throws std::invalid_argument if
+// malformed, whether or not --domain is given: a bad setting is an error.
+std::optional<int> domain_id_from_environment();
+
+// The config as every process of a graph must see it: the file, then the
+// command line's --mode, and the domain from --domain, else DDSBOT_DOMAIN_ID,
+// else the file. Throws config::ConfigErrors or std::invalid_argument.
+config::Config load_effective_config(const std::string& path,
+                                     const std::optional<std::string>& mode_override,
+                                     std::optional<int> domain_override);
+
+}  // namespace ddsbot

@@ -1,0 +1,70 @@
+// Which services of the config take part in this mode, and which of them have
+// said READY (or later) on the status topic.
+#pragma once
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "ddsbot_config/config.hpp"
+#include "msg/Status.h"
+
+namespace ddsbot {
+
+// Names of the services that run in the config's mode, in config order.
+std::vector<std::string> active_services(const config::Config& config);
+
+// The recorder's program, and the name `launch --out` gives its recorder.
+inline constexpr const char* kRecorderProgram = "ddsbot-recorder";
+inline constexpr const char* kRecorderService = "recorder";
+// Whether the graph has a recorder in its mode (a lockstep clock waits for it).
+bool has_recorder(const config::Config& config);
+
+class ServiceRoster {
+ public:
+  explicit ServiceRoster(std::vector<std::string> expected) : expected_(std::move(expected)) {}
+
+  void on_status(const msg::ServiceStatus& status) {
+    heard_.insert(status.service());
+    if (status.state() != msg::SERVICE_STARTING) {
+      ready_.insert(status.service());
+    } else if (!status.detail().empty()) {
+      waiting_for_[status.service()] = status.detail();
+    }
+  }
+  std::vector<std::string> missing() const {
+    std::vector<std::string> names;
+    for (const std::string& name : expected_) {
+      if (ready_.count(name) == 0) names.push_back(name);
+    }
+    return names;
+  }
+  // The same, each with what it said it waits for: "gateway (cannot open ...)".
+  std::vector<std::string> missing_described() const {
+    std::vector<std::string> out = missing();
+    for (std::string& name : out) {
+      const auto found = waiting_for_.find(name);
+      if (found != waiting_for_.end()) name += " (" + found->second + ")";
+    }
+    return out;
+  }
+  bool all_ready() const { return missing().empty(); }
+  // Services whose status came at all (any state): none means the graph's
+  // participants never found each other (discovery).
+  std::size_t heard() const {
+    std::size_t n = 0;
+    for (const std::string& name : expected_) n += heard_.count(name);
+    return n;
+  }
+
+ private:
+  std::vector<std::string> expected_;
+  std::set<std::string> ready_;
+  std::set<std::string> heard_;
+  std::map<std::string, std::string> waiting_for_;  // the latest STARTING detail
+};
+
+std::string join(const std::vector<std::string>& names, const char* separator = ", ");
+
+}  // namespace ddsbot

@@ -1,0 +1,145 @@
+#include "ddsbot_node/service_main.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <stdexcept>
+
+#include "ddsbot_config/config_loader.hpp"
+#include "ddsbot_node/log.hpp"
+#include "ddsbot_node/memory_lock.hpp"
+#include "ddsbot_node/run_id.hpp"
+#include "ddsbot_dds/network.hpp"
+
+namespace ddsbot {
+
+std::optional<int> domain_id_from_environment() {
+  const char* text = std::getenv("DDSBOT_DOMAIN_ID");
+  if (text == nullptr || *text == '\0') return std::nullopt;
+  char* end = nullptr;
+  const long value = std::strtol(text, &end, 10);
+  if (*end != '\0' || value < 0 || value > 232) {
+    throw std::invalid_argument(std::string("DDSBOT_DOMAIN_ID must be an integer 0..232, got '") +
+                                text + "'");
+  }
+  return static_cast<int>(value);
+}
+
+config::Config load_effective_config(const std::string& path,
+                                     const std::optional<std::string>& mode_override,
+                                     std::optional<int> domain_override) {
+  const std::optional<int> env_domain = domain_id_from_environment();
+  config::Overrides overrides;
+  if (mode_override) {
+    overrides.mode =
+        *mode_override == "hardware" ? config::Mode::hardware : config::Mode::simulated;
+  }
+  config::Config config = config::load_config(path, overrides);
+  config.dds.domain_id = domain_override ? *domain_override
+                         : env_domain    ? *env_domain
+                                         : config.dds.domain_id;
+  return config;
+}
+
+ServiceMain::ServiceMain(const std::string& description, const std::string& default_name)
+    : app_(description), name_(default_name) {
+  app_.add_option("-c,--config", config_path_, "graph config file (YAML)")->required();
+  app_.add_option("-n,--name", name_, "service name, as in the config's services list")
+      ->capture_default_str();
+  app_.add_option("--domain", domain_override_,
+                  "DDS domain id (default: DDSBOT_DOMAIN_ID, else the config's dds.domain_id)")
+      ->check(CLI::Range(0, 232));
+  app_.add_option("--mode", mode_override_, "override the config's mode")
+      ->check(CLI::IsMember({"simulated", "hardware"}));
+  app_.add_option("--trace-dir", trace_dir_, "write a CSV trace into this folder");
+  app_.add_option("--run-id", run_id_,
+                  "join this run's DDS partition (the launcher passes its run id; default: the "
+                  "default partition)")
+      ->check([](const std::string& id) { return check_run_id(id); });
+  app_.add_flag("--lock-memory", lock_memory_,
+                "lock this process's memory (mlockall), as `ddsbot launch --lock-memory` asks");
+  app_.add_option("--restart", restart_,
+                  "how many times the launcher restarted this service: traces are appended to, "
+                  "state is resumed")
+      ->check(CLI::NonNegativeNumber);
+  app_.add_option("--ready-timeout", ready_timeout_s_,
+                  "fail unless READY within this many seconds, saying what it waits for (0: "
+                  "wait as long as it takes)")
+      ->check(CLI::Range(0.0, 3600.0));
+  app_.add_option("--wait-for", wait_for_,
+                  "the clock also waits for READY from these services (the launcher passes "
+                  "itself)");
+}
+
+std::optional<int> ServiceMain::parse(int argc, char** argv) {
+  try {
+    app_.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app_.exit(e);
+    return code == 0 ? 0 : kExitConfigError;
+  }
+  return std::nullopt;
+}
+
+int ServiceMain::run(int argc, char** argv, const MakeNode& make) {
+  // Lines reach the launcher's pipe as they are written.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  if (auto code = parse(argc, argv)) return *code;
+  config::Config config;
+  try {
+    config = load_effective_config(config_path_, mode_override_, domain_override_);
+  } catch (const config::ConfigErrors& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitConfigError;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitConfigError;
+  }
+  ServiceContext context;
+  context.name = name_;
+  context.run_id = run_id_;
+  context.ready_timeout_s = ready_timeout_s_;
+  context.restart = restart_;
+  context.trace_dir = trace_dir_.empty() ? config.run.trace_dir : trace_dir_;
+  context.duration_s = config.run.duration_s;
+  for (const config::ServiceSpec& spec : config.services) {
+    if (spec.name == name_ && config::runs_in_mode(spec, config.mode)) {
+      context.clock = spec.clock;
+      context.in_graph = true;
+    }
+  }
+  if (lock_memory_) {
+    // Before the participant, so that Fast DDS's pools are locked as they are made.
+    const std::string refused = lock_memory();
+    if (refused.empty()) {
+      log::info("memory locked (mlockall)");
+    } else {
+      log::warn("--lock-memory: %s; running unlocked", refused.c_str());
+    }
+  }
+  try {
+    Reactor reactor;  // first, so that it outlives the readers it listens to
+    dds::Participant participant(config.dds.domain_id, name_, partition_of(run_id_), restart_ > 0,
+                                 dds::network_for(config.dds.peers, config.dds.discovery_server));
+    dds::Waiter waiter(shutdown_);
+    waiter.attach(participant.conflict_condition());
+    waiter.attach(reactor.missed());
+    StatusReporter status(participant, name_);
+    status.report(msg::SERVICE_STARTING);
+    NodeIo io(participant, waiter, reactor, context);
+    Lifecycle lifecycle(config, participant, shutdown_, waiter, reactor, status, io, wait_for_);
+    try {
+      const std::unique_ptr<Node> node = make(config, io);
+      return lifecycle.run(*node);
+    } catch (const ConfigRefused& e) {
+      return lifecycle.fail(e.what(), kExitConfigError);
+    } catch (const std::exception& e) {
+      return lifecycle.fail(e.what());
+    }
+  } catch (const std::exception& e) {
+    log::error("%s", e.what());
+    return kExitRuntimeError;
+  }
+}
+
+}  // namespace ddsbot

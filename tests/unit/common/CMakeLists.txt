@@ -1,5 +1,0 @@
-add_executable(test_common test_convert.cpp test_effective_config.cpp test_reactor.cpp)
-target_link_libraries(test_common PRIVATE ddsbot_common GTest::gtest_main)
-target_compile_definitions(test_common PRIVATE DDSBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-ddsbot_warnings(test_common)
-gtest_discover_tests(test_common)

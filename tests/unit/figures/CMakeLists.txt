@@ -1,0 +1,5 @@
+find_package(PNG REQUIRED)
+add_executable(test_figures test_figures.cpp)
+target_link_libraries(test_figures PRIVATE ddsbot::figures PNG::PNG GTest::gtest_main)
+ddsbot_warnings(test_figures)
+gtest_discover_tests(test_figures)

@@ -1,4 +1,0 @@
-add_executable(test_gateway test_stamp_mapper.cpp test_session.cpp test_command_assembler.cpp)
-target_link_libraries(test_gateway PRIVATE ddsbot_gateway_link GTest::gtest_main)
-ddsbot_warnings(test_gateway)
-gtest_discover_tests(test_gateway)

@@ -1,5 +1,0 @@
-find_package(PNG REQUIRED)
-add_executable(test_plot test_plot.cpp)
-target_link_libraries(test_plot PRIVATE ddsbot_plot PNG::PNG GTest::gtest_main)
-ddsbot_warnings(test_plot)
-gtest_discover_tests(test_plot)

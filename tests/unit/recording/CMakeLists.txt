@@ -1,7 +1,0 @@
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
-add_executable(test_recording test_tsv.cpp test_mat.cpp)
-# matio directly too: the tests write files as MATLAB would, not as we do.
-target_link_libraries(test_recording PRIVATE ddsbot_recording PkgConfig::MATIO GTest::gtest_main)
-ddsbot_warnings(test_recording)
-gtest_discover_tests(test_recording)
