@@ -190,7 +190,7 @@ void PlantNode::publish_tick(Clock::time_point now) {
   const std::uint64_t tick = plant_.tick();
   const std::int64_t stamp_ns = plant_.stamp_ns();
   const core::Pose2D& pose = plant_.true_pose();
-  const auto lose_every = static_cast<std::uint64_t>(params_.plant.lose_samples_every_ticks);
+  const auto lose_every = static_cast<std::uint64_t>(params_.plant.faults.lose_samples_every_ticks);
   const bool lose = lockstep_ && lose_every > 0 && tick > 0 && tick % lose_every == 0;
   for (Side side : core::kSides) lose_answer_[side] = lose;
   if (!lose) write_states();

@@ -78,7 +78,7 @@ class PlantNode final : public Node {
   std::int64_t resend_at_ns_ = 0;
   std::uint64_t resends_ = 0;
   log::Throttle resend_log_;
-  // plant.lose_samples_every_ticks: this tick's first states were "lost",
+  // plant.faults.lose_samples_every_ticks: this tick's first states were "lost",
   // and so is the first answer from each wheel.
   core::PerWheel<bool> lose_answer_;
   core::CommandHold hold_;

@@ -132,7 +132,7 @@ TEST(Lockstep, LostSamplesAreSentAgainAndChangeNothing) {
   std::string lossy_text = std::string(kNoisyLockstepPath) + services;
   const std::string clock_line = "  clock: lockstep\n";
   lossy_text.replace(lossy_text.find(clock_line), clock_line.size(),
-                     clock_line + "  lose_samples_every_ticks: 50\n");
+                     clock_line + "  faults: { lose_samples_every_ticks: 50 }\n");
   const std::string lossy = write_graph(lossy_dir, lossy_text);
   const LaunchResult reference = run_launch(
       clean, 141, {"--duration", "3", "--trace-dir", clean_dir}, std::chrono::seconds(60));

@@ -32,12 +32,17 @@ struct DdsSection {
   bool start_discovery_server{};   // the launcher on the server's host starts it
 };
 
+// Faults the plant stages on purpose, to show that the graph rides them out.
+struct PlantFaults {
+  int lose_samples_every_ticks{};  // lockstep: lose a tick's samples now and then; 0: never
+};
+
 struct PlantSection {
   PlantClock clock{};
   double lockstep_timeout_s{};     // waiting time without an answer before the plant gives up
   double command_timeout_s{};      // realtime: older commands are replaced by 0 V (message time)
-  int lose_samples_every_ticks{};  // test aid: lockstep's repair of lost samples; 0: never
   core::SimulationParams simulation;
+  PlantFaults faults;
 };
 
 struct OdometrySection {

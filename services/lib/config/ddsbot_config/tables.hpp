@@ -17,6 +17,7 @@ const Table<RobotFile>& robot_file_table();
 const Table<core::MotorParams>& motor_table();
 const Table<DdsSection>& dds_table();
 const Table<PlantSection>& plant_table();
+const Table<PlantFaults>& plant_faults_table();
 const Table<core::NoiseParams>& noise_table();
 const Table<core::ControllerSettings>& controller_table();
 const Table<OdometrySection>& odometry_table();

@@ -76,6 +76,17 @@ const Table<NoiseParams>& noise_table() {
   return table;
 }
 
+const Table<PlantFaults>& plant_faults_table() {
+  static const Table<PlantFaults> table({
+      integer<&PlantFaults::lose_samples_every_ticks>(
+          "lose_samples_every_ticks", 0, "ticks", 0, 1000000,
+          "fault injection, lockstep: every Nth tick the plant acts as if the wire lost that "
+          "tick's states and then each wheel's first answer, so that the re-send must repair "
+          "both; 0: never"),
+  });
+  return table;
+}
+
 const Table<PlantSection>& plant_table() {
   static const Table<PlantSection> table({
       choice<&PlantSection::clock>(
@@ -89,10 +100,6 @@ const Table<PlantSection>& plant_table() {
       number<&PlantSection::command_timeout_s>(
           "command_timeout_s", 0.05, "s", Range::above(0.0, 60.0),
           "realtime: a command older than this (message time) is replaced by 0 V"),
-      integer<&PlantSection::lose_samples_every_ticks>(
-          "lose_samples_every_ticks", 0, "ticks", 0, 1000000,
-          "test aid, lockstep: every Nth tick the plant acts as if the wire lost that tick's "
-          "states and then each wheel's first answer, so the re-send repairs both; 0: never"),
       integer<&PlantSection::simulation, &SimulationParams::ground_truth_substeps>(
           "ground_truth_substeps", 20, "", 1, 10000,
           "pose integration steps per tick for the true pose"),
@@ -105,6 +112,7 @@ const Table<PlantSection>& plant_table() {
           "one encoder channel's edges lag the ideal grid by this much (the plant and the "
           "simulated Arduino)"),
       section<&PlantSection::simulation, &SimulationParams::noise>("noise", &noise_table),
+      section<&PlantSection::faults>("faults", &plant_faults_table),
       optional_per_wheel<&PlantSection::simulation, &SimulationParams::true_motors>(
           "true_motors", &motor_table,
           "optional, both wheels: the simulated motors as they truly are, when they differ "
