@@ -51,10 +51,10 @@ class OdometryNode final : public Node {
   core::SeqPairer<Counts> pairer_;
   core::StampInterval interval_;
   std::optional<std::uint64_t> last_seq_;
-  core::PerWheel<dds::Reader<msg::WheelStatePubSubType>> state_readers_;
-  dds::Reader<msg::TickDigestBatchPubSubType> digest_reader_;
+  core::PerWheel<Input<msg::WheelStatePubSubType>> state_readers_;
+  Input<msg::TickDigestBatchPubSubType> digest_reader_;
   Output<msg::OdometryEstimatePubSubType> odometry_writer_;
-  dds::Reader<msg::OdometryEstimatePubSubType> resume_reader_;
+  Input<msg::OdometryEstimatePubSubType> resume_reader_;
   std::optional<Clock::time_point> resume_deadline_;  // set while waiting for it
   CsvTrace trace_;
   log::Throttle gap_log_;

@@ -38,7 +38,7 @@ class PingPongNode final : public Node {
   void send(std::uint64_t seq, Clock::time_point now);
 
   PingPongParams params_;
-  dds::Reader<msg::WheelStatePubSubType> reader_;
+  Input<msg::WheelStatePubSubType> reader_;
   Output<msg::WheelStatePubSubType> writer_;
   std::optional<Clock::time_point> sent_at_;
   std::uint64_t next_seq_ = 0;

@@ -90,9 +90,9 @@ class PlantNode final : public Node {
   std::optional<Clock::time_point> last_publish_;
   core::PerWheel<double> last_requested_v_;
   core::PerWheel<Output<msg::WheelStatePubSubType>> state_writers_;
-  core::PerWheel<dds::Reader<msg::WheelCommandPubSubType>> command_readers_;
+  core::PerWheel<Input<msg::WheelCommandPubSubType>> command_readers_;
   Output<msg::Pose2DPubSubType> truth_writer_;
-  dds::Reader<msg::RecorderProgressPubSubType> progress_reader_;
+  Input<msg::RecorderProgressPubSubType> progress_reader_;
   std::optional<std::uint64_t> recorded_through_;
   TickDigestWriter digest_;
   CsvTrace trace_;

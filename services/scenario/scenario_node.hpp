@@ -30,7 +30,7 @@ class ScenarioNode final : public Node {
 
   core::Schedule schedule_;
   std::int64_t period_ns_;
-  dds::Reader<msg::WheelStatePubSubType> clock_reader_;
+  Input<msg::WheelStatePubSubType> clock_reader_;
   core::PerWheel<Output<msg::WheelSetpointPubSubType>> setpoint_writers_;
   Output<msg::BodyCommandPubSubType> body_writer_;
   std::optional<std::int64_t> last_clock_ns_;

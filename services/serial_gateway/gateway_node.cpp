@@ -48,6 +48,9 @@ LinkParams link_params(const GatewayParams& p) {
 }  // namespace
 
 GatewayNode::GatewayNode(const GatewayParams& params, NodeIo& io)
+    : GatewayNode(params, io, nullptr) {}
+
+GatewayNode::GatewayNode(const GatewayParams& params, NodeIo& io, std::unique_ptr<LinkPort> link)
     : params_(params),
       mapper_(params.robot.sample_period_ns()),
       health_writer_(io.writer<msg::LinkHealthPubSubType>(topics::kLinkHealth)),
@@ -61,7 +64,7 @@ GatewayNode::GatewayNode(const GatewayParams& params, NodeIo& io)
         io.reader<msg::WheelCommandPubSubType>(topics::wheel_command(side), dds::Channel::latest);
   }
   io.wake_on(wake_);
-  link_ = std::make_unique<SerialLink>(link_params(params), wake_);
+  link_ = link ? std::move(link) : std::make_unique<SerialLink>(link_params(params), wake_);
 }
 
 bool GatewayNode::ready() {

@@ -33,7 +33,10 @@ struct GatewayParams {
 
 class GatewayNode final : public Node {
  public:
+  // On the serial port of params.hardware.
   GatewayNode(const GatewayParams& params, NodeIo& io);
+  // On `link` (a unit test's fake).
+  GatewayNode(const GatewayParams& params, NodeIo& io, std::unique_ptr<LinkPort> link);
 
   bool ready() override;
   Verdict react(Clock::time_point now) override;
@@ -58,9 +61,9 @@ class GatewayNode final : public Node {
   GatewayParams params_;
   eprosima::fastdds::dds::GuardCondition wake_;
   StampMapper mapper_;
-  std::unique_ptr<SerialLink> link_;
+  std::unique_ptr<LinkPort> link_;
   core::PerWheel<Output<msg::WheelStatePubSubType>> state_writers_;
-  core::PerWheel<dds::Reader<msg::WheelCommandPubSubType>> command_readers_;
+  core::PerWheel<Input<msg::WheelCommandPubSubType>> command_readers_;
   Output<msg::LinkHealthPubSubType> health_writer_;
   TickDigestWriter digest_;
   CsvTrace trace_;

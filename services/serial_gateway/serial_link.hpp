@@ -38,19 +38,29 @@ struct LinkStatus {
   double outage_s = 0.0;          // down this long now, having been linked; 0 while linked
 };
 
-class SerialLink {
+// What the gateway node needs of the link: the serial port's thread in the
+// service, a fake in the node's unit tests.
+class LinkPort {
+ public:
+  virtual ~LinkPort() = default;
+  // The samples received since the last call; `board_reset` says whether a
+  // new firmware session started before them.
+  virtual std::vector<protocol::Telemetry> take_samples(bool& board_reset) = 0;
+  // False while the link is not up (nothing is sent then).
+  virtual bool send(const protocol::Command& command) = 0;
+  virtual LinkStatus status() const = 0;
+};
+
+class SerialLink final : public LinkPort {
  public:
   SerialLink(const LinkParams& params, eprosima::fastdds::dds::GuardCondition& wake);
-  ~SerialLink();
+  ~SerialLink() override;
   SerialLink(const SerialLink&) = delete;
   SerialLink& operator=(const SerialLink&) = delete;
 
-  // The samples received since the last call; `board_reset` says whether a
-  // new firmware session started before them.
-  std::vector<protocol::Telemetry> take_samples(bool& board_reset);
-  // False while the link is not up (nothing is sent then).
-  bool send(const protocol::Command& command);
-  LinkStatus status() const;
+  std::vector<protocol::Telemetry> take_samples(bool& board_reset) override;
+  bool send(const protocol::Command& command) override;
+  LinkStatus status() const override;
 
  private:
   using Clock = std::chrono::steady_clock;

@@ -31,9 +31,9 @@ class ControllerNode final : public Node {
 
   core::Side side_;
   core::WheelControlLoop loop_;
-  dds::Reader<msg::WheelStatePubSubType> state_reader_;
-  dds::Reader<msg::WheelSetpointPubSubType> setpoint_reader_;
-  dds::Reader<msg::BodyCommandPubSubType> body_reader_;
+  Input<msg::WheelStatePubSubType> state_reader_;
+  Input<msg::WheelSetpointPubSubType> setpoint_reader_;
+  Input<msg::BodyCommandPubSubType> body_reader_;
   Output<msg::WheelCommandPubSubType> command_writer_;
   CsvTrace trace_;
   std::uint64_t command_seq_ = 0;

@@ -67,7 +67,7 @@ class TestNode final : public ddsbot::Node {
   std::string fail_at_;
   bool never_ready_;
   Clock::time_point started_;
-  ddsbot::dds::Reader<ddsbot::msg::WheelStatePubSubType> states_;
+  ddsbot::Input<ddsbot::msg::WheelStatePubSubType> states_;
   static constexpr std::chrono::milliseconds kDeadlineAfterSample{50};
   std::optional<Clock::time_point> first_sample_;
 };

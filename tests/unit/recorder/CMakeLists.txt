@@ -1,4 +1,4 @@
 add_executable(test_recorder test_run_recorder.cpp)
-target_link_libraries(test_recorder PRIVATE ddsbot_recorder_core GTest::gtest_main)
+target_link_libraries(test_recorder PRIVATE ddsbot_recorder_node GTest::gtest_main)
 ddsbot_warnings(test_recorder)
 gtest_discover_tests(test_recorder)

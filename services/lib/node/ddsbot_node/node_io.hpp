@@ -12,7 +12,9 @@
 
 #include "ddsbot_node/csv_trace.hpp"
 #include "ddsbot_node/log.hpp"
+#include "ddsbot_node/ports.hpp"
 #include "ddsbot_node/reactor.hpp"
+#include "ddsbot_node/test_bus.hpp"
 #include "ddsbot_dds/participant.hpp"
 #include "ddsbot_dds/waiter.hpp"
 
@@ -30,63 +32,35 @@ struct ServiceContext {
   double ready_timeout_s = 0;  // --ready-timeout: not READY by then fails; 0: no limit
 };
 
-// A writer that counts as the node's output: its first successful write makes
-// the service RUNNING, and a refused sample is logged, at most once a second.
-template <typename PubSubType>
-class Output {
- public:
-  using Sample = typename PubSubType::type;
-  Output() = default;
-  Output(dds::Writer<PubSubType> writer, std::string topic, bool* active)
-      : writer_(writer), topic_(std::move(topic)), active_(active) {}
-
-  bool write(Sample& sample) {
-    if (writer_.write(sample)) {
-      if (active_ != nullptr) *active_ = true;
-      return true;
-    }
-    if (throttle_.allow()) {
-      log::warn("DDS refused a sample on %s (%llu more not logged)", topic_.c_str(),
-                static_cast<unsigned long long>(throttle_.suppressed()));
-    }
-    return false;
-  }
-  bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
-    return writer_.wait_for_acknowledgments(timeout);
-  }
-
- private:
-  dds::Writer<PubSubType> writer_;
-  std::string topic_;
-  bool* active_ = nullptr;
-  log::Throttle throttle_;
-};
-
 // When a reader must have matched a writer. Before READY: it needs every
 // sample from the first tick. The clock starts once every service is READY,
 // and a writer keeps only its last 100 samples for a late joiner, which a
 // fast lockstep run writes in about 20 ms, less than endpoint matching may take.
 enum class Match { any_time, before_ready };
 
+// What a node wires itself to: a participant's topics in a service, or a
+// TestBus in a unit test (the node cannot tell the difference).
 class NodeIo {
  public:
   NodeIo(dds::Participant& participant, dds::Waiter& waiter, Reactor& reactor,
          ServiceContext context)
-      : participant_(participant),
-        waiter_(waiter),
-        reactor_(reactor),
+      : participant_(&participant),
+        waiter_(&waiter),
+        reactor_(&reactor),
         context_(std::move(context)) {}
+  // For unit tests: every reader and writer is one of the bus's topics.
+  NodeIo(TestBus& bus, ServiceContext context) : bus_(&bus), context_(std::move(context)) {}
 
   // Channel::latest for a reader on the control path (see dds::Channel).
   template <typename PubSubType>
-  dds::Reader<PubSubType> reader(const std::string& topic,
-                                 dds::Channel channel = dds::Channel::stream,
-                                 Match match = Match::any_time) {
-    auto reader = participant_.make_reader<PubSubType>(topic, channel);
-    reactor_.listen(*reader.entity());
+  Input<PubSubType> reader(const std::string& topic, dds::Channel channel = dds::Channel::stream,
+                           Match match = Match::any_time) {
     reads_.push_back(topic);
+    if (bus_ != nullptr) return Input<PubSubType>(bus_->topic<typename PubSubType::type>(topic));
+    auto reader = participant_->make_reader<PubSubType>(topic, channel);
+    reactor_->listen(*reader.entity());
     if (match == Match::before_ready) must_match_.emplace_back(topic, reader.entity());
-    return reader;
+    return Input<PubSubType>(reader);
   }
   // The topics of Match::before_ready readers that have no writer yet.
   std::vector<std::string> unmatched() const;
@@ -94,13 +68,19 @@ class NodeIo {
   template <typename PubSubType>
   Output<PubSubType> writer(const std::string& topic, dds::Writers writers = dds::Writers::shared) {
     writes_.push_back(topic);
+    if (bus_ != nullptr) {
+      return Output<PubSubType>(bus_->topic<typename PubSubType::type>(topic), topic, &active_);
+    }
     return Output<PubSubType>(
-        participant_.make_writer<PubSubType>(topic, dds::Channel::stream, writers), topic,
+        participant_->make_writer<PubSubType>(topic, dds::Channel::stream, writers), topic,
         &active_);
   }
 
-  // A condition the node triggers from its own threads to be woken.
-  void wake_on(eprosima::fastdds::dds::Condition& condition) { waiter_.attach(condition); }
+  // A condition the node triggers from its own threads to be woken (in a
+  // unit test the test wakes it, by calling react()).
+  void wake_on(eprosima::fastdds::dds::Condition& condition) {
+    if (waiter_ != nullptr) waiter_->attach(condition);
+  }
 
   // This service's CSV trace, or a disabled one; a restart appends to it.
   CsvTrace trace(const std::string& header) const {
@@ -118,9 +98,10 @@ class NodeIo {
   void mark_active() { active_ = true; }
 
  private:
-  dds::Participant& participant_;
-  dds::Waiter& waiter_;
-  Reactor& reactor_;
+  dds::Participant* participant_ = nullptr;
+  dds::Waiter* waiter_ = nullptr;
+  Reactor* reactor_ = nullptr;
+  TestBus* bus_ = nullptr;
   ServiceContext context_;
   std::vector<std::string> reads_;
   std::vector<std::string> writes_;

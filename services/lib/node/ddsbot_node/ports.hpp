@@ -1,0 +1,80 @@
+// A node's reader and writer handles, whatever carries their samples: a
+// participant's DDS entities in a service, or a TestBus in a unit test.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "ddsbot_dds/reader.hpp"
+#include "ddsbot_dds/writer.hpp"
+#include "ddsbot_node/log.hpp"
+#include "ddsbot_node/test_bus.hpp"
+
+namespace ddsbot {
+
+template <typename PubSubType>
+class Input {
+ public:
+  using Sample = typename PubSubType::type;
+  Input() = default;
+  explicit Input(dds::Reader<PubSubType> reader) : reader_(reader) {}
+  explicit Input(std::shared_ptr<TestTopic<Sample>> test) : test_(std::move(test)) {}
+
+  // The next sample; false when none is left. If asked, also when its writer
+  // wrote it (wall clock, ns) and which writer it was (differs between writers).
+  bool take(Sample& sample, std::int64_t* written_ns = nullptr, std::uint64_t* writer = nullptr) {
+    if (!test_) return reader_.take(sample, written_ns, writer);
+    if (test_->inbox.empty()) return false;
+    const auto& fed = test_->inbox.front();
+    sample = fed.sample;
+    if (written_ns != nullptr) *written_ns = fed.written_ns;
+    if (writer != nullptr) *writer = fed.writer;
+    test_->inbox.pop_front();
+    return true;
+  }
+
+ private:
+  dds::Reader<PubSubType> reader_;
+  std::shared_ptr<TestTopic<Sample>> test_;
+};
+
+// A writer that counts as the node's output: its first successful write makes
+// the service RUNNING, and a refused sample is logged, at most once a second.
+template <typename PubSubType>
+class Output {
+ public:
+  using Sample = typename PubSubType::type;
+  Output() = default;
+  Output(dds::Writer<PubSubType> writer, std::string topic, bool* active)
+      : writer_(writer), topic_(std::move(topic)), active_(active) {}
+  Output(std::shared_ptr<TestTopic<Sample>> test, std::string topic, bool* active)
+      : test_(std::move(test)), topic_(std::move(topic)), active_(active) {}
+
+  bool write(Sample& sample) {
+    if (test_ || writer_.write(sample)) {
+      if (test_) test_->written.push_back(sample);
+      if (active_ != nullptr) *active_ = true;
+      return true;
+    }
+    if (throttle_.allow()) {
+      log::warn("DDS refused a sample on %s (%llu more not logged)", topic_.c_str(),
+                static_cast<unsigned long long>(throttle_.suppressed()));
+    }
+    return false;
+  }
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+    return test_ != nullptr || writer_.wait_for_acknowledgments(timeout);
+  }
+
+ private:
+  dds::Writer<PubSubType> writer_;
+  std::shared_ptr<TestTopic<Sample>> test_;
+  std::string topic_;
+  bool* active_ = nullptr;
+  log::Throttle throttle_;
+};
+
+}  // namespace ddsbot

@@ -1,0 +1,85 @@
+// The wheel controller's node, driven without DDS: states and setpoints in,
+// commands out, against the P law worked by hand.
+#include <gtest/gtest.h>
+
+#include "controller_node.hpp"
+#include "ddsbot_node/topics.hpp"
+#include "node_test.hpp"
+#include "seed_robot.hpp"
+
+namespace ddsbot::testing {
+namespace {
+
+using core::Side;
+
+controller::ControllerParams p_controller() {
+  controller::ControllerParams params;
+  params.robot = seed_robot();
+  params.settings.kp_v_s_per_rad = 2.0;
+  params.settings.setpoint_timeout_s = 0.5;
+  params.settings.velocity_estimator = core::VelocityEstimatorKind::difference;
+  params.side = Side::left;
+  return params;
+}
+
+TEST(ControllerNode, AnswersEachStateWithThePLawOnTheDifferenceQuotient) {
+  TestBus bus;
+  NodeIo io = test_io(bus, "controller_left");
+  controller::ControllerNode node(p_controller(), io);
+  const std::string states = topics::wheel_state(Side::left);
+  const std::string commands = topics::wheel_command(Side::left);
+  bus.feed(topics::wheel_setpoint(Side::left), wheel_setpoint(1.0, 0));
+  bus.feed(states, wheel_state(0, 0, 0));
+  node.react(at(0));
+  // Tick 0 has no previous count: no speed yet, 0 V.
+  auto out = bus.written<msg::WheelCommand>(commands, true);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].state_seq(), 0u);
+  EXPECT_EQ(out[0].voltage_v(), 0.0);
+  // 20 counts in 10 ms: 20 * 2*pi/3200 / 0.01 = 3.92699 rad/s; the P law
+  // 2.0 * (1 - 3.92699) = -5.85398 V, inside the 7.8 V battery.
+  bus.feed(states, wheel_state(1, 10 * kMs, 20));
+  node.react(at(10 * kMs));
+  out = bus.written<msg::WheelCommand>(commands, true);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].state_seq(), 1u);
+  EXPECT_EQ(out[0].header().stamp_ns(), 10 * kMs);
+  EXPECT_NEAR(out[0].voltage_v(), 2.0 * (1.0 - 20.0 * kTwoPi / 3200.0 / 0.01), 1e-12);
+  // 5 counts more: 0.98175 rad/s; 2.0 * (1 - 0.98175) = 0.03650 V.
+  bus.feed(states, wheel_state(2, 20 * kMs, 25));
+  node.react(at(20 * kMs));
+  out = bus.written<msg::WheelCommand>(commands, true);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_NEAR(out[0].voltage_v(), 2.0 * (1.0 - 5.0 * kTwoPi / 3200.0 / 0.01), 1e-12);
+}
+
+TEST(ControllerNode, AStaleSetpointCommandsZeroAndTheBatteryBoundsTheVoltage) {
+  TestBus bus;
+  NodeIo io = test_io(bus, "controller_left");
+  controller::ControllerNode node(p_controller(), io);
+  const std::string states = topics::wheel_state(Side::left);
+  const std::string commands = topics::wheel_command(Side::left);
+  // 10 rad/s asked of a standing wheel: 2.0 * 10 = 20 V, held to 7.8 V.
+  bus.feed(topics::wheel_setpoint(Side::left), wheel_setpoint(10.0, 0));
+  bus.feed(states, wheel_state(0, 0, 0));
+  bus.feed(states, wheel_state(1, 10 * kMs, 0));
+  node.react(at(10 * kMs));
+  auto out = bus.written<msg::WheelCommand>(commands, true);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[1].voltage_v(), 7.8);
+  // Its timeout is 0.5 s of message time: at tick 50 (0.50 s) the setpoint
+  // still holds, at tick 51 (0.51 s) it is stale: 0 V.
+  for (std::uint64_t seq = 2; seq <= 51; ++seq) {
+    bus.feed(states, wheel_state(seq, static_cast<std::int64_t>(seq) * 10 * kMs, 0));
+  }
+  node.react(at(510 * kMs));
+  out = bus.written<msg::WheelCommand>(commands, true);
+  ASSERT_EQ(out.size(), 50u);
+  EXPECT_EQ(out[48].state_seq(), 50u);
+  EXPECT_EQ(out[48].voltage_v(), 7.8);
+  EXPECT_EQ(out[49].state_seq(), 51u);
+  EXPECT_EQ(out[49].voltage_v(), 0.0);
+}
+
+}  // namespace
+}  // namespace ddsbot::testing
