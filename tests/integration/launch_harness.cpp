@@ -9,7 +9,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -92,7 +94,64 @@ LaunchResult run_launch(const std::string& config_path, int domain_id,
   std::vector<std::string> argv{bin_path("ddsbot"), "launch", config_path, "--domain",
                                 std::to_string(domain_id)};
   argv.insert(argv.end(), extra.begin(), extra.end());
-  return run_program(argv, timeout, hook);
+  return run_launch_argv(argv, timeout, hook);
+}
+
+LaunchResult run_launch_argv(std::vector<std::string> argv, std::chrono::seconds timeout,
+                             const LineHook& hook) {
+  static std::atomic<int> calls{0};
+  const std::string summary_path = (std::filesystem::path(::testing::TempDir()) /
+                                    ("ddsbot_summary_" + std::to_string(getpid()) + "_" +
+                                     std::to_string(++calls) + ".json"))
+                                       .string();
+  argv.push_back("--summary-json");
+  argv.push_back(summary_path);
+  LaunchResult result = run_program(argv, timeout, hook);
+  std::ifstream in(summary_path);
+  if (in) {
+    try {
+      result.summary = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+      ADD_FAILURE() << summary_path << ": " << e.what();
+    }
+  }
+  std::error_code ignored;
+  std::filesystem::remove(summary_path, ignored);
+  return result;
+}
+
+std::string LaunchResult::verdict() const {
+  return summary.is_object() && summary.contains("verdict") ? summary["verdict"].get<std::string>()
+                                                            : "";
+}
+
+bool LaunchResult::has_problem(const std::string& fragment) const {
+  if (!summary.is_object()) return false;
+  for (const char* key : {"problems", "failures"}) {
+    for (const auto& text : summary[key]) {
+      if (text.get<std::string>().find(fragment) != std::string::npos) return true;
+    }
+  }
+  return false;
+}
+
+double LaunchResult::segment_mean(int number, const std::string& wheel) const {
+  if (!summary.is_object()) return NAN;
+  for (const auto& segment : summary["segments"]) {
+    if (segment["number"] == number) {
+      const auto& mean = segment["wheels"][wheel]["mean_rad_s"];
+      return mean.is_number() ? mean.get<double>() : NAN;
+    }
+  }
+  return NAN;
+}
+
+nlohmann::json LaunchResult::service(const std::string& name) const {
+  if (!summary.is_object()) return nullptr;
+  for (const auto& entry : summary["services"]) {
+    if (entry["name"] == name) return entry;
+  }
+  return nullptr;
 }
 
 std::string bin_path(const std::string& program) {

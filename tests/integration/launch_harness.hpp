@@ -5,6 +5,8 @@
 
 #include <sys/types.h>
 
+#include <nlohmann/json.hpp>
+
 #include <chrono>
 #include <functional>
 #include <map>
@@ -18,9 +20,22 @@ struct LaunchResult {
   bool timed_out = false;
   std::vector<std::string> lines;
   std::map<std::string, std::vector<pid_t>> pids;  // service -> every pid it had
+  // What `ddsbot launch --summary-json` wrote (run_launch asks for it); null
+  // when it wrote none (a config refused before anything started).
+  nlohmann::json summary;
 
   bool has_line(const std::string& fragment) const;
   std::string text() const;
+
+  // From the summary: the verdict ("complete", "failed", "stopped").
+  std::string verdict() const;
+  // A problem the launcher found, or a failure a service reported, that
+  // contains `fragment`.
+  bool has_problem(const std::string& fragment) const;
+  // Segment `number`'s mean speed of `wheel` ("left", "right"); NaN if absent.
+  double segment_mean(int number, const std::string& wheel) const;
+  // The summary's entry of service `name` (pids, restarts, exits); null if none.
+  nlohmann::json service(const std::string& name) const;
 };
 
 // Called for each output line; the launcher's pid lets a test signal it.
@@ -30,10 +45,14 @@ using LineHook = std::function<void(const std::string& line, pid_t launcher_pid,
 LaunchResult run_program(const std::vector<std::string>& argv, std::chrono::seconds timeout,
                          const LineHook& hook = {});
 
-// bin/ddsbot launch CONFIG --domain N [extra...]
+// bin/ddsbot launch CONFIG --domain N [extra...], and its --summary-json.
 LaunchResult run_launch(const std::string& config_path, int domain_id,
                         const std::vector<std::string>& extra, std::chrono::seconds timeout,
                         const LineHook& hook = {});
+// The same for any command line that ends in `ddsbot launch ...` options
+// (under `ip netns exec`, say): --summary-json is appended.
+LaunchResult run_launch_argv(std::vector<std::string> argv, std::chrono::seconds timeout,
+                             const LineHook& hook = {});
 
 std::string bin_path(const std::string& program);
 std::string source_path(const std::string& relative);

@@ -116,7 +116,7 @@ void expect_same_as_one_host(const TwoHosts& hosts, const std::string& name,
   const std::string split = write_graph(dir, dds + kSplitGraph);
   const std::string run_id = "across-" + name + "-" + std::to_string(getpid());
   const auto launch_on = [&](const std::string& host) {
-    return run_program(hosts.in(host, {bin_path("ddsbot"), "launch", split, "--domain", "138",
+    return run_launch_argv(hosts.in(host, {bin_path("ddsbot"), "launch", split, "--domain", "138",
                                        "--host", host, "--run-id", run_id}),
                        std::chrono::seconds(90));
   };
@@ -126,9 +126,9 @@ void expect_same_as_one_host(const TwoHosts& hosts, const std::string& name,
   ASSERT_FALSE(robot.timed_out) << robot.text();
   ASSERT_EQ(robot.exit_code, 0) << robot.text();
   ASSERT_EQ(laptop_run.exit_code, 0) << laptop_run.text();
-  EXPECT_TRUE(robot.has_line("[launch] started plant")) << robot.text();
-  EXPECT_FALSE(robot.has_line("[launch] started odometry")) << robot.text();
-  EXPECT_TRUE(laptop_run.has_line("[launch] started odometry")) << laptop_run.text();
+  EXPECT_TRUE(robot.service("plant").is_object()) << robot.text();
+  EXPECT_TRUE(robot.service("odometry").is_null()) << robot.text();
+  EXPECT_TRUE(laptop_run.service("odometry").is_object()) << laptop_run.text();
 
   // The same graph on one host, over loopback.
   const std::vector<std::string> expected = one_launcher_summary("across_hosts_one_" + name, 138);
@@ -166,7 +166,7 @@ TEST(SplitLaunch, TwoLaunchersWithOnlyGiveTheSameNumbersAsOne) {
   const std::string graph = write_graph(dir, kSplitGraph);
   const std::string run_id = "only-" + std::to_string(getpid());
   const auto launch_only = [&](const std::string& names) {
-    return run_program({bin_path("ddsbot"), "launch", graph, "--domain", "139", "--only", names,
+    return run_launch_argv({bin_path("ddsbot"), "launch", graph, "--domain", "139", "--only", names,
                         "--run-id", run_id},
                        std::chrono::seconds(90));
   };
@@ -176,10 +176,10 @@ TEST(SplitLaunch, TwoLaunchersWithOnlyGiveTheSameNumbersAsOne) {
   const LaunchResult wheels_run = wheels.get();
   ASSERT_EQ(clock.exit_code, 0) << clock.text();
   ASSERT_EQ(wheels_run.exit_code, 0) << wheels_run.text();
-  EXPECT_TRUE(clock.has_line("[launch] started scenario")) << clock.text();
-  EXPECT_FALSE(clock.has_line("[launch] started odometry")) << clock.text();
-  EXPECT_TRUE(wheels_run.has_line("[launch] started controller_left")) << wheels_run.text();
-  EXPECT_FALSE(wheels_run.has_line("[launch] started plant")) << wheels_run.text();
+  EXPECT_TRUE(clock.service("scenario").is_object()) << clock.text();
+  EXPECT_TRUE(clock.service("odometry").is_null()) << clock.text();
+  EXPECT_TRUE(wheels_run.service("controller_left").is_object()) << wheels_run.text();
+  EXPECT_TRUE(wheels_run.service("plant").is_null()) << wheels_run.text();
 
   const std::vector<std::string> expected = one_launcher_summary("split_only_one", 139);
   ASSERT_FALSE(::testing::Test::HasFailure());

@@ -64,9 +64,13 @@ TEST(ClosedLoopStep, FollowsTheAnalyticClosedLoopResponse) {
     // = 0.0062 rad/s. Sum: 0.0094 rad/s.
     EXPECT_NEAR(settled_sum / settled_n, steady, 0.0094) << wheel;
   }
-  // The launcher's summary reports the same settle window.
-  EXPECT_TRUE(run.has_line("2 step")) << run.text();
-  EXPECT_TRUE(run.has_line("sim/wall")) << run.text();
+  // The launcher's summary reports the same settle window, from its own
+  // reading of the states (the tick digests), to the same bound.
+  for (const char* wheel : {"left", "right"}) {
+    EXPECT_NEAR(run.segment_mean(2, wheel), steady, 0.0094) << wheel << "\n" << run.summary.dump(1);
+  }
+  EXPECT_EQ(run.verdict(), "complete");
+  EXPECT_GT(run.summary["sim_per_wall"].get<double>(), 0.0);
 }
 
 TEST(Lockstep, TwoRunsProduceIdenticalOutputs) {

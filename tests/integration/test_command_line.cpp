@@ -32,7 +32,7 @@ TEST(CommandLine, DurationIsCheckedAgainstItsDeclaration) {
     const LaunchResult run = ddsbot({"launch", sim, "--domain", "170", "--duration", c.value});
     EXPECT_EQ(run.exit_code, 2) << c.value << "\n" << run.text();
     EXPECT_TRUE(run.has_line(c.message)) << run.text();
-    EXPECT_FALSE(run.has_line("[launch] started")) << run.text();
+    EXPECT_TRUE(run.pids.empty()) << run.text();
     EXPECT_LT(run.text().size(), 300u) << "a readable message, not a 309-digit range";
   }
 }
@@ -138,7 +138,7 @@ TEST(CommandLine, AnUnusableTraceFolderIsRefusedBeforeAnythingStarts) {
   EXPECT_EQ(run.exit_code, 2) << run.text();
   EXPECT_TRUE(run.has_line("--trace-dir:0:0: cannot create folder '" + dir + "/a_file/traces'"))
       << run.text();
-  EXPECT_FALSE(run.has_line("[launch] started")) << run.text();
+  EXPECT_TRUE(run.pids.empty()) << run.text();
 }
 
 TEST(CommandLine, AGraphWithoutAClockIsRefused) {

@@ -46,7 +46,8 @@ TEST(Recorder, SixtySecondsAtOneHundredHertzLoseNothing) {
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
   // Ticks 0 .. 6000 at 10 ms: 6001 samples, each one recorded.
-  EXPECT_TRUE(run.has_line("recording: 6001 samples, 0 lost")) << run.text();
+  EXPECT_EQ(run.summary["recording"]["rows"], 6001) << run.text();
+  EXPECT_EQ(run.summary["recording"]["states_lost"], 0) << run.text();
 
   const recording::Recording tsv = recording::read_recording(out + "/recording.tsv");
   const recording::Recording mat = recording::read_recording(out + "/recording.mat");
@@ -114,7 +115,7 @@ TEST(Recorder, StoppedBySigtermLeavesValidFiles) {
   EXPECT_LE(tsv.rows(), 400u);
   EXPECT_EQ(mat.rows(), tsv.rows());
   EXPECT_EQ(mat.at(column::kSeq), tsv.at(column::kSeq));
-  EXPECT_TRUE(run.has_line(" samples, 0 lost")) << run.text();
+  EXPECT_NE(read_file(out + "/recording_summary.yaml").find("states_lost: 0 "), std::string::npos);
   expect_no_temporary_files(out);
 }
 
@@ -194,7 +195,7 @@ TEST(OpenLoopExperiment, CtrlCEndsItWithTheRecordingWhole) {
   EXPECT_GE(tsv.rows(), 150u);
   // The step was on when it stopped: the recording shows 3 V applied.
   EXPECT_NEAR(tsv.at(column::wheel(Side::left, column::kVoltage))[150], 2.99765, 1e-4);
-  EXPECT_TRUE(run.has_line("recording: ")) << run.text();
+  EXPECT_EQ(run.summary["recording"]["rows"], tsv.rows()) << run.text();
   expect_no_temporary_files(out);
 }
 
@@ -257,7 +258,7 @@ TEST(Recorder, AFolderWithARecordingIsRefusedAndAFailedRunWritesNothing) {
   const LaunchResult refused = run_launch(good, 209, {"--duration", "1", "--out", out},
                                           std::chrono::seconds(60));
   EXPECT_EQ(refused.exit_code, 2) << refused.text();
-  EXPECT_FALSE(refused.has_line("[launch] started")) << refused.text();
+  EXPECT_TRUE(refused.pids.empty()) << refused.text();
   EXPECT_EQ(read_file(out + "/recording.tsv"), tsv);
 
   // A graph that never starts its clock: the scenario is missing, nobody
@@ -346,8 +347,7 @@ TEST(Recorder, ALostSampleFailsALosslessRecording) {
   if (stopped > 0) kill(stopped, SIGCONT);
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
-  EXPECT_TRUE(run.has_line("[launch] reported failure: recorder: lossless recording: "))
-      << run.text();
+  EXPECT_TRUE(run.has_problem("recorder: lossless recording: ")) << run.text();
   // What it had is written, the loss counted.
   const std::string summary = read_file(out + "/recording_summary.yaml");
   EXPECT_EQ(summary.find("states_lost: 0 "), std::string::npos) << summary;
@@ -415,7 +415,8 @@ TEST(Experiments, TheShippedOpenLoopStepIsRecordedIdentifiedAndPlotted) {
                                       {"--out", out}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
-  EXPECT_TRUE(run.has_line("recording: 401 samples, 0 lost")) << run.text();
+  EXPECT_EQ(run.summary["recording"]["rows"], 401) << run.text();
+  EXPECT_EQ(run.summary["recording"]["states_lost"], 0) << run.text();
 
   const LaunchResult sysid =
       run_program({bin_path("ddsbot"), "sysid", out + "/recording.mat"}, std::chrono::seconds(30));

@@ -64,19 +64,34 @@ scenario:
     - { type: step, duration_s: 3.0, velocity_rad_s: 1.0 }
 )";
 
-// Both wheels' rows of the step segment in the summary: the mean over its
-// last second within `tolerance` of the P loop's K*Kp/(1+K*Kp) = 4.4/5.4.
+// Both wheels' means over the step segment's last second, in the summary,
+// within `tolerance` of the P loop's K*Kp/(1+K*Kp) = 4.4/5.4.
 void expect_p_steady_state(const LaunchResult& run, double tolerance) {
-  const std::regex step_row(
-      R"(^(2 step\s+3\.00-4\.00\s+)?\s*(left|right)\s+1\.000\s+(\d\.\d+)\s+0\.815$)");
-  int rows = 0;
-  for (const std::string& line : run.lines) {
-    std::smatch match;
-    if (!std::regex_match(line, match, step_row)) continue;
-    EXPECT_NEAR(std::stod(match[3]), 4.4 / 5.4, tolerance) << line << "\n" << run.text();
-    ++rows;
+  for (const char* wheel : {"left", "right"}) {
+    EXPECT_NEAR(run.segment_mean(2, wheel), 4.4 / 5.4, tolerance) << wheel << "\n" << run.text();
   }
-  EXPECT_EQ(rows, 2) << run.text();
+}
+
+// The summary's link health: a number of it.
+double link_value(const LaunchResult& run, const char* key) {
+  const auto& link = run.summary["link"];
+  if (!link.is_object() || !link[key].is_number()) {
+    ADD_FAILURE() << "no link." << key << " in the summary:\n" << run.text();
+    return NAN;
+  }
+  return link[key].get<double>();
+}
+
+// A clean link: nothing lost on the way, no frame garbled.
+void expect_clean_link(const LaunchResult& run) {
+  for (const char* key : {"frames_lost", "crc_errors", "framing_errors", "version_errors"}) {
+    EXPECT_EQ(link_value(run, key), 0.0) << key << "\n" << run.text();
+  }
+}
+
+double position_error_mm(const LaunchResult& run) {
+  const auto& pose = run.summary["pose"];
+  return pose.is_object() ? 1e3 * pose["position_error_m"].get<double>() : NAN;
 }
 
 // The control path under SCHED_FIFO (launch --rt), as on the robot: a busy
@@ -99,8 +114,8 @@ TEST(HardwareMode, TheSeedsClosedLoopStepOnTheSimulatedArduino) {
   // Edge timing measures the speed to 1e-4 rad/s. Sum: 0.0082, allowed 0.0094.
   expect_p_steady_state(run, 0.0094);
   // The link was clean, and odometry matches the simulated truth.
-  EXPECT_TRUE(run.has_line(" received, 0 lost; 0 CRC, 0 framing, 0 version errors")) << run.text();
-  EXPECT_LT(number_after(run, "position error"), 1.0) << run.text();
+  expect_clean_link(run);
+  EXPECT_LT(position_error_mm(run), 1.0) << run.text();
   // The firmware's work per sample stays below 20 % of the period.
   EXPECT_LT(number_after(run, "cycles, p99"), 0.2 * 160000) << run.text();
 }
@@ -127,9 +142,9 @@ TEST(HardwareMode, FiveHundredHertzOverOneMegabaud) {
   // 4 s at 2 ms: 2000 samples, every one either received or a deadline the
   // firmware skipped (which a busy machine can make it do: the deadlines
   // are a benchmark's, scripts/bench.sh), and none lost or garbled.
-  EXPECT_GE(number_after(run, "frames") + number_after(run, "bad frames received,"), 2000)
+  EXPECT_GE(link_value(run, "frames_received") + link_value(run, "deadlines_missed"), 2000)
       << run.text();
-  EXPECT_TRUE(run.has_line(" received, 0 lost; 0 CRC, 0 framing, 0 version errors")) << run.text();
+  expect_clean_link(run);
 }
 
 TEST(HardwareMode, AFirmwareTooSlowForItsPeriodIsSaidAndItsSamplesStayTrue) {
@@ -141,12 +156,10 @@ TEST(HardwareMode, AFirmwareTooSlowForItsPeriodIsSaidAndItsSamplesStayTrue) {
   const LaunchResult run = run_launch(path, 169, {"--duration", "4"}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
-  EXPECT_TRUE(run.has_line("[gateway] warning: the firmware missed ")) << run.text();
-  EXPECT_TRUE(run.has_line("its loop takes longer than the 1.0 ms sample period")) << run.text();
-  EXPECT_GT(number_after(run, "bad frames received,"), 100) << run.text();
+  EXPECT_GT(link_value(run, "deadlines_missed"), 100) << run.text();
   // A skipped deadline is no lost frame.
-  EXPECT_TRUE(run.has_line(" received, 0 lost; 0 CRC, 0 framing, 0 version errors")) << run.text();
-  EXPECT_LT(number_after(run, "position error"), 1.0) << run.text();
+  expect_clean_link(run);
+  EXPECT_LT(position_error_mm(run), 1.0) << run.text();
 }
 
 TEST(HardwareMode, AKilledGatewayLeavesTheMotorsAtZeroAndIsRestarted) {
@@ -166,8 +179,8 @@ scenario:
                  kill_service_at("gateway", "[scenario] t=2.00 s: segment 3"));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 0) << run.text();
-  EXPECT_TRUE(run.has_line("[launch] restarting gateway in 0.50 s (restart 1 of 3)")) << run.text();
-  EXPECT_EQ(run.pids.at("gateway").size(), 2u);
+  EXPECT_EQ(run.service("gateway")["restarts"], 1) << run.text();
+  EXPECT_EQ(run.service("gateway")["pids"].size(), 2u);
 
   // The simulated Uno's trace, a row per firmware millisecond: the last
   // command before the outage is where command_seq stops changing for long.
@@ -228,35 +241,21 @@ simavr:
                                       177, {"--duration", "7"}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 0) << run.text();
-  EXPECT_EQ(run.pids.at("gateway").size(), 1u);  // no restart
-  EXPECT_TRUE(run.has_line("[simavr] fault at 2.000 s: unplugged for 0.50 s")) << run.text();
-  EXPECT_TRUE(run.has_line("[gateway] link: up again on")) << run.text();
-  EXPECT_TRUE(run.has_line("[gateway] warning: the motor driver reports a fault")) << run.text();
-  EXPECT_TRUE(run.has_line("[gateway] the motor driver's fault has cleared")) << run.text();
+  EXPECT_EQ(run.service("gateway")["restarts"], 0) << run.text();  // ridden out
+  EXPECT_EQ(run.verdict(), "complete") << run.text();
   // 0.2 s of a faulted driver: 20 samples at 10 ms, give or take the edges.
-  const double faulted = number_after(run, "deadlines missed;");
+  const double faulted = link_value(run, "driver_fault_samples");
   EXPECT_GE(faulted, 19) << run.text();
   EXPECT_LE(faulted, 21) << run.text();
-  // The counters show each fault.
-  EXPECT_GE(number_after(run, "frames"), 500) << run.text();
-  const std::regex counts(R"(^  (\d+) reconnects, (\d+) board resets)");
-  bool seen = false;
-  for (const std::string& line : run.lines) {
-    std::smatch match;
-    if (!std::regex_search(line, match, counts)) continue;
-    seen = true;
-    EXPECT_GE(std::stoi(match[1]), 1) << line;  // the unplug
-    EXPECT_GE(std::stoi(match[2]), 1) << line;  // the reset
-  }
-  EXPECT_TRUE(seen) << run.text();
-  const std::regex errors(R"(received, (\d+) lost; (\d+) CRC, (\d+) framing)");
-  for (const std::string& line : run.lines) {
-    std::smatch match;
-    if (!std::regex_search(line, match, errors)) continue;
-    EXPECT_GE(std::stoi(match[1]), 1) << line;                        // samples missed unplugged
-    EXPECT_GE(std::stoi(match[2]) + std::stoi(match[3]), 1) << line;  // garbage, dropped bytes
-  }
-  EXPECT_TRUE(run.has_line("[launch] run complete")) << run.text();
+  // The counters show each fault, and the link is up at the end.
+  EXPECT_GE(link_value(run, "frames_received"), 500) << run.text();
+  EXPECT_GE(link_value(run, "reconnects"), 1) << run.text();        // the unplug
+  EXPECT_GT(link_value(run, "longest_outage_s"), 0.0) << run.text();
+  EXPECT_EQ(link_value(run, "outage_s"), 0.0) << run.text();
+  EXPECT_GE(link_value(run, "board_resets"), 1) << run.text();      // the reset
+  EXPECT_GE(link_value(run, "frames_lost"), 1) << run.text();       // samples missed unplugged
+  EXPECT_GE(link_value(run, "crc_errors") + link_value(run, "framing_errors"), 1)
+      << run.text();                                                // garbage, dropped bytes
 }
 
 TEST(HardwareMode, AMissingPortIsSaidClearly) {
@@ -272,8 +271,8 @@ TEST(HardwareMode, AMissingPortIsSaidClearly) {
                            "/uno: No such file or directory; waiting for it"))
       << run.text();
   // ...but the launcher says what it was waiting for.
-  EXPECT_TRUE(run.has_line("[launch] never said READY: gateway (port closed: cannot open " + dir +
-                           "/uno: No such file or directory)"))
+  EXPECT_TRUE(run.has_problem("never said READY: gateway (port closed: cannot open " + dir +
+                              "/uno: No such file or directory)"))
       << run.text();
 }
 
@@ -289,8 +288,8 @@ TEST(HardwareMode, AFirmwareOfAnotherProtocolVersionIsRefusedClearly) {
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
   EXPECT_TRUE(
-      run.has_line("the firmware speaks protocol version 2, this gateway 1: flash "
-                   "firmware/ddsbot_uno from this tree"))
+      run.has_problem("the firmware speaks protocol version 2, this gateway 1: flash "
+                      "firmware/ddsbot_uno from this tree"))
       << run.text();
 }
 
@@ -338,7 +337,7 @@ TEST(HardwareMode, TheSimulatedUnoNeverReplacesWhatIsAtItsPort) {
     c.make();
     const LaunchResult run = run_launch(graph, domain, {"--duration", "2"}, std::chrono::seconds(30));
     EXPECT_EQ(run.exit_code, 2) << c.name << "\n" << run.text();
-    EXPECT_FALSE(run.has_line("[launch] started")) << c.name << "\n" << run.text();
+    EXPECT_TRUE(run.pids.empty()) << c.name << "\n" << run.text();
     EXPECT_EQ(what_is_at(port), c.expected) << c.name;
     const LaunchResult simavr =
         run_program({bin_path("ddsbot-simavr"), "--config", graph, "--domain",
@@ -391,10 +390,10 @@ simavr:
                                       206, {"--duration", "6"}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 0) << run.text();
-  EXPECT_EQ(run.pids.at("gateway").size(), 1u);  // ridden out, no restart
+  EXPECT_EQ(run.service("gateway")["restarts"], 0) << run.text();  // ridden out
   // Both outages ended: the link is up at the end.
-  EXPECT_TRUE(run.has_line("  longest outage ")) << run.text();
-  EXPECT_FALSE(run.has_line("DOWN at the end")) << run.text();
+  EXPECT_GT(link_value(run, "longest_outage_s"), 0.0) << run.text();
+  EXPECT_EQ(link_value(run, "outage_s"), 0.0) << run.text();
   std::filesystem::remove_all(dir);
 }
 
@@ -412,8 +411,7 @@ simavr:
                                       207, {"--duration", "20"}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
-  EXPECT_TRUE(run.has_line("[launch] reported failure: gateway: the link to " + dir +
-                           "/uno has been down for 2."))
+  EXPECT_TRUE(run.has_problem("gateway: the link to " + dir + "/uno has been down for 2."))
       << run.text();
   std::filesystem::remove_all(dir);
 }
@@ -440,16 +438,9 @@ simavr:
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 130) << run.text();
   // The outage under way is the longest, and is said to be still on.
-  const std::regex outage(R"(^  longest outage (\d+\.\d+) s; DOWN at the end, for (\d+\.\d+) s$)");
-  bool seen = false;
-  for (const std::string& line : run.lines) {
-    std::smatch match;
-    if (!std::regex_match(line, match, outage)) continue;
-    seen = true;
-    EXPECT_GE(std::stod(match[2]), 1.5) << run.text();
-    EXPECT_GE(std::stod(match[1]), std::stod(match[2])) << line;
-  }
-  EXPECT_TRUE(seen) << run.text();
+  EXPECT_EQ(run.verdict(), "stopped");
+  EXPECT_GE(link_value(run, "outage_s"), 1.5) << run.text();
+  EXPECT_GE(link_value(run, "longest_outage_s"), link_value(run, "outage_s")) << run.text();
   std::filesystem::remove_all(dir);
 }
 

@@ -54,11 +54,18 @@ TEST_P(StopSignal, StopsEveryServiceWithinTwoSecondsAndLeavesNothingBehind) {
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 128 + signal_number) << run.text();
   EXPECT_LT(stop_time, std::chrono::seconds(2));
-  EXPECT_TRUE(run.has_line("stopping every service")) << run.text();
-  // Each service stopped on its own, cleanly: none had to be killed, none failed.
-  EXPECT_FALSE(run.has_line("did not stop within")) << run.text();
-  EXPECT_FALSE(run.has_line("while stopping")) << run.text();
-  EXPECT_TRUE(run.has_line("== ddsbot run summary ==")) << run.text();
+  EXPECT_EQ(run.verdict(), "stopped") << run.text();
+  // Each service stopped on its own, cleanly, on the launcher's SIGTERM
+  // (exit 128 + 15): none had to be killed, none failed.
+  ASSERT_EQ(run.summary["services"].size(), 5u) << run.text();
+  for (const auto& service : run.summary["services"]) {
+    ASSERT_EQ(service["exits"].size(), 1u) << service.dump();
+    const auto& exit = service["exits"][0];
+    EXPECT_TRUE(exit["while_stopping"].get<bool>()) << service.dump();
+    EXPECT_FALSE(exit["signaled"].get<bool>()) << service.dump();
+    EXPECT_EQ(exit["code"], 128 + SIGTERM) << service.dump();
+  }
+  EXPECT_TRUE(run.summary["problems"].empty()) << run.text();
   // The realtime clock's statistics, even when stopped by a signal.
   EXPECT_TRUE(run.has_line("[plant] realtime clock: ")) << run.text();
   ASSERT_EQ(run.pids.size(), 5u);
@@ -106,7 +113,7 @@ services:
                    ":4:3: controller.kp_v_s_per_rd: unknown key 'kp_v_s_per_rd'; did you mean "
                    "'kp_v_s_per_rad'?"))
       << run.text();
-  EXPECT_FALSE(run.has_line("[launch] started")) << run.text();
+  EXPECT_TRUE(run.pids.empty()) << run.text();
 }
 
 TEST(BadConfig, EachServiceRefusesItToo) {
@@ -133,7 +140,7 @@ services:
   EXPECT_EQ(run.exit_code, 2) << run.text();
   EXPECT_TRUE(run.has_line("services[1].executable: program 'ddsbot-no-such-program' not found"))
       << run.text();
-  EXPECT_FALSE(run.has_line("[launch] started")) << run.text();
+  EXPECT_TRUE(run.pids.empty()) << run.text();
 }
 
 TEST(CommandLine, HelpAndCheck) {
@@ -174,8 +181,8 @@ run: { startup_timeout_s: 2.0 }
   const LaunchResult run = run_launch(config, 213, {"--duration", "1"}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
-  EXPECT_TRUE(run.has_line("[launch] no service was heard at all: is the discovery server "
-                           "127.0.0.1:11999 running and reachable?"))
+  EXPECT_TRUE(run.has_problem("no service was heard at all: is the discovery server "
+                              "127.0.0.1:11999 running and reachable?"))
       << run.text();
   std::filesystem::remove_all(dir);
 }

@@ -28,8 +28,9 @@ TEST(Lifecycle, ANodeThatThrowsWhileBuiltReportsFailed) {
                                       std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
+  // It may die before its FAILED status is out: its own log says why.
   EXPECT_TRUE(run.has_line("[faulty] error: test node: thrown in construction")) << run.text();
-  EXPECT_TRUE(run.has_line("[launch] faulty exited with code 3")) << run.text();
+  EXPECT_EQ(run.service("faulty")["exits"][0]["code"], 3) << run.text();
 }
 
 // A long run (600 s) that the faulty node ends, with `why` as the failure it
@@ -41,8 +42,8 @@ void expect_failure_while_running(const std::string& dir_name, const std::string
                                       {"-d", "600"}, std::chrono::seconds(60));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
-  EXPECT_TRUE(run.has_line("[launch] faulty exited with code 3")) << run.text();
-  EXPECT_TRUE(run.has_line("[launch] reported failure: faulty: " + why)) << run.text();
+  EXPECT_EQ(run.service("faulty")["exits"][0]["code"], 3) << run.text();
+  EXPECT_TRUE(run.has_problem("faulty: " + why)) << run.text();
 }
 
 // The node fails half a second in, well before the end.

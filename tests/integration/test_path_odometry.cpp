@@ -65,7 +65,10 @@ scenario:
   EXPECT_GT(length_m, 0.2);
   EXPECT_GT(turning_rad, 2.0);
   RecordProperty("worst_position_error_fraction_of_bound", std::to_string(worst_ratio));
-  EXPECT_TRUE(run.has_line("position error")) << run.text();
+  // The launcher's own summary compares the same: within the final bound.
+  EXPECT_LE(run.summary["pose"]["position_error_m"].get<double>(),
+            length_m * heading_bound + r * q * (1.0 + turning_rad))
+      << run.text();
 }
 
 }  // namespace

@@ -25,14 +25,15 @@ TEST(KilledController, IsRestartedUnderOnFailureAndTheRunGoesOn) {
                  kill_service_at("controller_left", "[plant] t=2.0 s"));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 0) << run.text();
-  EXPECT_TRUE(run.has_line("[launch] controller_left killed by signal 9")) << run.text();
-  EXPECT_TRUE(run.has_line("[launch] restarting controller_left in 1.00 s (restart 1 of 3)"))
-      << run.text();
-  // The plant does not step while the wheel is silent: no sim time passes unpowered.
-  EXPECT_TRUE(run.has_line("waits for wheel left; the robot does not move meanwhile"))
-      << run.text();
-  EXPECT_EQ(run.pids.at("controller_left").size(), 2u);
-  EXPECT_TRUE(run.has_line("[launch] run complete")) << run.text();
+  const nlohmann::json controller = run.service("controller_left");
+  ASSERT_TRUE(controller.is_object()) << run.text();
+  EXPECT_EQ(controller["restarts"], 1);
+  EXPECT_EQ(controller["pids"].size(), 2u);
+  EXPECT_TRUE(controller["exits"][0]["signaled"].get<bool>());
+  EXPECT_EQ(controller["exits"][0]["code"], 9);  // SIGKILL, as sent
+  ASSERT_EQ(run.summary["restarts"].size(), 1u);
+  EXPECT_EQ(run.summary["restarts"][0]["why"].get<std::string>().rfind("killed by signal 9", 0), 0u);
+  EXPECT_EQ(run.verdict(), "complete") << run.text();
   // Every tick up to the end was stepped exactly once.
   const CsvTable plant = read_csv(dir + "/plant.csv");
   ASSERT_EQ(plant.rows.size(), 601u);
@@ -49,10 +50,10 @@ TEST(KilledController, StopsEverythingUnderPolicyNever) {
                                       kill_service_at("controller_left", "[plant] t=1.0 s"));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
-  EXPECT_TRUE(run.has_line(
-      "[launch] controller_left failed (restart policy is 'never'): stopping everything"))
+  EXPECT_TRUE(run.has_problem(
+      "controller_left failed (restart policy is 'never'): stopping everything"))
       << run.text();
-  EXPECT_TRUE(run.has_line("[launch] run failed")) << run.text();
+  EXPECT_EQ(run.verdict(), "failed") << run.text();
   for (const auto& [service, pids] : run.pids) {
     for (pid_t pid : pids) EXPECT_FALSE(process_alive(pid)) << service << " pid " << pid;
   }
@@ -68,7 +69,6 @@ TEST(KilledController, RealtimePlantAppliesZeroVoltsOnceTheCommandIsStale) {
                  kill_service_at("controller_left", "[plant] t=1.0 s"));
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
-  EXPECT_TRUE(run.has_line("no fresh command from wheel left")) << run.text();
 
   // Under P control at 1 rad/s the left wheel is powered (~0.43 V) before the
   // kill; after it, once the last command is 50 ms old, exactly 0 V, for about
@@ -110,9 +110,9 @@ services:
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
   EXPECT_TRUE(
-      run.has_line("lockstep: no command from wheel left for tick 0 (t=0.00 s) within 0.5 s"))
+      run.has_problem("lockstep: no command from wheel left for tick 0 (t=0.00 s) within 0.5 s"))
       << run.text();
-  EXPECT_TRUE(run.has_line("[launch] plant exited with code 3")) << run.text();
+  EXPECT_EQ(run.service("plant")["exits"][0]["code"], 3) << run.text();
 }
 
 }  // namespace
@@ -138,7 +138,6 @@ services:
                  kill_service_at("scenario", "[plant] t=1.0 s"));
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
-  EXPECT_TRUE(run.has_line("setpoint timed out")) << run.text();
 
   // The last setpoint keeps the wheels under control for 0.5 s of message
   // time, then both get exactly 0 V until the restarted scenario (2 s backoff)

@@ -57,11 +57,9 @@ scenario:
   }
   EXPECT_EQ(table.rows.back()[seq], 400.0);
   // The summary lists the restart and what ended the previous instance.
-  EXPECT_TRUE(run.has_line("restarts")) << run.text();
-  const std::regex restart_row(R"(^controller_left\s+\d+\.\d\d  killed by signal 9 \(Killed\)$)");
-  bool listed = false;
-  for (const std::string& line : run.lines) listed = listed || std::regex_match(line, restart_row);
-  EXPECT_TRUE(listed) << run.text();
+  ASSERT_EQ(run.summary["restarts"].size(), 1u) << run.text();
+  EXPECT_EQ(run.summary["restarts"][0]["service"], "controller_left");
+  EXPECT_EQ(run.summary["restarts"][0]["why"], "killed by signal 9 (Killed)");
 }
 
 TEST(Restart, OdometryResumesFromItsLastEstimate) {
@@ -89,13 +87,7 @@ services:
   ASSERT_EQ(run.exit_code, 0) << run.text();
   EXPECT_TRUE(run.has_line("[odometry] restarted: resuming from the estimate of tick"))
       << run.text();
-  const std::regex error_line(R"(position error (\d+\.\d+) mm)");
-  double error_mm = 1e9;
-  for (const std::string& line : run.lines) {
-    std::smatch match;
-    if (std::regex_search(line, match, error_line)) error_mm = std::stod(match[1]);
-  }
-  EXPECT_LT(error_mm, 1.0) << run.text();
+  EXPECT_LT(1e3 * run.summary["pose"]["position_error_m"].get<double>(), 1.0) << run.text();
   EXPECT_EQ(count_lines_starting(read_file(dir + "/odometry.csv"), "seq,"), 1u);
 }
 
@@ -112,10 +104,11 @@ services:
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
   EXPECT_TRUE(
-      run.has_line("[launch] controller_left failed (bad configuration: it would fail "
-                   "the same way again): stopping everything"))
+      run.has_problem("controller_left failed (bad configuration: it would fail "
+                      "the same way again): stopping everything"))
       << run.text();
-  EXPECT_EQ(run.pids.at("controller_left").size(), 1u);
+  EXPECT_EQ(run.service("controller_left")["pids"].size(), 1u);
+  EXPECT_EQ(run.service("controller_left")["exits"][0]["code"], 2);
 }
 
 }  // namespace

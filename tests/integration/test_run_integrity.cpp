@@ -44,8 +44,8 @@ TEST(TwoGraphs, OnOneDomainAtOnceBothAreExact) {
   }
   // The summaries agree with the solo run's step window.
   for (const LaunchResult* run : std::vector<const LaunchResult*>{&first, &second}) {
-    EXPECT_TRUE(run->has_line("[launch] run complete")) << run->text();
-    EXPECT_TRUE(run->has_line("partition ddsbot-run-")) << run->text();
+    EXPECT_EQ(run->verdict(), "complete") << run->text();
+    EXPECT_FALSE(run->summary["run_id"].get<std::string>().empty()) << run->text();
   }
   RecordProperty("solo_summary", solo.text().substr(solo.text().find("== ddsbot run summary")));
 }
@@ -64,7 +64,7 @@ TEST(TwoGraphs, TwoPlantsInOneRunAreCaught) {
   other.join();
   for (const LaunchResult* run : std::vector<const LaunchResult*>{&first, &second}) {
     EXPECT_EQ(run->exit_code, 1) << run->text();
-    EXPECT_TRUE(run->has_line("two plants or gateways in one graph?")) << run->text();
+    EXPECT_TRUE(run->has_problem("two plants or gateways in one graph?")) << run->text();
   }
 }
 
@@ -76,12 +76,14 @@ TEST(ClockStopped, BySomeoneElsesSignalIsAFailedRun) {
                                       signal_service_at("plant", "[plant] t=2.0 s", SIGTERM));
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 1) << run.text();
-  EXPECT_TRUE(run.has_line("[launch] plant stopped on signal 15 (Terminated), exit code 143"))
+  const nlohmann::json plant = run.service("plant");
+  ASSERT_TRUE(plant.is_object()) << run.text();
+  EXPECT_EQ(plant["exits"][0]["code"], 128 + SIGTERM);
+  EXPECT_FALSE(plant["exits"][0]["while_stopping"].get<bool>());
+  EXPECT_TRUE(run.has_problem("plant was stopped by a signal the launcher did not send"))
       << run.text();
-  EXPECT_TRUE(run.has_line("[launch] plant was stopped by a signal the launcher did not send"))
-      << run.text();
-  EXPECT_TRUE(run.has_line("the run did not reach its end")) << run.text();
-  EXPECT_FALSE(run.has_line("run complete")) << run.text();
+  EXPECT_TRUE(run.has_problem("the run did not reach its end")) << run.text();
+  EXPECT_EQ(run.verdict(), "failed") << run.text();
 }
 
 TEST(Pause, OfTheWholeGraphLongerThanTheTimeoutChangesNothing) {
@@ -115,7 +117,8 @@ TEST(Pause, OfTheWholeGraphLongerThanTheTimeoutChangesNothing) {
       });
   ASSERT_FALSE(run.timed_out) << run.text();
   EXPECT_EQ(run.exit_code, 0) << run.text();
-  EXPECT_FALSE(run.has_line("no command from wheel")) << run.text();
+  EXPECT_EQ(run.verdict(), "complete") << run.text();
+  EXPECT_TRUE(run.summary["problems"].empty()) << run.text();
   for (const char* trace : kTraces) {
     EXPECT_EQ(read_file(dir + "/paused/" + std::string(trace) + ".csv"),
               read_file(dir + "/reference/" + std::string(trace) + ".csv"))

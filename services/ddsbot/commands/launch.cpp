@@ -1,6 +1,9 @@
 #include "commands/launch.hpp"
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
 
 #include "ddsbot_node/lifecycle.hpp"
 #include "ddsbot_node/run_id.hpp"
@@ -8,6 +11,21 @@
 #include "launch/recording_summary.hpp"
 
 namespace ddsbot::launcher {
+
+namespace {
+
+// Whole or not at all: written to FILE.tmp, then renamed.
+void write_json_file(const std::string& path, const nlohmann::json& report) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << report.dump(2) << "\n";
+    if (!out.flush()) throw std::runtime_error("--summary-json: cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace
 
 void add_graph_options(CLI::App& command, GraphRequest& request) {
   command.add_option("config", request.config_path, "graph config, e.g. config/sim.yaml")
@@ -65,6 +83,10 @@ CLI::App* add_launch_command(CLI::App& app, LaunchRequest& request) {
   launch->add_flag("--lossless", graph.lossless,
                    "with --out: a wheel state that never reached the recorder fails the "
                    "run (in lockstep the clock waits for the recorder, so none should)");
+  launch->add_option("--summary-json", request.summary_json,
+                     "also write the summary as JSON to this file (segment means, pose errors, "
+                     "speed, restarts, link health, memory, the recording's counts, the verdict "
+                     "and why), for scripts and CI; schema in docs/running.md");
   launch
       ->add_option("--run-id", request.run_id,
                    "name of this run and of its DDS partition, ddsbot-run-<id>, for outside "
@@ -96,6 +118,11 @@ int run_launch(LaunchRequest request) {
   Launcher launcher(prepare_graph(graph), id, request.scheduling);
   const int code = launcher.run();
   if (graph.out_dir) print_recording_summary(*graph.out_dir, id);
+  if (!request.summary_json.empty()) {
+    nlohmann::json report = launcher.report();
+    report["recording"] = graph.out_dir ? recording_json(*graph.out_dir, id) : nullptr;
+    write_json_file(request.summary_json, report);
+  }
   return code;
 }
 

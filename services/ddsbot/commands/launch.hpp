@@ -16,6 +16,7 @@ struct LaunchRequest {
   Scheduling scheduling;
   bool realtime = false;  // --rt
   int rt_priority = 20;
+  std::string summary_json;  // --summary-json FILE; empty: none
 };
 
 // The options every command that reads a graph config has: the file, --mode, --domain.

@@ -30,17 +30,31 @@ constexpr double kStopGraceS = 1.5;  // SIGTERM, then SIGKILL: all gone within 2
 // says why; the launcher waits a little longer, then names them itself.
 constexpr double kStartupGraceS = 1.0;
 
+std::string vformat(const char* format, va_list args) {
+  char text[1024];
+  std::vsnprintf(text, sizeof text, format, args);
+  return text;
+}
+
 void say(const char* format, ...) __attribute__((format(printf, 1, 2)));
 void say(const char* format, ...) {
   va_list args;
   va_start(args, format);
-  std::fputs("[launch] ", stdout);
-  std::vprintf(format, args);
-  std::fputc('\n', stdout);
+  std::printf("[launch] %s\n", vformat(format, args).c_str());
   std::fflush(stdout);
   va_end(args);
 }
 }  // namespace
+
+void Launcher::problem(const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  const std::string text = vformat(format, args);
+  va_end(args);
+  problems_.push_back(text);
+  std::printf("[launch] %s\n", text.c_str());
+  std::fflush(stdout);
+}
 
 Launcher::Launcher(PreparedGraph graph, std::string run_id, const Scheduling& scheduling)
     : config_(std::move(graph.config)),
@@ -63,7 +77,9 @@ Launcher::Launcher(PreparedGraph graph, std::string run_id, const Scheduling& sc
                                 {},
                                 {},
                                 {},
-                                false});
+                                false,
+                                {},
+                                nlohmann::json::array()});
   }
   if (services_.empty()) {
     throw std::invalid_argument(config_.path + ": services: none runs in mode '" +
@@ -108,7 +124,28 @@ void Launcher::start(Service& service) {
       handoff_.fd());
   service.restart_at_s.reset();
   service.reported_exit = false;
+  service.pids.push_back(service.process->pid());
   say("started %s (pid %d)", service.spec.name.c_str(), service.process->pid());
+}
+
+void Launcher::record_exit(Service& service, const ExitInfo& exit, bool while_stopping) {
+  service.exits.push_back({{"at_s", now_s()},
+                           {"signaled", exit.signaled},
+                           {"code", exit.code},
+                           {"describe", exit.describe()},
+                           {"while_stopping", while_stopping}});
+}
+
+nlohmann::json Launcher::services_json() const {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Service& service : services_) {
+    out.push_back({{"name", service.spec.name},
+                   {"executable", service.spec.executable},
+                   {"pids", service.pids},
+                   {"restarts", service.restarts.restarts()},
+                   {"exits", service.exits}});
+  }
+  return out;
 }
 
 void Launcher::forward_output(Service& service) {
@@ -156,9 +193,10 @@ void Launcher::stop_all() {
     forward_output(service);
     if (!service.process || !service.process->exit_info() || service.reported_exit) continue;
     const ExitInfo& exit = *service.process->exit_info();
+    record_exit(service, exit, true);
     // Stopping on the launcher's SIGTERM is the clean answer to it.
     if (exit.failed() && !exit.stopped_by(SIGTERM)) {
-      say("%s %s while stopping", service.spec.name.c_str(), exit.describe().c_str());
+      problem("%s %s while stopping", service.spec.name.c_str(), exit.describe().c_str());
     }
   }
 }
@@ -190,7 +228,7 @@ Launcher::Outcome Launcher::check_startup(const MonitorSnapshot& snap, double t_
   if (snap.ready_after_s || told_not_ready_) return Outcome::running;
   if (t_s < config_.run.startup_timeout_s + kStartupGraceS) return Outcome::running;
   told_not_ready_ = true;
-  say("no READY within %.1f s from: %s", config_.run.startup_timeout_s,
+  problem("no READY within %.1f s from: %s", config_.run.startup_timeout_s,
       join(snap.not_ready).c_str());
   return Outcome::failed;
 }
@@ -199,19 +237,20 @@ Launcher::Outcome Launcher::handle_exit(Service& service, double t_s, const Moni
   forward_output(service);
   service.reported_exit = true;
   const ExitInfo exit = *service.process->exit_info();
+  record_exit(service, exit, false);
   // The clock exits 0 only once it has reached the run's end.
   if (service.spec.clock && !exit.failed()) return Outcome::finished;
   say("%s %s", service.spec.name.c_str(), exit.describe().c_str());
   if (exit.stopped_by(SIGTERM) || exit.stopped_by(SIGINT)) {
-    say("%s was stopped by a signal the launcher did not send", service.spec.name.c_str());
+    problem("%s was stopped by a signal the launcher did not send", service.spec.name.c_str());
   }
   if (service.spec.clock) {
-    say("the clock stopped at sim time %.2f s of %.2f s: the run did not reach its end", snap.sim_s,
+    problem("the clock stopped at sim time %.2f s of %.2f s: the run did not reach its end", snap.sim_s,
         config_.run.duration_s);
   }
   const RestartDecision decision = service.restarts.on_exit(exit);
   if (!decision.restart) {
-    say("%s failed (%s): stopping everything", service.spec.name.c_str(), decision.reason.c_str());
+    problem("%s failed (%s): stopping everything", service.spec.name.c_str(), decision.reason.c_str());
     return Outcome::failed;
   }
   say("restarting %s in %.2f s (restart %d of %d)", service.spec.name.c_str(), decision.delay_s,
@@ -253,7 +292,7 @@ Launcher::Outcome Launcher::supervise(Monitor& monitor, const dds::ShutdownSigna
     if (!clock_here_ && outcome == Outcome::running) {
       if (snap.clock_finished) outcome = Outcome::finished;
       if (!snap.failures.empty()) {
-        say("on another machine: %s", join(snap.failures).c_str());
+        problem("on another machine: %s", join(snap.failures).c_str());
         outcome = Outcome::failed;
       }
     }
@@ -268,13 +307,13 @@ Launcher::Outcome Launcher::check_summary(Monitor& monitor, Outcome outcome) {
   const std::uint64_t last_tick =
       core::ticks_in(config_.run.duration_s, config_.robot.sample_period_ns());
   if (!monitor.wait_for_tick(last_tick, std::chrono::seconds(2))) {
-    say("the summary misses samples up to tick %llu", static_cast<unsigned long long>(last_tick));
+    problem("the summary misses samples up to tick %llu", static_cast<unsigned long long>(last_tick));
     return Outcome::failed;
   }
   const MonitorSnapshot snap = monitor.snapshot();
   // On hardware a gap can be a frame lost on the wire: the link's health counts those.
   if (snap.missed_states > 0 && config_.mode == config::Mode::simulated) {
-    say("the launcher missed %llu ticks: the summary's means are incomplete",
+    problem("the launcher missed %llu ticks: the summary's means are incomplete",
         static_cast<unsigned long long>(snap.missed_states));
     return Outcome::failed;
   }
@@ -395,32 +434,48 @@ int Launcher::run() {
     summary.set_restarts(restart_log_);
     table = summary.format();
     non_finite = summary.non_finite();
+    report_ = summary.to_json();
   });
   monitor.reset();
   std::fputs(table.c_str(), stdout);
   for (const std::string& failure : snap.failures) say("reported failure: %s", failure.c_str());
   if (never_ready) {
-    say("never said READY: %s", join(before_stop.not_ready).c_str());
+    problem("never said READY: %s", join(before_stop.not_ready).c_str());
     if (before_stop.services_heard == 0 && !config_.dds.discovery_server.empty()) {
       // Nobody was heard at all: the participants never met. With a
       // discovery server, that is the server not running (or unreachable).
-      say("no service was heard at all: is the discovery server %s running and reachable? "
+      problem("no service was heard at all: is the discovery server %s running and reachable? "
           "(start it with `fastdds discovery -i 0 -l ADDRESS -p PORT` on its host, or set "
           "dds.start_discovery_server: true)",
           config_.dds.discovery_server.c_str());
     }
   }
   if (!non_finite.empty()) {
-    say("the summary holds values that are not finite: %s", join(non_finite).c_str());
+    problem("the summary holds values that are not finite: %s", join(non_finite).c_str());
     outcome = Outcome::failed;
   }
+  const int code = outcome == Outcome::failed ? kExitServiceFailed
+                   : signal_number != 0         ? 128 + signal_number
+                                                : 0;
+  report_["run_id"] = run_id_;
+  report_["config"] = config_.path;
+  report_["mode"] = config::to_string(config_.mode);
+  report_["launcher"] = name_;
+  report_["verdict"] = outcome == Outcome::failed ? "failed"
+                       : signal_number != 0       ? "stopped"
+                                                  : "complete";
+  report_["exit_code"] = code;
+  report_["failures"] = snap.failures;
+  report_["problems"] = problems_;
+  report_["never_ready"] = never_ready ? before_stop.not_ready : std::vector<std::string>{};
+  report_["missed_ticks"] = snap.missed_states;
+  report_["services"] = services_json();
   if (outcome == Outcome::failed) {
     say("run failed");
-    return kExitServiceFailed;
+  } else if (signal_number == 0) {
+    say("run complete");
   }
-  if (signal_number != 0) return 128 + signal_number;
-  say("run complete");
-  return 0;
+  return code;
 }
 
 }  // namespace ddsbot::launcher

@@ -3,6 +3,8 @@
 // everything on Ctrl-C, SIGTERM, a failure, or the end of the run.
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <array>
 #include <chrono>
 #include <filesystem>
@@ -32,6 +34,8 @@ class Launcher {
   ~Launcher();
 
   int run();
+  // After run(): the run's summary, as `--summary-json` writes it.
+  const nlohmann::json& report() const { return report_; }
 
  private:
   struct Service {
@@ -43,7 +47,11 @@ class Launcher {
     MemoryReading memory;
     RssHistory rss;  // for the RSS at a tenth of the run
     bool reported_exit = false;  // its exit was already said during the run
+    std::vector<int> pids;             // every process it had, in order
+    nlohmann::json exits = nlohmann::json::array();  // how each ended (the summary's)
   };
+  void record_exit(Service& service, const ExitInfo& exit, bool while_stopping);
+  nlohmann::json services_json() const;
 
   enum class Outcome { running, finished, failed, interrupted };
 
@@ -76,6 +84,10 @@ class Launcher {
   std::filesystem::path discovery_profile_;  // the discovery server's XML, while it runs
   std::chrono::steady_clock::time_point started_;
   bool told_not_ready_ = false;
+  // What went wrong, as said: the summary's "problems".
+  void problem(const char* format, ...) __attribute__((format(printf, 2, 3)));
+  std::vector<std::string> problems_;
+  nlohmann::json report_;
 };
 
 }  // namespace ddsbot::launcher

@@ -39,4 +39,20 @@ void print_recording_summary(const std::string& out_dir, const std::string& run_
   std::fflush(stdout);
 }
 
+nlohmann::json recording_json(const std::string& out_dir, const std::string& run_id) {
+  const std::optional<std::string> recorded = recording::recorded_run_id(out_dir);
+  if (!recorded || *recorded != run_id) return nullptr;
+  try {
+    const YAML::Node node = YAML::LoadFile((std::filesystem::path(out_dir) / recording::kSummaryFile).string());
+    nlohmann::json out{{"dir", out_dir}};
+    for (const char* key : {"rows", "states_lost", "duplicates", "writer_restarts", "board_resets",
+                            "rows_without_command", "first_seq"}) {
+      out[key] = node[key] ? node[key].as<unsigned long long>() : 0ULL;
+    }
+    return out;
+  } catch (const YAML::Exception&) {
+    return nullptr;
+  }
+}
+
 }  // namespace ddsbot::launcher

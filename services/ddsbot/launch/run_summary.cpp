@@ -224,4 +224,91 @@ std::string RunSummary::format() const {
   return out;
 }
 
+nlohmann::json RunSummary::to_json() const {
+  using nlohmann::json;
+  // NaN has no JSON spelling: a value that is not finite is null.
+  const auto number = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  json out;
+  out["schema"] = "ddsbot.run_summary/1";
+  json segments = json::array();
+  for (const SettleWindow& w : windows_) {
+    if (w.samples[Side::left] == 0 && w.samples[Side::right] == 0) continue;  // not reached
+    json wheels;
+    for (Side side : core::kSides) {
+      wheels[core::name(side)] = {
+          {"setpoint_rad_s", number(w.setpoint_rad_s[side])},
+          {"mean_rad_s", number(w.mean_rad_s(side))},
+          {"p_theory_rad_s", number(p_fraction_[side] * w.setpoint_rad_s[side])},
+          {"samples", w.samples[side]}};
+    }
+    segments.push_back({{"number", w.segment_number},
+                        {"kind", w.kind},
+                        {"window_s", {w.start_s, w.end_s}},
+                        {"wheels", wheels}});
+  }
+  out["segments"] = segments;
+  out["p_only"] = p_only_;
+  if (auto poses = final_poses()) {
+    const auto pose = [&](const core::Pose2D& p) {
+      return json{{"x_m", number(p.x_m)}, {"y_m", number(p.y_m)}, {"phi_rad", number(p.phi_rad)}};
+    };
+    const core::Pose2D& odo = poses->first;
+    const core::Pose2D& truth = poses->second;
+    out["pose"] = {{"odometry", pose(odo)},
+                   {"ground_truth", pose(truth)},
+                   {"position_error_m", number(std::hypot(odo.x_m - truth.x_m, odo.y_m - truth.y_m))},
+                   {"heading_error_rad", number(odo.phi_rad - truth.phi_rad)}};
+  } else {
+    out["pose"] = nullptr;
+  }
+  out["sim_s"] = sim_s_;
+  out["wall_s"] = wall_s_;
+  out["sim_per_wall"] = wall_s_ > 0.0 ? sim_s_ / wall_s_ : 0.0;
+  out["ready_after_s"] = ready_after_s_ ? json(*ready_after_s_) : json(nullptr);
+  out["first_step_after_s"] = first_step_after_s_ ? json(*first_step_after_s_) : json(nullptr);
+  json memory = json::array();
+  for (const ProcessMemory& m : memory_) {
+    memory.push_back({{"service", m.service},
+                      {"rss_kib", m.rss_kib},
+                      {"early_rss_kib", m.early_rss_kib},
+                      {"peak_rss_kib", m.peak_rss_kib}});
+  }
+  out["memory"] = memory;
+  json restarts = json::array();
+  for (const RestartRecord& r : restarts_) {
+    restarts.push_back({{"service", r.service}, {"at_s", r.at_s}, {"why", r.why}});
+  }
+  out["restarts"] = restarts;
+  if (link_) {
+    const LinkReport& l = *link_;
+    out["link"] = {{"port", l.port},
+                   {"linked", l.linked},
+                   {"state", l.state},
+                   {"frames_received", l.frames_received},
+                   {"frames_lost", l.frames_lost},
+                   {"deadlines_missed", l.deadlines_missed},
+                   {"crc_errors", l.crc_errors},
+                   {"framing_errors", l.framing_errors},
+                   {"version_errors", l.version_errors},
+                   {"reconnects", l.reconnects},
+                   {"outage_s", l.outage_s},
+                   {"longest_outage_s", l.longest_outage_s},
+                   {"board_resets", l.board_resets},
+                   {"decoder_errors", l.decoder_errors},
+                   {"watchdog_trips", l.watchdog_trips},
+                   {"firmware_frame_errors", l.firmware_frame_errors},
+                   {"driver_fault_samples", l.driver_fault_samples},
+                   {"commands_sent", l.commands_sent},
+                   {"commands_incomplete", l.commands_incomplete},
+                   {"round_trip_p50_us", l.round_trip_p50_us},
+                   {"round_trip_p99_us", l.round_trip_p99_us},
+                   {"graph_p50_us", l.graph_p50_us},
+                   {"graph_p99_us", l.graph_p99_us}};
+  } else {
+    out["link"] = nullptr;
+  }
+  out["non_finite"] = non_finite();
+  return out;
+}
+
 }  // namespace ddsbot::launcher

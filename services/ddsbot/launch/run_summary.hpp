@@ -2,6 +2,8 @@
 // timings, and formats them; the launcher's DDS monitor does the feeding.
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -98,6 +100,9 @@ class RunSummary {
   // What in the summary is NaN or infinite (a means, a pose); empty if nothing.
   std::vector<std::string> non_finite() const;
   std::string format() const;
+  // The same, for a program to read (ddsbot launch --summary-json; the
+  // launcher adds the verdict): every number at full precision.
+  nlohmann::json to_json() const;
 
  private:
   bool p_only_;
