@@ -23,7 +23,6 @@ const uint8_t kPwmPin[2] = {9, 10};
 // Encoder channels on port D: A on PD2/PD3, B on PD5/PD6.
 const uint8_t kBitA[2] = {_BV(PD2), _BV(PD3)};
 const uint8_t kBitB[2] = {_BV(PD5), _BV(PD6)};
-const unsigned long kBootBaud = 115200UL;
 
 const uint8_t kEncoderPins[4] = {2, 3, 5, 6};
 const uint8_t kBusyPin = A2;
@@ -90,7 +89,7 @@ void setup() {
   PCMSK2 |= _BV(PCINT21) | _BV(PCINT22);
   PCICR |= _BV(PCIE2);
 
-  Serial.begin(kBootBaud);
+  Serial.begin(ddsbot::protocol::kBootBaud);
   // A hung loop resets the board; loop() resets the timer every pass.
   wdt_enable(WDTO_250MS);
 }

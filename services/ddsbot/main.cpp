@@ -14,7 +14,7 @@
 #include "commands/record.hpp"
 #include "commands/sysid.hpp"
 #include "ddsbot_config/config_loader.hpp"
-#include "ddsbot_node/lifecycle.hpp"
+#include "ddsbot_node/exit_codes.hpp"
 
 namespace {
 
@@ -25,15 +25,8 @@ template <typename Body>
 int guarded(Body body) {
   try {
     return body();
-  } catch (const config::ConfigErrors& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return kExitConfigError;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kExitConfigError;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kExitRuntimeError;
+  } catch (...) {
+    return exit_code_of_current_exception();
   }
 }
 

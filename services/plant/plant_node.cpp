@@ -3,10 +3,11 @@
 #include <cstdio>
 
 #include "ddsbot_config/config_enums.hpp"
+#include "ddsbot_core/stamp.hpp"
+#include "ddsbot_node/clock.hpp"
 #include "ddsbot_node/convert.hpp"
 #include "ddsbot_node/service_roster.hpp"
 #include "ddsbot_node/topics.hpp"
-#include "ddsbot_core/stamp.hpp"
 
 namespace ddsbot::plant {
 
@@ -26,16 +27,12 @@ const char* const kTraceHeader =
     "right_requested_v,right_applied_v,right_counts,right_true_rad_s,right_true_rad,"
     "x_m,y_m,phi_rad";
 
-std::int64_t ns(Node::Clock::time_point t) {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
-}
-Node::Clock::time_point at_ns(std::int64_t t) {
-  return Node::Clock::time_point(std::chrono::nanoseconds(t));
-}
+using ddsbot::to_ns;
 }  // namespace
 
 PlantParams plant_params(const config::Config& config, const ServiceContext& context) {
-  PlantParams p{config.robot, config.plant, std::nullopt, config.lockstep() && has_recorder(config)};
+  PlantParams p{config.robot, config.plant, std::nullopt,
+                config.lockstep() && has_recorder(config)};
   if (context.clock && context.duration_s > 0.0) {
     p.last_tick = core::ticks_in(context.duration_s, config.robot.sample_period_ns());
   }
@@ -86,8 +83,8 @@ Verdict PlantNode::start(Clock::time_point now) {
   log::info("starting the %s clock", config::to_string(params_.plant.clock));
   barrier_.expect(0);
   publish_tick(now);
-  stall_.progress(ns(now));
-  clock_.start(ns(now));
+  stall_.progress(to_ns(now));
+  clock_.start(to_ns(now));
   return Verdict::carry_on();
 }
 
@@ -98,7 +95,8 @@ Verdict PlantNode::react(Clock::time_point now) {
 }
 
 std::optional<Node::Clock::time_point> PlantNode::deadline() const {
-  return at_ns(lockstep_ ? std::min(stall_.next_check_ns(), resend_at_ns_) : clock_.deadline_ns());
+  return time_point_at_ns(lockstep_ ? std::min(stall_.next_check_ns(), resend_at_ns_)
+                                    : clock_.deadline_ns());
 }
 
 Verdict PlantNode::react_lockstep(Clock::time_point now) {
@@ -110,12 +108,12 @@ Verdict PlantNode::react_lockstep(Clock::time_point now) {
     step(barrier_.voltages());
     barrier_.expect(plant_.tick());
     publish_tick(now);
-    stall_.progress(ns(now));
+    stall_.progress(to_ns(now));
     told_slow_ = false;
   }
   const bool answered = barrier_.complete();  // then it is the recorder it waits for
-  if (!answered && ns(now) >= resend_at_ns_) resend_unanswered(now);
-  stall_.observe(ns(now));
+  if (!answered && to_ns(now) >= resend_at_ns_) resend_unanswered(now);
+  stall_.observe(to_ns(now));
   if (!told_slow_ && stall_.waited_ns() >= kSlowWheelNoticeNs) {
     told_slow_ = true;
     if (answered) {
@@ -145,8 +143,8 @@ Verdict PlantNode::react_lockstep(Clock::time_point now) {
 }
 
 Verdict PlantNode::react_realtime(Clock::time_point now) {
-  if (!clock_.due(ns(now))) return Verdict::carry_on();
-  clock_.tick(ns(now));
+  if (!clock_.due(to_ns(now))) return Verdict::carry_on();
+  clock_.tick(to_ns(now));
   // The commands that answer the state just published are fresh; anything
   // older than the timeout is replaced by 0 V.
   const std::int64_t timeout_ns = core::to_ns(params_.plant.command_timeout_s);
@@ -179,7 +177,7 @@ void PlantNode::resend_unanswered(Clock::time_point now) {
               1e-6 * static_cast<double>(resend_after_ns()));
   }
   write_states();
-  resend_at_ns_ = ns(now) + resend_after_ns();
+  resend_at_ns_ = to_ns(now) + resend_after_ns();
 }
 
 std::int64_t PlantNode::resend_after_ns() const {
@@ -194,7 +192,7 @@ void PlantNode::publish_tick(Clock::time_point now) {
   const bool lose = lockstep_ && lose_every > 0 && tick > 0 && tick % lose_every == 0;
   for (Side side : core::kSides) lose_answer_[side] = lose;
   if (!lose) write_states();
-  resend_at_ns_ = ns(now) + resend_after_ns();
+  resend_at_ns_ = to_ns(now) + resend_after_ns();
   latency_.state_published(tick, now);
   if (lockstep_ && last_publish_) {
     tick_interval_.record(

@@ -2,11 +2,12 @@
 
 #include <cstdio>
 
-#include "ddsbot_node/log.hpp"
-#include "ddsbot_node/topics.hpp"
 #include "ddsbot_core/encoder.hpp"
 #include "ddsbot_core/pwm.hpp"
 #include "ddsbot_core/stamp.hpp"
+#include "ddsbot_node/clock.hpp"
+#include "ddsbot_node/log.hpp"
+#include "ddsbot_node/topics.hpp"
 
 namespace ddsbot::gateway {
 
@@ -35,14 +36,14 @@ LinkParams link_params(const GatewayParams& p) {
   link.session.watchdog_ms =
       static_cast<std::uint16_t>(core::to_ns(p.gateway.firmware_watchdog_s) / 1'000'000);
   link.session.flags = setup_flags(p.hardware);
-  // The firmware boots at 115200 and switches once set up, as asked.
+  // The firmware boots at protocol::kBootBaud and switches once set up, as asked.
   link.session.baud = static_cast<std::uint32_t>(p.hardware.baud);
   link.session.hello_timeout_ns = core::to_ns(p.gateway.hello_timeout_s);
   link.session.ack_timeout_ns = core::to_ns(0.25);
   link.session.silence_timeout_ns = core::to_ns(p.gateway.link_timeout_s);
   link.reconnect_min_s = p.gateway.reconnect_min_s;
   link.reconnect_max_s = p.gateway.reconnect_max_s;
-  link.baud = 115200;
+  link.baud = static_cast<int>(protocol::kBootBaud);
   return link;
 }
 }  // namespace
@@ -192,7 +193,7 @@ void GatewayNode::publish(const protocol::Telemetry& t, Clock::time_point now) {
     }
   }
   last_telemetry_ = t;
-  assembler_.on_sample(run.seq, run.stamp_ns, t.seq, ns_of(now));
+  assembler_.on_sample(run.seq, run.stamp_ns, t.seq, to_ns(now));
   trace_.row({static_cast<double>(run.seq), core::to_s(run.stamp_ns), static_cast<double>(t.seq),
               static_cast<double>(t.time_us), static_cast<double>(t.counts[0]),
               static_cast<double>(t.counts[1]), static_cast<double>(t.pwm[0]),
@@ -211,7 +212,7 @@ void GatewayNode::take_commands() {
 }
 
 void GatewayNode::send_due(Clock::time_point now) {
-  const std::optional<AssembledCommand> assembled = assembler_.take(ns_of(now));
+  const std::optional<AssembledCommand> assembled = assembler_.take(to_ns(now));
   if (!assembled) return;
   protocol::Command command{};
   command.seq = ++command_seq_;
@@ -221,7 +222,7 @@ void GatewayNode::send_due(Clock::time_point now) {
         static_cast<std::int16_t>(core::pwm_duty(assembled->voltage_v[side], params_.robot.pwm));
   }
   if (!link_->send(command)) return;
-  turnaround_.record(ns_of(now) - assembled->waited_since_ns);
+  turnaround_.record(to_ns(now) - assembled->waited_since_ns);
   ++commands_sent_;
   if (!assembled->on_time()) ++commands_incomplete_;
 }

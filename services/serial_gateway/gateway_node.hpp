@@ -10,17 +10,17 @@
 #include <string>
 #include <vector>
 
-#include "ddsbot_uno_link/command_assembler.hpp"
 #include "ddsbot_config/config.hpp"
+#include "ddsbot_core/latency_histogram.hpp"
 #include "ddsbot_node/csv_trace.hpp"
 #include "ddsbot_node/node.hpp"
 #include "ddsbot_node/node_io.hpp"
 #include "ddsbot_node/tick_digest.hpp"
-#include "ddsbot_core/latency_histogram.hpp"
+#include "ddsbot_uno_link/command_assembler.hpp"
+#include "ddsbot_uno_link/stamp_mapper.hpp"
 #include "msg/LinkPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
 #include "serial_link.hpp"
-#include "ddsbot_uno_link/stamp_mapper.hpp"
 
 namespace ddsbot::gateway {
 
@@ -50,9 +50,6 @@ class GatewayNode final : public Node {
   void publish(const protocol::Telemetry& t, Clock::time_point now);
   void take_commands();
   void send_due(Clock::time_point now);
-  static std::int64_t ns_of(Clock::time_point t) {
-    return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
-  }
   void publish_health();
   // The link down longer than gateway.max_outage_s fails the run.
   Verdict check_outage();

@@ -1,7 +1,12 @@
 // ddsbot-serial-gateway: the Arduino's serial link as the graph's wheel states
 // and commands, standing in for the plant in hardware mode.
-#include "ddsbot_node/service_main.hpp"
+#include <cstdint>
+#include <iterator>
+#include <vector>
+
 #include "ddsbot_core/stamp.hpp"
+#include "ddsbot_node/service_main.hpp"
+#include "ddsbot_protocol.h"
 #include "gateway_node.hpp"
 
 int main(int argc, char** argv) {
@@ -13,7 +18,8 @@ int main(int argc, char** argv) {
                            "serial port (default: the robot file's hardware.port)");
   service.cli()
       .add_option("-b,--baud", baud, "baud rate (default: the robot file's hardware.baud)")
-      ->check(CLI::IsMember({9600, 19200, 38400, 57600, 115200, 230400, 250000, 500000, 1000000}));
+      ->check(CLI::IsMember(std::vector<std::uint32_t>(std::begin(ddsbot::protocol::kBauds),
+                                                       std::end(ddsbot::protocol::kBauds))));
   return service.run(argc, argv, [&](const ddsbot::config::Config& config, ddsbot::NodeIo& io) {
     if (!config.hardware) {
       throw std::invalid_argument(

@@ -15,17 +15,19 @@
 #include <thread>
 #include <vector>
 
-#include "serial_port.hpp"
 #include "ddsbot_uno_link/session.hpp"
+#include "serial_port.hpp"
 
 namespace ddsbot::gateway {
 
+// Every value from the config (the robot file's hardware block and the
+// gateway section, where the defaults are declared): none is defaulted here.
 struct LinkParams {
   std::string port;
-  int baud = 115200;
+  int baud{};  // the rate to open the port at first: the firmware's boot rate
   SessionParams session;
-  double reconnect_min_s = 0.25;
-  double reconnect_max_s = 2.0;
+  double reconnect_min_s{};
+  double reconnect_max_s{};
 };
 
 struct LinkStatus {
@@ -83,7 +85,7 @@ class SerialLink final : public LinkPort {
   LinkStatus status_;
   Clock::time_point retry_at_{};
   double backoff_s_;
-  // The rate the firmware is at: it boots at 115200 and switches when set
+  // The rate the firmware is at: it boots at protocol::kBootBaud and switches when set
   // up. A board that kept running after the port went away is still at the
   // switched rate, so an attempt that hears nothing tries the other one next.
   int open_baud_;

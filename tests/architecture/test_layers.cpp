@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 const std::map<std::string, std::set<std::string>> kMayInclude = {
     {"core", {"ddsbot_core"}},
     {"uno_link", {"ddsbot_uno_link", "ddsbot_core", "ddsbot_protocol.h"}},
-    {"dds", {"ddsbot_dds"}},
+    {"dds", {"ddsbot_dds", "ddsbot_core"}},
     {"config", {"ddsbot_config", "ddsbot_core", "ddsbot_protocol.h"}},
     {"recording_files", {"ddsbot_recording_files", "ddsbot_core"}},
     {"identification", {"ddsbot_identification", "ddsbot_recording_files", "ddsbot_core"}},
@@ -31,7 +31,7 @@ const std::map<std::string, std::set<std::string>> kMayInclude = {
 // Pure: models, estimation, the link's logic, identification.
 const std::set<std::string> kPure = {"core", "uno_link", "identification"};
 const std::vector<std::string> kNotInPure = {
-    "fastdds/", "fastrtps/", "yaml-cpp/", "CLI/",   "unistd.h", "sys/",     "pthread.h",
+    "fastdds/", "fastrtps/", "yaml-cpp/", "CLI/",  "unistd.h", "sys/",    "pthread.h",
     "poll.h",   "fcntl.h",   "thread",    "mutex", "chrono",   "fstream", "filesystem"};
 
 struct Include {
@@ -89,9 +89,8 @@ TEST(Layers, ThePureLibrariesIncludeNoFrameworkAndNoOperatingSystem) {
     for (const Include& inc : includes_of(lib / name)) {
       if (!inc.angled) continue;
       for (const std::string& banned : kNotInPure) {
-        EXPECT_NE(inc.target.rfind(banned, 0), 0u)
-            << inc.file << ":" << inc.line << ": the pure " << name << " includes <" << inc.target
-            << ">";
+        EXPECT_NE(inc.target.rfind(banned, 0), 0u) << inc.file << ":" << inc.line << ": the pure "
+                                                   << name << " includes <" << inc.target << ">";
       }
     }
   }

@@ -27,6 +27,14 @@ const uint8_t kVersion = DDSBOT_PROTOCOL_VERSION;
 const uint8_t kVersion = 1;
 #endif
 
+// The rate the firmware talks at from boot until a setup asks for another,
+// and the rates it can be asked for: those termios can set and a 16 MHz AVR
+// makes within 3.5 %.
+const uint32_t kBootBaud = 115200UL;
+const uint32_t kBauds[] = {9600UL,   19200UL,  38400UL,  57600UL,  115200UL,
+                           230400UL, 250000UL, 500000UL, 1000000UL};
+const uint8_t kBaudCount = sizeof(kBauds) / sizeof(kBauds[0]);
+
 enum Type : uint8_t {
   kHello = 0x01,      // firmware -> host, at boot and every 500 ms until set up
   kTelemetry = 0x02,  // firmware -> host, one per sample

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "ddsbot_config/config_enums.hpp"
 #include "ddsbot_node/lifecycle.hpp"
 #include "ddsbot_node/run_id.hpp"
 #include "launch/launcher.hpp"
@@ -31,11 +32,11 @@ void add_graph_options(CLI::App& command, GraphRequest& request) {
   command.add_option("config", request.config_path, "graph config, e.g. config/sim.yaml")
       ->required();
   command.add_option("--mode", request.mode, "override the config's mode")
-      ->check(CLI::IsMember({"simulated", "hardware"}));
+      ->check(CLI::IsMember(config::enum_names<config::Mode>()));
   command
       .add_option("--domain", request.domain_id,
                   "DDS domain id (default: DDSBOT_DOMAIN_ID, else the config's dds.domain_id)")
-      ->check(CLI::Range(0, 232));
+      ->check(CLI::Range(0, config::kMaxDomainId));
 }
 
 CLI::App* add_launch_command(CLI::App& app, LaunchRequest& request) {

@@ -8,9 +8,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include "launch/child_process.hpp"
+#include "ddsbot_config/config_enums.hpp"
 #include "ddsbot_node/run_id.hpp"
 #include "ddsbot_node/service_roster.hpp"
+#include "launch/child_process.hpp"
 
 namespace ddsbot::launcher {
 
@@ -28,7 +29,7 @@ CLI::App* add_record_command(CLI::App& app, RecordRequest& request) {
   command.add_option("-o,--out", request.out_dir, "folder for recording.tsv and recording.mat")
       ->required();
   command.add_option("--domain", request.domain_id, "DDS domain id, as given to launch")
-      ->check(CLI::Range(0, 232));
+      ->check(CLI::Range(0, config::kMaxDomainId));
   command.add_flag("--force", request.force,
                    "replace a recording already in the folder (and identified.yaml and the "
                    "figures derived from it); without it such a folder is refused");
@@ -57,12 +58,12 @@ int exec_recorder(const RecordRequest& request) {
   if (request.lossless) args.push_back("--lossless");
   args.push_back("--ready-timeout");
   args.push_back(std::to_string(request.timeout_s));
-  std::printf("ddsbot record: waiting up to %s for run %s (partition %s) to be found%s\n",
-              request.timeout_s > 0.0 ? (std::to_string(static_cast<int>(request.timeout_s)) + " s").c_str()
-                                      : "forever",
-              request.run_id.c_str(), partition_of(request.run_id).c_str(),
-              request.domain_id ? (" on domain " + std::to_string(*request.domain_id)).c_str()
-                                : "");
+  std::printf(
+      "ddsbot record: waiting up to %s for run %s (partition %s) to be found%s\n",
+      request.timeout_s > 0.0 ? (std::to_string(static_cast<int>(request.timeout_s)) + " s").c_str()
+                              : "forever",
+      request.run_id.c_str(), partition_of(request.run_id).c_str(),
+      request.domain_id ? (" on domain " + std::to_string(*request.domain_id)).c_str() : "");
   std::fflush(stdout);
   std::vector<char*> argv;
   for (std::string& arg : args) argv.push_back(arg.data());

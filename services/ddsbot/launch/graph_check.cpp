@@ -10,15 +10,16 @@
 #include <filesystem>
 #include <system_error>
 
-#include "launch/child_process.hpp"
 #include "ddsbot_config/config_enums.hpp"
 #include "ddsbot_config/config_loader.hpp"
+#include "ddsbot_config/effective_config.hpp"
 #include "ddsbot_config/tables.hpp"
+#include "ddsbot_dds/network.hpp"
 #include "ddsbot_node/pty_link.hpp"
-#include "ddsbot_recording_files/recording_folder.hpp"
 #include "ddsbot_node/service_main.hpp"
 #include "ddsbot_node/service_roster.hpp"
-#include "ddsbot_dds/network.hpp"
+#include "ddsbot_recording_files/recording_folder.hpp"
+#include "launch/child_process.hpp"
 
 namespace ddsbot::launcher {
 
@@ -98,7 +99,8 @@ std::string parse_declared_number(const std::string& option, const std::string& 
 
 PreparedGraph prepare_graph(const GraphRequest& request) {
   PreparedGraph graph;
-  graph.config = load_effective_config(request.config_path, request.mode, request.domain_id);
+  graph.config =
+      config::load_effective_config(request.config_path, request.mode, request.domain_id);
   config::Config& config = graph.config;
   if (request.duration) {
     config::ParamDoc declared = config::run_table().doc("duration_s");
@@ -169,11 +171,11 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
         problem = "another simulated Uno (ddsbot-simavr) runs on it";
       }
       if (!problem.empty()) {
-        errors.push_back(config::ConfigError{
-            config.robot_place.file, config.robot_place.line, config.robot_place.column,
-            "hardware.port",
-            "the simulated Uno (services[" + std::to_string(i) + "]) links its serial port at " +
-                port + ", but " + problem + "; give it a path of its own"});
+        errors.push_back(config::ConfigError{config.robot_place.file, config.robot_place.line,
+                                             config.robot_place.column, "hardware.port",
+                                             "the simulated Uno (services[" + std::to_string(i) +
+                                                 "]) links its serial port at " + port + ", but " +
+                                                 problem + "; give it a path of its own"});
       }
     }
   }

@@ -10,11 +10,12 @@
 #include <stdexcept>
 
 #include "ddsbot_config/config_enums.hpp"
-#include "ddsbot_node/run_id.hpp"
-#include "ddsbot_node/service_roster.hpp"
 #include "ddsbot_core/stamp.hpp"
+#include "ddsbot_dds/discovery_server.hpp"
 #include "ddsbot_dds/participant.hpp"
 #include "ddsbot_dds/shutdown_signal.hpp"
+#include "ddsbot_node/run_id.hpp"
+#include "ddsbot_node/service_roster.hpp"
 #include "launch/monitor.hpp"
 
 namespace ddsbot::launcher {
@@ -229,7 +230,7 @@ Launcher::Outcome Launcher::check_startup(const MonitorSnapshot& snap, double t_
   if (t_s < config_.run.startup_timeout_s + kStartupGraceS) return Outcome::running;
   told_not_ready_ = true;
   problem("no READY within %.1f s from: %s", config_.run.startup_timeout_s,
-      join(snap.not_ready).c_str());
+          join(snap.not_ready).c_str());
   return Outcome::failed;
 }
 
@@ -245,12 +246,13 @@ Launcher::Outcome Launcher::handle_exit(Service& service, double t_s, const Moni
     problem("%s was stopped by a signal the launcher did not send", service.spec.name.c_str());
   }
   if (service.spec.clock) {
-    problem("the clock stopped at sim time %.2f s of %.2f s: the run did not reach its end", snap.sim_s,
-        config_.run.duration_s);
+    problem("the clock stopped at sim time %.2f s of %.2f s: the run did not reach its end",
+            snap.sim_s, config_.run.duration_s);
   }
   const RestartDecision decision = service.restarts.on_exit(exit);
   if (!decision.restart) {
-    problem("%s failed (%s): stopping everything", service.spec.name.c_str(), decision.reason.c_str());
+    problem("%s failed (%s): stopping everything", service.spec.name.c_str(),
+            decision.reason.c_str());
     return Outcome::failed;
   }
   say("restarting %s in %.2f s (restart %d of %d)", service.spec.name.c_str(), decision.delay_s,
@@ -307,14 +309,15 @@ Launcher::Outcome Launcher::check_summary(Monitor& monitor, Outcome outcome) {
   const std::uint64_t last_tick =
       core::ticks_in(config_.run.duration_s, config_.robot.sample_period_ns());
   if (!monitor.wait_for_tick(last_tick, std::chrono::seconds(2))) {
-    problem("the summary misses samples up to tick %llu", static_cast<unsigned long long>(last_tick));
+    problem("the summary misses samples up to tick %llu",
+            static_cast<unsigned long long>(last_tick));
     return Outcome::failed;
   }
   const MonitorSnapshot snap = monitor.snapshot();
   // On hardware a gap can be a frame lost on the wire: the link's health counts those.
   if (snap.missed_states > 0 && config_.mode == config::Mode::simulated) {
     problem("the launcher missed %llu ticks: the summary's means are incomplete",
-        static_cast<unsigned long long>(snap.missed_states));
+            static_cast<unsigned long long>(snap.missed_states));
     return Outcome::failed;
   }
   return outcome;
@@ -334,40 +337,9 @@ std::unique_ptr<ChildProcess> Launcher::start_discovery_server(const dds::Networ
         "fastdds-tools)");
   }
   // The server gets the graph's transport, UDPv4 on this host's address only.
-  // With every interface, Fast DDS would send to its local clients through
-  // 127.0.0.1 (a local address is reached over loopback), which their
-  // transport, limited to the graph's address, never hears.
   discovery_profile_ = std::filesystem::temp_directory_path() /
                        ("ddsbot-discovery-" + std::to_string(getpid()) + ".xml");
-  std::ofstream(discovery_profile_)
-      << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-         "<dds xmlns=\"http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles\">\n"
-         "  <profiles>\n"
-         "    <transport_descriptors>\n"
-         "      <transport_descriptor>\n"
-         "        <transport_id>ddsbot_udp</transport_id>\n"
-         "        <type>UDPv4</type>\n"
-         "        <interfaceWhiteList><address>"
-      << network.discovery_server_address
-      << "</address></interfaceWhiteList>\n"
-         "      </transport_descriptor>\n"
-         "    </transport_descriptors>\n"
-         "    <participant profile_name=\"ddsbot_discovery_server\" is_default_profile=\"true\">\n"
-         "      <rtps>\n"
-         "        <prefix>44.53.00.5f.45.50.52.4f.53.49.4d.41</prefix>\n"
-         "        <userTransports><transport_id>ddsbot_udp</transport_id></userTransports>\n"
-         "        <useBuiltinTransports>false</useBuiltinTransports>\n"
-         "        <builtin>\n"
-         "          <discovery_config><discoveryProtocol>SERVER</discoveryProtocol>"
-         "</discovery_config>\n"
-         "          <metatrafficUnicastLocatorList><locator><udpv4><address>"
-      << network.discovery_server_address << "</address><port>" << network.discovery_server_port
-      << "</port></udpv4></locator></metatrafficUnicastLocatorList>\n"
-         "        </builtin>\n"
-         "      </rtps>\n"
-         "    </participant>\n"
-         "  </profiles>\n"
-         "</dds>\n";
+  std::ofstream(discovery_profile_) << dds::discovery_server_profile(network);
   auto server = std::make_unique<ChildProcess>(
       *program, std::vector<std::string>{"-i", "0", "-x", discovery_profile_.string()});
   say("started the discovery server on %s:%d (pid %d)", network.discovery_server_address.c_str(),
@@ -444,7 +416,8 @@ int Launcher::run() {
     if (before_stop.services_heard == 0 && !config_.dds.discovery_server.empty()) {
       // Nobody was heard at all: the participants never met. With a
       // discovery server, that is the server not running (or unreachable).
-      problem("no service was heard at all: is the discovery server %s running and reachable? "
+      problem(
+          "no service was heard at all: is the discovery server %s running and reachable? "
           "(start it with `fastdds discovery -i 0 -l ADDRESS -p PORT` on its host, or set "
           "dds.start_discovery_server: true)",
           config_.dds.discovery_server.c_str());
@@ -455,8 +428,8 @@ int Launcher::run() {
     outcome = Outcome::failed;
   }
   const int code = outcome == Outcome::failed ? kExitServiceFailed
-                   : signal_number != 0         ? 128 + signal_number
-                                                : 0;
+                   : signal_number != 0       ? 128 + signal_number
+                                              : 0;
   report_["run_id"] = run_id_;
   report_["config"] = config_.path;
   report_["mode"] = config::to_string(config_.mode);

@@ -12,6 +12,7 @@ add_library(ddsbot_config STATIC
   src/param_reference.cpp
   src/robot_tables.cpp
   src/yaml_reader.cpp
+  src/effective_config.cpp
 )
 add_library(ddsbot::config ALIAS ddsbot_config)
 target_include_directories(ddsbot_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -14,7 +14,8 @@ add_library(ddsbot_core STATIC
   src/lockstep_barrier.cpp
   src/schedule.cpp
   src/latency_histogram.cpp
-  src/cyclic_clock.cpp)
+  src/cyclic_clock.cpp
+  src/address.cpp)
 add_library(ddsbot::core ALIAS ddsbot_core)
 target_include_directories(ddsbot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 ddsbot_warnings(ddsbot_core)

@@ -6,8 +6,9 @@ add_library(ddsbot_dds STATIC
   src/waiter.cpp
   src/shutdown_signal.cpp
   src/exclusive_writer_watch.cpp
-  src/network.cpp)
+  src/network.cpp
+  src/discovery_server.cpp)
 add_library(ddsbot::dds ALIAS ddsbot_dds)
 target_include_directories(ddsbot_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ddsbot_dds PUBLIC fastrtps fastcdr Threads::Threads)
+target_link_libraries(ddsbot_dds PUBLIC ddsbot::core fastrtps fastcdr Threads::Threads)
 ddsbot_warnings(ddsbot_dds)

@@ -14,7 +14,8 @@ add_library(ddsbot_node STATIC
   src/service_roster.cpp
   src/tick_digest.cpp
   src/pty_link.cpp
-  src/path_claim.cpp)
+  src/path_claim.cpp
+  src/exit_codes.cpp)
 add_library(ddsbot::node ALIAS ddsbot_node)
 target_include_directories(ddsbot_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ddsbot_node PUBLIC ddsbot::core ddsbot::config ddsbot::dds ddsbot::msgs

@@ -25,6 +25,10 @@ enum class RestartPolicy { never, on_failure };
 // the wheel states otherwise.
 enum class OdometryInput { automatic, wheel_states };
 
+// The largest DDS domain id the RTPS port mapping allows with default ports:
+// dds.domain_id, --domain and DDSBOT_DOMAIN_ID are all checked against it.
+inline constexpr int kMaxDomainId = 232;
+
 struct DdsSection {
   int domain_id{};
   std::vector<std::string> peers;  // IPv4: every host of the graph; empty: one host, loopback
@@ -39,8 +43,8 @@ struct PlantFaults {
 
 struct PlantSection {
   PlantClock clock{};
-  double lockstep_timeout_s{};     // waiting time without an answer before the plant gives up
-  double command_timeout_s{};      // realtime: older commands are replaced by 0 V (message time)
+  double lockstep_timeout_s{};  // waiting time without an answer before the plant gives up
+  double command_timeout_s{};   // realtime: older commands are replaced by 0 V (message time)
   core::SimulationParams simulation;
   PlantFaults faults;
 };

@@ -2,6 +2,7 @@
 // parser, the reference and to_string(), so that they cannot drift apart.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,16 @@ const char* to_string(Enum value) {
   const auto& names = enum_names<Enum>();
   const auto index = static_cast<std::size_t>(value);
   return index < names.size() ? names[index].c_str() : "?";
+}
+
+// The enumerator spelt `text` in the configuration file; nullopt if none is.
+template <class Enum>
+std::optional<Enum> enum_from(const std::string& text) {
+  const auto& names = enum_names<Enum>();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == text) return static_cast<Enum>(i);
+  }
+  return std::nullopt;
 }
 
 }  // namespace ddsbot::config

@@ -8,12 +8,22 @@
 #include "ddsbot_config/config_enums.hpp"
 #include "ddsbot_config/member_path.hpp"
 #include "ddsbot_config/param.hpp"
+#include "ddsbot_core/text.hpp"
 
 namespace ddsbot::config {
 
+// A declaration's unit ("s", "rad/(V*s)", "" for none) and a text key's
+// type ("path", "IPv4:PORT"): distinct types, so that one given in the
+// other's place, or a description in either's, does not compile.
+struct Unit {
+  const char* text;
+};
+struct TypeName {
+  const char* text;
+};
+
 // Shortest text that reads back as the same double ("0.035", "1e-04").
 std::string format_number(double value);
-std::string join_names(const std::vector<std::string>& names, const char* separator);
 
 namespace detail {
 template <class Path, class T>
@@ -38,11 +48,10 @@ void set_default(Param<typename Path::Owner>& p, const Default<typename Path::Ty
 }  // namespace detail
 
 template <auto... M>
-auto number(const char* key, Default<double> def, const char* unit, Range range,
-            const char* description) {
+auto number(const char* key, Default<double> def, Unit unit, Range range, const char* description) {
   using Path = MemberPath<M...>;
-  auto p = detail::leaf<Path>(key, def, "number", def.value ? format_number(*def.value) : "", unit,
-                              description);
+  auto p = detail::leaf<Path>(key, def, "number", def.value ? format_number(*def.value) : "",
+                              unit.text, description);
   detail::set_default<Path>(p, def);
   p.doc.range = range.bounds_text();
   p.doc.bounds = range;
@@ -57,12 +66,12 @@ auto number(const char* key, Default<double> def, const char* unit, Range range,
 
 // `check` returns an error message for a value within range but not allowed, or "".
 template <auto... M>
-auto integer(const char* key, Default<long long> def, const char* unit, long long low,
-             long long high, const char* description, std::string (*check)(long long) = nullptr) {
+auto integer(const char* key, Default<long long> def, Unit unit, long long low, long long high,
+             const char* description, std::string (*check)(long long) = nullptr) {
   using Path = MemberPath<M...>;
   using T = typename Path::Type;
   auto p = detail::leaf<Path>(key, def, "integer", def.value ? std::to_string(*def.value) : "",
-                              unit, description);
+                              unit.text, description);
   const Range range{static_cast<double>(low), true, static_cast<double>(high), true};
   p.doc.range = ">= " + std::to_string(low) + " and <= " + std::to_string(high);
   p.doc.bounds = range;
@@ -107,7 +116,7 @@ auto choice(const char* key, Default<typename MemberPath<M...>::Type> def,
   using Path = MemberPath<M...>;
   using Enum = typename Path::Type;
   const std::vector<std::string>& names = enum_names<Enum>();
-  auto p = detail::leaf<Path>(key, def, join_names(names, " | "),
+  auto p = detail::leaf<Path>(key, def, core::join(names, " | "),
                               def.value ? to_string(*def.value) : "", "", description);
   detail::set_default<Path>(p, def);
   p.read = [&names](const Value& v, typename Path::Owner& s) {
@@ -127,7 +136,7 @@ auto optional_choice(const char* key, const char* unset_text, const char* descri
   using Enum = typename Path::Type::value_type;
   const std::vector<std::string>& names = enum_names<Enum>();
   auto p = detail::leaf<Path>(key, Default<typename Path::Type>(std::nullopt),
-                              join_names(names, " | "), unset_text, "", description);
+                              core::join(names, " | "), unset_text, "", description);
   p.set_default = [](typename Path::Owner& s) { Path::get(s).reset(); };
   p.read = [&names](const Value& v, typename Path::Owner& s) {
     if (auto i = v.one_of(names)) Path::get(s) = static_cast<Enum>(*i);
@@ -140,10 +149,10 @@ auto optional_choice(const char* key, const char* unset_text, const char* descri
 
 // A string; `check` returns an error message for a bad one, or "".
 template <auto... M>
-auto text(const char* key, Default<std::string> def, const char* type, const char* description,
+auto text(const char* key, Default<std::string> def, TypeName type, const char* description,
           std::string (*check)(const std::string&) = nullptr) {
   using Path = MemberPath<M...>;
-  auto p = detail::leaf<Path>(key, def, type, def.value ? "\"" + *def.value + "\"" : "", "",
+  auto p = detail::leaf<Path>(key, def, type.text, def.value ? "\"" + *def.value + "\"" : "", "",
                               description);
   detail::set_default<Path>(p, def);
   p.read = [check](const Value& v, typename Path::Owner& s) {

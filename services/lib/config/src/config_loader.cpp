@@ -14,20 +14,22 @@
 #include "ddsbot_config/config_enums.hpp"
 #include "ddsbot_config/tables.hpp"
 #include "ddsbot_config/yaml_reader.hpp"
+#include "ddsbot_core/text.hpp"
 
 namespace ddsbot::config {
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string join_lines(const std::vector<ConfigError>& errors) {
-  std::string out;
+// The first kMaxListedErrors errors, a line each, and how many more.
+std::string listed_errors(const std::vector<ConfigError>& errors) {
+  std::vector<std::string> lines;
   const std::size_t listed = std::min(errors.size(), kMaxListedErrors);
-  for (std::size_t i = 0; i < listed; ++i) out += (out.empty() ? "" : "\n") + errors[i].to_string();
+  for (std::size_t i = 0; i < listed; ++i) lines.push_back(errors[i].to_string());
   if (errors.size() > listed) {
-    out += "\n... and " + std::to_string(errors.size() - listed) + " more errors";
+    lines.push_back("... and " + std::to_string(errors.size() - listed) + " more errors");
   }
-  return out;
+  return core::join(lines, "\n");
 }
 
 // The text of a config file, or why it cannot be had. Regular files only:
@@ -194,7 +196,7 @@ std::string ConfigError::to_string() const {
 }
 
 ConfigErrors::ConfigErrors(std::vector<ConfigError> errors)
-    : std::runtime_error(join_lines(errors)), errors_(std::move(errors)) {}
+    : std::runtime_error(listed_errors(errors)), errors_(std::move(errors)) {}
 
 const std::vector<ConfigError>& ConfigErrors::errors() const { return errors_; }
 

@@ -1,12 +1,11 @@
 // The graph config's sections (config/sim.yaml). Every time and duration is
 // bounded, far below what int64 nanoseconds hold (2.9e11 years).
-#include <arpa/inet.h>
-
 #include <cstdint>
 
 #include "ddsbot_config/param_builders.hpp"
 #include "ddsbot_config/section_builders.hpp"
 #include "ddsbot_config/tables.hpp"
+#include "ddsbot_core/address.hpp"
 
 namespace ddsbot::config {
 
@@ -16,33 +15,21 @@ using core::SimulationParams;
 
 namespace {
 
-// Dotted IPv4, as Fast DDS's UDPv4 transport takes it (no names: a host
-// name's lookup could change between the hosts' starts).
 std::string check_ipv4(const std::string& text) {
-  in_addr address{};
-  if (inet_pton(AF_INET, text.c_str(), &address) == 1) return "";
+  if (core::is_ipv4(text)) return "";
   return "expected an IPv4 address such as 192.168.1.20 (got '" + text + "')";
 }
 
 std::string check_server(const std::string& text) {
-  if (text.empty()) return "";
-  const auto colon = text.rfind(':');
-  const std::string port = colon == std::string::npos ? "" : text.substr(colon + 1);
-  if (colon == std::string::npos || !check_ipv4(text.substr(0, colon)).empty() || port.empty() ||
-      port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos ||
-      std::stoi(port) < 1 || std::stoi(port) > 65535) {
-    return "expected IPv4:PORT such as 192.168.1.20:11811 (got '" + text + "')";
-  }
-  return "";
+  return text.empty() ? "" : core::parse_ipv4_port(text).problem;
 }
 
 }  // namespace
 
 const Table<DdsSection>& dds_table() {
   static const Table<DdsSection> table({
-      // 232 is the largest domain id the RTPS port mapping allows with default ports.
       integer<&DdsSection::domain_id>(
-          "domain_id", 0, "", 0, 232,
+          "domain_id", 0, Unit{""}, 0, kMaxDomainId,
           "DDS domain; --domain, else DDSBOT_DOMAIN_ID in the environment, overrides it"),
       text_list<&DdsSection::peers>(
           "peers",
@@ -50,7 +37,7 @@ const Table<DdsSection>& dds_table() {
           "host talks on the one that is its own; empty: one host, over loopback",
           &check_ipv4),
       text<&DdsSection::discovery_server>(
-          "discovery_server", std::string(), "IPv4:PORT",
+          "discovery_server", std::string(), TypeName{"IPv4:PORT"},
           "a Fast DDS discovery server (`fastdds discovery`) that introduces every participant, "
           "instead of unicast discovery among dds.peers; empty: none",
           &check_server),
@@ -66,11 +53,12 @@ const Table<NoiseParams>& noise_table() {
   static const Table<NoiseParams> table({
       flag<&NoiseParams::enabled>("enabled", false, "add the seed's measurement noise"),
       number<&NoiseParams::power>(
-          "power", 1e-4, "(rad/s)^2*s", Range::between(0.0, 1.0),
+          "power", 1e-4, Unit{"(rad/s)^2*s"}, Range::between(0.0, 1.0),
           "Simulink band-limited white noise power (seed 3.4); std dev sqrt(power/sample_time_s)"),
-      number<&NoiseParams::sample_time_s>("sample_time_s", 0.01, "s", Range::between(0.0001, 10.0),
+      number<&NoiseParams::sample_time_s>("sample_time_s", 0.01, Unit{"s"},
+                                          Range::between(0.0001, 10.0),
                                           "the noise block's sample time"),
-      integer<&NoiseParams::seed>("seed", 1, "", 0, INT64_MAX,
+      integer<&NoiseParams::seed>("seed", 1, Unit{""}, 0, INT64_MAX,
                                   "random seed: the same seed gives the same run"),
   });
   return table;
@@ -79,7 +67,7 @@ const Table<NoiseParams>& noise_table() {
 const Table<PlantFaults>& plant_faults_table() {
   static const Table<PlantFaults> table({
       integer<&PlantFaults::lose_samples_every_ticks>(
-          "lose_samples_every_ticks", 0, "ticks", 0, 1000000,
+          "lose_samples_every_ticks", 0, Unit{"ticks"}, 0, 1000000,
           "fault injection, lockstep: every Nth tick the plant acts as if the wire lost that "
           "tick's states and then each wheel's first answer, so that the re-send must repair "
           "both; 0: never"),
@@ -94,21 +82,21 @@ const Table<PlantSection>& plant_table() {
           "lockstep: step once every wheel answered, as fast as possible, deterministic; "
           "realtime: one tick per sample period of wall time"),
       number<&PlantSection::lockstep_timeout_s>(
-          "lockstep_timeout_s", 5.0, "s", Range::above(0.0, 3600.0),
+          "lockstep_timeout_s", 5.0, Unit{"s"}, Range::above(0.0, 3600.0),
           "lockstep: how long a wheel may leave a tick unanswered before the run fails "
           "(the plant's own waiting time: a paused graph does not count)"),
       number<&PlantSection::command_timeout_s>(
-          "command_timeout_s", 0.05, "s", Range::above(0.0, 60.0),
+          "command_timeout_s", 0.05, Unit{"s"}, Range::above(0.0, 60.0),
           "realtime: a command older than this (message time) is replaced by 0 V"),
       integer<&PlantSection::simulation, &SimulationParams::ground_truth_substeps>(
-          "ground_truth_substeps", 20, "", 1, 10000,
+          "ground_truth_substeps", 20, Unit{""}, 1, 10000,
           "pose integration steps per tick for the true pose"),
       number<&PlantSection::simulation, &SimulationParams::command_delay_s>(
-          "command_delay_s", 0.0, "s", Range::between(0.0, 0.1),
+          "command_delay_s", 0.0, Unit{"s"}, Range::between(0.0, 0.1),
           "a command takes effect this long after its sample, as over the serial link "
           "(less than the sample period)"),
       number<&PlantSection::simulation, &SimulationParams::quadrature_phase_error>(
-          "quadrature_phase_error", 0.0, "count", Range::between(-0.25, 0.25),
+          "quadrature_phase_error", 0.0, Unit{"count"}, Range::between(-0.25, 0.25),
           "one encoder channel's edges lag the ideal grid by this much (the plant and the "
           "simulated Arduino)"),
       section<&PlantSection::simulation, &SimulationParams::noise>("noise", &noise_table),
@@ -124,15 +112,15 @@ const Table<PlantSection>& plant_table() {
 const Table<ControllerSettings>& controller_table() {
   static const Table<ControllerSettings> table({
       number<&ControllerSettings::kp_v_s_per_rad>(
-          "kp_v_s_per_rad", 2.0, "V*s/rad", Range::between(0.0, 1000.0),
+          "kp_v_s_per_rad", 2.0, Unit{"V*s/rad"}, Range::between(0.0, 1000.0),
           "proportional gain; K*Kp = 4.4 settles within 20 % of the setpoint (seed 3.4)"),
-      number<&ControllerSettings::ki_v_per_rad>("ki_v_per_rad", 0.0, "V/rad",
+      number<&ControllerSettings::ki_v_per_rad>("ki_v_per_rad", 0.0, Unit{"V/rad"},
                                                 Range::between(0.0, 10000.0),
                                                 "integral gain; 0: pure P, as in the seed"),
       flag<&ControllerSettings::feedforward>("feedforward", false,
                                              "add u_ff = setpoint/K of the wheel's motor"),
       number<&ControllerSettings::setpoint_timeout_s>(
-          "setpoint_timeout_s", 0.5, "s", Range::above(0.0, 60.0),
+          "setpoint_timeout_s", 0.5, Unit{"s"}, Range::above(0.0, 60.0),
           "a setpoint older than this (message time) commands 0 V"),
       choice<&ControllerSettings::setpoint_source>(
           "setpoint_source", core::ReferenceSource::any,
@@ -163,12 +151,12 @@ const Table<OdometrySection>& odometry_table() {
 
 const Table<RunSection>& run_table() {
   static const Table<RunSection> table({
-      number<&RunSection::duration_s>("duration_s", 14.0, "s", Range::between(0.0, 1e7),
+      number<&RunSection::duration_s>("duration_s", 14.0, Unit{"s"}, Range::between(0.0, 1e7),
                                       "simulated seconds to run (--duration); 0: until stopped"),
       number<&RunSection::startup_timeout_s>(
-          "startup_timeout_s", 20.0, "s", Range::above(0.0, 3600.0),
+          "startup_timeout_s", 20.0, Unit{"s"}, Range::above(0.0, 3600.0),
           "how long every service may take to say READY before the run fails"),
-      text<&RunSection::trace_dir>("trace_dir", std::string(), "path",
+      text<&RunSection::trace_dir>("trace_dir", std::string(), TypeName{"path"},
                                    "a folder for per-service CSV traces (--trace-dir); "
                                    "empty: none"),
   });

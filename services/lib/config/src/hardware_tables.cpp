@@ -10,7 +10,6 @@
 
 namespace ddsbot::config {
 
-
 std::string check_link_budget(const Config& config) {
   // 8N1: ten bits a byte. The frame must be on the wire before the next one
   // is due, or the firmware's loop blocks in Serial.write and skips samples.
@@ -32,25 +31,27 @@ std::string check_link_budget(const Config& config) {
 const Table<GatewaySection>& gateway_table() {
   static const Table<GatewaySection> table({
       number<&GatewaySection::command_timeout_s>(
-          "command_timeout_s", 0.008, "s", Range::above(0.0, 1.0),
+          "command_timeout_s", 0.008, Unit{"s"}, Range::above(0.0, 1.0),
           "how long a sample waits for both wheels' commands before the gateway sends what "
           "it has; a wheel whose newest command answers a sample older than this (message "
           "time) gets 0 V"),
       number<&GatewaySection::firmware_watchdog_s>(
-          "firmware_watchdog_s", 0.2, "s", Range::between(0.01, 10.0),
+          "firmware_watchdog_s", 0.2, Unit{"s"}, Range::between(0.01, 10.0),
           "the firmware sets both motors to 0 without a valid command this long"),
       number<&GatewaySection::hello_timeout_s>(
-          "hello_timeout_s", 3.0, "s", Range::above(0.0, 60.0),
+          "hello_timeout_s", 3.0, Unit{"s"}, Range::above(0.0, 60.0),
           "after opening the port, how long to wait for the firmware (an Uno resets on open)"),
-      number<&GatewaySection::link_timeout_s>("link_timeout_s", 0.5, "s", Range::above(0.0, 60.0),
+      number<&GatewaySection::link_timeout_s>("link_timeout_s", 0.5, Unit{"s"},
+                                              Range::above(0.0, 60.0),
                                               "without telemetry this long the link is down"),
-      number<&GatewaySection::reconnect_min_s>("reconnect_min_s", 0.25, "s",
+      number<&GatewaySection::reconnect_min_s>("reconnect_min_s", 0.25, Unit{"s"},
                                                Range::above(0.0, 60.0),
                                                "the first wait before opening the port again"),
-      number<&GatewaySection::reconnect_max_s>(
-          "reconnect_max_s", 2.0, "s", Range::above(0.0, 600.0), "the wait doubles up to this"),
+      number<&GatewaySection::reconnect_max_s>("reconnect_max_s", 2.0, Unit{"s"},
+                                               Range::above(0.0, 600.0),
+                                               "the wait doubles up to this"),
       number<&GatewaySection::max_outage_s>(
-          "max_outage_s", 10.0, "s", Range::above(0.0, 3600.0),
+          "max_outage_s", 10.0, Unit{"s"}, Range::above(0.0, 3600.0),
           "the link down this long (wall time: unplugged, a board that never answers) fails "
           "the run, naming the outage; shorter outages are ridden out"),
   });
@@ -64,14 +65,15 @@ const Table<Fault>& fault_table() {
                                "unplug: the port goes away; reset: the board restarts; garbage: "
                                "random bytes towards the host; drop: bytes are lost; driver: the "
                                "motor driver flags a fault (nSF low) and switches off"),
-          number<&Fault::at_s>("at_s", 1.0, "s", Range::between(0.0, 1e6),
+          number<&Fault::at_s>("at_s", 1.0, Unit{"s"}, Range::between(0.0, 1e6),
                                "when, in simulated time since the simulated Uno started (a "
                                "board reset does not restart it, nor move a fault's end)"),
-          used_by(number<&Fault::duration_s>("duration_s", 1.0, "s", Range::above(0.0, 3600.0),
-                                             "how long it lasts"),
+          used_by(number<&Fault::duration_s>("duration_s", 1.0, Unit{"s"},
+                                             Range::above(0.0, 3600.0), "how long it lasts"),
                   {"unplug", "drop", "driver"}),
-          used_by(integer<&Fault::bytes>("bytes", 200, "", 1, 100000, "how many random bytes"),
-                  {"garbage"}),
+          used_by(
+              integer<&Fault::bytes>("bytes", 200, Unit{""}, 1, 100000, "how many random bytes"),
+              {"garbage"}),
       },
       "kind", "fault");
   return table;
@@ -79,11 +81,11 @@ const Table<Fault>& fault_table() {
 
 const Table<SimavrSection>& simavr_table() {
   static const Table<SimavrSection> table({
-      text<&SimavrSection::firmware>("firmware", std::string(), "path",
+      text<&SimavrSection::firmware>("firmware", std::string(), TypeName{"path"},
                                      "the firmware ELF; empty: this build's "
                                      "firmware/ddsbot_uno.elf"),
       number<&SimavrSection::motor_step_s>(
-          "motor_step_s", 0.00005, "s", Range::between(0.00001, 0.001),
+          "motor_step_s", 0.00005, Unit{"s"}, Range::between(0.00001, 0.001),
           "the motors and encoders are stepped this often (an edge lands at its exact cycle)"),
       flag<&SimavrSection::mirrored_right>(
           "mirrored_right", true,

@@ -23,17 +23,13 @@ std::string format_number(double value) {
   return buffer;
 }
 
-std::string join_names(const std::vector<std::string>& names, const char* separator) {
-  std::string out;
-  for (const std::string& name : names) out += (out.empty() ? "" : separator) + name;
-  return out;
-}
-
 std::vector<ParamGroup> param_reference() {
   return {
       {"Graph config", "the file given to `ddsbot launch`, e.g. config/sim.yaml",
        graph_table().docs()},
-      {"Robot file", "the file named by `robot:`, e.g. config/robot.yaml: the robot's constants and how it is connected",
+      {"Robot file",
+       "the file named by `robot:`, e.g. config/robot.yaml: the robot's constants and how it is "
+       "connected",
        robot_file_table().docs()},
   };
 }
@@ -44,7 +40,7 @@ std::string default_of(const ParamDoc& doc) { return doc.required ? "required" :
 
 std::string details_of(const ParamDoc& doc) {
   std::string text = doc.description;
-  if (!doc.applies_to.empty()) text += " (" + join_names(doc.applies_to, ", ") + ")";
+  if (!doc.applies_to.empty()) text += " (" + core::join(doc.applies_to, ", ") + ")";
   return text;
 }
 

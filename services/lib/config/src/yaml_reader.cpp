@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "ddsbot_config/closest_key.hpp"
+#include "ddsbot_core/text.hpp"
 
 namespace ddsbot::config {
 namespace {
@@ -20,15 +21,6 @@ std::string format_bound(double v) {
   out.precision(15);
   out << v;
   return out.str();
-}
-
-std::string join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& name : names) {
-    if (!out.empty()) out += ", ";
-    out += name;
-  }
-  return out;
 }
 
 }  // namespace
@@ -164,7 +156,7 @@ std::optional<std::size_t> Value::one_of(const std::vector<std::string>& names) 
     const auto it = std::find(names.begin(), names.end(), node_.Scalar());
     if (it != names.end()) return static_cast<std::size_t>(it - names.begin());
   }
-  error("expected one of: " + join(names) + " (got " + describe() + ")");
+  error("expected one of: " + core::join(names) + " (got " + describe() + ")");
   return std::nullopt;
 }
 

@@ -20,9 +20,6 @@ struct Network {
   int discovery_server_port = 0;
 };
 
-// "10.0.0.1:11811" into address and port; "" if fine, else what is wrong.
-std::string parse_server(const std::string& text, std::string& address, int& port);
-
 // The network for `peers` (dds.peers): this host's address is the one of
 // them that belongs to one of its interfaces. Throws std::invalid_argument
 // naming the host's addresses when none does (start-up only).

@@ -7,6 +7,9 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "ddsbot_core/address.hpp"
+#include "ddsbot_core/text.hpp"
+
 namespace ddsbot::dds {
 
 std::vector<std::string> local_addresses() {
@@ -23,22 +26,6 @@ std::vector<std::string> local_addresses() {
   return out;
 }
 
-std::string parse_server(const std::string& text, std::string& address, int& port) {
-  const auto colon = text.rfind(':');
-  in_addr ip{};
-  if (colon == std::string::npos || inet_pton(AF_INET, text.substr(0, colon).c_str(), &ip) != 1) {
-    return "expected IPv4:PORT such as 192.168.1.20:11811 (got '" + text + "')";
-  }
-  const std::string digits = text.substr(colon + 1);
-  const bool numeric = !digits.empty() && digits.size() <= 5 &&
-                       digits.find_first_not_of("0123456789") == std::string::npos;
-  const int value = numeric ? std::stoi(digits) : 0;
-  if (value < 1 || value > 65535) return "the port must be 1-65535 (got '" + digits + "')";
-  address = text.substr(0, colon);
-  port = value;
-  return "";
-}
-
 namespace {
 
 Network network_of_peers(const std::vector<std::string>& peers) {
@@ -52,12 +39,10 @@ Network network_of_peers(const std::vector<std::string>& peers) {
       return network;
     }
   }
-  std::string listed;
-  for (const std::string& a : mine) listed += (listed.empty() ? "" : ", ") + a;
   throw std::invalid_argument(
       "dds.peers: none of them is an address of this host (its IPv4 "
       "addresses: " +
-      listed + "); list every host's address, this one's included");
+      core::join(mine) + "); list every host's address, this one's included");
 }
 
 }  // namespace
@@ -65,9 +50,12 @@ Network network_of_peers(const std::vector<std::string>& peers) {
 Network network_for(const std::vector<std::string>& peers, const std::string& discovery_server) {
   Network network = network_of_peers(peers);
   if (!discovery_server.empty()) {
-    const std::string problem = parse_server(discovery_server, network.discovery_server_address,
-                                             network.discovery_server_port);
-    if (!problem.empty()) throw std::invalid_argument("dds.discovery_server: " + problem);
+    const core::Ipv4Port server = core::parse_ipv4_port(discovery_server);
+    if (!server.problem.empty()) {
+      throw std::invalid_argument("dds.discovery_server: " + server.problem);
+    }
+    network.discovery_server_address = server.address;
+    network.discovery_server_port = server.port;
   }
   return network;
 }

@@ -8,18 +8,16 @@
 #include <vector>
 
 #include "ddsbot_config/config.hpp"
+#include "ddsbot_dds/participant.hpp"
+#include "ddsbot_dds/shutdown_signal.hpp"
+#include "ddsbot_dds/waiter.hpp"
+#include "ddsbot_node/exit_codes.hpp"
 #include "ddsbot_node/node.hpp"
 #include "ddsbot_node/node_io.hpp"
 #include "ddsbot_node/reactor.hpp"
 #include "ddsbot_node/status_reporter.hpp"
-#include "ddsbot_dds/participant.hpp"
-#include "ddsbot_dds/shutdown_signal.hpp"
-#include "ddsbot_dds/waiter.hpp"
 
 namespace ddsbot {
-
-inline constexpr int kExitConfigError = 2;
-inline constexpr int kExitRuntimeError = 3;
 
 class Lifecycle {
  public:

@@ -12,10 +12,11 @@
 #include <vector>
 
 #include "ddsbot_config/config.hpp"
+#include "ddsbot_config/effective_config.hpp"
+#include "ddsbot_dds/shutdown_signal.hpp"
 #include "ddsbot_node/lifecycle.hpp"
 #include "ddsbot_node/node.hpp"
 #include "ddsbot_node/node_io.hpp"
-#include "ddsbot_dds/shutdown_signal.hpp"
 
 namespace ddsbot {
 
@@ -48,16 +49,5 @@ class ServiceMain {
   bool lock_memory_ = false;
   std::vector<std::string> wait_for_;
 };
-
-// DDSBOT_DOMAIN_ID if set; nullopt if unset; throws std::invalid_argument if
-// malformed, whether or not --domain is given: a bad setting is an error.
-std::optional<int> domain_id_from_environment();
-
-// The config as every process of a graph must see it: the file, then the
-// command line's --mode, and the domain from --domain, else DDSBOT_DOMAIN_ID,
-// else the file. Throws config::ConfigErrors or std::invalid_argument.
-config::Config load_effective_config(const std::string& path,
-                                     const std::optional<std::string>& mode_override,
-                                     std::optional<int> domain_override);
 
 }  // namespace ddsbot

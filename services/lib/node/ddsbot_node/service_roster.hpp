@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ddsbot_config/config.hpp"
+#include "ddsbot_core/text.hpp"
 #include "msg/Status.h"
 
 namespace ddsbot {
@@ -65,6 +66,7 @@ class ServiceRoster {
   std::map<std::string, std::string> waiting_for_;  // the latest STARTING detail
 };
 
-std::string join(const std::vector<std::string>& names, const char* separator = ", ");
+// Names joined for messages (one join for the project: core::join).
+using core::join;
 
 }  // namespace ddsbot

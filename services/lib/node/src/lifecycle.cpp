@@ -4,20 +4,16 @@
 #include <cstdio>
 #include <exception>
 
-#include "ddsbot_node/service_roster.hpp"
-#include "ddsbot_node/topics.hpp"
 #include "ddsbot_core/progress_timeout.hpp"
 #include "ddsbot_core/stamp.hpp"
+#include "ddsbot_node/clock.hpp"
+#include "ddsbot_node/service_roster.hpp"
+#include "ddsbot_node/topics.hpp"
 #include "msg/StatusPubSubTypes.h"
 
 namespace ddsbot {
 
-namespace {
-
-std::int64_t ns(Node::Clock::time_point t) {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
-}
-}  // namespace
+namespace {}  // namespace
 
 Lifecycle::Lifecycle(const config::Config& config, dds::Participant& participant,
                      dds::ShutdownSignal& shutdown, dds::Waiter& waiter, Reactor& reactor,
@@ -45,8 +41,9 @@ Lifecycle::Wait Lifecycle::wait_until(std::optional<Clock::time_point> deadline)
 
 Lifecycle::Wait Lifecycle::until_ready(Node& node, std::string& failure) {
   const double limit_s = io_.context().ready_timeout_s;
-  core::ProgressTimeout timeout(core::to_ns(limit_s > 0.0 ? limit_s : 3600.0), core::kTimeoutSliceNs);
-  timeout.progress(ns(Clock::now()));
+  core::ProgressTimeout timeout(core::to_ns(limit_s > 0.0 ? limit_s : 3600.0),
+                                core::kTimeoutSliceNs);
+  timeout.progress(to_ns(Clock::now()));
   log::Throttle progress(std::chrono::seconds(5));
   progress.allow();  // the first notice only after five seconds of waiting
   for (;;) {
@@ -59,7 +56,7 @@ Lifecycle::Wait Lifecycle::until_ready(Node& node, std::string& failure) {
     } else {
       report_detail("waiting for a writer of " + join(unmatched));
     }
-    timeout.observe(ns(Clock::now()));
+    timeout.observe(to_ns(Clock::now()));
     if (limit_s > 0.0 && timeout.expired()) {
       char why[512];
       std::snprintf(why, sizeof why, "not ready within %.1f s (--ready-timeout): %s", limit_s,
@@ -89,7 +86,7 @@ Lifecycle::Wait Lifecycle::wait_for_graph(std::string& failure) {
       participant_.make_reader<msg::ServiceStatusPubSubType>(topics::kStatus, dds::Channel::status);
   waiter_.attach(reader.condition());
   core::ProgressTimeout timeout(core::to_ns(config_.run.startup_timeout_s), core::kTimeoutSliceNs);
-  timeout.progress(ns(Clock::now()));
+  timeout.progress(to_ns(Clock::now()));
   log::Throttle progress(std::chrono::seconds(2));
   progress.allow();  // the first notice only after two seconds of waiting
   Wait wait = Wait::ok;
@@ -97,7 +94,7 @@ Lifecycle::Wait Lifecycle::wait_for_graph(std::string& failure) {
   for (;;) {
     while (reader.take(status)) roster.on_status(status);
     if (roster.all_ready()) break;
-    timeout.observe(ns(Clock::now()));
+    timeout.observe(to_ns(Clock::now()));
     if (timeout.expired()) {
       char why[512];
       std::snprintf(why, sizeof why, "startup: no READY within %.1f s from: %s",

@@ -5,41 +5,14 @@
 #include <exception>
 #include <stdexcept>
 
+#include "ddsbot_config/config_enums.hpp"
 #include "ddsbot_config/config_loader.hpp"
+#include "ddsbot_dds/network.hpp"
 #include "ddsbot_node/log.hpp"
 #include "ddsbot_node/memory_lock.hpp"
 #include "ddsbot_node/run_id.hpp"
-#include "ddsbot_dds/network.hpp"
 
 namespace ddsbot {
-
-std::optional<int> domain_id_from_environment() {
-  const char* text = std::getenv("DDSBOT_DOMAIN_ID");
-  if (text == nullptr || *text == '\0') return std::nullopt;
-  char* end = nullptr;
-  const long value = std::strtol(text, &end, 10);
-  if (*end != '\0' || value < 0 || value > 232) {
-    throw std::invalid_argument(std::string("DDSBOT_DOMAIN_ID must be an integer 0..232, got '") +
-                                text + "'");
-  }
-  return static_cast<int>(value);
-}
-
-config::Config load_effective_config(const std::string& path,
-                                     const std::optional<std::string>& mode_override,
-                                     std::optional<int> domain_override) {
-  const std::optional<int> env_domain = domain_id_from_environment();
-  config::Overrides overrides;
-  if (mode_override) {
-    overrides.mode =
-        *mode_override == "hardware" ? config::Mode::hardware : config::Mode::simulated;
-  }
-  config::Config config = config::load_config(path, overrides);
-  config.dds.domain_id = domain_override ? *domain_override
-                         : env_domain    ? *env_domain
-                                         : config.dds.domain_id;
-  return config;
-}
 
 ServiceMain::ServiceMain(const std::string& description, const std::string& default_name)
     : app_(description), name_(default_name) {
@@ -48,9 +21,9 @@ ServiceMain::ServiceMain(const std::string& description, const std::string& defa
       ->capture_default_str();
   app_.add_option("--domain", domain_override_,
                   "DDS domain id (default: DDSBOT_DOMAIN_ID, else the config's dds.domain_id)")
-      ->check(CLI::Range(0, 232));
+      ->check(CLI::Range(0, config::kMaxDomainId));
   app_.add_option("--mode", mode_override_, "override the config's mode")
-      ->check(CLI::IsMember({"simulated", "hardware"}));
+      ->check(CLI::IsMember(config::enum_names<config::Mode>()));
   app_.add_option("--trace-dir", trace_dir_, "write a CSV trace into this folder");
   app_.add_option("--run-id", run_id_,
                   "join this run's DDS partition (the launcher passes its run id; default: the "
@@ -87,13 +60,9 @@ int ServiceMain::run(int argc, char** argv, const MakeNode& make) {
   if (auto code = parse(argc, argv)) return *code;
   config::Config config;
   try {
-    config = load_effective_config(config_path_, mode_override_, domain_override_);
-  } catch (const config::ConfigErrors& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return kExitConfigError;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kExitConfigError;
+    config = config::load_effective_config(config_path_, mode_override_, domain_override_);
+  } catch (...) {
+    return exit_code_of_current_exception();
   }
   ServiceContext context;
   context.name = name_;
@@ -136,9 +105,8 @@ int ServiceMain::run(int argc, char** argv, const MakeNode& make) {
     } catch (const std::exception& e) {
       return lifecycle.fail(e.what());
     }
-  } catch (const std::exception& e) {
-    log::error("%s", e.what());
-    return kExitRuntimeError;
+  } catch (...) {
+    return exit_code_of_current_exception();
   }
 }
 

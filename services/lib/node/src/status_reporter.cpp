@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "ddsbot_node/clock.hpp"
 #include "ddsbot_node/topics.hpp"
 
 namespace ddsbot {
@@ -27,8 +28,7 @@ void StatusReporter::flush() { writer_.wait_for_acknowledgments(std::chrono::mil
 void StatusReporter::send() {
   last_sent_ = Clock::now();
   status_.header().seq(seq_++);
-  status_.header().stamp_ns(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(last_sent_.time_since_epoch()).count());
+  status_.header().stamp_ns(to_ns(last_sent_));
   if (!writer_.write(status_) && failure_log_.allow()) {
     log::warn("DDS refused a status sample (%llu more not logged)",
               static_cast<unsigned long long>(failure_log_.suppressed()));

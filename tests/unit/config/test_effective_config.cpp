@@ -3,8 +3,7 @@
 
 #include <cstdlib>
 
-#include "ddsbot_node/run_id.hpp"
-#include "ddsbot_node/service_main.hpp"
+#include "ddsbot_config/effective_config.hpp"
 
 namespace {
 
@@ -12,10 +11,14 @@ const std::string kSimYaml = std::string(DDSBOT_SOURCE_DIR) + "/config/sim.yaml"
 
 TEST(EffectiveConfig, DomainComesFromTheFlagThenTheEnvironmentThenTheFile) {
   unsetenv("DDSBOT_DOMAIN_ID");
-  EXPECT_EQ(ddsbot::load_effective_config(kSimYaml, std::nullopt, std::nullopt).dds.domain_id, 17);
+  EXPECT_EQ(
+      ddsbot::config::load_effective_config(kSimYaml, std::nullopt, std::nullopt).dds.domain_id,
+      17);
   setenv("DDSBOT_DOMAIN_ID", "42", 1);
-  EXPECT_EQ(ddsbot::load_effective_config(kSimYaml, std::nullopt, std::nullopt).dds.domain_id, 42);
-  EXPECT_EQ(ddsbot::load_effective_config(kSimYaml, std::nullopt, 7).dds.domain_id, 7);
+  EXPECT_EQ(
+      ddsbot::config::load_effective_config(kSimYaml, std::nullopt, std::nullopt).dds.domain_id,
+      42);
+  EXPECT_EQ(ddsbot::config::load_effective_config(kSimYaml, std::nullopt, 7).dds.domain_id, 7);
   unsetenv("DDSBOT_DOMAIN_ID");
 }
 
@@ -23,35 +26,26 @@ TEST(EffectiveConfig, AMalformedEnvironmentIsAnErrorEvenWithTheFlag) {
   // A bad setting is reported, not silently shadowed by --domain.
   for (const char* bad : {"forty-two", "233", "-1", "17x"}) {
     setenv("DDSBOT_DOMAIN_ID", bad, 1);
-    EXPECT_THROW(ddsbot::load_effective_config(kSimYaml, std::nullopt, std::nullopt),
+    EXPECT_THROW(ddsbot::config::load_effective_config(kSimYaml, std::nullopt, std::nullopt),
                  std::invalid_argument)
         << bad;
-    EXPECT_THROW(ddsbot::load_effective_config(kSimYaml, std::nullopt, 7), std::invalid_argument)
+    EXPECT_THROW(ddsbot::config::load_effective_config(kSimYaml, std::nullopt, 7),
+                 std::invalid_argument)
         << bad;
   }
   unsetenv("DDSBOT_DOMAIN_ID");
 }
 
 TEST(EffectiveConfig, ModeFlagOverridesTheFileAndOnlyLockstepSimulationWaits) {
-  const auto simulated = ddsbot::load_effective_config(kSimYaml, std::nullopt, 1);
+  const auto simulated = ddsbot::config::load_effective_config(kSimYaml, std::nullopt, 1);
   EXPECT_EQ(simulated.mode, ddsbot::config::Mode::simulated);
   EXPECT_TRUE(simulated.lockstep());
-  const auto hardware = ddsbot::load_effective_config(kSimYaml, std::string("hardware"), 1);
+  const auto hardware = ddsbot::config::load_effective_config(kSimYaml, std::string("hardware"), 1);
   EXPECT_EQ(hardware.mode, ddsbot::config::Mode::hardware);
   EXPECT_FALSE(hardware.lockstep());  // real hardware never waits for every answer
   ddsbot::config::Config realtime = simulated;
   realtime.plant.clock = ddsbot::config::PlantClock::realtime;
   EXPECT_FALSE(realtime.lockstep());
-}
-
-TEST(RunId, NamesAPartitionAndIsChecked) {
-  const std::string id = ddsbot::new_run_id();
-  EXPECT_EQ(ddsbot::check_run_id(id), "") << id;
-  EXPECT_NE(ddsbot::new_run_id(), id);  // four random hex digits apart, at least
-  EXPECT_EQ(ddsbot::partition_of("abc"), "ddsbot-run-abc");
-  EXPECT_EQ(ddsbot::partition_of(""), "");  // services started by hand
-  EXPECT_NE(ddsbot::check_run_id("a b"), "");
-  EXPECT_NE(ddsbot::check_run_id(std::string(65, 'a')), "");
 }
 
 }  // namespace
