@@ -18,7 +18,7 @@ plant:
   ground_truth_substeps: 20
   noise:
     enabled: false
-    power: 1.0e-4           # seed 3.4: band-limited white noise power
+    power: 1.0e-4           # course §3.4: band-limited white noise power
     sample_time_s: 0.01
     seed: 1
 
@@ -28,14 +28,14 @@ controller:
   feedforward: false
   setpoint_timeout_s: 0.5
   setpoint_source: any      # any | wheel | body
-  velocity_estimator: automatic   # the seed's difference quotient here, edge timing on hardware
+  velocity_estimator: automatic   # the course's difference quotient here, edge timing on hardware
 
 odometry:
   method: exact             # exact | euler
 
 scenario:
   segments:
-    # Seed 3.5: the closed-loop velocity step, 0 -> 1 rad/s at t = 1 s.
+    # Course §3.5: the closed-loop velocity step, 0 -> 1 rad/s at t = 1 s.
     - { type: hold, duration_s: 1.0, velocity_rad_s: 0.0 }
     - { type: step, duration_s: 3.0, velocity_rad_s: 1.0 }
     - { type: stop, duration_s: 1.0 }

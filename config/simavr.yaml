@@ -20,7 +20,7 @@ simavr:
 
 scenario:
   segments:
-    # Seed 3.5: the closed-loop velocity step, 0 -> 1 rad/s at t = 1 s.
+    # Course §3.5: the closed-loop velocity step, 0 -> 1 rad/s at t = 1 s.
     - { type: hold, duration_s: 1.0, velocity_rad_s: 0.0 }
     - { type: step, duration_s: 3.0, velocity_rad_s: 1.0 }
     - { type: stop, duration_s: 1.0 }

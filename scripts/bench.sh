@@ -47,15 +47,14 @@ echo "== velocity estimators on the simulated motor (RMS error against the true 
 
 echo
 echo "== hardware mode on the simulated Uno, 5 s each: firmware cost and the loop's delay"
-# config/simavr.yaml at each (sample period, baud); the robot file a copy
-# with the period changed, the port in the work folder.
+# config/simavr.yaml at each (sample period, baud): a copy of its robot file
+# with the period, the port (in the work folder) and the rate changed.
 for case in "0.01 115200" "0.01 1000000" "0.002 1000000" "0.001 1000000"; do
   read -r period baud <<<"$case"
-  sed -e "s|^sample_period_s: .*|sample_period_s: $period|" "$root/config/robot.yaml" \
-    >"$work/robot_$period.yaml"
-  sed -e "s|^robot: robot.yaml|robot: $work/robot_$period.yaml|" \
+  sed -e "s|^sample_period_s: .*|sample_period_s: $period|" \
       -e "s|^  port: .*|  port: $work/uno|" \
-      -e "s|^  baud: .*|  baud: $baud|" "$root/config/simavr.yaml" >"$work/simavr.yaml"
+      -e "s|^  baud: .*|  baud: $baud|" "$root/config/simulated_uno.yaml" >"$work/robot_$period.yaml"
+  sed -e "s|^robot: .*|robot: $work/robot_$period.yaml|" "$root/config/simavr.yaml" >"$work/simavr.yaml"
   echo "-- period $period s, $baud baud"
   "$bin/ddsbot" launch "$work/simavr.yaml" --domain 204 --duration 5 >"$work/simavr.log" 2>&1 ||
     echo "(run failed: $(tail -1 "$work/simavr.log"))"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Quick start: install, build, and run the simulated robot with the default
-# config (the seed's velocity step, then a short path), print the summary,
+# config (the course's velocity step, then a short path), print the summary,
 # record the run and draw its figures. Extra arguments go to `ddsbot launch`,
 # e.g. ./scripts/run.sh --duration 30. The recording and figures go to
 # runs/latest (or $DDSBOT_RUN_DIR).

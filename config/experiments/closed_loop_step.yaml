@@ -1,7 +1,7 @@
-# Seed 3.5: the closed-loop velocity step, 0 -> 1 rad/s at 1 s, recorded.
+# Course §3.5: the closed-loop velocity step, 0 -> 1 rad/s at 1 s, recorded.
 #   ddsbot launch config/experiments/closed_loop_step.yaml --out runs/cl
 #   ddsbot plot runs/cl
-# The gain is the seed's (K*Kp = 4.4 >= 4: steady state within 20 %); paste
+# The gain is the course's (K*Kp = 4.4 >= 4: steady state within 20 %); paste
 # the `controller:` block that ddsbot design prints to try yours.
 mode: simulated
 robot: ../robot.yaml

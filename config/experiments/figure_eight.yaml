@@ -1,4 +1,4 @@
-# Seed 4: odometry on a figure eight, two circles of 0.1 m radius.
+# Course §4: odometry on a figure eight, two circles of 0.1 m radius.
 #   ddsbot launch config/experiments/figure_eight.yaml --out runs/eight
 #   ddsbot plot runs/eight
 # Forward 0.05 m/s while turning at +0.5 rad/s, then at -0.5 rad/s: radius
@@ -12,7 +12,7 @@ dds:
 plant:
   clock: lockstep
 
-# Feedforward u_ff = setpoint/K on top of the seed's P gain: the P loop alone
+# Feedforward u_ff = setpoint/K on top of the course's P gain: the P loop alone
 # settles at 81 % of each wheel's setpoint, which would turn a quarter turn
 # into 73 degrees and the square into a pentagon.
 controller:

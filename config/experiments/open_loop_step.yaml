@@ -1,4 +1,4 @@
-# Seed 3.3: the open-loop step experiment, recorded for identification.
+# Course §3.3: the open-loop step experiment, recorded for identification.
 #   ddsbot launch config/experiments/open_loop_step.yaml --out runs/step
 #   ddsbot sysid runs/step/recording.mat
 # 0 V, then 3 V on both motors from 1 s to 3 s, then 0 V: the voltage goes
@@ -20,7 +20,7 @@ plant:
     left: { gain_rad_per_v_s: 2.05, sigma_per_s: 4.6 }
     right: { gain_rad_per_v_s: 2.35, sigma_per_s: 5.4 }
   noise:
-    enabled: true           # seed 3.4's measurement noise
+    enabled: true           # course §3.4's measurement noise
     power: 1.0e-4
     sample_time_s: 0.01
 

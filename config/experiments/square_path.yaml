@@ -1,4 +1,4 @@
-# Seed 4: odometry on a square, 0.3 m a side, turning in place at each corner.
+# Course §4: odometry on a square, 0.3 m a side, turning in place at each corner.
 #   ddsbot launch config/experiments/square_path.yaml --out runs/square
 #   ddsbot plot runs/square          (path.png, path.gif, path.html)
 # Each side: 0.05 m/s for 6 s; each corner: 0.5 rad/s for pi s (a quarter
@@ -13,7 +13,7 @@ dds:
 plant:
   clock: lockstep
 
-# Feedforward u_ff = setpoint/K on top of the seed's P gain: the P loop alone
+# Feedforward u_ff = setpoint/K on top of the course's P gain: the P loop alone
 # settles at 81 % of each wheel's setpoint, which would turn a quarter turn
 # into 73 degrees and the square into a pentagon.
 controller:

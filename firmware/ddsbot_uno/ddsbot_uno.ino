@@ -1,5 +1,5 @@
 // ddsbot firmware for an Arduino Uno with a Pololu dual MC33926 motor shield
-// and two Pololu 37D 50:1 gear motors with 64 CPR encoders (seed section 2).
+// and two Pololu 37D 50:1 gear motors with 64 CPR encoders (course section 2).
 // It only wires pins, interrupts and Serial to the Arduino-free logic in
 // src/: the protocol, the sampling, the command watchdog and the decoders.
 //

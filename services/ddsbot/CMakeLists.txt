@@ -4,6 +4,7 @@
 add_library(ddsbot_cli STATIC
   commands/launch.cpp
   commands/check.cpp
+  commands/graph.cpp
   commands/params.cpp
   commands/record.cpp
   commands/sysid.cpp

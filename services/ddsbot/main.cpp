@@ -8,6 +8,7 @@
 #include "commands/bench.hpp"
 #include "commands/check.hpp"
 #include "commands/design.hpp"
+#include "commands/graph.hpp"
 #include "commands/launch.hpp"
 #include "commands/params.hpp"
 #include "commands/plot.hpp"
@@ -41,6 +42,8 @@ int main(int argc, char** argv) {
   CLI::App* launch_cmd = launcher::add_launch_command(app, launch);
   launcher::CheckRequest check;
   CLI::App* check_cmd = launcher::add_check_command(app, check);
+  launcher::GraphCommandRequest graph;
+  CLI::App* graph_cmd = launcher::add_graph_command(app, graph);
   launcher::RecordRequest record;
   CLI::App* record_cmd = launcher::add_record_command(app, record);
   launcher::ParamsRequest params;
@@ -62,6 +65,7 @@ int main(int argc, char** argv) {
   }
   if (*launch_cmd) return guarded([&] { return launcher::run_launch(launch); });
   if (*check_cmd) return guarded([&] { return launcher::run_check(check); });
+  if (*graph_cmd) return guarded([&] { return launcher::run_graph(graph); });
   if (*record_cmd) return guarded([&] { return launcher::exec_recorder(record); });
   if (*params_cmd) return guarded([&] { return launcher::run_params(params); });
   if (*sysid_cmd) return guarded([&] { return launcher::run_sysid(sysid); });

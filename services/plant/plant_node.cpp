@@ -16,9 +16,10 @@ using core::Side;
 namespace {
 constexpr std::int64_t kSlowWheelNoticeNs = 500'000'000;
 constexpr auto kFinalDeliveryTimeout = std::chrono::milliseconds(1000);
-// Lockstep: a tick unanswered this long (wall time; a tick takes well under a
-// millisecond) lost a sample on the best-effort control path, or has a
-// controller that just (re)started: its states go out again.
+// Lockstep: a tick unanswered this long (wall time: many times a tick's round
+// trip, docs/performance.md, and far inside lockstep_timeout_s) lost a sample
+// on the best-effort control path, or has a controller that just (re)started:
+// its states go out again.
 constexpr std::int64_t kResendAfterNs = 20'000'000;
 // Tick 0 goes out as the graph starts, possibly before every endpoint matched.
 constexpr std::int64_t kFirstResendAfterNs = 5'000'000;

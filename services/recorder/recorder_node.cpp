@@ -47,18 +47,10 @@ std::string summary_yaml(const RecorderCounts& c, const std::string& run_id) {
 
 RecorderNode::RecorderNode(RecorderParams params, NodeIo& io)
     : params_(std::move(params)),
-      claim_(files::kFolderClaim, params_.out_dir),
       io_(io),
       recorder_(params_.settings) {
-  if (!claim_.claimed()) {
-    throw ConfigRefused("--out: another recorder is recording into " + params_.out_dir +
-                        " (`ddsbot launch --out` records its own run: give `ddsbot record` "
-                        "another folder)");
-  }
-  const std::string refused =
-      files::check_out_folder(params_.out_dir, params_.run_id, params_.force);
-  if (!refused.empty()) throw ConfigRefused("--out: " + refused);
-  std::filesystem::create_directories(params_.out_dir);  // throws with the reason
+  // Asked only for its topics (--print-io), it leaves the folder alone.
+  if (!io.context().describe_only) claim_folder();
   for (Side side : core::kSides) {
     // The control path's topics, which every graph has, from the first tick.
     states_[side] = io.reader<msg::WheelStatePubSubType>(topics::wheel_state(side),
@@ -74,6 +66,19 @@ RecorderNode::RecorderNode(RecorderParams params, NodeIo& io)
   progress_ = io.writer<msg::RecorderProgressPubSubType>(topics::kRecorderProgress);
   log::info("recording into %s%s", params_.out_dir.c_str(),
             params_.lossless ? " (lossless: a lost sample fails the run)" : "");
+}
+
+void RecorderNode::claim_folder() {
+  claim_ = std::make_unique<PathClaim>(files::kFolderClaim, params_.out_dir);
+  if (!claim_->claimed()) {
+    throw ConfigRefused("--out: another recorder is recording into " + params_.out_dir +
+                        " (`ddsbot launch --out` records its own run: give `ddsbot record` "
+                        "another folder)");
+  }
+  const std::string refused =
+      files::check_out_folder(params_.out_dir, params_.run_id, params_.force);
+  if (!refused.empty()) throw ConfigRefused("--out: " + refused);
+  std::filesystem::create_directories(params_.out_dir);  // throws with the reason
 }
 
 Verdict RecorderNode::react(Clock::time_point) {

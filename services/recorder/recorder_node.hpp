@@ -8,6 +8,7 @@
 // recording unless told to replace it.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,6 +51,7 @@ class RecorderNode final : public Node {
   std::vector<std::string> report() const override;
 
  private:
+  void claim_folder();
   void drain();
   void on_arrival(core::Side side, SequenceTracker::Arrival arrival,
                   const SequenceTracker& sequence);
@@ -57,7 +59,7 @@ class RecorderNode final : public Node {
   void write_files();
 
   RecorderParams params_;
-  PathClaim claim_;
+  std::unique_ptr<PathClaim> claim_;  // the folder, held while recording
   NodeIo& io_;
   RunRecorder recorder_;
   core::PerWheel<Input<msg::WheelStatePubSubType>> states_;

@@ -33,6 +33,11 @@ int main(int argc, char** argv) {
       params.last_tick =
           ddsbot::core::ticks_in(io.context().duration_s, config.robot.sample_period_ns());
     }
+    if (io.context().describe_only) {
+      // No port is opened just to say which topics the gateway has.
+      return std::make_unique<ddsbot::gateway::GatewayNode>(params, io,
+                                                            ddsbot::gateway::idle_link());
+    }
     return std::make_unique<ddsbot::gateway::GatewayNode>(params, io);
   });
 }

@@ -12,6 +12,22 @@ namespace {
 constexpr int kPollMs = 10;
 }
 
+namespace {
+
+class IdleLink final : public LinkPort {
+ public:
+  std::vector<protocol::Telemetry> take_samples(bool& board_reset) override {
+    board_reset = false;
+    return {};
+  }
+  bool send(const protocol::Command&) override { return false; }
+  LinkStatus status() const override { return LinkStatus{}; }
+};
+
+}  // namespace
+
+std::unique_ptr<LinkPort> idle_link() { return std::make_unique<IdleLink>(); }
+
 SerialLink::SerialLink(const LinkParams& params, eprosima::fastdds::dds::GuardCondition& wake)
     : params_(params),
       wake_(wake),

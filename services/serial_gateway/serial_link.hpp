@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <mutex>
+#include <memory>
 #include <optional>
 #include <string>
 #include <thread>
@@ -52,6 +53,10 @@ class LinkPort {
   virtual bool send(const protocol::Command& command) = 0;
   virtual LinkStatus status() const = 0;
 };
+
+// A link that is never up (nothing is sent, nothing arrives): for a gateway
+// built only to say its topics.
+std::unique_ptr<LinkPort> idle_link();
 
 class SerialLink final : public LinkPort {
  public:

@@ -16,8 +16,10 @@ const char* const kTraceHeader =
 SimavrNode::SimavrNode(const SimulationOptions& options, NodeIo& io)
     : truth_writer_(
           io.writer<msg::Pose2DPubSubType>(topics::kGroundTruth, dds::Writers::exclusive)),
-      port_(options.port),
-      claim_(std::make_unique<PathClaim>(kPortClaim, options.port)) {
+      port_(options.port) {
+  // Asked only for its topics: no board, no port, no claim.
+  if (io.context().describe_only) return;
+  claim_ = std::make_unique<PathClaim>(kPortClaim, options.port);
   // Before anything runs: a path that is not ours is refused with exit 2.
   if (!claim_->claimed()) {
     throw ConfigRefused("hardware.port " + port_ +

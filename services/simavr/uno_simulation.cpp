@@ -150,7 +150,8 @@ void UnoSimulation::step_motors(avr_cycle_count_t when) {
     if (steps > 1) ++edges_late_;
     for (std::int64_t i = 1; i <= steps; ++i) {
       // The plant times the last edge exactly; more than one edge in a step
-      // is rare (above 17 rad/s at 50 us) and is spread evenly before it.
+      // (a wheel faster than one count, 2*pi/3200 rad, per step) is rare and
+      // is spread evenly before it.
       const double at_s = last_s * static_cast<double>(i) / static_cast<double>(steps);
       const auto at = when + static_cast<avr_cycle_count_t>(std::llround(at_s * AvrBoard::kHz));
       const std::int64_t robot_counts = was + direction * i;
@@ -372,8 +373,8 @@ void UnoSimulation::raise_priority() {
   // The simulated Uno stands for hardware, which no other process can delay.
   // On two cores the graph's processes all wake at each sample, just as the
   // telemetry leaves; at normal priority the simulation then falls behind and
-  // sprints to catch up, and simulated time races past the host's reply:
-  // the round trip measured 7.5 ms instead of 4.5 ms at 1 Mbaud. It sleeps
+  // sprints to catch up, and simulated time races past the host's reply, so
+  // the sample -> command delay it reports is the host's plus the lag. It sleeps
   // most of each millisecond, so a real-time priority starves nobody.
   sched_param param{};
   param.sched_priority = 10;

@@ -1,4 +1,4 @@
-// The velocity-estimate RMS table: edge timing against the seed's difference
+// The velocity-estimate RMS table: edge timing against the course's difference
 // quotient on the simulated motor, at steady speeds, with an ideal encoder
 // and with one channel 0.1 count late, edge times in whole ns and in the
 // AVR's 4 us micros() steps. A measurement, never a test.

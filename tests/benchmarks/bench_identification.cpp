@@ -1,6 +1,6 @@
 // System identification and design costs, as `ddsbot sysid` and `ddsbot
 // design` spend them: identifying one wheel's 3 s step (4 s of data at
-// 100 Hz, the seed's noise; goal under 50 ms) and predicting the closed-loop
+// 100 Hz, the course's noise; goal under 50 ms) and predicting the closed-loop
 // step once (400 ticks of plant and both controllers).
 #include <benchmark/benchmark.h>
 
@@ -22,7 +22,7 @@ void BM_IdentifyStep(benchmark::State& state) {
 }
 BENCHMARK(BM_IdentifyStep)->Unit(benchmark::kMillisecond);
 
-void BM_PredictSeedStep(benchmark::State& state) {
+void BM_PredictCourseStep(benchmark::State& state) {
   const ddsbot::core::RobotParams robot = ddsbot::testing::seed_robot();
   ddsbot::core::ControllerSettings settings;
   settings.kp_v_s_per_rad = 2.0;
@@ -33,9 +33,9 @@ void BM_PredictSeedStep(benchmark::State& state) {
   const auto segments = ddsbot::sysid::seed_step_segments();
   for (auto _ : state) {
     benchmark::DoNotOptimize(ddsbot::sysid::predict_closed_loop(
-        robot, robot.motors, settings, simulation, segments, ddsbot::sysid::kSeedStepDuration_s));
+        robot, robot.motors, settings, simulation, segments, ddsbot::sysid::kCourseStepDuration_s));
   }
 }
-BENCHMARK(BM_PredictSeedStep)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PredictCourseStep)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The seed's closed-loop velocity step (section 3.5) through the real process
+// The course's closed-loop velocity step (section 3.5) through the real process
 // graph, in lockstep; and lockstep's promise: two runs, identical outputs.
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // ddsbot design's prediction against the real graph: the closed-loop step
 // in lockstep with the designed gain, tick for tick; and the whole chain of
-// issue 7 on the simulated robot: record an open-loop step, identify it,
-// design from the result.
+// the experiments on the simulated robot: record an open-loop step, identify
+// it, design from the result.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,7 +17,7 @@ namespace {
 namespace column = recording::column;
 using core::Side;
 
-// The seed's step (3.5) with the seed's noise, seeded, and a command that
+// The course's step (3.5) with the course's noise, seeded, and a command that
 // takes effect 2 ms after its sample: everything the prediction must mirror.
 const char* const kSections = R"(
 plant:
@@ -51,7 +51,7 @@ TEST(DesignCheck, PredictionReproducesTheLockstepRunExactly) {
                    model_config, "--prediction-out", dir + "/prediction.tsv"},
                   std::chrono::seconds(30));
   ASSERT_EQ(design.exit_code, 0) << design.text();
-  // 4/2.2 = 1.818, +5 % = 1.909, up to two digits: the seed's 2.0.
+  // 4/2.2 = 1.818, +5 % = 1.909, up to two digits: the course's 2.0.
   const double kp = value_after(design, "kp_v_s_per_rad");
   EXPECT_EQ(kp, 2.0);
 
@@ -106,7 +106,7 @@ TEST(DesignCheck, PredictionReproducesTheLockstepRunExactly) {
 TEST(DesignCheck, RecordIdentifyDesignOnTheSimulatedRobot) {
   // config/experiments/open_loop_step.yaml: 3 V from 1 s to 3 s on motors
   // whose truth (left K = 2.05, sigma = 4.6; right 2.35, 5.4) differs from
-  // robot.yaml's model, with the seed's noise. sysid must find the truth
+  // robot.yaml's model, with the course's noise. sysid must find the truth
   // within 2 % (its spread there is 0.1-0.2 % for K, 0.5-1 % for sigma).
   const std::string dir = make_test_dir("record_identify_design");
   const LaunchResult run = run_launch(source_path("config/experiments/open_loop_step.yaml"), 191,

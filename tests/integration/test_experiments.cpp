@@ -66,7 +66,7 @@ TEST(Recorder, SixtySecondsAtOneHundredHertzLoseNothing) {
     ASSERT_FALSE(std::isnan(command[i])) << "row " << i;
   }
   EXPECT_DOUBLE_EQ(tsv.at(column::kTime).back(), 60.0);
-  // Ground truth in simulated mode; the seed's data layout in the MAT file.
+  // Ground truth in simulated mode; the course's data layout in the MAT file.
   EXPECT_FALSE(std::isnan(tsv.at(column::kTruthX).back()));
   ASSERT_NE(mat.find(column::wheel(Side::left, column::kVelocity)), nullptr);
   expect_no_temporary_files(out);
@@ -405,7 +405,7 @@ std::pair<double, double> identified(const std::string& yaml, const std::string&
   return {std::stod(m[1]), std::stod(m[2])};
 }
 
-// The seed's workflow end to end on the shipped experiment: record the step,
+// The course's workflow end to end on the shipped experiment: record the step,
 // identify it, plot it. Its plant.true_motors differ from robot.yaml's model
 // (K = 2.2, sigma = 5); sysid must find the true ones, within 2 %.
 TEST(Experiments, TheShippedOpenLoopStepIsRecordedIdentifiedAndPlotted) {

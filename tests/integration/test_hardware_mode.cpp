@@ -1,6 +1,6 @@
 // Hardware mode end to end, against the real firmware binary on a simulated
 // ATmega328P (ddsbot-simavr) whose serial port the gateway opens: the
-// seed's closed-loop step, a killed gateway, link faults, and the errors a
+// course's closed-loop step, a killed gateway, link faults, and the errors a
 // user meets first. These run in real time, a few seconds each.
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -100,7 +100,7 @@ double position_error_mm(const LaunchResult& run) {
 // run without the permission is said and goes on without it.)
 const char* const kRealtime = "--rt";
 
-TEST(HardwareMode, TheSeedsClosedLoopStepOnTheSimulatedArduino) {
+TEST(HardwareMode, TheCoursesClosedLoopStepOnTheSimulatedArduino) {
   const std::string dir = make_test_dir("hw_step");
   const LaunchResult run = run_launch(hardware_graph(dir, kStep), 175,
                                       {"--duration", "4", "--trace-dir", dir, kRealtime},

@@ -1,4 +1,4 @@
-// The robot of config/robot.yaml (the seed's motor: K = 2.2 rad/(V*s),
+// The robot of config/robot.yaml (the course's motor: K = 2.2 rad/(V*s),
 // sigma = 5 1/s; 3200 counts a turn; 7.8 V through 8-bit PWM; 10 ms), for
 // tests and benchmarks that need a whole robot.
 #pragma once

@@ -32,8 +32,8 @@ const char* const kHelp = R"(Each figure, and where it comes from:
   pingpong_p50_us, pingpong_p99_us   one WheelState there and back between two processes
       (ddsbot-pingpong), with the control path's QoS (a reliable writer, a best-effort
       reader) and the loopback UDP transport: the bound of a tick
-  pingpong_reliable_p50_us, _p99_us  the same with a reliable reader, as every reader was
-      before the control path's became best effort
+  pingpong_reliable_p50_us, _p99_us  the same with a reliable reader: what a reliable
+      control path would cost
   lockstep_tick_p50_us, _p99_us      wall time from one tick's wheel states to the next's,
       measured by the plant over the default graph (config/sim.yaml) in lockstep
   lockstep_round_trips               lockstep_tick_p50 / pingpong_p50: a tick's cost in
@@ -43,6 +43,7 @@ const char* const kHelp = R"(Each figure, and where it comes from:
   matched_ms                         launch until the first tick was stepped
   rt10_*, rt1_*                      realtime plant at 10 ms and 1 ms: the state -> command
       round trip p50, p99, max (us), the cyclic clock's overruns and skipped ticks
+      (with --rt: launched with --rt)
   timer_1ms_*                        the platform's own floor: one thread of this process
       sleeping to absolute 1 ms deadlines (SCHED_FIFO where permitted), as the plant's
       clock does, with no DDS and no graph: its wake-up latency p99 and max (us), its
@@ -56,11 +57,14 @@ struct Run {
 };
 
 // One `ddsbot launch` of `config`, its output kept.
-Run launch(const std::string& config, int domain_id, double duration_s) {
+Run launch(const std::string& config, int domain_id, double duration_s,
+           const std::vector<std::string>& options = {}) {
   const std::optional<std::string> self = find_executable("ddsbot");
   if (!self) throw std::runtime_error("ddsbot not found next to itself");
-  ChildProcess child(*self, {"launch", config, "--domain", std::to_string(domain_id), "--duration",
-                             std::to_string(duration_s)});
+  std::vector<std::string> args{"launch", config, "--domain", std::to_string(domain_id),
+                                "--duration", std::to_string(duration_s)};
+  args.insert(args.end(), options.begin(), options.end());
+  ChildProcess child(*self, args);
   Run run;
   while (child.read_output(run.lines)) {
     pollfd fd{child.output_fd(), POLLIN, 0};
@@ -129,7 +133,7 @@ struct Realtime {
 };
 
 Realtime realtime_run(const fs::path& work, const fs::path& config, double period_s,
-                      double duration_s, int domain_id) {
+                      double duration_s, int domain_id, const std::vector<std::string>& options) {
   const std::string tag = std::to_string(static_cast<int>(period_s * 1e3 + 0.5)) + "ms";
   // The robot with this period; the default graph with a realtime plant.
   std::ifstream robot_in(config / "robot.yaml");
@@ -144,7 +148,7 @@ Realtime realtime_run(const fs::path& work, const fs::path& config, double perio
             "robot: " + robot_path + "\nplant: { clock: realtime }\nscenario:\n  segments:\n" +
                 "    - { type: step, duration_s: 1.0e6, velocity_rad_s: 1.0 }\n" +
                 "services: " + (config / "services.yaml").string() + "\n");
-  const Run run = launch(graph, domain_id, duration_s);
+  const Run run = launch(graph, domain_id, duration_s, options);
   if (run.exit_code != 0) throw std::runtime_error("bench: the realtime run at " + tag + " failed");
   const auto rt = need(run, R"(round trip: n=\d+ median (\d+) us, p99 (\d+) us, max (\d+) us)",
                        "state -> command round trip");
@@ -203,6 +207,9 @@ CLI::App* add_bench_command(CLI::App& app, BenchRequest& request) {
   command->add_option("--domain", request.domain_id, "DDS domain of the runs (and the next two)")
       ->check(CLI::Range(0, 230));
   command->add_flag("--json", request.json_only, "print only the JSON line");
+  command->add_flag("--rt", request.realtime_options,
+                    "run the realtime graphs with launch's --rt: the control path under SCHED_FIFO "
+                    "(a service says in its log when that is not permitted)");
   return command;
 }
 
@@ -240,9 +247,14 @@ int run_bench(const BenchRequest& request) {
   const auto rss = memory_table(lockstep);
 
   say("realtime at 10 ms");
-  const Realtime rt10 = realtime_run(work, config, 0.01, request.realtime_s, request.domain_id - 1);
+  const std::vector<std::string> rt_options =
+      request.realtime_options ? std::vector<std::string>{"--rt"}
+                               : std::vector<std::string>{};
+  const Realtime rt10 =
+      realtime_run(work, config, 0.01, request.realtime_s, request.domain_id - 1, rt_options);
   say("realtime at 1 ms");
-  const Realtime rt1 = realtime_run(work, config, 0.001, request.realtime_s, request.domain_id - 2);
+  const Realtime rt1 =
+      realtime_run(work, config, 0.001, request.realtime_s, request.domain_id - 2, rt_options);
   say("a bare 1 ms timer, for the platform's floor");
   const TimerProbe timer = timer_probe(request.realtime_s);
   fs::remove_all(work);
@@ -275,6 +287,7 @@ int run_bench(const BenchRequest& request) {
         timer.fifo ? "SCHED_FIFO" : "normal", timer.p99_us, timer.max_us, timer.overruns,
         timer.skipped);
     for (const auto& [name, mib] : rss) std::printf("rss %-22s %6.1f MiB\n", name.c_str(), mib);
+    if (request.realtime_options) std::printf("(the realtime runs with --rt)\n");
   }
   std::string rss_json;
   for (const auto& [name, mib] : rss) {
@@ -292,11 +305,12 @@ int run_bench(const BenchRequest& request) {
       "\"rt10_overruns\":%.0f,\"rt10_skipped\":%.0f,\"rt1_p50_us\":%.0f,\"rt1_p99_us\":%.0f,"
       "\"rt1_max_us\":%.0f,\"rt1_overruns\":%.0f,\"rt1_skipped\":%.0f,\"timer_1ms_p99_us\":%.0f,"
       "\"timer_1ms_max_us\":%.0f,\"timer_1ms_overruns\":%.0f,\"timer_1ms_skipped\":%.0f,"
-      "\"rss_mib\":{%s}}\n",
+      "\"rss_mib\":{%s},\"rt\":%s}\n",
       rtt[0], rtt[1], reliable_rtt[0], reliable_rtt[1], tick[0], tick[1], round_trips,
       reliable_round_trips, speed[0], matched[0], rt10.p50_us, rt10.p99_us, rt10.max_us,
       rt10.overruns, rt10.skipped, rt1.p50_us, rt1.p99_us, rt1.max_us, rt1.overruns, rt1.skipped,
-      timer.p99_us, timer.max_us, timer.overruns, timer.skipped, rss_json.c_str());
+      timer.p99_us, timer.max_us, timer.overruns, timer.skipped, rss_json.c_str(),
+      request.realtime_options ? "true" : "false");
   return 0;
 }
 

@@ -21,6 +21,7 @@ struct BenchRequest {
   int samples = 5000;        // ping-pong round trips
   int domain_id = 230;       // the runs use this domain and the two below it
   bool json_only = false;
+  bool realtime_options = false;  // --rt: the realtime runs with launch's --rt
 };
 
 CLI::App* add_bench_command(CLI::App& app, BenchRequest& request);

@@ -40,8 +40,8 @@ std::string metric(double value, double scale, const char* format) {
 
 void print_metrics(const sysid::Prediction& quiet, const sysid::Prediction& noisy) {
   std::printf("%-28s %11s %11s %11s %11s\n", "", "left", "", "right", "");
-  std::printf("%-28s %11s %11s %11s %11s\n", "", "no noise", "seed noise", "no noise",
-              "seed noise");
+  std::printf("%-28s %11s %11s %11s %11s\n", "", "no noise", "noise", "no noise",
+              "noise");
   struct Row {
     const char* name;
     double sysid::StepMetrics::*field;
@@ -82,13 +82,13 @@ void print_metrics(const sysid::Prediction& quiet, const sysid::Prediction& nois
 CLI::App* add_design_command(CLI::App& app, DesignRequest& request) {
   CLI::App* command = app.add_subcommand(
       "design", "propose a velocity-loop gain from the motor constants, and predict its step");
-  command->description(
-      "Seed 3.4 without the trial and error: proposes the smallest round P gain Kp whose "
+  command->footer(
+      "The course exercise's velocity-loop design (section 3.4) without the trial and error: proposes the smallest round P gain Kp whose "
       "steady state K*Kp/(1+K*Kp) reaches the fraction of the setpoint you ask (0.8: within "
       "20 %), with a 5 % margin for the battery; with --pi also Ki = Kp*sigma, which cancels the "
-      "motor's pole and leaves no steady-state error. Then it simulates seed 3.5's closed-loop "
+      "motor's pole and leaves no steady-state error. Then it simulates the course's closed-loop "
       "step (0 -> 1 rad/s at 1 s, to 4 s) exactly as the graph runs it: 8-bit PWM, encoder "
-      "counts, the difference-quotient speed, and once without and once with the seed's noise. "
+      "counts, the difference-quotient speed, and once without and once with the course's measurement noise. "
       "It ends with a controller: block to paste into your graph config.");
   CLI::Option* model = command->add_option(
       "--model", request.model,
@@ -115,7 +115,7 @@ CLI::App* add_design_command(CLI::App& app, DesignRequest& request) {
   command->add_option("--prediction-out", request.prediction_out,
                       "write the predicted run with noise as a recording (.tsv or .mat), for "
                       "ddsbot plot or MATLAB");
-  command->footer("Example: ddsbot design --model runs/step/identified.yaml --pi");
+  command->footer(command->get_footer() + "\n\n" + std::string("Example: ddsbot design --model runs/step/identified.yaml --pi"));
   return command;
 }
 
@@ -169,7 +169,7 @@ int run_design(const DesignRequest& request) {
     settings.kp_v_s_per_rad = p.kp_v_s_per_rad;
     settings.ki_v_per_rad = p.ki_v_per_rad;
     return sysid::predict_closed_loop(robot, motors, settings, simulation, segments,
-                                      sysid::kSeedStepDuration_s);
+                                      sysid::kCourseStepDuration_s);
   };
   // Why the proposal for `fraction` cannot be used (empty: it can).
   const auto refused = [&](double fraction) {
@@ -201,7 +201,7 @@ int run_design(const DesignRequest& request) {
   const std::vector<std::string> reasons =
       sysid::refusals(proposal, quiet_run, spec.pi, limits);
   std::printf(
-      "\npredicted: seed 3.5's step, 0 -> 1 rad/s at 1 s, to 4 s, sampled as the graph "
+      "\npredicted: the course's closed-loop step, 0 -> 1 rad/s at 1 s, to 4 s, sampled as the graph "
       "runs it (noise power %g at %g s, seed %llu), on the true speed; %.1f ms\n",
       noisy.noise.power, noisy.noise.sample_time_s,
       static_cast<unsigned long long>(noisy.noise.seed), predict_ms);

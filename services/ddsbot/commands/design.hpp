@@ -1,4 +1,4 @@
-// `ddsbot design`: a velocity-loop gain from the motor constants (seed 3.4),
+// `ddsbot design`: a velocity-loop gain from the motor constants (course §3.4),
 // and what it will do on the robot, predicted by simulating the sampled loop.
 #pragma once
 

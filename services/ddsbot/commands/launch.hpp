@@ -24,7 +24,7 @@ void add_graph_options(CLI::App& command, GraphRequest& request);
 
 CLI::App* add_launch_command(CLI::App& app, LaunchRequest& request);
 
-// The launcher's exit code (see README: 0, 1, 2, 3, 128+N); throws on a bad
+// The launcher's exit code (docs/running.md#exit-codes: 0, 1, 2, 3, 128+N); throws on a bad
 // config or command line (the caller maps it to 2).
 int run_launch(LaunchRequest request);
 

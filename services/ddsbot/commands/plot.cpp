@@ -116,8 +116,8 @@ CLI::App* add_plot_command(CLI::App& app, PlotRequest& request) {
   CLI::App* command = app.add_subcommand(
       "plot",
       "draw a recorded run's figures into its folder: open_loop.png (step against the "
-      "identified model, seed 3.3), closed_loop.png (step against setpoint and prediction, "
-      "seed 3.5), path.png, and the localization animation path.gif and path.html (seed 4.2)");
+      "identified model), closed_loop.png (step against setpoint and prediction), "
+      "path.png, and the localization animation path.gif and path.html");
   command->add_option("dir", request.dir, "the folder `ddsbot launch --out` recorded into")
       ->required();
   command->add_option("--model", request.model,

@@ -1,4 +1,4 @@
-// `ddsbot plot DIR`: the figures of a recorded run (seed 3.3-3.5, 4.2) into
+// `ddsbot plot DIR`: the figures of a recorded run (course §3.3-3.5, 4.2) into
 // DIR, with the models laid over the measurement: the open-loop step against
 // the model identified from it, the closed-loop step against the prediction
 // of the run's own controller on its robot model.

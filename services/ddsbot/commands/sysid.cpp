@@ -66,14 +66,14 @@ void write_text(const std::string& path, const std::string& text) {
 CLI::App* add_sysid_command(CLI::App& app, SysidRequest& request) {
   CLI::App* command = app.add_subcommand(
       "sysid", "find the motor constants K and sigma of each wheel from a recorded step response");
-  command->description(
-      "Seed 3.3 by least squares: fits the first-order motor omega(s)/V(s) = K*sigma/(s+sigma), "
+  command->footer(
+      "The course exercise's step identification (section 3.3) by least squares: fits the first-order motor omega(s)/V(s) = K*sigma/(s+sigma), "
       "and a small input delay, to each wheel's recorded step response, and writes the result "
       "as identified.yaml, whose motors: block you can paste into robot.yaml.\n"
       "Record the experiment first (0 V, about 3 V from 1 s to 3 s, 0 V to 4 s): `ddsbot "
       "launch config/experiments/open_loop_step.yaml --out runs/step` (add --mode hardware for "
       "the real robot), then `ddsbot sysid runs/step/recording.mat`. A MATLAB file saved as the "
-      "seed says, save('stepData.mat','data') with data = [t, V, omega], works too.\n"
+      "course does, save('stepData.mat','data') with data = [t, V, omega], works too.\n"
       "The table gives each constant with one standard deviation (+-); fit is MATLAB "
       "compare's NRMSE fit, 100 % being perfect, of the position and of the speed (the speed's "
       "is lower: the encoder quantizes it to 0.196 rad/s per count at 10 ms).");
@@ -97,9 +97,9 @@ CLI::App* add_sysid_command(CLI::App& app, SysidRequest& request) {
       ->add_option("--battery-v", request.battery_v,
                    "your battery voltage: a step that reaches it is flagged as saturated")
       ->check(CLI::PositiveNumber);
-  command->footer(
+  command->footer(command->get_footer() + "\n\n" + std::string(
       "Exit status: 0 when every wheel was identified, 1 when a fit is unusable (the "
-      "warnings say why; nothing is written), 2 when the file cannot be read.");
+      "warnings say why; nothing is written), 2 when the file cannot be read."));
   return command;
 }
 

@@ -1,5 +1,5 @@
 // `ddsbot sysid FILE`: K and sigma of each wheel from a recorded step
-// response (seed 3.3), and identified.yaml for robot.yaml.
+// response (course §3.3), and identified.yaml for robot.yaml.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -1,4 +1,4 @@
-# The figures of a recorded run (seed 3.3-3.5, 4.2), drawn by gnuplot
+# The figures of a recorded run (course §3.3-3.5, 4.2), drawn by gnuplot
 # (gnuplot-nox, started at run time through a pipe; nothing links against it).
 add_library(ddsbot_figures STATIC
   src/gnuplot.cpp

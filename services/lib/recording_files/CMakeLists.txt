@@ -1,4 +1,4 @@
-# Recorded runs as files: TSV for any tool, MAT v5 for MATLAB (the seed's
+# Recorded runs as files: TSV for any tool, MAT v5 for MATLAB (the course's
 # stepData.mat layout among them). Pure apart from file IO: no DDS, no YAML.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)

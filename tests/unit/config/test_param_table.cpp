@@ -1,6 +1,6 @@
 // The declaration tables: every key `ddsbot params` lists is accepted at its
 // default and rejected just outside its range, every time is bounded, and the
-// README's parameter section is the table's own rendering.
+// parameter reference in docs/configuration.md is the tables' own rendering.
 #include <gtest/gtest.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -202,21 +202,21 @@ TEST(ParamTable, EveryKeyHasTypeAndDescription) {
   }
 }
 
-TEST(ParamTable, TheReadmeParameterSectionIsTheTablesOwn) {
-  std::ifstream in(std::string(DDSBOT_SOURCE_DIR) + "/README.md");
-  std::stringstream readme;
-  readme << in.rdbuf();
-  const std::string text = readme.str();
+TEST(ParamTable, TheDocumentedReferenceIsTheTablesOwn) {
+  std::ifstream in(std::string(DDSBOT_SOURCE_DIR) + "/docs/configuration.md");
+  std::stringstream page;
+  page << in.rdbuf();
+  const std::string text = page.str();
   const std::string begin = "<!-- params:begin (ddsbot params --markdown) -->\n";
   const std::string end = "<!-- params:end -->";
   const auto from = text.find(begin);
   const auto to = text.find(end);
-  ASSERT_NE(from, std::string::npos) << "README.md has no parameter section";
+  ASSERT_NE(from, std::string::npos) << "docs/configuration.md has no parameter section";
   ASSERT_NE(to, std::string::npos);
   const std::string section = text.substr(from + begin.size(), to - from - begin.size());
   EXPECT_EQ(section, cfg::render_reference_markdown(cfg::param_reference()))
-      << "README.md's parameter section is out of date: regenerate it with "
-         "./scripts/update-readme-params.sh";
+      << "docs/configuration.md's parameter reference is out of date: regenerate it with "
+         "./scripts/update-docs-params.sh";
 }
 
 }  // namespace

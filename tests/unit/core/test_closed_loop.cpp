@@ -1,4 +1,4 @@
-// The seed's closed velocity loop, built from core pieces: VelocityController
+// The course's closed velocity loop, built from core pieces: VelocityController
 // feeding DiffDrivePlant, measured by the plant's true velocity (no encoder
 // quantization). P control settles at K*Kp/(1 + K*Kp) of the setpoint.
 #include <gtest/gtest.h>

@@ -89,7 +89,7 @@ TEST(Odometry, HeadingIsCounterClockwisePositiveWhenTheRightWheelGoesFarther) {
   odo.update(0, 0, kDt);
   odo.update(100, 300, kDt);
   // phi = (dr - dl)/b = (300 - 100)*6.8722339e-5/0.2 = 0.068722339 rad > 0.
-  // The seed's distance form (dl - dr)/b would give -0.0687: the opposite sign.
+  // The course's distance form (dl - dr)/b would give -0.0687: the opposite sign.
   EXPECT_NEAR(odo.pose().phi_rad, 200.0 * kCountM / kB, 1e-15);
   EXPECT_GT(odo.pose().phi_rad, 0.0);
   EXPECT_NEAR(odo.angular_rad_s(), 6.8722339297, 1e-9);  // 0.068722339/0.01

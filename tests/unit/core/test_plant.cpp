@@ -196,7 +196,7 @@ TEST(DiffDrivePlant, ConstantWheelSpeedsTraceACircle) {
 
 namespace {
 
-TEST(NoiseParams, StdDevIsTheSeedsBandLimitedWhiteNoise) {
+TEST(NoiseParams, StdDevIsTheCoursesBandLimitedWhiteNoise) {
   ddsbot::core::NoiseParams noise{false, 1e-4, 0.01, 1};
   EXPECT_EQ(noise.std_rad_s(), 0.0);  // disabled
   noise.enabled = true;

@@ -18,7 +18,7 @@ const PwmParams kPwm{7.8, 255};
 constexpr double kStepV = 7.8 / 255.0;  // one duty step: 0.0305882 V
 
 TEST(Pwm, RoundsToNearestDutyNotTruncates) {
-  // 1.0 V: 255*1/7.8 = 32.69 -> 33 (the seed's truncation would give 32).
+  // 1.0 V: 255*1/7.8 = 32.69 -> 33 (the course's truncation would give 32).
   EXPECT_EQ(pwm_duty(1.0, kPwm), 33);
   // 0.99 V: 255*0.99/7.8 = 32.37 -> 32.
   EXPECT_EQ(pwm_duty(0.99, kPwm), 32);

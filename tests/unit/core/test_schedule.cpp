@@ -129,7 +129,7 @@ TEST(Schedule, EmptyScheduleAlwaysStops) {
 namespace {
 
 TEST(Schedule, AVoltageSegmentGivesBothWheelsThatVoltageOpenLoop) {
-  // Seed 3.3: 0 V for [0, 1), 3 V for [1, 3).
+  // Course §3.3: 0 V for [0, 1), 3 V for [1, 3).
   Segment rest = seg(SegmentKind::voltage, 1.0);
   Segment on = seg(SegmentKind::voltage, 2.0);
   on.voltage_v = 3.0;

@@ -379,10 +379,10 @@ TEST(WheelLoopParams, FeedforwardIsOneOverEachWheelsOwnK) {
   EXPECT_EQ(right.side, Side::right);
 }
 
-TEST(WheelLoopParams, DefaultGainMeetsTheSeedsTwentyPercentRule) {
+TEST(WheelLoopParams, DefaultGainMeetsTheCoursesTwentyPercentRule) {
   // K*Kp = 2.2*2.0 = 4.4 -> 4.4/5.4 = 0.8148: within 20 % of the setpoint.
   EXPECT_NEAR(ddsbot::core::p_steady_state_fraction(2.0, {2.2, 5.0}), 4.4 / 5.4, 1e-15);
-  // The seed's limit: K*Kp = 4 gives exactly 0.8.
+  // The course's limit: K*Kp = 4 gives exactly 0.8.
   EXPECT_NEAR(ddsbot::core::p_steady_state_fraction(4.0 / 2.2, {2.2, 5.0}), 0.8, 1e-15);
 }
 
@@ -390,7 +390,7 @@ TEST(WheelLoopParams, DefaultGainMeetsTheSeedsTwentyPercentRule) {
 
 namespace {
 
-// Open loop (seed 3.3): the experiment's voltage goes to the motor as it is,
+// Open loop (course §3.3): the experiment's voltage goes to the motor as it is,
 // whatever the wheel does, and times out to 0 V like any reference.
 TEST(WheelControlLoop, OpenLoopVoltagePassesStraightThrough) {
   WheelControlLoop loop = make_loop(loop_params(Side::left));

@@ -41,7 +41,7 @@ constexpr double kWheelRadius = 0.035;
 constexpr double kWheelBase = 0.20;
 
 // One wheel: omega(s)/V(s) = K*sigma/(s + sigma) stepped exactly over a tick,
-// measured by encoder counts (quantised, hence noisy, as the seed warns).
+// measured by encoder counts (quantised, hence noisy, as the course warns).
 struct Wheel {
   double gain;
   double sigma;
@@ -66,7 +66,7 @@ std::vector<double> times(std::size_t rows) {
   return t;
 }
 
-// Seed 3.3: 0 V, 3 V from 1 s to 3 s, 0 V again; the model's response beside it.
+// Course §3.3: 0 V, 3 V from 1 s to 3 s, 0 V again; the model's response beside it.
 Recording open_loop_run(std::size_t rows) {
   Recording r;
   const std::vector<double> t = times(rows);
@@ -366,7 +366,7 @@ TEST_F(PlotTest, TitlesWithQuotesBackslashesAndMacrosAreDrawnAsText) {
 }
 
 TEST_F(PlotTest, OpenLoopWithOneWheelOnly) {
-  // The seed's stepData.mat: only `data`, the left wheel, and no model.
+  // The course's stepData.mat: only `data`, the left wheel, and no model.
   const Recording full = open_loop_run(300);
   Recording r;
   r.add(col::kTime, full.at(col::kTime));

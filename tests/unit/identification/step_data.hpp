@@ -1,7 +1,7 @@
 // Open-loop step records made in-process by the core's simulated robot, as
-// the recorder would write them: the seed 3.3 experiment (0 V, a step from
+// the recorder would write them: the course §3.3 experiment (0 V, a step from
 // 1 s to 3 s, 0 V to 4 s) through 8-bit PWM, 3200-count encoders and the
-// seed's noise.
+// course's noise.
 #pragma once
 
 #include <cstdint>

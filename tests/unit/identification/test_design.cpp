@@ -1,4 +1,4 @@
-// The controller proposal against hand arithmetic (seed 3.4).
+// The controller proposal against hand arithmetic (course §3.4).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,9 +14,9 @@ using core::MotorParams;
 
 core::PerWheel<MotorParams> both(MotorParams m) { return {{m, m}}; }
 
-TEST(Design, SeedMotorGetsTheSeedsGain) {
+TEST(Design, CourseMotorGetsTheCoursesGain) {
   // K*Kp >= 0.8/0.2 = 4: Kp >= 4/2.2 = 1.818182; +5 % = 1.909091; two
-  // digits up: 2.0, the seed's choice. K*Kp = 4.4: 4.4/5.4 = 0.814815 of the
+  // digits up: 2.0, the course's choice. K*Kp = 4.4: 4.4/5.4 = 0.814815 of the
   // setpoint; continuous pole sigma*(1 + 4.4) = 27 1/s, 1/27 = 0.037037 s;
   // sampled: a = exp(-0.05) = 0.951229424501, contraction
   // a - (1 - a)*4.4 = 0.736638892304 per tick.
@@ -90,7 +90,7 @@ TEST(Design, RefusesMeaninglessInput) {
   EXPECT_THROW(sysid::propose(both({2.2, 5.0}), 0.01, spec), std::invalid_argument);
 }
 
-// The seed's step predicted without noise, for a proposal on motor m.
+// The course's step predicted without noise, for a proposal on motor m.
 sysid::Prediction quiet_step(const sysid::Proposal& p, MotorParams m) {
   core::RobotParams robot = seed_robot();
   robot.motors = both(m);
@@ -101,7 +101,7 @@ sysid::Prediction quiet_step(const sysid::Proposal& p, MotorParams m) {
   core::SimulationParams quiet;
   quiet.ground_truth_substeps = 1;
   return sysid::predict_closed_loop(robot, both(m), settings, quiet, sysid::seed_step_segments(),
-                                    sysid::kSeedStepDuration_s);
+                                    sysid::kCourseStepDuration_s);
 }
 
 const sysid::DesignLimits kLimits{1000.0, 10000.0};
@@ -120,16 +120,16 @@ TEST(Design, AnUnstableOrSaturatingProposalIsRefused) {
   // error grows fourfold a tick. And 48 V asked of a 7.8 V battery.
   sysid::DesignSpec spec;
   spec.steady_state_fraction = 0.99;
-  const MotorParams seed{2.2, 5.0};
-  const sysid::Proposal p = sysid::propose(both(seed), 0.01, spec);
+  const MotorParams course_motor{2.2, 5.0};
+  const sysid::Proposal p = sysid::propose(both(course_motor), 0.01, spec);
   EXPECT_NEAR(p.kp_v_s_per_rad, 48.0, 1e-9);
   EXPECT_NEAR(p.wheels[core::Side::left].contraction, -4.198943, 1e-6);
-  const std::vector<std::string> why = sysid::refusals(p, quiet_step(p, seed), false, kLimits);
+  const std::vector<std::string> why = sysid::refusals(p, quiet_step(p, course_motor), false, kLimits);
   EXPECT_TRUE(has(why, "left wheel: the sampled loop is unstable")) << why.front();
   EXPECT_TRUE(has(why, "left wheel: the 1 rad/s step saturates")) << why.front();
-  // The seed's own proposal (Kp = 2.0) is fine.
-  const sysid::Proposal fine = sysid::propose(both(seed), 0.01);
-  EXPECT_TRUE(sysid::refusals(fine, quiet_step(fine, seed), false, kLimits).empty());
+  // The course's own proposal (Kp = 2.0) is fine.
+  const sysid::Proposal fine = sysid::propose(both(course_motor), 0.01);
+  EXPECT_TRUE(sysid::refusals(fine, quiet_step(fine, course_motor), false, kLimits).empty());
 }
 
 TEST(Design, AGainOutsideItsDeclaredRangeIsRefused) {

@@ -56,7 +56,7 @@ TEST(IdentifiedYaml, SaysWhereItComesFromAndHowWellItFits) {
                       "delay 1.2 ms\n"),
             std::string::npos)
       << text;
-  // The seed's `data` has one wheel; robot.yaml needs two.
+  // The course's `data` has one wheel; robot.yaml needs two.
   EXPECT_NE(text.find("  right: { gain_rad_per_v_s: 2.2, sigma_per_s: 5 }   # not in the "
                       "recording: the left wheel's values\n"),
             std::string::npos)

@@ -1,6 +1,6 @@
 // System identification on records made by the core's simulated robot: the
-// seed 3.3 step (0 V, 3 V from 1 s to 3 s, 0 V to 4 s) through 8-bit PWM,
-// 3200-count encoders and the seed's noise, for several true motors.
+// course §3.3 step (0 V, 3 V from 1 s to 3 s, 0 V to 4 s) through 8-bit PWM,
+// 3200-count encoders and the course's noise, for several true motors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -53,9 +53,9 @@ void expect_recovered(const sysid::Identification& id, const MotorParams& truth,
   EXPECT_GT(id.velocity_fit_percent, 90.0) << what;
 }
 
-TEST(Identify, RecoversTheSeedMotor) {
+TEST(Identify, RecoversTheCourseMotor) {
   StepRun run;
-  expect_recovered(identify_wheel(run, Side::left), {2.2, 5.0}, "seed motor");
+  expect_recovered(identify_wheel(run, Side::left), {2.2, 5.0}, "course motor");
 }
 
 TEST(Identify, RecoversDifferentLeftAndRightMotors) {
@@ -162,7 +162,7 @@ TEST(Identify, TheCoursesConventionShowsNoDelay) {
   }
 }
 
-TEST(Identify, SeedLayoutWithVelocityOnly) {
+TEST(Identify, CourseLayoutWithVelocityOnly) {
   // MATLAB's `data`: t, V, omega. The position comes back as the running sum
   // of omega*dt, which undoes the difference quotient: the encoder positions
   // to rounding (1e-12 rad over 400 sums of ~0.07 rad).

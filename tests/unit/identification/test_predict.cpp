@@ -40,7 +40,7 @@ core::RobotParams fine_robot() {
 sysid::Prediction seed_step(const core::RobotParams& robot, double kp,
                             const core::SimulationParams& simulation = quiet()) {
   return sysid::predict_closed_loop(robot, robot.motors, p_control(kp), simulation,
-                                    sysid::seed_step_segments(), sysid::kSeedStepDuration_s);
+                                    sysid::seed_step_segments(), sysid::kCourseStepDuration_s);
 }
 
 TEST(Predict, FollowsTheSampledLoopsRecurrenceTickByTick) {
@@ -161,7 +161,7 @@ TEST(Predict, BodySegmentsReachEachWheelThroughTheKinematics) {
 }
 
 TEST(Predict, NoiseIsSeededAndReachesTheCommand) {
-  // The seed's noise, 0.1 rad/s on the measured speed, through Kp = 2 is
+  // The course's noise, 0.1 rad/s on the measured speed, through Kp = 2 is
   // about 0.2 V on the command (the loop feeds part of it back, the
   // quantization adds to it): between 0.1 and 0.4 V. The same seed, the
   // same run; another seed, another.

@@ -1,4 +1,4 @@
-// MAT v5 recordings: an exact round trip, the seed's `data` layout both ways
+// MAT v5 recordings: an exact round trip, the course's `data` layout both ways
 // (ours read by a MATLAB-style reader, MATLAB's read by us), and errors.
 #include <gtest/gtest.h>
 #include <matio.h>
@@ -55,7 +55,7 @@ TEST(Mat, RoundTripIsExactWithNaN) {
   }
 }
 
-TEST(Mat, DataAndDataRightAreNByThreeAsTheSeedsStepData) {
+TEST(Mat, DataAndDataRightAreNByThreeAsTheCoursesStepData) {
   const std::string path = fresh_dir("mat_layout") + "/run.mat";
   const Recording written = two_wheel_recording();
   recording::write_mat(written, path);

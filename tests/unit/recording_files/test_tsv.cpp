@@ -1,4 +1,4 @@
-// TSV recordings: an exact round trip, the seed's header-less three columns,
+// TSV recordings: an exact round trip, the course's header-less three columns,
 // and errors that name the file.
 #include <gtest/gtest.h>
 
@@ -58,8 +58,8 @@ TEST(Tsv, WritesTabsAndMatlabSpellingsAndLeavesNoTmpFile) {
   EXPECT_EQ(fourth, "0.03\t5e-324\tInf");
 }
 
-TEST(Tsv, HeaderlessThreeColumnsAreTheSeedsSerialMonitorCopy) {
-  // Seed 3.3 prints time, voltage and velocity, tab-separated, no header.
+TEST(Tsv, HeaderlessThreeColumnsAreTheCoursesSerialMonitorCopy) {
+  // Course §3.3 prints time, voltage and velocity, tab-separated, no header.
   const std::string path = fresh_dir("tsv_seed") + "/step.txt";
   write_text(path, "0\t0\t0\n0.01\t2.9976\t0.19635\n0.02\t2.9976\t0.589\n");
   const Recording r = recording::read_recording(path);

@@ -2,7 +2,7 @@
 // and ros2's generate_parameter_library: the key, its C++ home (a core type or
 // enum, used directly), the default, the unit, the range and a one-line
 // description. The validator, the defaults, the written-out effective config
-// and the reference (`ddsbot params`, README) all come from these.
+// and the reference (`ddsbot params`, docs/configuration.md) all come from these.
 #pragma once
 
 #include <yaml-cpp/yaml.h>

@@ -1,5 +1,5 @@
 // The reference of every parameter, rendered from the declaration tables for
-// `ddsbot params` (text) and for the README (Markdown).
+// `ddsbot params` (text) and for docs/configuration.md (Markdown).
 #pragma once
 
 #include <string>

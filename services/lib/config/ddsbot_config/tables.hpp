@@ -29,7 +29,7 @@ const Table<GatewaySection>& gateway_table();
 const Table<SimavrSection>& simavr_table();
 const Table<Fault>& fault_table();
 
-// The reference of every key, as `ddsbot params` and the README show it.
+// The reference of every key, as `ddsbot params` and docs/configuration.md show it.
 struct ParamGroup {
   std::string title;
   std::string file;  // which file the keys are in

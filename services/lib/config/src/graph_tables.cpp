@@ -51,10 +51,10 @@ const Table<DdsSection>& dds_table() {
 
 const Table<NoiseParams>& noise_table() {
   static const Table<NoiseParams> table({
-      flag<&NoiseParams::enabled>("enabled", false, "add the seed's measurement noise"),
+      flag<&NoiseParams::enabled>("enabled", false, "add measurement noise, as the course's Simulink model does"),
       number<&NoiseParams::power>(
           "power", 1e-4, Unit{"(rad/s)^2*s"}, Range::between(0.0, 1.0),
-          "Simulink band-limited white noise power (seed 3.4); std dev sqrt(power/sample_time_s)"),
+          "band-limited white noise power, as Simulink's block takes it; std dev sqrt(power/sample_time_s)"),
       number<&NoiseParams::sample_time_s>("sample_time_s", 0.01, Unit{"s"},
                                           Range::between(0.0001, 10.0),
                                           "the noise block's sample time"),
@@ -113,10 +113,10 @@ const Table<ControllerSettings>& controller_table() {
   static const Table<ControllerSettings> table({
       number<&ControllerSettings::kp_v_s_per_rad>(
           "kp_v_s_per_rad", 2.0, Unit{"V*s/rad"}, Range::between(0.0, 1000.0),
-          "proportional gain; K*Kp = 4.4 settles within 20 % of the setpoint (seed 3.4)"),
+          "proportional gain; K*Kp = 4.4 settles within 20 % of the setpoint (the course's spec)"),
       number<&ControllerSettings::ki_v_per_rad>("ki_v_per_rad", 0.0, Unit{"V/rad"},
                                                 Range::between(0.0, 10000.0),
-                                                "integral gain; 0: pure P, as in the seed"),
+                                                "integral gain; 0: pure P, as in the course"),
       flag<&ControllerSettings::feedforward>("feedforward", false,
                                              "add u_ff = setpoint/K of the wheel's motor"),
       number<&ControllerSettings::setpoint_timeout_s>(
@@ -127,7 +127,7 @@ const Table<ControllerSettings>& controller_table() {
           "which references to follow: wheel setpoints, body commands, or the newest of either"),
       choice<&ControllerSettings::velocity_estimator>(
           "velocity_estimator", core::VelocityEstimatorKind::automatic,
-          "wheel speed: the seed's difference quotient, or edge timing (times of encoder "
+          "wheel speed: the difference quotient (as in the course), or edge timing (times of encoder "
           "edges); automatic: edge timing in hardware mode, the difference quotient in "
           "simulated mode"),
   });
@@ -138,7 +138,7 @@ const Table<OdometrySection>& odometry_table() {
   static const Table<OdometrySection> table({
       choice<&OdometrySection::method>(
           "method", core::IntegrationMethod::exact,
-          "exact: constant-curvature arc per tick; euler: the seed's update (seed 4.1)"),
+          "exact: constant-curvature arc per tick; euler: the course's forward-Euler update"),
       choice<&OdometrySection::input>(
           "input", OdometryInput::automatic,
           "where the wheels' counts come from. automatic: in lockstep the clock's tick "

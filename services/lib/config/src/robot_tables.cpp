@@ -33,7 +33,7 @@ const Table<MotorParams>& motor_table() {
   static const Table<MotorParams> table({
       number<&MotorParams::gain_rad_per_v_s>(
           "gain_rad_per_v_s", kRequired, Unit{"rad/(V*s)"}, Range::above(0.0, 1000.0),
-          "K, the DC gain of omega(s)/V(s) = K*sigma/(s + sigma), fitted from a step (seed 3.3)"),
+          "K, the DC gain of omega(s)/V(s) = K*sigma/(s + sigma), fitted from a step (ddsbot sysid)"),
       number<&MotorParams::sigma_per_s>("sigma_per_s", kRequired, Unit{"1/s"},
                                         Range::above(0.0, 10000.0),
                                         "sigma, the motor's pole: 1 / time constant"),

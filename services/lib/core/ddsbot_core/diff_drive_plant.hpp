@@ -13,7 +13,7 @@
 
 namespace ddsbot::core {
 
-// The seed's band-limited white noise on the measured speed (seed 3.4).
+// The course's band-limited white noise on the measured speed (course §3.4).
 struct NoiseParams {
   bool enabled{};
   double power{};          // Simulink's noise power
@@ -90,7 +90,7 @@ class DiffDrivePlant {
   PerWheel<std::int64_t> counts_now_;  // the encoder as the motors move
   PerWheel<std::uint32_t> edges_;
   // Velocity noise, std dev in rad/s. It enters the position increment, so
-  // the difference quotient sees omega + n, as the seed's feedback path does.
+  // the difference quotient sees omega + n, as the course's feedback path does.
   double noise_std_rad_s_;
   std::int64_t period_ns_;
   std::uint64_t tick_ = 0;

@@ -11,7 +11,7 @@ struct BodyTwist {
 };
 
 // Differential drive: omega_wheel = (v -/+ omega*b/2)/r, left minus, right plus,
-// so that phi' = (v_r - v_l)/b (seed 4.1, equation 1).
+// so that phi' = (v_r - v_l)/b (course §4.1, equation 1).
 class DiffDriveKinematics {
  public:
   DiffDriveKinematics(double wheel_radius_m, double wheel_base_m);

@@ -1,4 +1,4 @@
-// First-order DC motor, seed section 3.1: omega(s)/V(s) = K*sigma/(s + sigma).
+// First-order DC motor, course section 3.1: omega(s)/V(s) = K*sigma/(s + sigma).
 #pragma once
 
 namespace ddsbot::core {

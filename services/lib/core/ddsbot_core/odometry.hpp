@@ -1,4 +1,4 @@
-// Dead reckoning from encoder counts, seed section 4.1. No framework in here:
+// Dead reckoning from encoder counts, course section 4.1. No framework in here:
 // feed it the two wheels' absolute counts of one tick and the tick length.
 #pragma once
 

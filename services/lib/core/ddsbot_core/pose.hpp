@@ -11,7 +11,7 @@ struct Pose2D {
 
 enum class IntegrationMethod {
   exact,  // constant-curvature arc per step; midpoint (RK2) when nearly straight
-  euler,  // seed 4.1: heading at the start of the step
+  euler,  // course §4.1: heading at the start of the step
 };
 
 // Moves a pose by a travelled distance ds_m and a heading change dphi_rad.
@@ -22,7 +22,7 @@ enum class IntegrationMethod {
 Pose2D integrate_pose(const Pose2D& pose, double ds_m, double dphi_rad, IntegrationMethod method);
 
 // Distance and heading change for wheel travel dl_m, dr_m on a wheel base b:
-// ds = (dl + dr)/2, dphi = (dr - dl)/b. The seed's distance form writes
+// ds = (dl + dr)/2, dphi = (dr - dl)/b. The course's distance form writes
 // (dl - dr)/b, which contradicts its own phi' = (vr - vl)/b; we follow the
 // differential equation, counter-clockwise positive.
 struct BodyDelta {

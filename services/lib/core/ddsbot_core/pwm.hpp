@@ -9,7 +9,7 @@ struct PwmParams {
 };
 
 // Signed duty in [-pwm_max, pwm_max]: round(pwm_max*|u|/Vbat), capped, with u's
-// sign (seed 3.5's PWM = 255*abs(Voltage)/Battery_Voltage, min(PWM,255); the seed
+// sign (course §3.5's PWM = 255*abs(Voltage)/Battery_Voltage, min(PWM,255); the course
 // truncates by integer conversion, we round, as the firmware will). A non-finite
 // request is a fault and gets duty 0.
 int pwm_duty(double requested_v, const PwmParams& pwm);

@@ -10,7 +10,7 @@
 namespace ddsbot::core {
 
 // voltage: both wheels' motor voltage straight, with no velocity loop (an
-// open-loop experiment, seed 3.3).
+// open-loop experiment, course §3.3).
 enum class SegmentKind { hold, step, ramp, square, straight, arc, spin, stop, voltage };
 
 // One scenario segment; its defaults are in the config's declaration table.

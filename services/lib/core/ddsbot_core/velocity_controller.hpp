@@ -1,4 +1,4 @@
-// Wheel velocity control law, seed 3.5: u = Kp*error, saturated at the battery
+// Wheel velocity control law, course §3.5: u = Kp*error, saturated at the battery
 // voltage; optionally with an integrator (anti-windup) and feedforward.
 #pragma once
 
@@ -8,7 +8,7 @@ namespace ddsbot::core {
 
 struct VelocityControllerParams {
   double kp_v_s_per_rad{};
-  double ki_v_per_rad{};             // 0: pure P, as in the seed
+  double ki_v_per_rad{};             // 0: pure P, as in the course
   double feedforward_v_s_per_rad{};  // 1/K to add u_ff = setpoint/K; 0 for none
   double limit_v{};                  // saturation, the battery voltage
 };
@@ -19,7 +19,7 @@ inline double feedforward_v_s_per_rad(const MotorParams& motor) {
 }
 
 // K*Kp/(1 + K*Kp): the fraction of a constant setpoint that a P loop around
-// the first-order motor settles at (seed 3.4: within 20 % needs K*Kp >= 4).
+// the first-order motor settles at (course §3.4: within 20 % needs K*Kp >= 4).
 inline double p_steady_state_fraction(double kp_v_s_per_rad, const MotorParams& motor) {
   const double loop_gain = motor.gain_rad_per_v_s * kp_v_s_per_rad;
   return loop_gain / (1.0 + loop_gain);

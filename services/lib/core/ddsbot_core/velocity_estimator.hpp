@@ -1,5 +1,5 @@
 // Wheel speed from encoder samples. An interface, so that better estimators
-// can replace the seed's difference quotient: here, edge timing.
+// can replace the course's difference quotient: here, edge timing.
 #pragma once
 
 #include <cstddef>
@@ -19,7 +19,7 @@ class VelocityEstimator {
   virtual std::optional<double> update(const WheelStateSample& sample) = 0;
 };
 
-// Seed 3.3: (position - previous position) / sample time. It answers only for
+// Course §3.3: (position - previous position) / sample time. It answers only for
 // consecutive sequence numbers: after a missing state there is no honest
 // estimate, and the controller then commands 0 V for that tick.
 class DifferenceQuotientEstimator final : public VelocityEstimator {
@@ -64,7 +64,7 @@ class EdgeTimingEstimator final : public VelocityEstimator {
 
 // The estimators there are; the config names them. `automatic` is edge
 // timing in hardware mode and the difference quotient in simulated mode,
-// which keeps the seed's numbers there.
+// which keeps the course's numbers there.
 enum class VelocityEstimatorKind { difference, edge_timing, automatic };
 
 // `automatic` must be resolved first (it is the difference quotient here).

@@ -52,7 +52,7 @@ fdds::DomainParticipantQos participant_qos(const std::string& name, const Networ
   // The kernel's default (212992 bytes, ~200 small datagrams) overflows when
   // a busy machine leaves a receive thread unscheduled for a few ms of a fast
   // lockstep run; a reliable reader's repair then comes too late for a
-  // keep-last writer. Linux caps this at net.core.rmem_max (see README).
+  // keep-last writer. Linux caps this at net.core.rmem_max (docs/architecture.md).
   udp->receiveBufferSize = kReceiveBufferBytes;
   qos.transport().use_builtin_transports = false;
   qos.transport().user_transports.push_back(udp);

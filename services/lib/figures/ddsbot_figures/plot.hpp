@@ -1,4 +1,4 @@
-// The seed's figures from a recorded run (seed 3.3-3.5 and 4.2): the open-loop
+// The course's figures from a recorded run (course §3.3-3.5 and 4.2): the open-loop
 // step response against the model, the closed-loop step against its setpoint,
 // the x-y path and the localization animation.
 //
@@ -23,7 +23,7 @@ struct Size {
   int height;
 };
 
-// The animation's robot, as the seed's 4.2: a pentagon body pointing along φ
+// The animation's robot, as the course's §4.2: a pentagon body pointing along φ
 // with a wheel on each side. (x, y) is the middle of the axle.
 struct RobotOutline {
   double wheel_base_m = 0.20;  // between the tyres' contact lines (robot.yaml)
@@ -48,12 +48,12 @@ struct Options {
 
 // Each returns the files written (PNG first, then SVG).
 //
-// Seed 3.3: top, the applied voltage <side>_voltage_v; bottom, the measured
+// Course §3.3: top, the applied voltage <side>_voltage_v; bottom, the measured
 // <side>_velocity_rad_s and, when present, the model's <side>_model_velocity_rad_s;
 // for each wheel with a velocity.
 std::vector<std::string> open_loop(const recording::Recording& recording, const std::string& dir,
                                    const Options& options = {});
-// Seed 3.5: top, measured velocity, setpoint <side>_setpoint_rad_s and, when present,
+// Course §3.5: top, measured velocity, setpoint <side>_setpoint_rad_s and, when present,
 // the model's <side>_predicted_velocity_rad_s; bottom, <side>_command_v (or the applied
 // voltage without it).
 std::vector<std::string> closed_loop(const recording::Recording& recording, const std::string& dir,
@@ -62,11 +62,11 @@ std::vector<std::string> closed_loop(const recording::Recording& recording, cons
 // axis scales, start and end marked, the robot's outline at the end.
 std::vector<std::string> path(const recording::Recording& recording, const std::string& dir,
                               const Options& options = {});
-// Seed 4.2 as path.gif: the robot moving along the odometry's (t, x, y, φ),
+// Course §4.2 as path.gif: the robot moving along the odometry's (t, x, y, φ),
 // with its trail and the truth path faint.
 std::string path_animation_gif(const recording::Recording& recording, const std::string& dir,
                                const Options& options = {});
-// Seed 4.2 as path.html: one self-contained file (no network, works from
+// Course §4.2 as path.html: one self-contained file (no network, works from
 // file://) with the data inline, a canvas, play/pause, a time slider.
 std::string path_animation_html(const recording::Recording& recording, const std::string& dir,
                                 const Options& options = {});

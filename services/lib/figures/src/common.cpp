@@ -247,7 +247,7 @@ std::vector<Polygon> robot_outline(const RobotOutline& robot, double x, double y
     }
     return polygon;
   };
-  // The seed's shape (4.2): a rectangle behind the axle, a point in front of it.
+  // The course's shape (4.2): a rectangle behind the axle, a point in front of it.
   const double l = robot.length_m / 2;
   const double w = robot.wheel_base_m / 2 - robot.tyre_width_m / 2;
   const double r = robot.wheel_radius_m;

@@ -180,7 +180,7 @@ const DATA = @DATA@;
     ctx.stroke();
   }
 
-  // The seed's shape: a rectangle behind the axle, a point ahead; a wheel each side.
+  // The course's shape: a rectangle behind the axle, a point ahead; a wheel each side.
   function shape(points, x, y, phi, fill) {
     const c = Math.cos(phi), s = Math.sin(phi);
     ctx.beginPath();

@@ -1,5 +1,5 @@
-// Controller design for the velocity loop (seed 3.4), from the identified
-// motors: the P gain the seed asks for, or a PI that cancels the motor pole.
+// Controller design for the velocity loop (course §3.4), from the identified
+// motors: the P gain the course asks for, or a PI that cancels the motor pole.
 #pragma once
 
 #include <string>
@@ -12,11 +12,11 @@
 namespace ddsbot::sysid {
 
 struct DesignSpec {
-  // Seed 3.4: a P loop's steady state within 20 % of the setpoint.
+  // Course §3.4: a P loop's steady state within 20 % of the setpoint.
   double steady_state_fraction = 0.8;
   bool pi = false;
   // Kp is raised this much above the least that meets the fraction: K moves
-  // with the battery (7.5 to 8.2 V, seed 3.4, where the PWM assumes 7.8: -4 %
+  // with the battery (7.5 to 8.2 V, course §3.4, where the PWM assumes 7.8: -4 %
   // to +5 %) and with the fit's own error, and a loop exactly at the bound
   // misses it on the first low battery.
   double margin = 0.05;

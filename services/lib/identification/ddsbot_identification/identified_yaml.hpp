@@ -11,7 +11,7 @@
 
 namespace ddsbot::sysid {
 
-// A wheel without an identification (the seed's `data` has one wheel) gets
+// A wheel without an identification (the course's `data` has one wheel) gets
 // the other's values, said so in a comment: robot.yaml needs both.
 // Throws std::invalid_argument when neither wheel has one.
 std::string identified_yaml(const std::string& source_file,

@@ -1,4 +1,4 @@
-// System identification of the first-order motor (seed 3.3), done by least
+// System identification of the first-order motor (course §3.3), done by least
 // squares instead of by eye: K, sigma and an input delay fitted to one
 // wheel's step response.
 #pragma once

@@ -1,4 +1,4 @@
-// The first-order motor (seed 3.1) driven open loop by a recorded voltage:
+// The first-order motor (course §3.1) driven open loop by a recorded voltage:
 // the model sysid fits, and the curve a plot lays over the measurement.
 #pragma once
 

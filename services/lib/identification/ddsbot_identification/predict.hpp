@@ -66,8 +66,8 @@ StepMetrics step_metrics(const WheelPrediction& wheel, double battery_v);
 // voltage_v (applied during the tick ending at t) and counts.
 recording::Recording prediction_table(const Prediction& prediction);
 
-// Seed 3.5's closed-loop step: 0 rad/s for 1 s, then 1 rad/s to t = 4 s.
+// Course §3.5's closed-loop step: 0 rad/s for 1 s, then 1 rad/s to t = 4 s.
 std::vector<core::Segment> seed_step_segments();
-inline constexpr double kSeedStepDuration_s = 4.0;
+inline constexpr double kCourseStepDuration_s = 4.0;
 
 }  // namespace ddsbot::sysid

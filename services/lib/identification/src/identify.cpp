@@ -128,7 +128,7 @@ Identification identify(const WheelSeries& s, const IdentifyOptions& options) {
       id.warnings.push_back(
           format("saturated: the voltage reaches the battery's %.2f V; the "
                  "motor may have got less than recorded (use a mid-range "
-                 "step, about 3 V, as seed 3.3 says)",
+                 "step, about 3 V)",
                  options.battery_v));
     }
   }
@@ -190,7 +190,7 @@ Identification identify(const WheelSeries& s, const IdentifyOptions& options) {
     id.usable = false;
     id.warnings.push_back(
         "K is not positive: the wheel turns backwards for a positive voltage; "
-        "swap the motor's leads or the encoder's channels (seed 2.2)");
+        "swap the motor's leads or the encoder's channels (firmware/README.md)");
   }
   const double time_constants = guess->duration_s * id.motor.sigma_per_s;
   if (time_constants < options.min_time_constants) {

@@ -19,7 +19,7 @@ struct Parameters {
 // How the position measurement's noise is correlated, from the first fit's
 // residuals. Two sources: quantization, white on the position (variance
 // white_rad2: one count of 2*pi/3200 rad uniform gives q^2/12), and noise on
-// the speed (the seed's band-limited white noise, or a wheel that wobbles),
+// the speed (the course's band-limited white noise, or a wheel that wobbles),
 // which sums into a random walk on the position (variance walk_rad2 per
 // sample). On the increments d_i = p_i - p_{i-1} the walk is white and the
 // quantization a first difference, so their covariance is tridiagonal:

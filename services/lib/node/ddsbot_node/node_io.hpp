@@ -30,12 +30,16 @@ struct ServiceContext {
   bool clock = false;     // its end is the run's end
   double duration_s = 0;  // the run's length (run.duration_s); 0: until stopped
   double ready_timeout_s = 0;  // --ready-timeout: not READY by then fails; 0: no limit
+  // --print-io: the node is built to say its topics, never run; a node that
+  // would touch hardware (a port, a simulated board) leaves it alone.
+  bool describe_only = false;
 };
 
 // When a reader must have matched a writer. Before READY: it needs every
 // sample from the first tick. The clock starts once every service is READY,
-// and a writer keeps only its last 100 samples for a late joiner, which a
-// fast lockstep run writes in about 20 ms, less than endpoint matching may take.
+// and a writer keeps only its last dds::kStreamDepth samples for a late
+// joiner: at 50 times real time and a 10 ms period that is 100 x 10 ms / 50 =
+// 20 ms of run, less than endpoint matching may take on a busy machine.
 enum class Match { any_time, before_ready };
 
 // What a node wires itself to: a participant's topics in a service, or a

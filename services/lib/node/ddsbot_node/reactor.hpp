@@ -1,8 +1,8 @@
 // Runs a node's reaction in Fast DDS's receive thread, as a sample arrives,
-// instead of waking the service's own thread for it. Issue 8's profile: every
-// sample cost two wake-ups in each process (the receive thread, then the
-// service's thread through the WaitSet), and a lockstep tick wakes five
-// processes on two cores. Reacting where the sample lands saves one of them.
+// instead of waking the service's own thread for it: handing a sample to the
+// service's thread would cost a second wake-up per sample in each process
+// (the receive thread, then the service's thread), and a lockstep tick wakes
+// five processes on two cores (docs/performance.md, the reactor).
 //
 // The service's own thread still reacts to deadlines, to its node's own
 // conditions, and to samples that arrived while it was reacting itself: the

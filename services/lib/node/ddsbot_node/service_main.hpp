@@ -35,6 +35,7 @@ class ServiceMain {
 
  private:
   std::optional<int> parse(int argc, char** argv);
+  int print_io(const config::Config& config, const ServiceContext& context, const MakeNode& make);
 
   dds::ShutdownSignal shutdown_;
   CLI::App app_;
@@ -46,6 +47,7 @@ class ServiceMain {
   std::string run_id_;
   int restart_ = 0;
   double ready_timeout_s_ = 0.0;
+  bool print_io_ = false;
   bool lock_memory_ = false;
   std::vector<std::string> wait_for_;
 };

@@ -27,8 +27,8 @@ std::string lock_memory() {
   }
   // MCL_ONFAULT: pages are locked as they are first touched, not faulted in
   // at once; otherwise every thread's whole 8 MiB stack (Fast DDS makes
-  // several) is touched and locked up front, which measurably slowed the
-  // 1 kHz loop (state -> command p99 3.4 ms against 0.8 ms).
+  // several) is touched and locked up front: megabytes faulted in while the
+  // loop is meant to be running.
   if (mlockall(MCL_CURRENT | MCL_FUTURE | MCL_ONFAULT) != 0) {
     return std::string("mlockall refused: ") + std::strerror(errno);
   }

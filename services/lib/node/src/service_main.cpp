@@ -39,9 +39,31 @@ ServiceMain::ServiceMain(const std::string& description, const std::string& defa
                   "fail unless READY within this many seconds, saying what it waits for (0: "
                   "wait as long as it takes)")
       ->check(CLI::Range(0.0, 3600.0));
+  app_.add_flag("--print-io", print_io_,
+                "print the topics this service reads and writes, as JSON, and exit: its node "
+                "is built on a test bus, with no DDS and no hardware (`ddsbot graph`)");
   app_.add_option("--wait-for", wait_for_,
                   "the clock also waits for READY from these services (the launcher passes "
                   "itself)");
+}
+
+int ServiceMain::print_io(const config::Config& config, const ServiceContext& context,
+                          const MakeNode& make) {
+  try {
+    TestBus bus;
+    NodeIo io(bus, context);
+    const std::unique_ptr<Node> node = make(config, io);
+    const auto list = [](const std::vector<std::string>& topics) {
+      std::string out;
+      for (const std::string& t : topics) out += (out.empty() ? "\"" : ", \"") + t + "\"";
+      return "[" + out + "]";
+    };
+    std::printf("{\"service\": \"%s\", \"reads\": %s, \"writes\": %s}\n", name_.c_str(),
+                list(io.reads()).c_str(), list(io.writes()).c_str());
+    return 0;
+  } catch (...) {
+    return exit_code_of_current_exception();
+  }
 }
 
 std::optional<int> ServiceMain::parse(int argc, char** argv) {
@@ -65,6 +87,7 @@ int ServiceMain::run(int argc, char** argv, const MakeNode& make) {
     return exit_code_of_current_exception();
   }
   ServiceContext context;
+  context.describe_only = print_io_;
   context.name = name_;
   context.run_id = run_id_;
   context.ready_timeout_s = ready_timeout_s_;
@@ -77,6 +100,7 @@ int ServiceMain::run(int argc, char** argv, const MakeNode& make) {
       context.in_graph = true;
     }
   }
+  if (print_io_) return print_io(config, context, make);
   if (lock_memory_) {
     // Before the participant, so that Fast DDS's pools are locked as they are made.
     const std::string refused = lock_memory();

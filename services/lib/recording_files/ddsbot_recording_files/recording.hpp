@@ -44,7 +44,7 @@ class Recording {
 // Both write to PATH.tmp, then rename, so a reader never sees half a file.
 void write_tsv(const Recording& recording, const std::string& path);
 // `data` and `data_right` are N x 3 (t_s, voltage V, velocity rad/s) of the
-// left and right wheel, as the seed's stepData.mat; every column is also a
+// left and right wheel, as the course's stepData.mat; every column is also a
 // variable of its own name (N x 1).
 void write_mat(const Recording& recording, const std::string& path);
 

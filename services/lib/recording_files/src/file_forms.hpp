@@ -21,7 +21,7 @@ namespace ddsbot::recording {
 // system), or removes it and throws naming PATH.
 void replace_with_tmp(const std::string& tmp_path, const std::string& path);
 
-// The seed's three columns (t, V, omega of one wheel) as this recording names them.
-inline constexpr const char* kSeedColumns[3] = {"t_s", "left_voltage_v", "left_velocity_rad_s"};
+// The course's three columns (t, V, omega of one wheel) as this recording names them.
+inline constexpr const char* kCourseColumns[3] = {"t_s", "left_voltage_v", "left_velocity_rad_s"};
 
 }  // namespace ddsbot::recording

@@ -1,6 +1,6 @@
 // MAT v5 through matio: what MATLAB's load() and Octave read. The layout
-// follows the seed's stepData.mat (an N x 3 `data` of t, V, omega) so that a
-// student's scripts from seed 3.3 run unchanged on a recording.
+// follows the course's stepData.mat (an N x 3 `data` of t, V, omega) so that a
+// student's scripts from course §3.3 run unchanged on a recording.
 #include <matio.h>
 
 #include <cctype>
@@ -96,12 +96,12 @@ bool is_vector(const matvar_t& var) {
   return var.rank == 2 && (var.dims[0] == 1 || var.dims[1] == 1) && var.dims[0] * var.dims[1] > 1;
 }
 
-// The seed's `data` (or `data_right`): N x 3, columns t, V, omega.
+// The course's `data` (or `data_right`): N x 3, columns t, V, omega.
 void take_wheel_data(Recording& recording, const matvar_t& var, core::Side side,
                      const std::string& path) {
   if (var.rank != 2 || var.dims[1] != 3 || var.dims[0] < 1) {
     throw std::runtime_error(path + ": variable '" + std::string(var.name) + "' is " + shape(var) +
-                             ", expected N x 3 (columns t, voltage, velocity, as in seed 3.3)");
+                             ", expected N x 3 (columns t, voltage, velocity, as the course's stepData.mat)");
   }
   const std::vector<double> values = real_values(var, path);
   const std::size_t n = var.dims[0];
@@ -198,7 +198,7 @@ Recording read_mat(const std::string& path) {
       }
       recording.voltage_applied_because = "ddsbot's MAT variables";
     } else {
-      // MATLAB's: the seed's N x 3 matrices; other variables are the student's own.
+      // MATLAB's: the course's N x 3 matrices; other variables are the student's own.
       recording.voltage_applied = VoltageApplied::from_sample;
       recording.voltage_applied_because =
           "a MAT `data` matrix without ddsbot's voltage_applied: the course's Arduino loop "
@@ -227,7 +227,7 @@ Recording read_mat(const std::string& path) {
   if (recording.find(column::kTime) == nullptr) {
     throw std::runtime_error(path +
                              ": no recording in it: neither a t_s vector nor an N x 3 "
-                             "`data` (t, voltage, velocity as in seed 3.3)");
+                             "`data` (t, voltage, velocity, as the course's stepData.mat)");
   }
   return recording;
 }

@@ -40,7 +40,7 @@ std::string trim(const std::string& text) {
   return text.substr(first, text.find_last_not_of(space) - first + 1);
 }
 
-// Tabs (this writer, the seed's serial monitor), commas (spreadsheets) or runs
+// Tabs (this writer, the course's serial monitor), commas (spreadsheets) or runs
 // of spaces (other terminal programs), judged from the first line.
 enum class Separator { tab, comma, spaces };
 
@@ -141,16 +141,16 @@ Recording read_tsv(const std::string& path) {
   std::vector<std::vector<double>> columns(names.size());
   std::vector<std::string> first_row;
   if (all_numbers(names)) {
-    // No header: the seed's serial monitor prints t, V and omega, tab-separated.
+    // No header: the course's serial monitor prints t, V and omega, tab-separated.
     if (names.size() != 3) {
       throw std::runtime_error(path +
                                ": line 1 is numbers, not a header of column names; a file "
-                               "without a header must have the seed's 3 columns (t, V, omega), "
+                               "without a header must have the serial monitor's 3 columns (t, V, omega), "
                                "this one has " +
                                std::to_string(names.size()));
     }
     first_row = names;
-    names.assign(std::begin(kSeedColumns), std::end(kSeedColumns));
+    names.assign(std::begin(kCourseColumns), std::end(kCourseColumns));
   }
   Recording recording;
   if (!first_row.empty()) {
