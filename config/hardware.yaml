@@ -49,6 +49,10 @@ run:
   duration_s: 14.0
   startup_timeout_s: 20.0   # wall seconds for every service to say READY
   trace_dir: ""             # a folder for CSV traces; empty: none
+  # Every run on the robot is kept: recorded into runs/robot/<run id> (from
+  # the folder you launch in), the oldest removed past the budget.
+  record: runs/robot
+  record_budget_mib: 2048
 
 # One process per service (plant or gateway, controllers, odometry, scenario).
 services: services.yaml

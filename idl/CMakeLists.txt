@@ -25,7 +25,21 @@ add_custom_command(
   COMMENT "fastddsgen: generating DDS types from idl/*.idl"
   VERBATIM)
 
-add_library(ddsbot_msgs STATIC ${gen_sources})
+# Each type's IDL text, for recordings to carry as their schema.
+add_executable(ddsbot_schema_text schema_text.cpp)
+set(schemas_header ${gen_dir}/schemas.hpp)
+set(idl_names)
+foreach(name IN LISTS DDSBOT_IDL_FILES)
+  list(APPEND idl_names ${name}.idl)
+endforeach()
+add_custom_command(
+  OUTPUT ${schemas_header}
+  COMMAND ddsbot_schema_text ${schemas_header} ${CMAKE_CURRENT_SOURCE_DIR} ${idl_names}
+  DEPENDS ${idl_paths} ddsbot_schema_text
+  COMMENT "idl: the schema text of each type"
+  VERBATIM)
+
+add_library(ddsbot_msgs STATIC ${gen_sources} ${schemas_header})
 add_library(ddsbot::msgs ALIAS ddsbot_msgs)
 # Consumers write #include "msg/Wheel.h".
 target_include_directories(ddsbot_msgs SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -8,6 +8,8 @@
 #   - the velocity estimators' RMS error (edge timing against the difference quotient)
 #   - hardware mode on the simulated Uno: firmware cycles per sample, deadlines
 #     missed and the sample -> command delay at 100, 500 and 1000 Hz
+#   - the recorder: RSS over an hour of 1 kHz lockstep (RECORDER_SIM_S), the
+#     lockstep speed with and without it (scripts/bench-recorder.sh)
 # Usage: ./scripts/bench.sh [lockstep_sim_seconds] [realtime_seconds] [memory_sim_seconds]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -62,3 +64,7 @@ for case in "0.01 115200" "0.01 1000000" "0.002 1000000" "0.001 1000000"; do
     "$work/simavr.log" | grep -v '^\[gateway\] link' |
     sed -e 's/^\[simavr\] simulated Uno: .*steps with more than one edge; //'
 done
+
+echo
+echo "== the recorder: memory over a long 1 kHz recording, and its cost in lockstep speed"
+"$root/scripts/bench-recorder.sh" "${RECORDER_SIM_S:-3600}" 300

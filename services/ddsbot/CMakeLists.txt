@@ -11,6 +11,9 @@ add_library(ddsbot_cli STATIC
   commands/design.cpp
   commands/plot.cpp
   commands/bench.cpp
+  commands/export.cpp
+  commands/recording_input.cpp
+  commands/replay.cpp
   commands/model_file.cpp
   commands/shipped_config.cpp
   launch/launcher.cpp
@@ -23,8 +26,9 @@ add_library(ddsbot_cli STATIC
   launch/scheduling.cpp)
 add_library(ddsbot::cli ALIAS ddsbot_cli)
 target_include_directories(ddsbot_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The recorder's node library for the recording's export (MCAP -> tables).
 target_link_libraries(ddsbot_cli PUBLIC ddsbot::node ddsbot::recording_files ddsbot::identification
-  ddsbot::figures CLI11::CLI11)
+  ddsbot::figures ddsbot_recorder_node CLI11::CLI11)
 ddsbot_warnings(ddsbot_cli)
 
 add_executable(ddsbot main.cpp)

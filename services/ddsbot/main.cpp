@@ -8,11 +8,13 @@
 #include "commands/bench.hpp"
 #include "commands/check.hpp"
 #include "commands/design.hpp"
+#include "commands/export.hpp"
 #include "commands/graph.hpp"
 #include "commands/launch.hpp"
 #include "commands/params.hpp"
 #include "commands/plot.hpp"
 #include "commands/record.hpp"
+#include "commands/replay.hpp"
 #include "commands/sysid.hpp"
 #include "ddsbot_config/config_loader.hpp"
 #include "ddsbot_node/exit_codes.hpp"
@@ -56,6 +58,12 @@ int main(int argc, char** argv) {
   CLI::App* plot_cmd = launcher::add_plot_command(app, plot);
   launcher::BenchRequest bench;
   CLI::App* bench_cmd = launcher::add_bench_command(app, bench);
+  launcher::ExportRequest export_request;
+  CLI::App* export_cmd = launcher::add_export_command(app, export_request);
+  launcher::RecoverRequest recover;
+  CLI::App* recover_cmd = launcher::add_recover_command(app, recover);
+  launcher::ReplayRequest replay;
+  CLI::App* replay_cmd = launcher::add_replay_command(app, replay);
 
   try {
     app.parse(argc, argv);
@@ -66,11 +74,14 @@ int main(int argc, char** argv) {
   if (*launch_cmd) return guarded([&] { return launcher::run_launch(launch); });
   if (*check_cmd) return guarded([&] { return launcher::run_check(check); });
   if (*graph_cmd) return guarded([&] { return launcher::run_graph(graph); });
-  if (*record_cmd) return guarded([&] { return launcher::exec_recorder(record); });
+  if (*record_cmd) return guarded([&] { return launcher::run_record(record); });
   if (*params_cmd) return guarded([&] { return launcher::run_params(params); });
   if (*sysid_cmd) return guarded([&] { return launcher::run_sysid(sysid); });
   if (*design_cmd) return guarded([&] { return launcher::run_design(design); });
   if (*plot_cmd) return guarded([&] { return launcher::run_plot(plot); });
   if (*bench_cmd) return guarded([&] { return launcher::run_bench(bench); });
+  if (*export_cmd) return guarded([&] { return launcher::run_export(export_request); });
+  if (*recover_cmd) return guarded([&] { return launcher::run_recover(recover); });
+  if (*replay_cmd) return guarded([&] { return launcher::run_replay(replay); });
   return kExitConfigError;
 }

@@ -8,6 +8,7 @@
 #   dds             the thin Fast DDS layer (participant, QoS, readers, writers)
 #   config          the declaration tables and the YAML validator
 #   recording_files recorded runs as files (TSV, MAT)
+#   mcap            the MCAP format: a streaming writer, a reader
 #   identification  pure: system identification, controller design, prediction
 #   figures         the figures of a recording (gnuplot, HTML)
 #   node            the node runtime: one lifecycle, NodeIo, topics, conversions
@@ -17,6 +18,7 @@ add_subdirectory(uno_link)
 add_subdirectory(dds)
 add_subdirectory(config)
 add_subdirectory(recording_files)
+add_subdirectory(mcap)
 add_subdirectory(identification)
 add_subdirectory(figures)
 add_subdirectory(node)

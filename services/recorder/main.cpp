@@ -1,12 +1,13 @@
-// ddsbot-recorder: records a run's topics into TSV and MAT files.
+// ddsbot-recorder: records every topic of a run into DIR/recording.mcap.
+#include "ddsbot_config/config_enums.hpp"
 #include "ddsbot_config/config_loader.hpp"
 #include "ddsbot_node/service_main.hpp"
 #include "recorder_node.hpp"
 
 int main(int argc, char** argv) {
   ddsbot::ServiceMain service(
-      "ddsbot-recorder: records the wheel states and commands, setpoints, odometry and ground "
-      "truth of a run into DIR/recording.tsv and DIR/recording.mat",
+      "ddsbot-recorder: records every topic of a run, as it comes, into DIR/recording.mcap "
+      "(ddsbot launch and ddsbot record then derive recording.tsv and recording.mat from it)",
       "recorder");
   std::string out_dir;
   bool force = false;
@@ -32,7 +33,8 @@ int main(int argc, char** argv) {
         "",
         "",
         false,
-        false};
+        false,
+        ddsbot::config::to_string(config.mode)};
     params.effective_config = ddsbot::config::to_yaml(config);
     params.run_id = io.context().run_id;
     params.force = force;

@@ -1,22 +1,38 @@
 #include "recorder_node.hpp"
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 
-#include "ddsbot_node/convert.hpp"
 #include "ddsbot_node/topics.hpp"
 #include "ddsbot_recording_files/recording_folder.hpp"
+#include "msg/BodyPubSubTypes.h"
+#include "msg/LinkPubSubTypes.h"
+#include "msg/MonitorPubSubTypes.h"
+#include "msg/StatusPubSubTypes.h"
+#include "msg/WheelPubSubTypes.h"
+#include "recorded_topics.hpp"
+#include "recording_export.hpp"
 
 namespace ddsbot::recorder {
 
 using core::Side;
 namespace files = recording;
 
+// One topic: its reader, its channel, and what it tells the recorder.
+struct RecorderNode::Stream {
+  std::uint16_t channel = 0;
+  std::string topic, type_name;
+  std::function<std::size_t(RecorderNode&, Clock::time_point)> drain;
+};
+
 namespace {
 
-// Written whole to a temporary name, then renamed, as the recording is.
+// Written whole to a temporary name, then renamed.
 void write_text_file(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   {
@@ -27,45 +43,102 @@ void write_text_file(const std::string& path, const std::string& text) {
   std::filesystem::rename(tmp, path);
 }
 
-std::string summary_yaml(const RecorderCounts& c, const std::string& run_id) {
-  std::string out = "# ddsbot recorder: what recording.tsv and recording.mat hold\n";
-  const auto add = [&](const char* key, std::size_t value, const char* comment) {
-    out += std::string(key) + ": " + std::to_string(value) + "   # " + comment + "\n";
-  };
-  out += "run_id: \"" + run_id + "\"\n";
-  add("rows", c.rows, "samples, from the first wheel state to the last");
-  add("states_lost", c.states_lost, "wheel states that never came (both wheels)");
-  add("duplicates", c.duplicates, "states seen again (lockstep re-sends), dropped");
-  add("writer_restarts", c.writer_restarts, "a new writer of the states numbering lower");
-  add("board_resets", c.board_resets, "the board restarted (the gateway's count)");
-  add("rows_without_command", c.rows_without_command, "a wheel's command never came");
-  add("first_seq", c.first_seq.value_or(0), "the first state recorded");
-  return out;
+std::string number(double v) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
 }
 
 }  // namespace
 
+template <class PubSub>
+void RecorderNode::add_stream(
+    const std::string& topic, const std::string& type_name, bool needed_first,
+    std::function<void(const typename PubSub::type&, std::uint64_t writer)> seen) {
+  auto stream = std::make_unique<Stream>();
+  stream->channel = static_cast<std::uint16_t>(streams_.size());
+  stream->topic = topic;
+  stream->type_name = type_name;
+  auto input = std::make_shared<Input<PubSub>>(
+      needed_first ? io_.reader<PubSub>(topic, dds::Channel::stream, Match::before_ready)
+                   : io_.reader<PubSub>(topic));
+  const std::uint16_t channel = stream->channel;
+  // The sample's CDR bytes as DDS carries them: the type's own generated
+  // serializer, the one its writer used.
+  auto payload = std::make_shared<eprosima::fastrtps::rtps::SerializedPayload_t>();
+  stream->drain = [input, channel, seen, payload](RecorderNode& self, Clock::time_point now) {
+    PubSub type;
+    typename PubSub::type sample;
+    std::uint64_t writer = 0;
+    std::size_t n = 0;
+    while (input->take(sample, nullptr, &writer)) {
+      ++n;
+      if (seen) seen(sample, writer);
+      const std::uint32_t size = type.getSerializedSizeProvider(&sample)();
+      if (payload->max_size < size) payload->reserve(size);
+      payload->length = 0;
+      payload->pos = 0;
+      if (!type.serialize(&sample, payload.get())) {
+        throw std::runtime_error("cannot serialize a sample of " + std::string(type.getName()));
+      }
+      self.store(channel, static_cast<std::uint32_t>(sample.header().seq()),
+                 sample.header().stamp_ns(),
+                 std::vector<std::uint8_t>(payload->data, payload->data + payload->length), now);
+    }
+    return n;
+  };
+  streams_.push_back(std::move(stream));
+}
+
 RecorderNode::RecorderNode(RecorderParams params, NodeIo& io)
-    : params_(std::move(params)),
-      io_(io),
-      recorder_(params_.settings) {
+    : params_(std::move(params)), io_(io), sequences_(params_.settings.from_the_first_tick) {
+  wall_offset_ns_ = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                        std::chrono::system_clock::now().time_since_epoch() -
+                        Clock::now().time_since_epoch())
+                        .count();
   // Asked only for its topics (--print-io), it leaves the folder alone.
   if (!io.context().describe_only) claim_folder();
-  for (Side side : core::kSides) {
-    // The control path's topics, which every graph has, from the first tick.
-    states_[side] = io.reader<msg::WheelStatePubSubType>(topics::wheel_state(side),
-                                                         dds::Channel::stream, Match::before_ready);
-    commands_[side] = io.reader<msg::WheelCommandPubSubType>(
-        topics::wheel_command(side), dds::Channel::stream, Match::before_ready);
-    setpoints_[side] = io.reader<msg::WheelSetpointPubSubType>(topics::wheel_setpoint(side));
+  for (const RecordedTopic& t : recorded_topics()) {
+    if (t.topic == topics::wheel_state(Side::left) || t.topic == topics::wheel_state(Side::right)) {
+      const Side side = t.topic == topics::wheel_state(Side::left) ? Side::left : Side::right;
+      // The control path's topics, which every graph has, from the first tick.
+      add_stream<msg::WheelStatePubSubType>(
+          t.topic, t.type_name, true,
+          [this, side](const msg::WheelState& s, std::uint64_t writer) {
+            on_state(side, s.header().seq(), writer);
+          });
+    } else if (t.topic == topics::wheel_command(Side::left) ||
+               t.topic == topics::wheel_command(Side::right)) {
+      add_stream<msg::WheelCommandPubSubType>(t.topic, t.type_name, true, nullptr);
+    } else if (t.type_name == msg::WheelSetpointPubSubType().getName()) {
+      add_stream<msg::WheelSetpointPubSubType>(t.topic, t.type_name, false, nullptr);
+    } else if (t.type_name == msg::BodyCommandPubSubType().getName()) {
+      add_stream<msg::BodyCommandPubSubType>(t.topic, t.type_name, false, nullptr);
+    } else if (t.type_name == msg::OdometryEstimatePubSubType().getName()) {
+      add_stream<msg::OdometryEstimatePubSubType>(t.topic, t.type_name, false, nullptr);
+    } else if (t.type_name == msg::Pose2DPubSubType().getName()) {
+      add_stream<msg::Pose2DPubSubType>(t.topic, t.type_name, false, nullptr);
+    } else if (t.type_name == msg::TickDigestBatchPubSubType().getName()) {
+      add_stream<msg::TickDigestBatchPubSubType>(t.topic, t.type_name, false, nullptr);
+    } else if (t.type_name == msg::LinkHealthPubSubType().getName()) {
+      add_stream<msg::LinkHealthPubSubType>(t.topic, t.type_name, false, nullptr);
+    } else if (t.type_name == msg::ServiceStatusPubSubType().getName()) {
+      add_stream<msg::ServiceStatusPubSubType>(t.topic, t.type_name, false, nullptr);
+    } else {
+      throw std::logic_error("recorder: no reader for " + t.topic);
+    }
   }
-  body_ = io.reader<msg::BodyCommandPubSubType>(topics::kBodyCommand);
-  odometry_ = io.reader<msg::OdometryEstimatePubSubType>(topics::kOdometry);
-  truth_ = io.reader<msg::Pose2DPubSubType>(topics::kGroundTruth);
-  health_ = io.reader<msg::LinkHealthPubSubType>(topics::kLinkHealth);
   progress_ = io.writer<msg::RecorderProgressPubSubType>(topics::kRecorderProgress);
-  log::info("recording into %s%s", params_.out_dir.c_str(),
-            params_.lossless ? " (lossless: a lost sample fails the run)" : "");
+  if (!io.context().describe_only) {
+    log::info("recording into %s%s", mcap_path().c_str(),
+              params_.lossless ? " (lossless: a lost sample fails the run)" : "");
+  }
+}
+
+RecorderNode::~RecorderNode() = default;
+
+std::string RecorderNode::mcap_path() const {
+  return (std::filesystem::path(params_.out_dir) / files::kMcapFile).string();
 }
 
 void RecorderNode::claim_folder() {
@@ -81,23 +154,18 @@ void RecorderNode::claim_folder() {
   std::filesystem::create_directories(params_.out_dir);  // throws with the reason
 }
 
-Verdict RecorderNode::react(Clock::time_point) {
-  drain();
-  publish_progress(false);
-  if (params_.lossless && recorder_.states_lost() > 0) {
-    return Verdict::failed("lossless recording: " + std::to_string(recorder_.states_lost()) +
-                           " wheel states lost (--lossless)");
+void RecorderNode::on_state(Side side, std::uint64_t seq, std::uint64_t writer) {
+  const SequenceTracker::Arrival arrival = sequences_.on_state(side, seq, writer);
+  if (!has_state_) {
+    has_state_ = true;
+    open_file();
   }
-  return Verdict::carry_on();
-}
-
-void RecorderNode::on_arrival(Side side, SequenceTracker::Arrival arrival,
-                              const SequenceTracker& sequence) {
-  const std::size_t lost = recorder_.states_lost();
+  const std::size_t lost = sequences_.states_lost();
   if (lost == lost_said_) return;
   lost_said_ = lost;
   // Said as it happens, not only at the end (at most once a second).
   if (!loss_log_.allow()) return;
+  const SequenceTracker& sequence = sequences_.wheel(side);
   if (arrival == SequenceTracker::Arrival::gap) {
     log::warn("lost the %s wheel's states seq %llu..%llu (%zu wheel states lost so far)",
               core::name(side), static_cast<unsigned long long>(sequence.gap_from()),
@@ -110,48 +178,102 @@ void RecorderNode::on_arrival(Side side, SequenceTracker::Arrival arrival,
   }
 }
 
-void RecorderNode::drain() {
-  const std::size_t rows_before = recorder_.rows();
-  for (Side side : core::kSides) {
-    msg::WheelState state;
-    std::uint64_t writer = 0;
-    while (states_[side].take(state, nullptr, &writer)) {
-      const StateSample sample{state.header().seq(),    state.header().stamp_ns(),
-                               state.counts(),          state.position_rad(),
-                               state.velocity_rad_s(),  state.applied_voltage_v()};
-      const SequenceTracker::Arrival arrival = recorder_.on_state(side, sample, writer);
-      on_arrival(side, arrival, recorder_.sequence(side));
+void RecorderNode::open_file() {
+  for (const std::string& stale : files::remove_derived_files(params_.out_dir)) {
+    log::info("removed %s: it described the recording this one replaces", stale.c_str());
+  }
+  const std::filesystem::path dir(params_.out_dir);
+  // What a reader needs first, on disk before any sample: the config, and a
+  // summary naming the run (so that a restarted recorder knows its folder).
+  write_text_file((dir / files::kConfigFile).string(), params_.effective_config);
+  write_text_file((dir / files::kSummaryFile).string(),
+                  "# ddsbot recorder: recording in progress\nrun_id: \"" + params_.run_id + "\"\n");
+  const std::string path = mcap_path();
+  const std::string part = path + ".part";
+  sink_ = std::make_unique<FileSink>(part);
+  writer_ = std::make_unique<mcap::Writer>(*sink_, mcap::WriterOptions{});
+  std::map<std::string, std::uint16_t> schemas;  // one per type, shared by its topics
+  for (const auto& stream : streams_) {
+    auto [it, added] = schemas.emplace(stream->type_name, 0);
+    if (added) {
+      const std::string_view idl = schema_of(stream->type_name);
+      it->second = writer_->add_schema(stream->type_name, kSchemaEncoding,
+                                       mcap::Bytes(idl.begin(), idl.end()));
     }
-    msg::WheelCommand command;
-    while (commands_[side].take(command)) {
-      recorder_.on_command(side, command.header().stamp_ns(), command.voltage_v());
-    }
-    msg::WheelSetpoint setpoint;
-    while (setpoints_[side].take(setpoint)) {
-      if (setpoint.open_loop()) {
-        recorder_.on_wheel_voltage(side, setpoint.header().stamp_ns(), setpoint.voltage_v());
-      } else {
-        recorder_.on_wheel_setpoint(side, setpoint.header().stamp_ns(), setpoint.velocity_rad_s());
-      }
+    writer_->add_channel(it->second, stream->topic, kMessageEncoding);
+  }
+  const RecorderSettings& s = params_.settings;
+  writer_->add_metadata({kRunMetadata,
+                         {{"run_id", params_.run_id},
+                          {"mode", params_.mode},
+                          {"version", DDSBOT_VERSION}}});
+  writer_->add_metadata({kConfigMetadata, {{"yaml", params_.effective_config}}});
+  writer_->add_metadata(
+      {kSettingsMetadata,
+       {{"period_ns", std::to_string(s.period_ns)},
+        {"wheel_radius_m", number(s.references.kinematics.wheel_radius_m())},
+        {"wheel_base_m", number(s.references.kinematics.wheel_base_m())},
+        {"setpoint_source", std::to_string(static_cast<int>(s.references.source))},
+        {"setpoint_timeout_s", number(s.references.timeout_s)},
+        {"from_the_first_tick", s.from_the_first_tick ? "true" : "false"}}});
+  // A restarted recorder of this run: what its predecessor recorded comes first.
+  if (std::filesystem::exists(path)) {
+    const std::size_t copied = copy_messages(path, *writer_);
+    log::info("continuing %s: %zu samples of the earlier recorder kept", path.c_str(), copied);
+  }
+  std::filesystem::rename(part, path);  // the open file keeps its descriptor
+  for (mcap::Message& m : pending_) writer_->write(m);
+  pending_.clear();
+  if (pending_dropped_ > 0) {
+    log::warn("%zu samples before the first wheel state were not kept", pending_dropped_);
+  }
+}
+
+void RecorderNode::store(std::uint16_t channel, std::uint32_t sequence, std::int64_t stamp_ns,
+                         std::vector<std::uint8_t> bytes, Clock::time_point now) {
+  mcap::Message m{channel, sequence,
+                  static_cast<std::uint64_t>(now.time_since_epoch().count() + wall_offset_ns_),
+                  static_cast<std::uint64_t>(stamp_ns < 0 ? 0 : stamp_ns), std::move(bytes)};
+  ++samples_;
+  if (writer_) {
+    writer_->write(m);
+  } else if (!closed_) {
+    if (pending_.size() < kMaxPendingSamples) {
+      pending_.push_back(std::move(m));
+    } else {
+      ++pending_dropped_;
     }
   }
-  msg::BodyCommand body;
-  while (body_.take(body)) {
-    recorder_.on_body_command(body.header().stamp_ns(), convert::to_core(body));
+}
+
+Verdict RecorderNode::react(Clock::time_point now) {
+  drain(now);
+  publish_progress(false);
+  if (params_.lossless && sequences_.states_lost() > 0) {
+    return Verdict::failed("lossless recording: " + std::to_string(sequences_.states_lost()) +
+                           " wheel states lost (--lossless)");
   }
-  msg::OdometryEstimate estimate;
-  while (odometry_.take(estimate)) {
-    recorder_.on_odometry(estimate.header().stamp_ns(), convert::to_core(estimate));
+  return Verdict::carry_on();
+}
+
+std::optional<Node::Clock::time_point> RecorderNode::deadline() const {
+  if (!writer_) return std::nullopt;
+  return Clock::now() + std::chrono::milliseconds(250);
+}
+
+std::size_t RecorderNode::drain(Clock::time_point now) {
+  std::size_t n = 0;
+  for (const auto& stream : streams_) n += stream->drain(*this, now);
+  if (writer_) {
+    const auto wall = static_cast<std::uint64_t>(now.time_since_epoch().count() + wall_offset_ns_);
+    writer_->close_chunk_if_older(wall);
   }
-  msg::Pose2D truth;
-  while (truth_.take(truth)) recorder_.on_truth(truth.header().stamp_ns(), convert::to_core(truth));
-  msg::LinkHealth health;
-  while (health_.take(health)) recorder_.on_board_resets(health.board_resets());
-  if (recorder_.rows() > rows_before) io_.mark_active();
+  if (n > 0) io_.mark_active();
+  return n;
 }
 
 void RecorderNode::publish_progress(bool always) {
-  const std::optional<std::uint64_t> through = recorder_.recorded_through();
+  const std::optional<std::uint64_t> through = sequences_.recorded_through();
   if (!through) return;
   if (!always && progress_sent_ && *through < *progress_sent_ + kProgressEveryTicks) return;
   if (progress_sent_ && *through == *progress_sent_) return;
@@ -163,62 +285,65 @@ void RecorderNode::publish_progress(bool always) {
 }
 
 void RecorderNode::finish() {
-  drain();
-  write_files();
+  if (closed_) return;
+  drain(Clock::now());
+  close_file();
 }
 
-void RecorderNode::shutdown() {
-  if (written_) return;
-  try {
-    drain();
-    write_files();
-  } catch (const std::exception& e) {
-    // Shutdown must not throw; the files already there stay whole (renames).
-    log::error("recording not written: %s", e.what());
+void RecorderNode::linger() {
+  // The run's last samples are still on their way when it ends: odometry
+  // sends its last estimates as it finishes, with the clock. Take what comes
+  // until the topics have been quiet for a while (bounded), then close.
+  const auto until = Clock::now() + kLingerMax;
+  auto quiet_since = Clock::now();
+  while (Clock::now() < until && Clock::now() - quiet_since < kLingerQuiet) {
+    if (drain(Clock::now()) > 0) quiet_since = Clock::now();
+    std::this_thread::sleep_for(kLingerPoll);
   }
 }
 
-void RecorderNode::write_files() {
-  written_ = true;
-  const RecorderCounts c = recorder_.counts();
-  if (c.rows == 0) {
+void RecorderNode::shutdown() {
+  if (closed_) return;
+  try {
+    if (writer_) linger();
+    drain(Clock::now());
+    close_file();
+  } catch (const std::exception& e) {
+    // Shutdown must not throw; every chunk closed so far is on disk.
+    log::error("recording not closed: %s", e.what());
+  }
+}
+
+void RecorderNode::close_file() {
+  closed_ = true;
+  if (!writer_) {
     // A run that failed before its first sample must not replace a recording.
     log::warn("no wheel state came: nothing written to %s", params_.out_dir.c_str());
     return;
   }
-  const std::filesystem::path dir(params_.out_dir);
-  for (const std::string& stale : files::remove_derived_files(params_.out_dir)) {
-    log::info("removed %s: it described the recording this one replaces", stale.c_str());
-  }
-  const recording::Recording table = recorder_.table();
-  const std::string tsv = (dir / files::kTsvFile).string();
-  const std::string mat = (dir / files::kMatFile).string();
-  recording::write_tsv(table, tsv);
-  recording::write_mat(table, mat);
-  write_text_file((dir / files::kConfigFile).string(), params_.effective_config);
-  write_text_file((dir / files::kSummaryFile).string(), summary_yaml(c, params_.run_id));
-  log::info("wrote %s and %s: %zu samples, %zu lost", tsv.c_str(), mat.c_str(), c.rows,
-            c.states_lost);
+  writer_->close();
+  log::info("wrote %s: %llu samples of %zu topics, %zu wheel states lost", mcap_path().c_str(),
+            static_cast<unsigned long long>(writer_->statistics().message_count), streams_.size(),
+            sequences_.states_lost());
 }
 
-// Every heartbeat asks for it: the two numbers it needs are kept as they come.
+// A status sample goes out whenever this text changes, and the recorder
+// records the status topic too: so it changes every thousand ticks, not with
+// each sample, or the recorder's own status would keep it busy.
 std::string RecorderNode::status_detail() const {
-  return "recorded " + std::to_string(recorder_.rows()) + " samples, " +
-         std::to_string(recorder_.states_lost()) + " lost";
+  const std::size_t states = sequences_.wheel(Side::left).received();
+  return "recorded " + std::to_string(states / 1000 * 1000) + "+ ticks, " +
+         std::to_string(sequences_.states_lost()) + " wheel states lost";
 }
 
 std::vector<std::string> RecorderNode::report() const {
-  const RecorderCounts c = recorder_.counts();
-  std::vector<std::string> lines{status_detail()};
-  if (c.duplicates > 0) {
-    lines.push_back(std::to_string(c.duplicates) + " duplicate state(s) dropped (re-sends)");
+  std::vector<std::string> lines{"recorded " + std::to_string(samples_) + " samples, " +
+                                 std::to_string(sequences_.states_lost()) + " wheel states lost"};
+  if (sequences_.duplicates() > 0) {
+    lines.push_back(std::to_string(sequences_.duplicates()) + " duplicate state(s) dropped (re-sends)");
   }
-  if (c.writer_restarts > 0) {
-    lines.push_back(std::to_string(c.writer_restarts) + " restart(s) of the states' writer");
-  }
-  if (c.board_resets > 0) lines.push_back(std::to_string(c.board_resets) + " board reset(s)");
-  if (c.rows_without_command > 0) {
-    lines.push_back(std::to_string(c.rows_without_command) + " sample(s) without a command");
+  if (sequences_.writer_restarts() > 0) {
+    lines.push_back(std::to_string(sequences_.writer_restarts()) + " restart(s) of the states' writer");
   }
   return lines;
 }

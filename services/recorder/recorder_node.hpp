@@ -1,26 +1,29 @@
-// The recorder service: takes every sample of the run's topics, and writes
-// the recording when the run ends, however it ends (finished, Ctrl-C,
-// SIGTERM): DIR/recording.tsv, DIR/recording.mat, DIR/config.yaml (the
-// effective config, so the figures know the robot and the gains) and
-// DIR/recording_summary.yaml (rows and losses, for the launcher's summary).
+// The recorder service: every sample of every topic of the run, streamed as
+// it comes into DIR/recording.mcap (the samples' CDR bytes, each topic a
+// channel with its IDL schema, chunked and compressed), so that memory stays
+// flat and a crash loses at most the open chunk. DIR/config.yaml (the
+// effective config) is written when the first wheel state comes. The TSV and
+// MAT tables are derived from the MCAP afterwards (recording_export.hpp).
 // It reads topics only, never another service's traces. It writes nothing
-// where no sample came, and refuses a folder that holds another run's
+// where no wheel state came, and refuses a folder that holds another run's
 // recording unless told to replace it.
 #pragma once
 
+#include <chrono>
+#include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "ddsbot_mcap/writer.hpp"
 #include "ddsbot_node/log.hpp"
 #include "ddsbot_node/node.hpp"
 #include "ddsbot_node/node_io.hpp"
 #include "ddsbot_node/path_claim.hpp"
-#include "msg/BodyPubSubTypes.h"
-#include "msg/LinkPubSubTypes.h"
+#include "file_sink.hpp"
 #include "msg/RecorderPubSubTypes.h"
-#include "msg/WheelPubSubTypes.h"
 #include "run_recorder.hpp"
 
 namespace ddsbot::recorder {
@@ -32,49 +35,72 @@ struct RecorderParams {
   std::string run_id;            // "" outside a launched run
   bool force = false;            // replace another run's recording in out_dir
   bool lossless = false;         // a lost sample fails the run
+  std::string mode;              // simulated | hardware, for the recording's metadata
 };
 
 // Progress goes out every this many ticks: a lockstep clock lets the
 // recorder fall kRecorderWindowTicks behind (plant_node), well within it.
 inline constexpr std::uint64_t kProgressEveryTicks = 16;
+// Samples held until the first wheel state opens the file (a run that never
+// gets one writes nothing): a few ticks' worth of every other topic.
+inline constexpr std::size_t kMaxPendingSamples = 4096;
+// At the run's end: samples taken until the topics are quiet this long, for
+// at most kLingerMax, looking every kLingerPoll.
+inline constexpr auto kLingerQuiet = std::chrono::milliseconds(150);
+inline constexpr auto kLingerMax = std::chrono::milliseconds(1000);
+inline constexpr auto kLingerPoll = std::chrono::milliseconds(10);
 
 class RecorderNode final : public Node {
  public:
   RecorderNode(RecorderParams params, NodeIo& io);
+  ~RecorderNode() override;
 
   Verdict react(Clock::time_point now) override;
-  // Ten topics, none of whose writers waits for it: batched, off the receive thread.
+  // Many topics, none of whose writers waits for it: batched, off the receive thread.
   Wake wake() const override { return Wake::batched; }
+  // A quiet stream still closes its chunk within the chunk's span.
+  std::optional<Clock::time_point> deadline() const override;
   void finish() override;
   void shutdown() override;
   std::string status_detail() const override;
   std::vector<std::string> report() const override;
 
+  // Where the recording goes (DIR/recording.mcap).
+  std::string mcap_path() const;
+
  private:
+  struct Stream;
+  template <class PubSub>
+  void add_stream(const std::string& topic, const std::string& type_name, bool needed_first,
+                  std::function<void(const typename PubSub::type&, std::uint64_t writer)> seen);
   void claim_folder();
-  void drain();
-  void on_arrival(core::Side side, SequenceTracker::Arrival arrival,
-                  const SequenceTracker& sequence);
+  std::size_t drain(Clock::time_point now);  // the samples taken
+  void linger();
+  void store(std::uint16_t channel, std::uint32_t sequence, std::int64_t stamp_ns,
+             std::vector<std::uint8_t> bytes, Clock::time_point now);
+  void open_file();
+  void on_state(core::Side side, std::uint64_t seq, std::uint64_t writer);
   void publish_progress(bool always);
-  void write_files();
+  void close_file();
 
   RecorderParams params_;
   std::unique_ptr<PathClaim> claim_;  // the folder, held while recording
   NodeIo& io_;
-  RunRecorder recorder_;
-  core::PerWheel<Input<msg::WheelStatePubSubType>> states_;
-  core::PerWheel<Input<msg::WheelCommandPubSubType>> commands_;
-  core::PerWheel<Input<msg::WheelSetpointPubSubType>> setpoints_;
-  Input<msg::BodyCommandPubSubType> body_;
-  Input<msg::OdometryEstimatePubSubType> odometry_;
-  Input<msg::Pose2DPubSubType> truth_;
-  Input<msg::LinkHealthPubSubType> health_;
+  StateSequences sequences_;
+  std::vector<std::unique_ptr<Stream>> streams_;
+  std::unique_ptr<FileSink> sink_;
+  std::unique_ptr<mcap::Writer> writer_;
+  std::deque<mcap::Message> pending_;  // until the first wheel state
+  std::size_t pending_dropped_ = 0;
+  bool has_state_ = false;
+  std::uint64_t samples_ = 0;
+  std::int64_t wall_offset_ns_ = 0;  // steady -> wall clock, for MCAP's log times
   Output<msg::RecorderProgressPubSubType> progress_;
   std::optional<std::uint64_t> progress_sent_;
   std::uint64_t progress_count_ = 0;
   log::Throttle loss_log_;
   std::size_t lost_said_ = 0;
-  bool written_ = false;
+  bool closed_ = false;
 };
 
 }  // namespace ddsbot::recorder

@@ -12,11 +12,12 @@ namespace ddsbot::recorder {
 using core::Side;
 namespace column = recording::column;
 
-RunRecorder::RunRecorder(const RecorderSettings& settings) : settings_(settings) {}
+RunRecorder::RunRecorder(const RecorderSettings& settings)
+    : settings_(settings), sequences_(settings.from_the_first_tick) {}
 
 SequenceTracker::Arrival RunRecorder::on_state(Side side, const StateSample& state,
                                                std::uint64_t writer) {
-  const SequenceTracker::Arrival arrival = sequences_[side].on_seq(state.seq, writer);
+  const SequenceTracker::Arrival arrival = sequences_.on_state(side, state.seq, writer);
   if (arrival == SequenceTracker::Arrival::duplicate) return arrival;
   if (!origin_ns_) {
     origin_ns_ = state.stamp_ns - static_cast<std::int64_t>(state.seq) * settings_.period_ns;
@@ -27,28 +28,6 @@ SequenceTracker::Arrival RunRecorder::on_state(Side side, const StateSample& sta
   wheel.has_state = true;
   wheel.state = state;
   return arrival;
-}
-
-std::size_t RunRecorder::missed_head() const {
-  // Both wheels' numbers start at 0 in a run: a recorder there from the
-  // first tick that first hears seq N has lost N states of each wheel.
-  if (!settings_.from_the_first_tick) return 0;
-  std::size_t missed = 0;
-  for (Side side : core::kSides) {
-    if (const auto first = sequences_[side].first()) missed += static_cast<std::size_t>(*first);
-  }
-  return missed;
-}
-
-std::size_t RunRecorder::states_lost() const {
-  return sequences_[Side::left].lost() + sequences_[Side::right].lost() + missed_head();
-}
-
-std::optional<std::uint64_t> RunRecorder::recorded_through() const {
-  const auto left = sequences_[Side::left].last();
-  const auto right = sequences_[Side::right].last();
-  if (!left || !right) return std::nullopt;
-  return std::min(*left, *right);
 }
 
 void RunRecorder::on_command(Side side, std::int64_t state_stamp_ns, double voltage_v) {
@@ -174,12 +153,9 @@ RecorderCounts RunRecorder::counts() const {
   c.rows = static_cast<std::size_t>(std::distance(begin, end));
   c.states_lost = states_lost();
   c.board_resets = board_resets_;
-  for (Side side : core::kSides) {
-    c.duplicates += sequences_[side].duplicates();
-    c.writer_restarts += sequences_[side].writer_restarts();
-    const auto first = sequences_[side].first();
-    if (first && (!c.first_seq || *first < *c.first_seq)) c.first_seq = first;
-  }
+  c.duplicates = sequences_.duplicates();
+  c.writer_restarts = sequences_.writer_restarts();
+  c.first_seq = sequences_.first_seq();
   for (auto it = begin; it != end; ++it) {
     const Row& row = it->second;
     for (Side side : core::kSides) {

@@ -49,10 +49,7 @@ struct ReferenceSettings {
 struct RecorderSettings {
   ReferenceSettings references;
   std::int64_t period_ns = 0;  // the sample period: seq k is k periods into the run
-  // The recorder is part of the graph, so it was there before tick 0: states
-  // before the first it got are lost (a restarted recorder). False for one
-  // that joins a running graph (`ddsbot record`), which starts where it joins.
-  bool from_the_first_tick = true;
+  bool from_the_first_tick = true;  // see StateSequences
 };
 
 class RunRecorder {
@@ -77,12 +74,10 @@ class RunRecorder {
   recording::Recording table() const;
   // All counts; a pass over every row (for the end of the run).
   RecorderCounts counts() const;
-  // Wheel states lost so far, without that pass (for the status heartbeat).
-  std::size_t states_lost() const;
-  // The highest seq both wheels' states reached (what the lockstep clock may
-  // run ahead of); nullopt until both have one.
-  std::optional<std::uint64_t> recorded_through() const;
-  const SequenceTracker& sequence(core::Side side) const { return sequences_[side]; }
+  // Wheel states lost so far, without that pass.
+  std::size_t states_lost() const { return sequences_.states_lost(); }
+  std::optional<std::uint64_t> recorded_through() const { return sequences_.recorded_through(); }
+  const SequenceTracker& sequence(core::Side side) const { return sequences_.wheel(side); }
   // Rows in the window so far (a state of either wheel at their stamp).
   std::size_t rows() const { return state_rows_; }
 
@@ -106,7 +101,6 @@ class RunRecorder {
   // (newest at or before, stale after the timeout); NaN for none or open loop.
   double setpoint_at(core::Side side, std::int64_t stamp_ns) const;
 
-  std::size_t missed_head() const;
   // The rows of the run's window: [first row with a state, last such row].
   using Rows = std::map<std::int64_t, Row>;
   struct Window {
@@ -119,7 +113,7 @@ class RunRecorder {
   std::size_t state_rows_ = 0;
   std::optional<std::int64_t> origin_ns_;  // the stamp of seq 0
   core::PerWheel<std::map<std::int64_t, Reference>> references_;
-  core::PerWheel<SequenceTracker> sequences_;
+  StateSequences sequences_;
   std::size_t board_resets_ = 0;
 };
 

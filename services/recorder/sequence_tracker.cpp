@@ -1,5 +1,7 @@
 #include "sequence_tracker.hpp"
 
+#include <algorithm>
+
 namespace ddsbot::recorder {
 
 SequenceTracker::Arrival SequenceTracker::on_seq(std::uint64_t seq, std::uint64_t writer) {
@@ -30,6 +32,44 @@ SequenceTracker::Arrival SequenceTracker::on_seq(std::uint64_t seq, std::uint64_
   gap_to_ = seq - 1;
   lost_ += static_cast<std::size_t>(seq - expected);
   return Arrival::gap;
+}
+
+std::size_t StateSequences::states_lost() const {
+  std::size_t lost = 0;
+  for (core::Side side : core::kSides) {
+    lost += wheels_[side].lost();
+    // Both wheels' numbers start at 0 in a run: a recorder there from the
+    // first tick that first hears seq N has lost N states of each wheel.
+    if (from_the_first_tick_ && wheels_[side].first()) {
+      lost += static_cast<std::size_t>(*wheels_[side].first());
+    }
+  }
+  return lost;
+}
+
+std::size_t StateSequences::duplicates() const {
+  return wheels_[core::Side::left].duplicates() + wheels_[core::Side::right].duplicates();
+}
+
+std::size_t StateSequences::writer_restarts() const {
+  return wheels_[core::Side::left].writer_restarts() +
+         wheels_[core::Side::right].writer_restarts();
+}
+
+std::optional<std::uint64_t> StateSequences::first_seq() const {
+  std::optional<std::uint64_t> first;
+  for (core::Side side : core::kSides) {
+    const auto f = wheels_[side].first();
+    if (f && (!first || *f < *first)) first = f;
+  }
+  return first;
+}
+
+std::optional<std::uint64_t> StateSequences::recorded_through() const {
+  const auto left = wheels_[core::Side::left].last();
+  const auto right = wheels_[core::Side::right].last();
+  if (!left || !right) return std::nullopt;
+  return std::min(*left, *right);
 }
 
 }  // namespace ddsbot::recorder

@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <optional>
 
+#include "ddsbot_core/side.hpp"
+
 namespace ddsbot::recorder {
 
 class SequenceTracker {
@@ -41,6 +43,33 @@ class SequenceTracker {
   std::uint64_t writer_ = 0;
   std::uint64_t gap_from_ = 0;
   std::uint64_t gap_to_ = 0;
+};
+
+// Both wheels' state sequences of one run: what is lost (gaps, and a head
+// that never came to a recorder there from the first tick), and how far
+// both have got.
+class StateSequences {
+ public:
+  // The recorder is part of the graph, so it was there before tick 0: states
+  // before the first it got are lost (a restarted recorder). False for one
+  // that joins a running graph (`ddsbot record`), which starts where it joins.
+  explicit StateSequences(bool from_the_first_tick) : from_the_first_tick_(from_the_first_tick) {}
+
+  SequenceTracker::Arrival on_state(core::Side side, std::uint64_t seq, std::uint64_t writer) {
+    return wheels_[side].on_seq(seq, writer);
+  }
+  std::size_t states_lost() const;
+  std::size_t duplicates() const;
+  std::size_t writer_restarts() const;
+  std::optional<std::uint64_t> first_seq() const;
+  // The highest seq both wheels' states reached (what the lockstep clock may
+  // run ahead of); nullopt until both have one.
+  std::optional<std::uint64_t> recorded_through() const;
+  const SequenceTracker& wheel(core::Side side) const { return wheels_[side]; }
+
+ private:
+  bool from_the_first_tick_;
+  core::PerWheel<SequenceTracker> wheels_;
 };
 
 }  // namespace ddsbot::recorder

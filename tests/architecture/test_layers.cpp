@@ -23,6 +23,7 @@ const std::map<std::string, std::set<std::string>> kMayInclude = {
     {"dds", {"ddsbot_dds", "ddsbot_core"}},
     {"config", {"ddsbot_config", "ddsbot_core", "ddsbot_protocol.h"}},
     {"recording_files", {"ddsbot_recording_files", "ddsbot_core"}},
+    {"mcap", {"ddsbot_mcap"}},
     {"identification", {"ddsbot_identification", "ddsbot_recording_files", "ddsbot_core"}},
     {"figures", {"ddsbot_figures", "ddsbot_recording_files", "ddsbot_core"}},
     {"node", {"ddsbot_node", "ddsbot_config", "ddsbot_dds", "ddsbot_core", "msg"}},

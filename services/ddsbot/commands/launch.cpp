@@ -1,5 +1,13 @@
 #include "commands/launch.hpp"
 
+#include "commands/export.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <vector>
+
+#include "ddsbot_recording_files/recording_folder.hpp"
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +20,45 @@
 #include "launch/recording_summary.hpp"
 
 namespace ddsbot::launcher {
+
+namespace {
+
+std::uintmax_t size_of(const std::filesystem::path& dir) {
+  std::uintmax_t total = 0;
+  std::error_code ec;
+  for (auto it = std::filesystem::recursive_directory_iterator(dir, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+    if (it->is_regular_file(ec)) total += it->file_size(ec);
+  }
+  return total;
+}
+
+}  // namespace
+
+void prune_recordings(const std::string& dir, double budget_mib) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  // The runs there: folders holding a recording, oldest first.
+  std::vector<std::pair<fs::file_time_type, fs::path>> runs;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (entry.is_directory(ec) && fs::exists(entry.path() / recording::kMcapFile, ec)) {
+      runs.emplace_back(fs::last_write_time(entry.path() / recording::kMcapFile, ec), entry.path());
+    }
+  }
+  std::sort(runs.begin(), runs.end());
+  std::uintmax_t total = size_of(dir);
+  const auto budget = static_cast<std::uintmax_t>(budget_mib * 1024.0 * 1024.0);
+  for (const auto& [when, path] : runs) {
+    if (total <= budget) break;
+    const std::uintmax_t size = size_of(path);
+    fs::remove_all(path, ec);
+    if (ec) continue;
+    total -= std::min(total, size);
+    std::printf("[launch] run.record: removed %s (%.1f MiB), the oldest, past the budget of %g MiB\n",
+                path.c_str(), static_cast<double>(size) / (1024.0 * 1024.0), budget_mib);
+  }
+}
 
 namespace {
 
@@ -75,8 +122,9 @@ CLI::App* add_launch_command(CLI::App& app, LaunchRequest& request) {
                    "every service locks its memory (mlockall), so no page fault stalls a "
                    "tick; needs an unlimited memlock limit (ulimit -l)");
   launch->add_option("-o,--out", graph.out_dir,
-                     "record the run into this folder: recording.tsv, recording.mat (MATLAB "
-                     "and Octave read both), for ddsbot sysid and ddsbot plot");
+                     "record the run into this folder: every topic into recording.mcap as "
+                     "it goes, and at the end recording.tsv and recording.mat (MATLAB and "
+                     "Octave read both) derived from it, for ddsbot sysid and ddsbot plot");
   launch->add_flag("--force", graph.force,
                    "with --out: replace a recording already in the folder (and the files "
                    "derived from it: identified.yaml, the figures); without it such a "
@@ -116,9 +164,22 @@ int run_launch(LaunchRequest request) {
     return kExitConfigError;
   }
   const std::string id = request.run_id.empty() ? new_run_id() : request.run_id;
-  Launcher launcher(prepare_graph(graph), id, request.scheduling);
+  PreparedGraph prepared = prepare_graph(graph);
+  const config::RunSection& run = prepared.config.run;
+  if (!graph.out_dir && !run.record.empty()) {
+    // run.record: every run kept, the oldest removed past the budget.
+    prune_recordings(run.record, run.record_budget_mib);
+    request.graph.out_dir = (std::filesystem::path(run.record) / id).string();
+    std::printf("[launch] recording into %s (run.record, a budget of %g MiB)\n",
+                request.graph.out_dir->c_str(), run.record_budget_mib);
+    prepared = prepare_graph(graph);
+  }
+  Launcher launcher(std::move(prepared), id, request.scheduling);
   const int code = launcher.run();
-  if (graph.out_dir) print_recording_summary(*graph.out_dir, id);
+  if (graph.out_dir) {
+    export_after_run(*graph.out_dir);
+    print_recording_summary(*graph.out_dir, id);
+  }
   if (!request.summary_json.empty()) {
     nlohmann::json report = launcher.report();
     report["recording"] = graph.out_dir ? recording_json(*graph.out_dir, id) : nullptr;

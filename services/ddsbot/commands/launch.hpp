@@ -28,4 +28,8 @@ CLI::App* add_launch_command(CLI::App& app, LaunchRequest& request);
 // config or command line (the caller maps it to 2).
 int run_launch(LaunchRequest request);
 
+// run.record: removes the oldest recorded runs in `dir` until it holds at
+// most `budget_mib`, saying each.
+void prune_recordings(const std::string& dir, double budget_mib);
+
 }  // namespace ddsbot::launcher

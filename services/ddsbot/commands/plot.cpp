@@ -15,6 +15,7 @@
 #include "ddsbot_identification/open_loop.hpp"
 #include "ddsbot_identification/predict.hpp"
 #include "commands/model_file.hpp"
+#include "commands/recording_input.hpp"
 
 namespace ddsbot::launcher {
 
@@ -27,10 +28,10 @@ namespace {
 constexpr double kNaN = __builtin_nan("");
 
 std::string recording_file(const fs::path& dir) {
-  for (const char* name : {"recording.tsv", "recording.mat"}) {
+  for (const char* name : {"recording.tsv", "recording.mat", "recording.mcap"}) {
     if (fs::exists(dir / name)) return (dir / name).string();
   }
-  throw std::invalid_argument("no recording.tsv or recording.mat in " + dir.string() +
+  throw std::runtime_error("no recording.tsv or recording.mat in " + dir.string() +
                               " (record one with: ddsbot launch CONFIG --out " + dir.string() +
                               ")");
 }
@@ -118,7 +119,9 @@ CLI::App* add_plot_command(CLI::App& app, PlotRequest& request) {
       "draw a recorded run's figures into its folder: open_loop.png (step against the "
       "identified model), closed_loop.png (step against setpoint and prediction), "
       "path.png, and the localization animation path.gif and path.html");
-  command->add_option("dir", request.dir, "the folder `ddsbot launch --out` recorded into")
+  command->add_option("dir", request.dir,
+                      "the folder `ddsbot launch --out` recorded into, or a recording.mcap "
+                      "(the figures go beside it)")
       ->required();
   command->add_option("--model", request.model,
                       "motors for the closed-loop prediction: identified.yaml or a robot file "
@@ -130,9 +133,18 @@ CLI::App* add_plot_command(CLI::App& app, PlotRequest& request) {
 
 int run_plot(const PlotRequest& request) {
   const auto started = std::chrono::steady_clock::now();
-  const fs::path dir(request.dir);
-  const std::string source = recording_file(dir);
-  recording::Recording recording = recording::read_recording(source);
+  std::error_code ec;
+  const bool file_given = fs::is_regular_file(request.dir, ec);
+  const fs::path dir = file_given ? fs::path(request.dir).parent_path() : fs::path(request.dir);
+  recording::Recording recording;
+  std::string source;
+  try {
+    source = file_given ? request.dir : recording_file(dir);
+    recording = read_any_recording(source);
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
   const std::optional<config::Config> config = run_config(dir);
   if (!config) {
     std::fprintf(stderr, "plot: no config.yaml in %s: no closed-loop prediction\n",

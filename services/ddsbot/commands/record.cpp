@@ -1,6 +1,9 @@
 #include "commands/record.hpp"
 
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <cerrno>
 #include <cstdio>
@@ -11,6 +14,7 @@
 #include "ddsbot_config/config_enums.hpp"
 #include "ddsbot_node/run_id.hpp"
 #include "ddsbot_node/service_roster.hpp"
+#include "commands/export.hpp"
 #include "launch/child_process.hpp"
 
 namespace ddsbot::launcher {
@@ -26,7 +30,7 @@ CLI::App* add_record_command(CLI::App& app, RecordRequest& request) {
                   "the run to record: the id `ddsbot launch` printed first")
       ->required()
       ->check([](const std::string& id) { return check_run_id(id); });
-  command.add_option("-o,--out", request.out_dir, "folder for recording.tsv and recording.mat")
+  command.add_option("-o,--out", request.out_dir, "folder for recording.mcap (and the recording.tsv and recording.mat derived from it)")
       ->required();
   command.add_option("--domain", request.domain_id, "DDS domain id, as given to launch")
       ->check(CLI::Range(0, config::kMaxDomainId));
@@ -44,7 +48,14 @@ CLI::App* add_record_command(CLI::App& app, RecordRequest& request) {
   return &command;
 }
 
-int exec_recorder(const RecordRequest& request) {
+namespace {
+volatile sig_atomic_t g_recorder_pid = 0;
+void pass_on(int signal_number) {
+  if (g_recorder_pid > 0) kill(static_cast<pid_t>(g_recorder_pid), signal_number);
+}
+}  // namespace
+
+int run_record(const RecordRequest& request) {
   const std::optional<std::string> program = find_executable(kRecorderProgram);
   if (!program) throw std::runtime_error("ddsbot-recorder not found next to ddsbot or on PATH");
   std::vector<std::string> args{*program,       "--config", request.config_path,
@@ -68,8 +79,28 @@ int exec_recorder(const RecordRequest& request) {
   std::vector<char*> argv;
   for (std::string& arg : args) argv.push_back(arg.data());
   argv.push_back(nullptr);
-  execv(program->c_str(), argv.data());
-  throw std::runtime_error("cannot start " + *program + ": " + std::strerror(errno));
+  const pid_t child = fork();
+  if (child < 0) throw std::runtime_error(std::string("cannot fork: ") + std::strerror(errno));
+  if (child == 0) {
+    execv(program->c_str(), argv.data());
+    std::fprintf(stderr, "cannot start %s: %s\n", program->c_str(), std::strerror(errno));
+    _exit(127);
+  }
+  // Ctrl-C reaches both (one process group); a SIGTERM to this process is
+  // passed on, and the recorder closes its file either way.
+  g_recorder_pid = child;
+  struct sigaction action {};
+  action.sa_handler = pass_on;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  g_recorder_pid = 0;
+  export_after_run(request.out_dir);
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : 1;
 }
 
 }  // namespace ddsbot::launcher

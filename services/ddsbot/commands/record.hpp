@@ -20,7 +20,8 @@ struct RecordRequest {
 
 CLI::App* add_record_command(CLI::App& app, RecordRequest& request);
 
-// Replaces this process with ddsbot-recorder; returns only on failure (throws).
-int exec_recorder(const RecordRequest& request);
+// Runs ddsbot-recorder until the run ends (or Ctrl-C, SIGTERM: passed on to
+// it), then derives the tables from its MCAP; returns the recorder's exit code.
+int run_record(const RecordRequest& request);
 
 }  // namespace ddsbot::launcher

@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "commands/recording_input.hpp"
 #include "ddsbot_recording_files/recording.hpp"
 #include "ddsbot_identification/identified_yaml.hpp"
 #include "ddsbot_identification/identify.hpp"
@@ -108,10 +109,10 @@ std::string recording_in(const std::string& input) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_directory(input, ec)) return input;
-  for (const char* name : {"recording.mat", "recording.tsv"}) {
+  for (const char* name : {"recording.mat", "recording.tsv", "recording.mcap"}) {
     if (fs::is_regular_file(fs::path(input) / name, ec)) return (fs::path(input) / name).string();
   }
-  throw std::runtime_error(input + ": a folder without recording.mat or recording.tsv in it");
+  throw std::runtime_error(input + ": a folder without recording.mat, recording.tsv or recording.mcap in it");
 }
 
 int run_sysid(const SysidRequest& given) {
@@ -121,7 +122,7 @@ int run_sysid(const SysidRequest& given) {
   core::PerWheel<std::optional<sysid::WheelSeries>> series;
   try {
     request.input = recording_in(given.input);
-    recording = recording::read_recording(request.input);
+    recording = read_any_recording(request.input);
     if (!request.voltage_applied.empty()) {
       recording.voltage_applied = request.voltage_applied == "from-sample"
                                       ? recording::VoltageApplied::from_sample

@@ -23,7 +23,7 @@ void print_recording_summary(const std::string& out_dir, const std::string& run_
   try {
     const YAML::Node node = YAML::LoadFile(summary);
     const auto count = [&](const char* key) { return node[key].as<unsigned long long>(); };
-    std::printf("recording: %llu samples, %llu lost -> %s/recording.{tsv,mat}\n", count("rows"),
+    std::printf("recording: %llu samples, %llu lost -> %s/recording.{mcap,tsv,mat}\n", count("rows"),
                 count("states_lost"), dir.string().c_str());
     if (count("states_lost") > 0) {
       std::printf("recording: %llu wheel-state samples never reached the recorder\n",

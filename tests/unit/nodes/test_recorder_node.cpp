@@ -1,6 +1,7 @@
 // The recorder node, driven without DDS: what it is given on its topics is
-// what its files hold; a folder with another run's recording is refused; a
-// run without a sample writes nothing.
+// what its MCAP holds, and so what the tables derived from it hold; a folder
+// with another run's recording is refused; a run without a sample writes
+// nothing.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "ddsbot_recording_files/recording.hpp"
 #include "node_test.hpp"
 #include "recorder_node.hpp"
+#include "recording_export.hpp"
 #include "scratch_dir.hpp"
 
 namespace ddsbot::testing {
@@ -21,7 +23,7 @@ namespace column = recording::column;
 recorder::RecorderParams params_for(const std::string& dir, const std::string& run_id) {
   return recorder::RecorderParams{
       dir, {{core::DiffDriveKinematics(0.035, 0.20), core::ReferenceSource::any, 0.5}, 10 * kMs, true},
-      "robot: {}\n", run_id, false, false};
+      "robot: {}\n", run_id, false, false, "simulated"};
 }
 
 TEST(RecorderNode, WritesWhatCameOnItsTopics) {
@@ -44,6 +46,12 @@ TEST(RecorderNode, WritesWhatCameOnItsTopics) {
   ASSERT_FALSE(progress.empty());
   EXPECT_EQ(progress.back().recorded_through(), 2u);
   node.finish();
+  // 3 states and 3 commands of each wheel, and the re-sent state: 13 messages.
+  const recorder::ExportedRun run = recorder::export_beside(dir + "/recording.mcap");
+  EXPECT_TRUE(run.read.complete);
+  EXPECT_EQ(run.read.messages, 13u);
+  EXPECT_EQ(run.run_id, "run-1");
+  EXPECT_EQ(run.config_yaml, "robot: {}\n");
   const recording::Recording tsv = recording::read_recording(dir + "/recording.tsv");
   ASSERT_EQ(tsv.rows(), 3u);
   EXPECT_EQ(tsv.at(column::kSeq), (std::vector<double>{0, 1, 2}));

@@ -62,6 +62,8 @@ struct RunSection {
   double duration_s{};         // simulated seconds; 0: until stopped
   double startup_timeout_s{};  // for every service of the graph to say READY
   std::string trace_dir;       // empty: no CSV traces
+  std::string record;          // a folder every run records into (DIR/<run id>); empty: none
+  double record_budget_mib{};  // the folder's size above which the oldest runs are removed
 };
 
 // How this robot is connected: facts of the robot, declared in its robot

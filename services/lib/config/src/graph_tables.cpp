@@ -159,6 +159,12 @@ const Table<RunSection>& run_table() {
       text<&RunSection::trace_dir>("trace_dir", std::string(), TypeName{"path"},
                                    "a folder for per-service CSV traces (--trace-dir); "
                                    "empty: none"),
+      text<&RunSection::record>("record", std::string(), TypeName{"path"},
+                                "every run records into DIR/<run id> (as --out would), "
+                                "relative to the working folder; empty: only with --out"),
+      number<&RunSection::record_budget_mib>(
+          "record_budget_mib", 2048.0, Unit{"MiB"}, Range::above(0.0, 1e7),
+          "the size run.record's folder may keep: past it, its oldest runs are removed at start"),
   });
   return table;
 }

@@ -20,6 +20,8 @@ class DiffDriveKinematics {
 
   double wheel_speed_rad_s(Side side, const BodyTwist& twist) const;
   BodyTwist body_twist(double left_rad_s, double right_rad_s) const;
+  double wheel_radius_m() const { return wheel_radius_m_; }
+  double wheel_base_m() const { return wheel_base_m_; }
 
  private:
   double wheel_radius_m_;

@@ -11,7 +11,10 @@
 
 namespace ddsbot::recording {
 
-// The files a recorder writes (the summary last, so that it says the others are whole).
+// The files of a recording: the recorder streams the MCAP (and writes the
+// config when it opens it); the tables and the summary are derived from the
+// MCAP when the run ends (the summary last, so that it says the others are whole).
+inline constexpr const char* kMcapFile = "recording.mcap";
 inline constexpr const char* kTsvFile = "recording.tsv";
 inline constexpr const char* kMatFile = "recording.mat";
 inline constexpr const char* kConfigFile = "config.yaml";

@@ -21,7 +21,7 @@ const char* const kDerivedFiles[] = {
 std::vector<std::string> recording_files_in(const std::string& dir) {
   std::vector<std::string> found;
   std::error_code ec;
-  for (const char* name : {kTsvFile, kMatFile, kSummaryFile}) {
+  for (const char* name : {kMcapFile, kTsvFile, kMatFile, kSummaryFile}) {
     if (fs::exists(fs::path(dir) / name, ec)) found.emplace_back(name);
   }
   return found;

@@ -1,0 +1,136 @@
+#include "commands/replay.hpp"
+
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "ddsbot_config/config.hpp"
+#include "ddsbot_mcap/reader.hpp"
+#include "ddsbot_node/exit_codes.hpp"
+#include "ddsbot_node/topics.hpp"
+#include "recording_export.hpp"
+
+namespace ddsbot::launcher {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The recording's length: the newest wheel-state stamp in it.
+class Span final : public mcap::Visitor {
+ public:
+  void on_channel(const mcap::Channel& c) override {
+    if (c.topic == topics::wheel_state(core::Side::left)) channel_ = c.id;
+  }
+  void on_message(const mcap::Message& m) override {
+    if (channel_ && m.channel_id == *channel_) last_ns = std::max(last_ns, m.publish_time_ns);
+  }
+  std::uint64_t last_ns = 0;
+
+ private:
+  std::optional<std::uint16_t> channel_;
+};
+
+}  // namespace
+
+CLI::App* add_replay_command(CLI::App& app, ReplayRequest& request) {
+  CLI::App* command = app.add_subcommand(
+      "replay", "run services again on a recording's wheel states and commands, without the robot");
+  command->add_option("file", request.input, "a recording.mcap")->required()->check(CLI::ExistingFile);
+  command->add_option("--services", request.services,
+                      "the recorded run's services to run on the replay (default: odometry)")
+      ->delimiter(',');
+  command->add_option("--topics", request.topics,
+                      "the recorded topics to publish (default: the wheel states and commands, "
+                      "and the clock's tick digests)")
+      ->delimiter(',');
+  command->add_option("--rate", request.rate, "times real time")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 1000.0));
+  command->add_option("--domain", request.launch.graph.domain_id, "DDS domain")
+      ->check(CLI::Range(0, config::kMaxDomainId));
+  command->add_option("--trace-dir", request.launch.graph.trace_dir, "every service writes a CSV trace here");
+  command->add_option("--out", request.launch.graph.out_dir, "record the replayed run here");
+  command->add_option("--summary-json", request.launch.summary_json, "the run's summary for programs");
+  command->footer(
+      "The graph is the recorded run's own config (robot, gains, every setting) from the "
+      "recording's metadata, in simulated mode, its services replaced by ddsbot-replay as the "
+      "clock and the ones named; odometry reads the wheel states (odometry.input: "
+      "wheel-states). Its trace then equals the recorded run's, bit for bit.\n\n"
+      "Example: ddsbot replay runs/step/recording.mcap --trace-dir runs/replayed");
+  return command;
+}
+
+int run_replay(ReplayRequest request) {
+  recorder::ExportedRun run;
+  Span span;
+  try {
+    run = recorder::export_recording(request.input);
+    mcap::read_file(request.input, span, mcap::ReadOptions{true});
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitConfigError;
+  }
+  YAML::Node config = YAML::Load(run.config_yaml);
+  YAML::Node services(YAML::NodeType::Sequence);
+  YAML::Node replay;
+  replay["name"] = "replay";
+  replay["executable"] = "ddsbot-replay";
+  replay["clock"] = true;
+  YAML::Node args(YAML::NodeType::Sequence);
+  for (const std::string& a : {std::string("--file"), fs::absolute(request.input).string(),
+                               std::string("--rate"), std::to_string(request.rate)}) {
+    args.push_back(a);
+  }
+  if (!request.topics.empty()) {
+    std::string list;
+    for (const std::string& t : request.topics) list += (list.empty() ? "" : ",") + t;
+    args.push_back("--topics");
+    args.push_back(list);
+  }
+  replay["args"] = args;
+  services.push_back(replay);
+  for (const std::string& name : request.services) {
+    bool found = false;
+    for (const YAML::Node& s : config["services"]) {
+      if (s["name"] && s["name"].as<std::string>() == name) {
+        YAML::Node copy = YAML::Clone(s);
+        copy.remove("clock");
+        copy.remove("host");
+        services.push_back(copy);
+        found = true;
+      }
+    }
+    if (!found) {
+      std::fprintf(stderr, "error: --services: the recorded run has no service %s\n", name.c_str());
+      return kExitConfigError;
+    }
+  }
+  config["services"] = services;
+  config["mode"] = "simulated";
+  config["odometry"]["input"] = "wheel-states";
+  config["run"]["duration_s"] = static_cast<double>(span.last_ns) * 1e-9;
+  config["run"].remove("trace_dir");  // the replay's own, from --trace-dir
+  const fs::path work = fs::temp_directory_path() / ("ddsbot-replay-" + std::to_string(getpid()));
+  fs::create_directories(work);
+  const fs::path graph = work / "replay.yaml";
+  {
+    std::ofstream out(graph);
+    out << "# ddsbot replay of " << request.input << "\n" << config << "\n";
+  }
+  request.launch.graph.config_path = graph.string();
+  int code = 0;
+  try {
+    code = run_launch(request.launch);
+  } catch (...) {
+    fs::remove_all(work);
+    throw;
+  }
+  fs::remove_all(work);
+  return code;
+}
+
+}  // namespace ddsbot::launcher

@@ -1,0 +1,47 @@
+#include "recorded_topics.hpp"
+
+#include <stdexcept>
+
+#include "ddsbot_node/topics.hpp"
+#include "msg/BodyPubSubTypes.h"
+#include "msg/LinkPubSubTypes.h"
+#include "msg/MonitorPubSubTypes.h"
+#include "msg/RecorderPubSubTypes.h"
+#include "msg/StatusPubSubTypes.h"
+#include "msg/WheelPubSubTypes.h"
+#include "msg/schemas.hpp"
+
+namespace ddsbot::recorder {
+
+namespace {
+template <class PubSub>
+std::string type_name() {
+  return PubSub().getName();
+}
+}  // namespace
+
+std::vector<RecordedTopic> recorded_topics() {
+  std::vector<RecordedTopic> out;
+  for (core::Side side : core::kSides) {
+    out.push_back({topics::wheel_state(side), type_name<msg::WheelStatePubSubType>()});
+    out.push_back({topics::wheel_command(side), type_name<msg::WheelCommandPubSubType>()});
+    out.push_back({topics::wheel_setpoint(side), type_name<msg::WheelSetpointPubSubType>()});
+  }
+  out.push_back({topics::kBodyCommand, type_name<msg::BodyCommandPubSubType>()});
+  out.push_back({topics::kOdometry, type_name<msg::OdometryEstimatePubSubType>()});
+  out.push_back({topics::kOdometryResume, type_name<msg::OdometryEstimatePubSubType>()});
+  out.push_back({topics::kGroundTruth, type_name<msg::Pose2DPubSubType>()});
+  out.push_back({topics::kTickDigest, type_name<msg::TickDigestBatchPubSubType>()});
+  out.push_back({topics::kLinkHealth, type_name<msg::LinkHealthPubSubType>()});
+  out.push_back({topics::kStatus, type_name<msg::ServiceStatusPubSubType>()});
+  return out;
+}
+
+std::string_view schema_of(std::string_view type_name) {
+  for (const msg::SchemaText& s : msg::kSchemaTexts) {
+    if (s.type_name == type_name) return s.idl;
+  }
+  throw std::logic_error("no IDL schema for " + std::string(type_name));
+}
+
+}  // namespace ddsbot::recorder

@@ -1,0 +1,5 @@
+find_package(ZLIB REQUIRED)
+add_executable(test_mcap test_mcap.cpp)
+target_link_libraries(test_mcap PRIVATE ddsbot::mcap ZLIB::ZLIB GTest::gtest_main)
+ddsbot_warnings(test_mcap)
+gtest_discover_tests(test_mcap)
