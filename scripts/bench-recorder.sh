@@ -24,7 +24,7 @@ services: $root/config/services.yaml
 YAML
 echo "== recorder RSS over $sim_s simulated s of lockstep at 1 kHz ($bin)"
 "$bin/ddsbot" launch "$work/graph.yaml" --domain 205 --duration "$sim_s" --out "$work/rec" \
-  --summary-json "$work/summary.json" >"$work/launch.log" 2>&1 &
+  >"$work/launch.log" 2>&1 &
 launcher=$!
 : >"$work/rss.txt"
 while kill -0 "$launcher" 2>/dev/null; do
@@ -48,7 +48,7 @@ echo "== lockstep speed of config/sim.yaml over $speed_s simulated s, without an
 for out in "" "--out $work/speed"; do
   # shellcheck disable=SC2086
   "$bin/ddsbot" launch "$root/config/sim.yaml" --domain 206 --duration "$speed_s" $out \
-    --summary-json "$work/speed.json" >/dev/null 2>&1 || true
-  echo "$( [ -n "$out" ] && echo "with --out" || echo "without --out"): $(grep -o '"sim_per_wall":[0-9.]*' "$work/speed.json")"
+    >"$work/speed.log" 2>&1 || true
+  echo "$( [ -n "$out" ] && echo "with --out" || echo "without --out"): $(grep -o 'sim/wall [0-9.]*' "$work/speed.log")"
   rm -rf "$work/speed"
 done

@@ -10,7 +10,8 @@ flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recove
 cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Debug -DDDSBOT_BUILD_BENCHMARKS=OFF \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
 tests=(test_core test_config_loader test_node test_ddsbot test_firmware test_uno_link
-  test_recording_files test_recorder test_identification test_figures test_nodes test_architecture)
+  test_recording_files test_mcap test_recorder test_identification test_figures test_nodes
+  test_architecture)
 cmake --build "$build_dir" -j "${BUILD_JOBS:-2}" --target "${tests[@]}"
 # Fast DDS 2.9 itself deletes an RTPSReader through a base of another size;
 # that report is the library's, not ours.

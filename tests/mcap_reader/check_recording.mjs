@@ -139,7 +139,7 @@ async function stream(file) {
   const bytes = await readFile(file);
   const reader = new McapStreamReader({ decompressHandlers });
   reader.append(bytes);
-  const out = { messages: 0, topics: {}, last_publish_ns: {}, complete: false, error: null };
+  const out = { messages: 0, topics: {}, last_publish_ns: {}, last_log_ns: 0, complete: false, error: null };
   const topics = new Map();
   try {
     for (let record; (record = reader.nextRecord()); ) {
@@ -149,6 +149,7 @@ async function stream(file) {
         ++out.messages;
         out.topics[topic] = (out.topics[topic] ?? 0) + 1;
         out.last_publish_ns[topic] = Number(record.publishTime);
+        if (Number(record.logTime) > out.last_log_ns) out.last_log_ns = Number(record.logTime);
       }
       if (record.type === "Footer") out.complete = true;
     }
