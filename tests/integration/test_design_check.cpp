@@ -135,6 +135,22 @@ TEST(DesignCheck, RecordIdentifyDesignOnTheSimulatedRobot) {
                   std::chrono::seconds(30));
   ASSERT_EQ(design.exit_code, 0) << design.text();
   EXPECT_EQ(value_after(design, "kp_v_s_per_rad"), 2.1) << design.text();
+
+  // The MCAP the tables were derived from says the same: sysid reads it to
+  // the same constants, and design takes it as its model.
+  const LaunchResult from_mcap =
+      run_program({bin_path("ddsbot"), "sysid", dir + "/step/recording.mcap", "--battery-v",
+                   "7.8", "--out", dir + "/from_mcap.yaml"},
+                  std::chrono::seconds(30));
+  ASSERT_EQ(from_mcap.exit_code, 0) << from_mcap.text();
+  const std::string mcap_identified = read_file(dir + "/from_mcap.yaml");
+  const auto strip_source = [](const std::string& text) { return text.substr(text.find('\n')); };
+  EXPECT_EQ(strip_source(mcap_identified), strip_source(identified));
+  const LaunchResult design_mcap =
+      run_program({bin_path("ddsbot"), "design", "--model", dir + "/step/recording.mcap"},
+                  std::chrono::seconds(30));
+  ASSERT_EQ(design_mcap.exit_code, 0) << design_mcap.text();
+  EXPECT_EQ(value_after(design_mcap, "kp_v_s_per_rad"), 2.1) << design_mcap.text();
 }
 
 TEST(DesignCheck, ARefusedProposalNamesTheLargestFractionThatWorks) {

@@ -92,7 +92,8 @@ CLI::App* add_design_command(CLI::App& app, DesignRequest& request) {
       "It ends with a controller: block to paste into your graph config.");
   CLI::Option* model = command->add_option(
       "--model", request.model,
-      "the motor constants: identified.yaml from `ddsbot sysid`, or robot.yaml");
+      "the motor constants: identified.yaml from `ddsbot sysid`, robot.yaml, or the "
+      "recording.mcap of an open-loop step (identified first, as sysid does)");
   CLI::Option* gain = command->add_option("--gain", request.gain_rad_per_v_s,
                                           "K of both motors, rad/(V*s) (instead of --model)");
   CLI::Option* sigma = command->add_option("--sigma", request.sigma_per_s,

@@ -5,6 +5,10 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "commands/recording_input.hpp"
+#include "ddsbot_identification/identify.hpp"
+#include "ddsbot_identification/series.hpp"
+
 namespace ddsbot::launcher {
 
 namespace {
@@ -36,6 +40,25 @@ core::PerWheel<core::MotorParams> motors_of(const YAML::Node& motors, const std:
 }  // namespace
 
 core::PerWheel<core::MotorParams> read_motors(const std::string& path) {
+  // A recording of an open-loop step: identified here, as `ddsbot sysid` would.
+  if (is_mcap_path(path)) {
+    const recording::Recording recording = read_any_recording(path);
+    core::PerWheel<core::MotorParams> out;
+    for (core::Side side : core::kSides) {
+      if (!sysid::has_wheel(recording, side)) {
+        throw std::runtime_error(path + ": no " + core::name(side) + " wheel in it");
+      }
+      const sysid::Identification id = sysid::identify(sysid::wheel_series(recording, side));
+      if (!id.usable) {
+        std::string why;
+        for (const std::string& w : id.warnings) why += (why.empty() ? "" : "; ") + w;
+        throw std::runtime_error(path + ": the " + core::name(side) +
+                                 " motor cannot be identified from it: " + why);
+      }
+      out[side] = id.motor;
+    }
+    return out;
+  }
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);

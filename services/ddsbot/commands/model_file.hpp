@@ -1,6 +1,7 @@
 // The motor constants a design starts from: identified.yaml (what `ddsbot
 // sysid` writes), a robot constants file such as config/robot.yaml, or a
-// graph config whose `robot:` names or holds one. All have a `motors:` block.
+// graph config whose `robot:` names or holds one (all have a `motors:`
+// block); or a recording.mcap of an open-loop step, identified as sysid does.
 #pragma once
 
 #include <string>
