@@ -4,12 +4,16 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <stdexcept>
 
 namespace ddsbot::recorder {
 
 FileSink::FileSink(std::string path) : path_(std::move(path)) {
+  // A file-size limit (ulimit -f) is then a write error, said as such (like
+  // a full disk), instead of a signal that kills the process mid-chunk.
+  std::signal(SIGXFSZ, SIG_IGN);
   fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error("cannot create " + path_ + ": " + std::strerror(errno));
 }

@@ -214,5 +214,30 @@ TEST(RecordingMcap, RunRecordKeepsEveryRunAndRemovesTheOldestPastItsBudget) {
   EXPECT_EQ(kept, (std::set<std::string>{ids[1], ids[2]}));
 }
 
+TEST(RecordingMcap, AWriteThatFailsMidRunStopsTheRecorderSayingWhyAndLeavesAReadableFile) {
+  const std::string dir = make_test_dir("mcap_full");
+  const std::string mcap = dir + "/rec/recording.mcap";
+  // A file-size limit of 1 MiB on the whole graph (prlimit --fsize): the
+  // recording reaches it a few simulated seconds in, and its next write
+  // fails as on a full disk (EFBIG for ENOSPC).
+  const LaunchResult run = run_launch_argv(
+      {"/usr/bin/prlimit", "--fsize=1048576", bin_path("ddsbot"), "launch", source_path("config/sim.yaml"),
+       "--domain", "137", "--duration", "600", "--out", dir + "/rec"},
+      std::chrono::seconds(120));
+  EXPECT_EQ(run.exit_code, 1) << run.text();
+  const nlohmann::json recorder = run.service("recorder");
+  ASSERT_TRUE(recorder.is_object()) << run.text();
+  ASSERT_FALSE(recorder["exits"].empty()) << run.summary.dump();
+  EXPECT_EQ(recorder["exits"][0]["code"], 3) << run.summary.dump();
+  bool said = false;
+  for (const auto& failure : run.summary["failures"]) {
+    said = said || failure.get<std::string>().find("File too large") != std::string::npos;
+  }
+  EXPECT_TRUE(said) << run.summary["failures"].dump();
+  const nlohmann::json cut = independent_reader({"stream", mcap});
+  EXPECT_TRUE(cut["error"].is_null()) << cut.dump();
+  EXPECT_GT(cut["topics"]["ddsbot/wheel/left/state"].get<int>(), 100) << cut.dump();
+}
+
 }  // namespace
 }  // namespace ddsbot::testing
