@@ -27,6 +27,8 @@ namespace files = recording;
 struct RecorderNode::Stream {
   std::uint16_t channel = 0;
   std::string topic, type_name;
+  bool per_tick = false;  // its header.seq is the wheel-state tick it answers
+  std::optional<std::uint64_t> last_seq;
   std::function<std::size_t(RecorderNode&, Clock::time_point)> drain;
 };
 
@@ -66,7 +68,12 @@ void RecorderNode::add_stream(
   // The sample's CDR bytes as DDS carries them: the type's own generated
   // serializer, the one its writer used.
   auto payload = std::make_shared<eprosima::fastrtps::rtps::SerializedPayload_t>();
-  stream->drain = [input, channel, seen, payload](RecorderNode& self, Clock::time_point now) {
+  stream->per_tick = topic == topics::kOdometry || topic == topics::kGroundTruth ||
+                     topic == topics::wheel_command(Side::left) ||
+                     topic == topics::wheel_command(Side::right);
+  Stream* self_stream = stream.get();
+  stream->drain = [input, channel, seen, payload, self_stream](RecorderNode& self,
+                                                               Clock::time_point now) {
     PubSub type;
     typename PubSub::type sample;
     std::uint64_t writer = 0;
@@ -74,6 +81,7 @@ void RecorderNode::add_stream(
     while (input->take(sample, nullptr, &writer)) {
       ++n;
       if (seen) seen(sample, writer);
+      self_stream->last_seq = sample.header().seq();
       const std::uint32_t size = type.getSerializedSizeProvider(&sample)();
       if (payload->max_size < size) payload->reserve(size);
       payload->length = 0;
@@ -290,15 +298,32 @@ void RecorderNode::finish() {
   close_file();
 }
 
+bool RecorderNode::per_tick_streams_complete() const {
+  const std::optional<std::uint64_t> through = sequences_.recorded_through();
+  if (!through) return true;
+  for (const auto& stream : streams_) {
+    if (stream->per_tick && stream->last_seq && *stream->last_seq < *through) return false;
+  }
+  return true;
+}
+
 void RecorderNode::linger() {
   // The run's last samples are still on their way when it ends: odometry
-  // sends its last estimates as it finishes, with the clock. Take what comes
-  // until the topics have been quiet for a while (bounded), then close.
+  // sends its last estimates (in lockstep, a batch of up to 64) as it
+  // finishes, with the clock. Every stream that answers ticks (commands,
+  // odometry, ground truth) and has spoken must reach the last tick, and
+  // the topics be quiet for a while; all bounded by kLingerMax.
   const auto until = Clock::now() + kLingerMax;
   auto quiet_since = Clock::now();
-  while (Clock::now() < until && Clock::now() - quiet_since < kLingerQuiet) {
+  while (Clock::now() < until) {
     if (drain(Clock::now()) > 0) quiet_since = Clock::now();
+    if (per_tick_streams_complete() && Clock::now() - quiet_since >= kLingerQuiet) return;
     std::this_thread::sleep_for(kLingerPoll);
+  }
+  if (!per_tick_streams_complete()) {
+    log::warn("closing the recording without the last samples of every topic (waited %lld ms)",
+              static_cast<long long>(
+                  std::chrono::duration_cast<std::chrono::milliseconds>(kLingerMax).count()));
   }
 }
 

@@ -44,10 +44,11 @@ inline constexpr std::uint64_t kProgressEveryTicks = 16;
 // Samples held until the first wheel state opens the file (a run that never
 // gets one writes nothing): a few ticks' worth of every other topic.
 inline constexpr std::size_t kMaxPendingSamples = 4096;
-// At the run's end: samples taken until the topics are quiet this long, for
-// at most kLingerMax, looking every kLingerPoll.
-inline constexpr auto kLingerQuiet = std::chrono::milliseconds(150);
-inline constexpr auto kLingerMax = std::chrono::milliseconds(1000);
+// At the run's end: samples taken until every per-tick topic has reached the
+// last tick and the topics are quiet this long, for at most kLingerMax
+// (inside the launcher's stop timeout), looking every kLingerPoll.
+inline constexpr auto kLingerQuiet = std::chrono::milliseconds(100);
+inline constexpr auto kLingerMax = std::chrono::milliseconds(1200);
 inline constexpr auto kLingerPoll = std::chrono::milliseconds(10);
 
 class RecorderNode final : public Node {
@@ -76,6 +77,7 @@ class RecorderNode final : public Node {
   void claim_folder();
   std::size_t drain(Clock::time_point now);  // the samples taken
   void linger();
+  bool per_tick_streams_complete() const;
   void store(std::uint16_t channel, std::uint32_t sequence, std::int64_t stamp_ns,
              std::vector<std::uint8_t> bytes, Clock::time_point now);
   void open_file();
