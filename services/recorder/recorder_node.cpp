@@ -34,17 +34,6 @@ struct RecorderNode::Stream {
 
 namespace {
 
-// Written whole to a temporary name, then renamed.
-void write_text_file(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
-}
-
 std::string number(double v) {
   char text[40];
   std::snprintf(text, sizeof text, "%.17g", v);
@@ -193,8 +182,8 @@ void RecorderNode::open_file() {
   const std::filesystem::path dir(params_.out_dir);
   // What a reader needs first, on disk before any sample: the config, and a
   // summary naming the run (so that a restarted recorder knows its folder).
-  write_text_file((dir / files::kConfigFile).string(), params_.effective_config);
-  write_text_file((dir / files::kSummaryFile).string(),
+  files::write_whole_file((dir / files::kConfigFile).string(), params_.effective_config);
+  files::write_whole_file((dir / files::kSummaryFile).string(),
                   "# ddsbot recorder: recording in progress\nrun_id: \"" + params_.run_id + "\"\n");
   const std::string path = mcap_path();
   const std::string part = path + ".part";

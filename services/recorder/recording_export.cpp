@@ -119,16 +119,6 @@ class TableBuilder final : public mcap::Visitor {
   std::map<std::uint16_t, std::string> topics_;
 };
 
-void write_text_file(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
-  }
-  fs::rename(tmp, path);
-}
-
 std::string summary_yaml(const RecorderCounts& c, const std::string& run_id) {
   std::string out = "# ddsbot recorder: what recording.tsv and recording.mat hold\n";
   const auto add = [&](const char* key, std::size_t value, const char* comment) {
@@ -174,7 +164,7 @@ ExportedRun export_recording(const std::string& mcap_path) {
 void write_export(const ExportedRun& run, const ExportFiles& files) {
   if (!files.tsv.empty()) recording::write_tsv(run.table, files.tsv);
   if (!files.mat.empty()) recording::write_mat(run.table, files.mat);
-  if (!files.summary.empty()) write_text_file(files.summary, summary_yaml(run.counts, run.run_id));
+  if (!files.summary.empty()) recording::write_whole_file(files.summary, summary_yaml(run.counts, run.run_id));
 }
 
 ExportedRun export_beside(const std::string& mcap_path) {

@@ -9,6 +9,7 @@
 
 #include "commands/recording_input.hpp"
 #include "ddsbot_recording_files/recording.hpp"
+#include "ddsbot_recording_files/recording_folder.hpp"
 #include "ddsbot_identification/identified_yaml.hpp"
 #include "ddsbot_identification/identify.hpp"
 #include "ddsbot_identification/series.hpp"
@@ -47,18 +48,6 @@ void print_table(const core::PerWheel<std::optional<sysid::Identification>>& whe
     for (const std::string& warning : wheels[side]->warnings) {
       std::printf("warning: %s wheel: %s\n", core::name(side), warning.c_str());
     }
-  }
-}
-
-// Written next to the target and renamed over it, as the recordings are.
-void write_text(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* file = std::fopen(tmp.c_str(), "w");
-  if (file == nullptr) throw std::runtime_error("cannot write " + tmp);
-  const bool ok = std::fputs(text.c_str(), file) >= 0;
-  if (std::fclose(file) != 0 || !ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + path);
   }
 }
 
@@ -167,7 +156,7 @@ int run_sysid(const SysidRequest& given) {
     const std::string out =
         request.out.empty() ? (input.parent_path() / "identified.yaml").string() : request.out;
     try {
-      write_text(out, sysid::identified_yaml(input.filename().string(), wheels));
+      recording::write_whole_file(out, sysid::identified_yaml(input.filename().string(), wheels));
     } catch (const std::runtime_error& e) {
       std::fprintf(stderr, "error: %s\n", e.what());
       return 2;

@@ -34,6 +34,10 @@ std::optional<std::string> recorded_run_id(const std::string& dir);
 // this same run's (a recorder started again), or `force`. Else why not.
 std::string check_out_folder(const std::string& dir, const std::string& run_id, bool force);
 
+// Writes `text` to `path` whole: to a temporary name beside it, then renamed
+// over it, so that the file is never seen truncated. Throws naming the path.
+void write_whole_file(const std::string& path, const std::string& text);
+
 // Removes what was derived from an earlier recording in `dir` (sysid's
 // identified.yaml, plot's figures and animation); returns what it removed.
 std::vector<std::string> remove_derived_files(const std::string& dir);

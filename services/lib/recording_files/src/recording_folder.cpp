@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 
 namespace ddsbot::recording {
@@ -64,6 +65,20 @@ std::vector<std::string> remove_derived_files(const std::string& dir) {
     if (fs::remove(fs::path(dir) / name, ec)) removed.emplace_back(name);
   }
   return removed;
+}
+
+void write_whole_file(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << text;
+    if (!out.flush()) {
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      throw std::runtime_error("cannot write " + tmp);
+    }
+  }
+  fs::rename(tmp, path);  // throws with the reason
 }
 
 }  // namespace ddsbot::recording
