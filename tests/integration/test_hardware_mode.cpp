@@ -444,5 +444,46 @@ simavr:
   std::filesystem::remove_all(dir);
 }
 
+// A recording made on the simulated Uno, replayed into simulated-mode
+// odometry: with the run's own integration it gives the recorded odometry
+// back bit for bit; with the other (Euler's) it gives the second estimate,
+// which `plot --compare` draws beside the first.
+TEST(HardwareMode, ARecordingReplaysIntoOdometryAndTheTwoEstimatesShareAPlot) {
+  const std::string dir = make_test_dir("hw_replay");
+  const LaunchResult run = run_launch(hardware_graph(dir, kStep), 176,
+                                      {"--duration", "4", "--out", dir + "/rec", "--trace-dir",
+                                       dir + "/hw", kRealtime},
+                                      std::chrono::seconds(60));
+  ASSERT_EQ(run.exit_code, 0) << run.text();
+  const std::string mcap = dir + "/rec/recording.mcap";
+  const LaunchResult exact = run_program(
+      {bin_path("ddsbot"), "replay", mcap, "--rate", "4", "--domain", "177", "--trace-dir",
+       dir + "/exact"},
+      std::chrono::seconds(60));
+  ASSERT_EQ(exact.exit_code, 0) << exact.text();
+  EXPECT_EQ(read_file(dir + "/exact/odometry.csv"), read_file(dir + "/hw/odometry.csv"));
+  const LaunchResult euler = run_program(
+      {bin_path("ddsbot"), "replay", mcap, "--rate", "4", "--odometry-method", "euler",
+       "--domain", "177", "--trace-dir", dir + "/euler", "--out", dir + "/euler_rec"},
+      std::chrono::seconds(60));
+  ASSERT_EQ(euler.exit_code, 0) << euler.text();
+  // The replayed run's own config says which integration it ran.
+  EXPECT_NE(read_file(dir + "/euler_rec/config.yaml").find("method: euler"), std::string::npos);
+  // The step drives both wheels alike, so the heading barely moves: Euler's
+  // step and the arc differ by Δs·(1 − cos(Δφ/2)) a tick at most, far below
+  // a millimetre over the run; the rows are the same ticks.
+  const CsvTable a = read_csv(dir + "/hw/odometry.csv");
+  const CsvTable b = read_csv(dir + "/euler/odometry.csv");
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  const std::size_t x = a.column("x_m");
+  EXPECT_NEAR(a.rows.back()[x], b.rows.back()[x], 1e-3);
+  const LaunchResult plot = run_program(
+      {bin_path("ddsbot"), "plot", dir + "/euler_rec", "--compare", dir + "/rec", "--no-animation"},
+      std::chrono::seconds(60));
+  ASSERT_EQ(plot.exit_code, 0) << plot.text();
+  const std::string svg = read_file(dir + "/euler_rec/path.svg");
+  EXPECT_NE(svg.find("compared odometry"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ddsbot::testing

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <iostream>
 #include <optional>
 
@@ -34,6 +35,35 @@ std::string recording_file(const fs::path& dir) {
   throw std::runtime_error("no recording.tsv or recording.mat in " + dir.string() +
                               " (record one with: ddsbot launch CONFIG --out " + dir.string() +
                               ")");
+}
+
+// --compare: the other recording's odometry at each row's seq (NaN where it
+// has none), as the compared_odom_* columns the path figure draws.
+void add_compared_odometry(recording::Recording& recording, const std::string& other_path) {
+  std::error_code ec;
+  const std::string file =
+      fs::is_directory(other_path, ec) ? recording_file(other_path) : other_path;
+  const recording::Recording other = read_any_recording(file);
+  const std::vector<double>* seq = recording.find(column::kSeq);
+  const std::vector<double>* other_seq = other.find(column::kSeq);
+  if (seq == nullptr || other_seq == nullptr) {
+    throw std::runtime_error("--compare: both recordings need their seq column");
+  }
+  std::map<double, std::size_t> row_of;
+  for (std::size_t i = 0; i < other_seq->size(); ++i) row_of[(*other_seq)[i]] = i;
+  const double nan = std::nan("");
+  for (const auto& [name, from] : {std::pair{column::kComparedX, column::kOdomX},
+                                   std::pair{column::kComparedY, column::kOdomY},
+                                   std::pair{column::kComparedPhi, column::kOdomPhi}}) {
+    const std::vector<double>* values = other.find(from);
+    if (values == nullptr) throw std::runtime_error("--compare: " + file + " has no " + from);
+    std::vector<double> column(seq->size(), nan);
+    for (std::size_t i = 0; i < seq->size(); ++i) {
+      const auto it = row_of.find((*seq)[i]);
+      if (it != row_of.end()) column[i] = (*values)[it->second];
+    }
+    recording.add(name, std::move(column));
+  }
 }
 
 // The recorder's copy of the effective config: the robot, gains, scenario.
@@ -126,6 +156,10 @@ CLI::App* add_plot_command(CLI::App& app, PlotRequest& request) {
   command->add_option("--model", request.model,
                       "motors for the closed-loop prediction: identified.yaml or a robot file "
                       "(default: the run's own robot model)");
+  command->add_option("--compare", request.compare,
+                      "another recording of the same run (a replay with another odometry "
+                      "method, say): its odometry drawn beside this one's in path.png, matched "
+                      "by seq");
   command->add_flag("!--no-svg", request.svg, "PNG only");
   command->add_flag("!--no-animation", request.animation, "skip path.gif and path.html");
   return command;
@@ -141,6 +175,7 @@ int run_plot(const PlotRequest& request) {
   try {
     source = file_given ? request.dir : recording_file(dir);
     recording = read_any_recording(source);
+    if (!request.compare.empty()) add_compared_odometry(recording, request.compare);
   } catch (const std::runtime_error& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

@@ -14,6 +14,7 @@ struct PlotRequest {
   std::string model;  // identified.yaml or a robot file for the closed-loop prediction
   bool svg = true;
   bool animation = true;
+  std::string compare;  // another recording of the same run: its odometry beside this one's
 };
 
 CLI::App* add_plot_command(CLI::App& app, PlotRequest& request);

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "ddsbot_config/config.hpp"
+#include "ddsbot_config/config_enums.hpp"
 #include "ddsbot_mcap/reader.hpp"
 #include "ddsbot_node/exit_codes.hpp"
 #include "ddsbot_node/topics.hpp"
@@ -50,6 +51,10 @@ CLI::App* add_replay_command(CLI::App& app, ReplayRequest& request) {
   command->add_option("--rate", request.rate, "times real time")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 1000.0));
+  command->add_option("--odometry-method", request.odometry_method,
+                      "the replayed odometry's integration (exact or euler; default: the "
+                      "recorded run's), to compare the two on the same wheel motion")
+      ->check(CLI::IsMember(config::enum_names<core::IntegrationMethod>()));
   command->add_option("--domain", request.launch.graph.domain_id, "DDS domain")
       ->check(CLI::Range(0, config::kMaxDomainId));
   command->add_option("--trace-dir", request.launch.graph.trace_dir, "every service writes a CSV trace here");
@@ -112,6 +117,7 @@ int run_replay(ReplayRequest request) {
   config["services"] = services;
   config["mode"] = "simulated";
   config["odometry"]["input"] = "wheel-states";
+  if (!request.odometry_method.empty()) config["odometry"]["method"] = request.odometry_method;
   config["run"]["duration_s"] = static_cast<double>(span.last_ns) * 1e-9;
   config["run"].remove("trace_dir");  // the replay's own, from --trace-dir
   const fs::path work = fs::temp_directory_path() / ("ddsbot-replay-" + std::to_string(getpid()));

@@ -18,6 +18,8 @@ struct ReplayRequest {
   std::vector<std::string> services{"odometry"};
   std::vector<std::string> topics;  // empty: ddsbot-replay's default
   double rate = 1.0;
+  std::string odometry_method;  // "": the recorded run's
+
   LaunchRequest launch;  // --domain, --trace-dir, --out, --summary-json, --run-id
 };
 

@@ -38,6 +38,7 @@ struct Options {
   Size animation_size{800, 700};  // path.gif and path.html's canvas
   bool svg = true;                // an SVG beside each PNG
   std::string subtitle;           // a second title line: run id, model constants, ...
+  std::string compared_title = "compared odometry";  // the key of plot --compare's path
   RobotOutline robot;
   int gif_max_frames = 150;
   double gif_fps = 25;          // the GIF plays at this rate, faster than real time when capped

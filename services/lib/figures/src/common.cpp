@@ -213,6 +213,10 @@ Track truth_track(const Recording& recording) {
   return track(recording, col::kTruthX, col::kTruthY, col::kTruthPhi);
 }
 
+Track compared_track(const Recording& recording) {
+  return track(recording, col::kComparedX, col::kComparedY, col::kComparedPhi);
+}
+
 Bounds path_bounds(const Track& odometry, const Track& truth, const RobotOutline& robot) {
   Bounds b{INFINITY, -INFINITY, INFINITY, -INFINITY};
   for (const Track* track : {&odometry, &truth}) {

@@ -71,6 +71,8 @@ struct Track {
 // ground truth (empty when all NaN). A missing or NaN phi reads as 0.
 Track odometry_track(const Recording& recording, const char* figure);
 Track truth_track(const Recording& recording);
+// Another estimate of the run's path (plot --compare); empty when absent.
+Track compared_track(const Recording& recording);
 
 struct Bounds {
   double x0, x1, y0, y1;

@@ -22,6 +22,7 @@ using recording::Recording;
 
 constexpr const char* kOdometry = "#1f77b4";
 constexpr const char* kTruth = "#b4b4b4";
+constexpr const char* kCompared = "#ff7f0e";
 
 std::string polygon_object(int id, const Polygon& polygon, const std::string& look) {
   std::string out = "set object " + std::to_string(id) + " polygon";
@@ -109,6 +110,8 @@ std::vector<std::string> path(const Recording& recording, const std::string& dir
                               const Options& options) {
   const Track odometry = detail::odometry_track(recording, "path.png");
   const Track truth = detail::truth_track(recording);
+  // Another estimate of the same run (plot --compare), when given.
+  const Track compared = detail::compared_track(recording);
   const std::string error = detail::final_error(recording);
   const std::string heading =
       truth.empty() ? "Path: odometry (no ground truth)" : "Path: odometry vs ground truth";
@@ -117,6 +120,7 @@ std::vector<std::string> path(const Recording& recording, const std::string& dir
   // last) draws the same line as all of a million.
   std::string data = xy_block("odom", thin(odometry, kPathPoints));
   if (!truth.empty()) data += xy_block("truth", thin(truth, kPathPoints));
+  if (!compared.empty()) data += xy_block("compared", thin(compared, kPathPoints));
   data +=
       "$start << EOD\n" + number(odometry.x.front()) + " " + number(odometry.y.front()) + "\nEOD\n";
   data += "$end << EOD\n" + number(odometry.x.back()) + " " + number(odometry.y.back()) + "\nEOD\n";
@@ -142,6 +146,10 @@ std::vector<std::string> path(const Recording& recording, const std::string& dir
   }
   plot += "$odom using 1:2 with lines lw 2 lc rgb '" + std::string(kOdometry) +
           "' title 'odometry', \\\n";
+  if (!compared.empty()) {
+    plot += "     $compared using 1:2 with lines lw 2 dt 2 lc rgb '" + std::string(kCompared) +
+            "' title " + quote(options.compared_title) + ", \\\n";
+  }
   // A ring, a dot and a cross: all three stay visible on a closed path.
   plot +=
       "     $start using 1:2 with points pt 6 ps 3.2 lw 2.5 lc rgb '#2ca02c' title 'start', \\\n";

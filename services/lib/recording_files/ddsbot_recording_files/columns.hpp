@@ -30,5 +30,9 @@ inline constexpr const char* kOdomPhi = "odom_phi_rad";
 inline constexpr const char* kTruthX = "truth_x_m";  // NaN without ground truth
 inline constexpr const char* kTruthY = "truth_y_m";
 inline constexpr const char* kTruthPhi = "truth_phi_rad";
+// Added by `plot --compare OTHER`: OTHER's odometry at the same seq.
+inline constexpr const char* kComparedX = "compared_odom_x_m";
+inline constexpr const char* kComparedY = "compared_odom_y_m";
+inline constexpr const char* kComparedPhi = "compared_odom_phi_rad";
 
 }  // namespace ddsbot::recording::column
