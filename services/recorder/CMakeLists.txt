@@ -1,7 +1,7 @@
 # The node, its pure parts (rows from samples, sequence tracking) and the
 # recording's export are a library, so that the unit tests and the CLI reach them.
 add_library(ddsbot_recorder_node STATIC run_recorder.cpp sequence_tracker.cpp recorder_node.cpp
-  recorded_topics.cpp recording_export.cpp file_sink.cpp)
+  recording_export.cpp file_sink.cpp)
 target_include_directories(ddsbot_recorder_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ddsbot_recorder_node PUBLIC ddsbot::node ddsbot::recording_files ddsbot::mcap)
 # The version a recording names (git describe, at configure time).

@@ -15,10 +15,12 @@
 #include "msg/MonitorPubSubTypes.h"
 #include "msg/StatusPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
-#include "recorded_topics.hpp"
+#include "ddsbot_node/recorded_topics.hpp"
 #include "recording_export.hpp"
 
 namespace ddsbot::recorder {
+
+using namespace topics;  // the recorded topics, their schemas and the metadata names
 
 using core::Side;
 namespace files = recording;

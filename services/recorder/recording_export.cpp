@@ -15,9 +15,11 @@
 #include "msg/BodyPubSubTypes.h"
 #include "msg/LinkPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
-#include "recorded_topics.hpp"
+#include "ddsbot_node/recorded_topics.hpp"
 
 namespace ddsbot::recorder {
+
+using namespace topics;  // the recorded topics, their schemas and the metadata names
 
 using core::Side;
 namespace fs = std::filesystem;

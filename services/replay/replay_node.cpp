@@ -7,6 +7,7 @@
 
 #include "ddsbot_mcap/reader.hpp"
 #include "ddsbot_node/log.hpp"
+#include "ddsbot_node/recorded_topics.hpp"
 #include "ddsbot_node/topics.hpp"
 #include "msg/BodyPubSubTypes.h"
 #include "msg/LinkPubSubTypes.h"
@@ -90,11 +91,10 @@ ReplayNode::ReplayNode(ReplayParams params, NodeIo& io) : params_(std::move(para
   for (const std::string& topic : params_.topics) {
     std::string type = type_of.count(topic) ? type_of[topic] : "";
     if (io.context().describe_only) {
-      // Asked only for its topics: the usual types of the usual topics.
-      type = topic.find("/state") != std::string::npos     ? "ddsbot::msg::WheelState"
-             : topic.find("/command") != std::string::npos ? "ddsbot::msg::WheelCommand"
-             : topic == topics::kTickDigest                ? "ddsbot::msg::TickDigestBatch"
-                                                           : "";
+      // Asked only for its topics, without a file: the type a recording has for it.
+      for (const topics::RecordedTopic& t : topics::recorded_topics()) {
+        if (t.topic == topic) type = t.type_name;
+      }
     }
     std::unique_ptr<Publisher> p;
     if (type == "ddsbot::msg::WheelState") p = publisher_of<msg::WheelStatePubSubType>(io, topic);

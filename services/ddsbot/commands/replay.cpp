@@ -12,7 +12,7 @@
 #include "ddsbot_mcap/reader.hpp"
 #include "ddsbot_node/exit_codes.hpp"
 #include "ddsbot_node/topics.hpp"
-#include "recording_export.hpp"
+#include "ddsbot_node/recorded_topics.hpp"
 
 namespace ddsbot::launcher {
 
@@ -20,7 +20,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The recording's length: the newest wheel-state stamp in it.
+// What a replay needs of the recording, in one pass without decoding a
+// sample: the run's effective config, and its length (the newest
+// wheel-state stamp).
 class Span final : public mcap::Visitor {
  public:
   void on_channel(const mcap::Channel& c) override {
@@ -29,7 +31,12 @@ class Span final : public mcap::Visitor {
   void on_message(const mcap::Message& m) override {
     if (channel_ && m.channel_id == *channel_) last_ns = std::max(last_ns, m.publish_time_ns);
   }
+  void on_metadata(const mcap::Metadata& m) override {
+    if (m.name != topics::kConfigMetadata) return;
+    if (const auto it = m.entries.find("yaml"); it != m.entries.end()) config_yaml = it->second;
+  }
   std::uint64_t last_ns = 0;
+  std::string config_yaml;
 
  private:
   std::optional<std::uint16_t> channel_;
@@ -70,16 +77,17 @@ CLI::App* add_replay_command(CLI::App& app, ReplayRequest& request) {
 }
 
 int run_replay(ReplayRequest request) {
-  recorder::ExportedRun run;
   Span span;
   try {
-    run = recorder::export_recording(request.input);
     mcap::read_file(request.input, span, mcap::ReadOptions{true});
+    if (span.config_yaml.empty()) {
+      throw mcap::FormatError(request.input, 0, "not a ddsbot recording (no ddsbot.config metadata)");
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitConfigError;
   }
-  YAML::Node config = YAML::Load(run.config_yaml);
+  YAML::Node config = YAML::Load(span.config_yaml);
   YAML::Node services(YAML::NodeType::Sequence);
   YAML::Node replay;
   replay["name"] = "replay";

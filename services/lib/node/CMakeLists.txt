@@ -2,6 +2,7 @@
 # topic names, IDL <-> core conversion, status, traces.
 add_library(ddsbot_node STATIC
   src/convert.cpp
+  src/recorded_topics.cpp
   src/lifecycle.cpp
   src/reactor.cpp
   src/node_io.cpp

@@ -10,7 +10,7 @@
 #include "ddsbot_node/topics.hpp"
 #include "msg/WheelPubSubTypes.h"
 #include "node_test.hpp"
-#include "recorded_topics.hpp"
+#include "ddsbot_node/recorded_topics.hpp"
 #include "replay_node.hpp"
 #include "scratch_dir.hpp"
 
@@ -30,7 +30,7 @@ mcap::Bytes cdr(msg::WheelState state) {
 std::string recording(const std::string& dir) {
   mcap::BufferSink sink;
   mcap::Writer writer(sink, mcap::WriterOptions{});
-  const auto idl = recorder::schema_of("ddsbot::msg::WheelState");
+  const auto idl = topics::schema_of("ddsbot::msg::WheelState");
   const auto schema =
       writer.add_schema("ddsbot::msg::WheelState", "omgidl", mcap::Bytes(idl.begin(), idl.end()));
   const auto channel = writer.add_channel(schema, topics::wheel_state(Side::left), "cdr");

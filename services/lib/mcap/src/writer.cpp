@@ -106,14 +106,6 @@ void Writer::write(const Message& m) {
   if (chunk_messages_ > 0 && m.log_time_ns >= chunk_start_ns_ + options_.chunk_span_ns) {
     close_chunk();
   }
-  Bytes body;
-  body.reserve(22 + m.data.size());
-  Out o(body);
-  o.u16(m.channel_id);
-  o.u32(m.sequence);
-  o.u64(m.log_time_ns);
-  o.u64(m.publish_time_ns);
-  o.raw(m.data.data(), m.data.size());
   if (chunk_messages_ == 0) {
     chunk_start_ns_ = m.log_time_ns;
     chunk_end_ns_ = m.log_time_ns;
@@ -121,8 +113,16 @@ void Writer::write(const Message& m) {
   chunk_start_ns_ = std::min(chunk_start_ns_, m.log_time_ns);
   chunk_end_ns_ = std::max(chunk_end_ns_, m.log_time_ns);
   chunk_index_[m.channel_id].emplace_back(m.log_time_ns, chunk_.size());
-  const Bytes rec = record(Opcode::message, body);
-  chunk_.insert(chunk_.end(), rec.begin(), rec.end());
+  // The record straight into the open chunk: opcode, length, then the fields.
+  constexpr std::uint64_t kFieldsBytes = 2 + 4 + 8 + 8;
+  Out o(chunk_);
+  o.u8(static_cast<std::uint8_t>(Opcode::message));
+  o.u64(kFieldsBytes + m.data.size());
+  o.u16(m.channel_id);
+  o.u32(m.sequence);
+  o.u64(m.log_time_ns);
+  o.u64(m.publish_time_ns);
+  o.raw(m.data.data(), m.data.size());
   ++chunk_messages_;
 
   if (statistics_.message_count == 0) {

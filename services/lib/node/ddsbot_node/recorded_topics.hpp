@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-namespace ddsbot::recorder {
+namespace ddsbot::topics {
 
 inline constexpr const char* kMessageEncoding = "cdr";
 inline constexpr const char* kSchemaEncoding = "omgidl";
@@ -29,4 +29,4 @@ std::vector<RecordedTopic> recorded_topics();
 // for a type idl/ does not define.
 std::string_view schema_of(std::string_view type_name);
 
-}  // namespace ddsbot::recorder
+}  // namespace ddsbot::topics

@@ -1,4 +1,4 @@
-#include "recorded_topics.hpp"
+#include "ddsbot_node/recorded_topics.hpp"
 
 #include <stdexcept>
 
@@ -11,7 +11,7 @@
 #include "msg/WheelPubSubTypes.h"
 #include "msg/schemas.hpp"
 
-namespace ddsbot::recorder {
+namespace ddsbot::topics {
 
 namespace {
 template <class PubSub>
@@ -44,4 +44,4 @@ std::string_view schema_of(std::string_view type_name) {
   throw std::logic_error("no IDL schema for " + std::string(type_name));
 }
 
-}  // namespace ddsbot::recorder
+}  // namespace ddsbot::topics
