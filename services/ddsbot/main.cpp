@@ -2,6 +2,7 @@
 // commands/; this only dispatches, and turns start-up errors into messages
 // and exit codes.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 
@@ -38,6 +39,9 @@ int guarded(Body body) {
 int main(int argc, char** argv) {
   // SIGCHLD is reaped by polling; block nothing else here: the launcher's
   // ShutdownSignal takes SIGINT and SIGTERM.
+  // A file-size limit (ulimit -f) makes a write fail, said as such, rather
+  // than kill the launcher while it derives a recording's tables.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app("ddsbot: a differential-drive robot as a graph of Fast DDS services");
   app.require_subcommand(1);
   launcher::LaunchRequest launch;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <future>
@@ -63,7 +64,8 @@ TEST(RecordingMcap, AnIndependentReaderDecodesEveryMessageAsTheTracesHaveIt) {
   for (const char* key : {"left_states", "right_states", "left_commands", "right_commands", "odometry"}) {
     EXPECT_EQ(got["compared"][key], 401) << key << ": " << got.dump();
   }
-  EXPECT_EQ(got["topics"]["ddsbot/wheel/left/state"], 401);
+  // A lockstep re-send is recorded as it came: one state may be there twice.
+  EXPECT_GE(got["topics"]["ddsbot/wheel/left/state"].get<int>(), 401);
   EXPECT_TRUE(got["topics"].contains("ddsbot/status"));
   EXPECT_TRUE(got["mismatches"].empty()) << got["mismatches"].dump();
 }
@@ -117,6 +119,7 @@ TEST(RecordingMcap, ARecorderKilledMidRunLeavesAReadableFileThatRecoverMakesWhol
   EXPECT_TRUE(cut["error"].is_null()) << cut.dump();
   EXPECT_FALSE(cut["complete"].get<bool>());
   const int states = cut["topics"]["ddsbot/wheel/left/state"];
+  const int right_states = cut["topics"]["ddsbot/wheel/right/state"];
   EXPECT_GT(states, 100);
   // The states on disk are the run's first ones without a hole: the tables
   // derived from the cut file have a row for each distinct one (lockstep
@@ -126,7 +129,8 @@ TEST(RecordingMcap, ARecorderKilledMidRunLeavesAReadableFileThatRecoverMakesWhol
   EXPECT_EQ(recording["first_seq"], 0) << run.summary.dump();
   EXPECT_GE(recording["rows"].get<int>() + recording["duplicates"].get<int>(), states)
       << run.summary.dump();
-  EXPECT_LE(recording["rows"].get<int>(), states) << run.summary.dump();
+  // A row is a tick with either wheel's state: the cut may fall between them.
+  EXPECT_LE(recording["rows"].get<int>(), std::max(states, right_states)) << run.summary.dump();
 
   const LaunchResult recovered = run_program({bin_path("ddsbot"), "recover", mcap}, std::chrono::seconds(60));
   ASSERT_EQ(recovered.exit_code, 0) << recovered.text();
