@@ -26,9 +26,10 @@ add_library(ddsbot_cli STATIC
   launch/scheduling.cpp)
 add_library(ddsbot::cli ALIAS ddsbot_cli)
 target_include_directories(ddsbot_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# The recorder's node library for the recording's export (MCAP -> tables).
+# The recorder's node library for the recording's export (MCAP -> tables), the
+# replayer's for the topics it replays by default.
 target_link_libraries(ddsbot_cli PUBLIC ddsbot::node ddsbot::recording_files ddsbot::identification
-  ddsbot::figures ddsbot_recorder_node CLI11::CLI11)
+  ddsbot::figures ddsbot_recorder_node ddsbot_replay_node CLI11::CLI11)
 ddsbot_warnings(ddsbot_cli)
 
 add_executable(ddsbot main.cpp)

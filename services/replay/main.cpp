@@ -16,6 +16,17 @@ int main(int argc, char** argv) {
       .add_option("--rate", params.rate, "times real time")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 1000.0));
+  service.cli().add_flag("--lockstep", params.lockstep,
+                         "one recorded tick at a time, the next once --answers have answered it");
+  service.cli()
+      .add_option("--answers", params.answers,
+                  "lockstep: the replayed services' outputs that answer each tick")
+      ->delimiter(',');
+  service.cli()
+      .add_option("--answer-timeout", params.answer_timeout_s,
+                  "lockstep: fail when a tick has no answer for this long, s")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 600.0));
   return service.run(argc, argv, [&](const ddsbot::config::Config&, ddsbot::NodeIo& io) {
     return std::make_unique<ddsbot::replay::ReplayNode>(params, io);
   });

@@ -5,7 +5,9 @@
 #include <map>
 #include <stdexcept>
 
+#include "ddsbot_core/stamp.hpp"
 #include "ddsbot_mcap/reader.hpp"
+#include "ddsbot_node/clock.hpp"
 #include "ddsbot_node/log.hpp"
 #include "ddsbot_node/recorded_topics.hpp"
 #include "ddsbot_node/topics.hpp"
@@ -24,6 +26,13 @@ struct ReplayNode::Publisher {
   std::function<void(const mcap::Bytes&)> publish;
   std::function<bool()> acknowledged;
   std::size_t published = 0;
+};
+
+// Lockstep: the newest stamp a replayed service has written on one topic.
+struct ReplayNode::Answer {
+  std::string topic;
+  std::function<void()> drain;  // takes what came, updating newest_ns
+  std::optional<std::int64_t> newest_ns;
 };
 
 namespace {
@@ -64,6 +73,22 @@ std::unique_ptr<ReplayNode::Publisher> publisher_of(NodeIo& io, const std::strin
   };
   p->acknowledged = [output] { return output->wait_for_acknowledgments(kFinalDeliveryTimeout); };
   return p;
+}
+
+template <class PubSub>
+std::unique_ptr<ReplayNode::Answer> answer_of(NodeIo& io, const std::string& topic) {
+  auto a = std::make_unique<ReplayNode::Answer>();
+  a->topic = topic;
+  auto input = std::make_shared<Input<PubSub>>(io.reader<PubSub>(topic));
+  ReplayNode::Answer* self = a.get();
+  a->drain = [input, self] {
+    typename PubSub::type sample;
+    while (input->take(sample)) {
+      const std::int64_t stamp = sample.header().stamp_ns();
+      self->newest_ns = std::max(self->newest_ns.value_or(stamp), stamp);
+    }
+  };
+  return a;
 }
 
 std::vector<std::string> default_topics() {
@@ -112,11 +137,33 @@ ReplayNode::ReplayNode(ReplayParams params, NodeIo& io) : params_(std::move(para
     index[topic] = publishers_.size();
     publishers_.push_back(std::move(p));
   }
+  for (const std::string& topic : params_.answers) {
+    std::string type;
+    for (const topics::RecordedTopic& t : topics::recorded_topics()) {
+      if (t.topic == topic) type = t.type_name;
+    }
+    std::unique_ptr<Answer> a;
+    if (type == "ddsbot::msg::WheelState") a = answer_of<msg::WheelStatePubSubType>(io, topic);
+    if (type == "ddsbot::msg::WheelCommand") a = answer_of<msg::WheelCommandPubSubType>(io, topic);
+    if (type == "ddsbot::msg::WheelSetpoint") a = answer_of<msg::WheelSetpointPubSubType>(io, topic);
+    if (type == "ddsbot::msg::BodyCommand") a = answer_of<msg::BodyCommandPubSubType>(io, topic);
+    if (type == "ddsbot::msg::OdometryEstimate") a = answer_of<msg::OdometryEstimatePubSubType>(io, topic);
+    if (type == "ddsbot::msg::Pose2D") a = answer_of<msg::Pose2DPubSubType>(io, topic);
+    if (!a) throw ConfigRefused("--answers: " + topic + " is not a per-tick topic of a run");
+    answers_.push_back(std::move(a));
+  }
   if (io.context().describe_only) return;
+  std::vector<bool> is_state(publishers_.size(), false);
+  for (Side side : core::kSides) {
+    const auto it = index.find(topics::wheel_state(side));
+    if (it != index.end()) is_state[it->second] = true;
+  }
   Reading reading;
   reading.on_sample = [&](const mcap::Message& m, const std::string& topic) {
     const auto it = index.find(topic);
-    if (it != index.end()) samples_.push_back({it->second, m.publish_time_ns, m.data});
+    if (it != index.end()) {
+      samples_.push_back({it->second, m.publish_time_ns, m.data, is_state[it->second]});
+    }
   };
   const mcap::ReadReport report = mcap::read_file(params_.file, reading, mcap::ReadOptions{true});
   if (!report.cut.empty()) {
@@ -127,8 +174,14 @@ ReplayNode::ReplayNode(ReplayParams params, NodeIo& io) : params_(std::move(para
   std::stable_sort(samples_.begin(), samples_.end(),
                    [](const Due& a, const Due& b) { return a.publish_time_ns < b.publish_time_ns; });
   if (!samples_.empty()) first_ns_ = samples_.front().publish_time_ns;
-  log::info("replaying %zu samples of %zu topics from %s at %g times real time", samples_.size(),
-            publishers_.size(), params_.file.c_str(), params_.rate);
+  if (params_.lockstep) {
+    log::info("replaying %zu samples of %zu topics from %s in lockstep, awaiting %zu answer "
+              "topic(s) after each tick", samples_.size(), publishers_.size(),
+              params_.file.c_str(), answers_.size());
+  } else {
+    log::info("replaying %zu samples of %zu topics from %s at %g times real time",
+              samples_.size(), publishers_.size(), params_.file.c_str(), params_.rate);
+  }
 }
 
 ReplayNode::~ReplayNode() = default;
@@ -145,6 +198,7 @@ Verdict ReplayNode::start(Clock::time_point now) {
 
 Verdict ReplayNode::react(Clock::time_point now) {
   if (!started_) return Verdict::carry_on();
+  if (params_.lockstep) return react_lockstep(now);
   while (next_ < samples_.size() && due_at(samples_[next_]) <= now) {
     Publisher& p = *publishers_[samples_[next_].publisher];
     p.publish(samples_[next_].data);
@@ -154,8 +208,52 @@ Verdict ReplayNode::react(Clock::time_point now) {
   return next_ >= samples_.size() ? Verdict::finished() : Verdict::carry_on();
 }
 
+bool ReplayNode::answered() const {
+  if (!awaited_ns_) return true;
+  for (const auto& a : answers_) {
+    if (!a->newest_ns || *a->newest_ns < *awaited_ns_) return false;
+  }
+  return true;
+}
+
+Verdict ReplayNode::react_lockstep(Clock::time_point now) {
+  for (const auto& a : answers_) a->drain();
+  while (answered()) {
+    awaited_ns_.reset();
+    if (next_ >= samples_.size()) return Verdict::finished();
+    // One tick: every sample of the next stamp, in recorded order.
+    const std::uint64_t stamp = samples_[next_].publish_time_ns;
+    bool holds_state = false;
+    while (next_ < samples_.size() && samples_[next_].publish_time_ns == stamp) {
+      Publisher& p = *publishers_[samples_[next_].publisher];
+      p.publish(samples_[next_].data);
+      ++p.published;
+      holds_state = holds_state || samples_[next_].is_tick;
+      ++next_;
+    }
+    if (holds_state && !answers_.empty()) {
+      awaited_ns_ = static_cast<std::int64_t>(stamp);
+      waited_since_ns_ = to_ns(now);
+      ++ticks_;
+    }
+  }
+  const double waited_s = static_cast<double>(to_ns(now) - waited_since_ns_) * 1e-9;
+  if (waited_s < params_.answer_timeout_s) return Verdict::carry_on();
+  std::string missing;
+  for (const auto& a : answers_) {
+    if (!a->newest_ns || *a->newest_ns < *awaited_ns_) missing += (missing.empty() ? "" : ", ") + a->topic;
+  }
+  return Verdict::failed("replay --lockstep: no answer on " + missing + " to the tick at t=" +
+                         std::to_string(static_cast<double>(*awaited_ns_) * 1e-9) + " s within " +
+                         std::to_string(params_.answer_timeout_s) + " s");
+}
+
 std::optional<Node::Clock::time_point> ReplayNode::deadline() const {
   if (!started_ || next_ >= samples_.size()) return std::nullopt;
+  if (params_.lockstep) {
+    if (!awaited_ns_) return std::nullopt;
+    return time_point_at_ns(waited_since_ns_ + core::to_ns(params_.answer_timeout_s));
+  }
   return due_at(samples_[next_]);
 }
 

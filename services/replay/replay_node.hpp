@@ -1,10 +1,13 @@
 // The replayer: a recording's topics published again into a run, each
 // sample as it was recorded (its seq and stamp), paced by its stamps at
-// `rate` times real time. It is the graph's clock: the run ends when the
+// `rate` times real time, or in lockstep: one recorded tick (the samples of
+// one stamp) at a time, the next once the replayed services have answered
+// it on their outputs. It is the graph's clock: the run ends when the
 // recording does. So odometry, a controller or the recorder itself can run
 // again on recorded wheel states, without the robot.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -20,7 +23,13 @@ namespace ddsbot::replay {
 struct ReplayParams {
   std::string file;                 // recording.mcap
   std::vector<std::string> topics;  // what to publish; empty: default_topics()
-  double rate = 1.0;                // times real time
+  double rate = 1.0;                // times real time (not in lockstep)
+  // Lockstep: after each tick that holds a wheel state, wait until every
+  // topic here has a sample stamped at or after it (the replayed services'
+  // outputs), and fail when one has none for `answer_timeout_s`.
+  bool lockstep = false;
+  std::vector<std::string> answers;
+  double answer_timeout_s = 5.0;
 };
 
 // The wheel states and commands, and the clock's tick digests: what
@@ -39,17 +48,25 @@ class ReplayNode final : public Node {
   std::vector<std::string> report() const override;
 
   struct Publisher;  // one replayed topic (replay_node.cpp)
+  struct Answer;     // lockstep: one awaited output (replay_node.cpp)
 
  private:
   struct Due {
     std::size_t publisher;
     std::uint64_t publish_time_ns;
     mcap::Bytes data;
+    bool is_tick = false;  // a wheel state: its services answer it
   };
   Clock::time_point due_at(const Due& due) const;
+  Verdict react_lockstep(Clock::time_point now);
+  bool answered() const;  // every answer reached the last published tick
 
   ReplayParams params_;
   std::vector<std::unique_ptr<Publisher>> publishers_;
+  std::vector<std::unique_ptr<Answer>> answers_;
+  std::optional<std::int64_t> awaited_ns_;  // lockstep: the tick being answered
+  std::int64_t waited_since_ns_ = 0;
+  std::size_t ticks_ = 0;
   std::vector<Due> samples_;  // the replayed topics, in recorded order
   std::size_t next_ = 0;
   std::optional<Clock::time_point> started_;

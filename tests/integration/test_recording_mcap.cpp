@@ -189,6 +189,26 @@ TEST(RecordingMcap, ReplayedWheelStatesGiveTheRecordedOdometryBitForBit) {
   const std::string original = read_file(dir + "/recorded/odometry.csv");
   ASSERT_FALSE(original.empty());
   EXPECT_EQ(read_file(dir + "/replayed/odometry.csv"), original);
+  // In lockstep: each tick once odometry has answered the last, as fast as
+  // it goes; the same trace.
+  const LaunchResult stepped =
+      run_program({bin_path("ddsbot"), "replay", dir + "/rec/recording.mcap", "--lockstep",
+                   "--domain", "135", "--trace-dir", dir + "/stepped"},
+                  std::chrono::seconds(60));
+  ASSERT_EQ(stepped.exit_code, 0) << stepped.text();
+  EXPECT_EQ(read_file(dir + "/stepped/odometry.csv"), original);
+  // A controller run again on its recorded inputs gives its recorded
+  // commands: the trace holds each state's reference, measurement and volts.
+  const LaunchResult controller = run_program(
+      {bin_path("ddsbot"), "replay", dir + "/rec/recording.mcap", "--lockstep", "--services",
+       "controller_left", "--topics",
+       "ddsbot/wheel/left/state,ddsbot/wheel/left/setpoint,ddsbot/body/command", "--domain", "135",
+       "--trace-dir", dir + "/controller"},
+      std::chrono::seconds(60));
+  ASSERT_EQ(controller.exit_code, 0) << controller.text();
+  const std::string commands = read_file(dir + "/recorded/controller_left.csv");
+  ASSERT_FALSE(commands.empty());
+  EXPECT_EQ(read_file(dir + "/controller/controller_left.csv"), commands);
   // And what is not in the recording is refused before anything starts.
   const LaunchResult wrong = run_program({bin_path("ddsbot"), "replay", dir + "/rec/recording.mcap",
                                           "--services", "nobody", "--domain", "135"},

@@ -26,7 +26,9 @@ namespace {
 // longer is stuck, and is named rather than waited for.
 constexpr int kAnswerTimeoutS = 30;
 
-ServiceTopics ask(const PreparedService& service, const ConfigHandoff& handoff) {
+}  // namespace
+
+ServiceTopics service_topics(const PreparedService& service, const ConfigHandoff& handoff) {
   std::vector<std::string> args{"--config", handoff.path(), "--name", service.spec.name};
   args.insert(args.end(), service.spec.args.begin(), service.spec.args.end());
   args.push_back("--print-io");
@@ -65,6 +67,8 @@ ServiceTopics ask(const PreparedService& service, const ConfigHandoff& handoff) 
                        json.at("reads").get<std::vector<std::string>>(),
                        json.at("writes").get<std::vector<std::string>>()};
 }
+
+namespace {
 
 struct TopicEnds {
   std::vector<std::string> writers;
@@ -123,7 +127,7 @@ int run_graph(const GraphCommandRequest& request) {
   }
   const ConfigHandoff handoff(graph.config);
   std::vector<ServiceTopics> services;
-  for (const PreparedService& service : graph.services) services.push_back(ask(service, handoff));
+  for (const PreparedService& service : graph.services) services.push_back(service_topics(service, handoff));
   std::string out;
   switch (request.dot ? GraphFormat::dot : request.format) {
     case GraphFormat::text:

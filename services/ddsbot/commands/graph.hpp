@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "launch/config_handoff.hpp"
 #include "launch/graph_check.hpp"
 
 namespace ddsbot::launcher {
@@ -32,6 +33,8 @@ struct ServiceTopics {
 };
 
 CLI::App* add_graph_command(CLI::App& app, GraphCommandRequest& request);
+// One service's topics, asked of its program (--print-io).
+ServiceTopics service_topics(const PreparedService& service, const ConfigHandoff& handoff);
 int run_graph(const GraphCommandRequest& request);
 
 // The renderings, apart from the asking, so that they are tested alone.

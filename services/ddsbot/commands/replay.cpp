@@ -1,5 +1,8 @@
 #include "commands/replay.hpp"
 
+#include <algorithm>
+#include <set>
+
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
@@ -7,12 +10,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include "commands/graph.hpp"
 #include "ddsbot_config/config.hpp"
 #include "ddsbot_config/config_enums.hpp"
 #include "ddsbot_mcap/reader.hpp"
 #include "ddsbot_node/exit_codes.hpp"
 #include "ddsbot_node/topics.hpp"
 #include "ddsbot_node/recorded_topics.hpp"
+#include "replay_node.hpp"
 
 namespace ddsbot::launcher {
 
@@ -42,6 +47,39 @@ class Span final : public mcap::Visitor {
   std::optional<std::uint16_t> channel_;
 };
 
+std::string join_names(const std::vector<std::string>& names) {
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ",") + n;
+  return list;
+}
+
+// Lockstep: what answers a replayed tick. The per-tick topics the replayed
+// services write (asked of their programs, as `ddsbot graph` does), but
+// not the replayed ones.
+std::vector<std::string> answer_topics(const std::string& graph_path,
+                                       const std::vector<std::string>& replayed) {
+  const std::set<std::string> per_tick_types{
+      "ddsbot::msg::WheelState",    "ddsbot::msg::WheelCommand",      "ddsbot::msg::WheelSetpoint",
+      "ddsbot::msg::BodyCommand",   "ddsbot::msg::OdometryEstimate", "ddsbot::msg::Pose2D"};
+  std::set<std::string> per_tick;
+  for (const topics::RecordedTopic& t : topics::recorded_topics()) {
+    if (per_tick_types.count(t.type_name)) per_tick.insert(t.topic);
+  }
+  GraphRequest request;
+  request.config_path = graph_path;
+  const PreparedGraph graph = prepare_graph(request);
+  const ConfigHandoff handoff(graph.config);
+  std::set<std::string> answers;
+  for (const PreparedService& service : graph.services) {
+    if (service.spec.executable == "ddsbot-replay") continue;
+    for (const std::string& topic : service_topics(service, handoff).writes) {
+      const bool is_replayed = std::find(replayed.begin(), replayed.end(), topic) != replayed.end();
+      if (per_tick.count(topic) && !is_replayed) answers.insert(topic);
+    }
+  }
+  return {answers.begin(), answers.end()};
+}
+
 }  // namespace
 
 CLI::App* add_replay_command(CLI::App& app, ReplayRequest& request) {
@@ -52,12 +90,16 @@ CLI::App* add_replay_command(CLI::App& app, ReplayRequest& request) {
                       "the recorded run's services to run on the replay (default: odometry)")
       ->delimiter(',');
   command->add_option("--topics", request.topics,
-                      "the recorded topics to publish (default: the wheel states and commands, "
-                      "and the clock's tick digests)")
+                      "the recorded topics to publish (default: the wheel states and commands); "
+                      "the clock's tick digests always, for the run's summary")
       ->delimiter(',');
-  command->add_option("--rate", request.rate, "times real time")
-      ->capture_default_str()
-      ->check(CLI::Range(0.01, 1000.0));
+  CLI::Option* rate = command->add_option("--rate", request.rate, "times real time")
+                          ->capture_default_str()
+                          ->check(CLI::Range(0.01, 1000.0));
+  command->add_flag("--lockstep", request.lockstep,
+                    "one recorded tick at a time, the next once the services have answered it "
+                    "(as fast as they go, and never faster)")
+      ->excludes(rate);
   command->add_option("--odometry-method", request.odometry_method,
                       "the replayed odometry's integration (exact or euler; default: the "
                       "recorded run's), to compare the two on the same wheel motion")
@@ -71,7 +113,10 @@ CLI::App* add_replay_command(CLI::App& app, ReplayRequest& request) {
       "The graph is the recorded run's own config (robot, gains, every setting) from the "
       "recording's metadata, in simulated mode, its services replaced by ddsbot-replay as the "
       "clock and the ones named; odometry reads the wheel states (odometry.input: "
-      "wheel-states). Its trace then equals the recorded run's, bit for bit.\n\n"
+      "wheel-states). Its trace then equals the recorded run's, bit for bit. With --lockstep "
+      "the replayer publishes one recorded tick, waits until every per-tick topic the "
+      "services write has a sample of that tick, then the next: as fast as the services "
+      "go, none ever behind.\n\n"
       "Example: ddsbot replay runs/step/recording.mcap --trace-dir runs/replayed");
   return command;
 }
@@ -98,12 +143,14 @@ int run_replay(ReplayRequest request) {
                                std::string("--rate"), std::to_string(request.rate)}) {
     args.push_back(a);
   }
-  if (!request.topics.empty()) {
-    std::string list;
-    for (const std::string& t : request.topics) list += (list.empty() ? "" : ",") + t;
-    args.push_back("--topics");
-    args.push_back(list);
+  if (request.topics.empty()) request.topics = replay::default_topics();
+  // The launcher's summary reads the clock's tick digests.
+  if (std::find(request.topics.begin(), request.topics.end(), topics::kTickDigest) ==
+      request.topics.end()) {
+    request.topics.push_back(topics::kTickDigest);
   }
+  args.push_back("--topics");
+  args.push_back(join_names(request.topics));
   replay["args"] = args;
   services.push_back(replay);
   for (const std::string& name : request.services) {
@@ -138,6 +185,21 @@ int run_replay(ReplayRequest request) {
   request.launch.graph.config_path = graph.string();
   int code = 0;
   try {
+    if (request.lockstep) {
+      const std::vector<std::string> answers = answer_topics(graph.string(), request.topics);
+      if (answers.empty()) {
+        std::fprintf(stderr, "error: --lockstep: the services %s write no per-tick topic to await\n",
+                     join_names(request.services).c_str());
+        fs::remove_all(work);
+        return kExitConfigError;
+      }
+      YAML::Node replay_args = config["services"][0]["args"];
+      replay_args.push_back("--lockstep");
+      replay_args.push_back("--answers");
+      replay_args.push_back(join_names(answers));
+      std::ofstream out(graph);
+      out << "# ddsbot replay --lockstep of " << request.input << "\n" << config << "\n";
+    }
     code = run_launch(request.launch);
   } catch (...) {
     fs::remove_all(work);

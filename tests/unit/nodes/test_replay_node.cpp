@@ -1,6 +1,7 @@
 // The replay node, driven without DDS: from a recording made here, it
-// publishes each sample as recorded, when its stamp is due at the rate asked,
-// and finishes after the last.
+// publishes each sample as recorded, when its stamp is due at the rate asked
+// (or in lockstep, each tick once the last was answered), and finishes
+// after the last.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -8,6 +9,7 @@
 
 #include "ddsbot_mcap/writer.hpp"
 #include "ddsbot_node/topics.hpp"
+#include "msg/BodyPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
 #include "node_test.hpp"
 #include "ddsbot_node/recorded_topics.hpp"
@@ -46,11 +48,26 @@ std::string recording(const std::string& dir) {
   return path;
 }
 
+replay::ReplayParams params_for(const std::string& file, std::vector<std::string> topics) {
+  replay::ReplayParams params;
+  params.file = file;
+  params.topics = std::move(topics);
+  return params;
+}
+
+msg::OdometryEstimate estimate_at(std::int64_t stamp_ns) {
+  msg::OdometryEstimate estimate;
+  estimate.header().stamp_ns(stamp_ns);
+  return estimate;
+}
+
 TEST(ReplayNode, PublishesEachSampleAsRecordedWhenItsStampIsDue) {
   const std::string file = recording(scratch_dir("replay_node"));
   TestBus bus;
   NodeIo io = test_io(bus, "replay");
-  replay::ReplayNode node({file, {topics::wheel_state(Side::left)}, 2.0}, io);
+  replay::ReplayParams params = params_for(file, {topics::wheel_state(Side::left)});
+  params.rate = 2.0;
+  replay::ReplayNode node(params, io);
   // At twice real time the samples stamped 0, 10 and 20 ms are due at 0, 5
   // and 10 ms after the start.
   EXPECT_EQ(node.start(at(0)).kind, Verdict::Kind::carry_on);
@@ -73,7 +90,55 @@ TEST(ReplayNode, ATopicTheRecordingLacksIsRefused) {
   const std::string file = recording(scratch_dir("replay_node_lacks"));
   TestBus bus;
   NodeIo io = test_io(bus, "replay");
-  EXPECT_THROW(replay::ReplayNode({file, {topics::kOdometry}, 1.0}, io), ConfigRefused);
+  EXPECT_THROW(replay::ReplayNode(params_for(file, {topics::kOdometry}), io), ConfigRefused);
+}
+
+TEST(ReplayNode, InLockstepEachTickWaitsForTheAnswerToTheLast) {
+  const std::string file = recording(scratch_dir("replay_node_lockstep"));
+  TestBus bus;
+  NodeIo io = test_io(bus, "replay");
+  replay::ReplayParams params = params_for(file, {topics::wheel_state(Side::left)});
+  params.lockstep = true;
+  params.answers = {topics::kOdometry};
+  params.answer_timeout_s = 1.0;
+  replay::ReplayNode node(params, io);
+  const auto published = [&] { return bus.written<msg::WheelState>(topics::wheel_state(Side::left)).size(); };
+  // The tick stamped 0 goes out at once; however late, the next waits for
+  // an estimate stamped 0 or later.
+  EXPECT_EQ(node.start(at(0)).kind, Verdict::Kind::carry_on);
+  EXPECT_EQ(published(), 1u);
+  EXPECT_EQ(node.react(at(500 * kMs)).kind, Verdict::Kind::carry_on);
+  EXPECT_EQ(published(), 1u);
+  bus.feed(topics::kOdometry, estimate_at(0));
+  EXPECT_EQ(node.react(at(600 * kMs)).kind, Verdict::Kind::carry_on);
+  EXPECT_EQ(published(), 2u);  // the tick stamped 10 ms
+  // An answer to an older tick does not answer this one.
+  bus.feed(topics::kOdometry, estimate_at(0));
+  EXPECT_EQ(node.react(at(700 * kMs)).kind, Verdict::Kind::carry_on);
+  EXPECT_EQ(published(), 2u);
+  bus.feed(topics::kOdometry, estimate_at(10 * kMs));
+  EXPECT_EQ(node.react(at(800 * kMs)).kind, Verdict::Kind::carry_on);
+  EXPECT_EQ(published(), 3u);
+  bus.feed(topics::kOdometry, estimate_at(20 * kMs));
+  EXPECT_EQ(node.react(at(900 * kMs)).kind, Verdict::Kind::finished);
+}
+
+TEST(ReplayNode, InLockstepATickUnansweredForTheTimeoutFailsTheRunNamingTheTopic) {
+  const std::string file = recording(scratch_dir("replay_node_lockstep_timeout"));
+  TestBus bus;
+  NodeIo io = test_io(bus, "replay");
+  replay::ReplayParams params = params_for(file, {topics::wheel_state(Side::left)});
+  params.lockstep = true;
+  params.answers = {topics::kOdometry};
+  params.answer_timeout_s = 1.0;
+  replay::ReplayNode node(params, io);
+  EXPECT_EQ(node.start(at(0)).kind, Verdict::Kind::carry_on);
+  ASSERT_TRUE(node.deadline().has_value());
+  EXPECT_EQ(*node.deadline(), at(1000 * kMs));
+  EXPECT_EQ(node.react(at(999 * kMs)).kind, Verdict::Kind::carry_on);
+  const Verdict verdict = node.react(at(1000 * kMs));
+  EXPECT_EQ(verdict.kind, Verdict::Kind::failed);
+  EXPECT_NE(verdict.why.find(topics::kOdometry), std::string::npos);
 }
 
 }  // namespace
