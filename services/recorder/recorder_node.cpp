@@ -10,11 +10,6 @@
 
 #include "ddsbot_node/topics.hpp"
 #include "ddsbot_recording_files/recording_folder.hpp"
-#include "msg/BodyPubSubTypes.h"
-#include "msg/LinkPubSubTypes.h"
-#include "msg/MonitorPubSubTypes.h"
-#include "msg/StatusPubSubTypes.h"
-#include "msg/WheelPubSubTypes.h"
 #include "ddsbot_node/recorded_topics.hpp"
 #include "recording_export.hpp"
 
@@ -25,13 +20,10 @@ using namespace topics;  // the recorded topics, their schemas and the metadata 
 using core::Side;
 namespace files = recording;
 
-// One topic: its reader, its channel, and what it tells the recorder.
+// What a topic tells the recorder (the tap's topic of the same index).
 struct RecorderNode::Stream {
-  std::uint16_t channel = 0;
-  std::string topic, type_name;
   bool per_tick = false;  // its header.seq is the wheel-state tick it answers
   std::optional<std::uint64_t> last_seq;
-  std::function<std::size_t(RecorderNode&, Clock::time_point)> drain;
 };
 
 namespace {
@@ -44,51 +36,6 @@ std::string number(double v) {
 
 }  // namespace
 
-template <class PubSub>
-void RecorderNode::add_stream(
-    const std::string& topic, const std::string& type_name, bool needed_first,
-    std::function<void(const typename PubSub::type&, std::uint64_t writer)> seen) {
-  auto stream = std::make_unique<Stream>();
-  stream->channel = static_cast<std::uint16_t>(streams_.size());
-  stream->topic = topic;
-  stream->type_name = type_name;
-  auto input = std::make_shared<Input<PubSub>>(
-      needed_first ? io_.reader<PubSub>(topic, dds::Channel::stream, Match::before_ready)
-                   : io_.reader<PubSub>(topic));
-  const std::uint16_t channel = stream->channel;
-  // The sample's CDR bytes as DDS carries them: the type's own generated
-  // serializer, the one its writer used.
-  auto payload = std::make_shared<eprosima::fastrtps::rtps::SerializedPayload_t>();
-  stream->per_tick = topic == topics::kOdometry || topic == topics::kGroundTruth ||
-                     topic == topics::wheel_command(Side::left) ||
-                     topic == topics::wheel_command(Side::right);
-  Stream* self_stream = stream.get();
-  stream->drain = [input, channel, seen, payload, self_stream](RecorderNode& self,
-                                                               Clock::time_point now) {
-    PubSub type;
-    typename PubSub::type sample;
-    std::uint64_t writer = 0;
-    std::size_t n = 0;
-    while (input->take(sample, nullptr, &writer)) {
-      ++n;
-      if (seen) seen(sample, writer);
-      self_stream->last_seq = sample.header().seq();
-      const std::uint32_t size = type.getSerializedSizeProvider(&sample)();
-      if (payload->max_size < size) payload->reserve(size);
-      payload->length = 0;
-      payload->pos = 0;
-      if (!type.serialize(&sample, payload.get())) {
-        throw std::runtime_error("cannot serialize a sample of " + std::string(type.getName()));
-      }
-      self.store(channel, static_cast<std::uint32_t>(sample.header().seq()),
-                 sample.header().stamp_ns(),
-                 std::vector<std::uint8_t>(payload->data, payload->data + payload->length), now);
-    }
-    return n;
-  };
-  streams_.push_back(std::move(stream));
-}
-
 RecorderNode::RecorderNode(RecorderParams params, NodeIo& io)
     : params_(std::move(params)), io_(io), sequences_(params_.settings.from_the_first_tick) {
   wall_offset_ns_ = std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -97,35 +44,19 @@ RecorderNode::RecorderNode(RecorderParams params, NodeIo& io)
                         .count();
   // Asked only for its topics (--print-io), it leaves the folder alone.
   if (!io.context().describe_only) claim_folder();
-  for (const RecordedTopic& t : recorded_topics()) {
-    if (t.topic == topics::wheel_state(Side::left) || t.topic == topics::wheel_state(Side::right)) {
-      const Side side = t.topic == topics::wheel_state(Side::left) ? Side::left : Side::right;
-      // The control path's topics, which every graph has, from the first tick.
-      add_stream<msg::WheelStatePubSubType>(
-          t.topic, t.type_name, true,
-          [this, side](const msg::WheelState& s, std::uint64_t writer) {
-            on_state(side, s.header().seq(), writer);
-          });
-    } else if (t.topic == topics::wheel_command(Side::left) ||
-               t.topic == topics::wheel_command(Side::right)) {
-      add_stream<msg::WheelCommandPubSubType>(t.topic, t.type_name, true, nullptr);
-    } else if (t.type_name == msg::WheelSetpointPubSubType().getName()) {
-      add_stream<msg::WheelSetpointPubSubType>(t.topic, t.type_name, false, nullptr);
-    } else if (t.type_name == msg::BodyCommandPubSubType().getName()) {
-      add_stream<msg::BodyCommandPubSubType>(t.topic, t.type_name, false, nullptr);
-    } else if (t.type_name == msg::OdometryEstimatePubSubType().getName()) {
-      add_stream<msg::OdometryEstimatePubSubType>(t.topic, t.type_name, false, nullptr);
-    } else if (t.type_name == msg::Pose2DPubSubType().getName()) {
-      add_stream<msg::Pose2DPubSubType>(t.topic, t.type_name, false, nullptr);
-    } else if (t.type_name == msg::TickDigestBatchPubSubType().getName()) {
-      add_stream<msg::TickDigestBatchPubSubType>(t.topic, t.type_name, false, nullptr);
-    } else if (t.type_name == msg::LinkHealthPubSubType().getName()) {
-      add_stream<msg::LinkHealthPubSubType>(t.topic, t.type_name, false, nullptr);
-    } else if (t.type_name == msg::ServiceStatusPubSubType().getName()) {
-      add_stream<msg::ServiceStatusPubSubType>(t.topic, t.type_name, false, nullptr);
-    } else {
-      throw std::logic_error("recorder: no reader for " + t.topic);
+  // The control path's topics, which every graph has, from the first tick.
+  const auto control_path = [](const RecordedTopic& t) {
+    for (Side side : core::kSides) {
+      if (t.topic == wheel_state(side) || t.topic == wheel_command(side)) return true;
     }
+    return false;
+  };
+  tap_ = std::make_unique<TopicTap>(io, recorded_topics(), control_path);
+  for (const RecordedTopic& t : tap_->topics()) {
+    auto stream = std::make_unique<Stream>();
+    stream->per_tick = t.topic == kOdometry || t.topic == kGroundTruth ||
+                       t.topic == wheel_command(Side::left) || t.topic == wheel_command(Side::right);
+    streams_.push_back(std::move(stream));
   }
   progress_ = io.writer<msg::RecorderProgressPubSubType>(topics::kRecorderProgress);
   if (!io.context().describe_only) {
@@ -192,14 +123,14 @@ void RecorderNode::open_file() {
   sink_ = std::make_unique<FileSink>(part);
   writer_ = std::make_unique<mcap::Writer>(*sink_, mcap::WriterOptions{});
   std::map<std::string, std::uint16_t> schemas;  // one per type, shared by its topics
-  for (const auto& stream : streams_) {
-    auto [it, added] = schemas.emplace(stream->type_name, 0);
+  for (const RecordedTopic& stream : tap_->topics()) {
+    auto [it, added] = schemas.emplace(stream.type_name, 0);
     if (added) {
-      const std::string_view idl = schema_of(stream->type_name);
-      it->second = writer_->add_schema(stream->type_name, kSchemaEncoding,
+      const std::string_view idl = schema_of(stream.type_name);
+      it->second = writer_->add_schema(stream.type_name, kSchemaEncoding,
                                        mcap::Bytes(idl.begin(), idl.end()));
     }
-    writer_->add_channel(it->second, stream->topic, kMessageEncoding);
+    writer_->add_channel(it->second, stream.topic, kMessageEncoding);
   }
   const RecorderSettings& s = params_.settings;
   writer_->add_metadata({kRunMetadata,
@@ -262,7 +193,16 @@ std::optional<Node::Clock::time_point> RecorderNode::deadline() const {
 
 std::size_t RecorderNode::drain(Clock::time_point now) {
   std::size_t n = 0;
-  for (const auto& stream : streams_) n += stream->drain(*this, now);
+  n += tap_->drain([&](const TappedSample& sample) {
+    const RecordedTopic& topic = tap_->topics()[sample.topic];
+    for (Side side : core::kSides) {
+      if (topic.topic == wheel_state(side)) on_state(side, sample.seq, sample.writer);
+    }
+    streams_[sample.topic]->last_seq = sample.seq;
+    // The channel ids are the tap's topic indexes (open_file adds them in order).
+    store(static_cast<std::uint16_t>(sample.topic), static_cast<std::uint32_t>(sample.seq),
+          sample.stamp_ns, *sample.cdr, now);
+  });
   if (writer_) {
     const auto wall = static_cast<std::uint64_t>(now.time_since_epoch().count() + wall_offset_ns_);
     writer_->close_chunk_if_older(wall);

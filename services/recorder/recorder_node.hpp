@@ -22,6 +22,7 @@
 #include "ddsbot_node/node.hpp"
 #include "ddsbot_node/node_io.hpp"
 #include "ddsbot_node/path_claim.hpp"
+#include "ddsbot_node/topic_tap.hpp"
 #include "file_sink.hpp"
 #include "msg/RecorderPubSubTypes.h"
 #include "run_recorder.hpp"
@@ -71,9 +72,6 @@ class RecorderNode final : public Node {
 
  private:
   struct Stream;
-  template <class PubSub>
-  void add_stream(const std::string& topic, const std::string& type_name, bool needed_first,
-                  std::function<void(const typename PubSub::type&, std::uint64_t writer)> seen);
   void claim_folder();
   std::size_t drain(Clock::time_point now);  // the samples taken
   void linger();
@@ -89,7 +87,8 @@ class RecorderNode final : public Node {
   std::unique_ptr<PathClaim> claim_;  // the folder, held while recording
   NodeIo& io_;
   StateSequences sequences_;
-  std::vector<std::unique_ptr<Stream>> streams_;
+  std::unique_ptr<TopicTap> tap_;
+  std::vector<std::unique_ptr<Stream>> streams_;  // what each tapped topic tells
   std::unique_ptr<FileSink> sink_;
   std::unique_ptr<mcap::Writer> writer_;
   std::deque<mcap::Message> pending_;  // until the first wheel state

@@ -1,0 +1,49 @@
+// The topic tap: every topic of a run read as it came, each sample handed on
+// as its CDR bytes (what DDS carried, by the type's own generated
+// serializer) with its seq, stamp and writer. The recorder writes what it
+// taps into the MCAP; the Foxglove bridge forwards the same to its clients.
+// The one place that maps a recorded topic's IDL type to its reader.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ddsbot_node/node_io.hpp"
+#include "ddsbot_node/recorded_topics.hpp"
+
+namespace ddsbot {
+
+struct TappedSample {
+  std::size_t topic = 0;  // index into TopicTap::topics()
+  std::uint64_t seq = 0;
+  std::int64_t stamp_ns = 0;
+  std::uint64_t writer = 0;  // differs between writers of one topic
+  const std::vector<std::uint8_t>* cdr = nullptr;  // valid during the callback
+};
+
+class TopicTap {
+ public:
+  using OnSample = std::function<void(const TappedSample&)>;
+  // A reader on each topic; `before_ready` says which must have matched a
+  // writer before the service is READY.
+  TopicTap(NodeIo& io, std::vector<topics::RecordedTopic> topics,
+           const std::function<bool(const topics::RecordedTopic&)>& before_ready = nullptr);
+  ~TopicTap();
+  TopicTap(const TopicTap&) = delete;
+  TopicTap& operator=(const TopicTap&) = delete;
+
+  const std::vector<topics::RecordedTopic>& topics() const { return topics_; }
+  // Takes every sample waiting on every topic, in topic order; returns how many.
+  std::size_t drain(const OnSample& on_sample);
+
+  struct Tap;  // one topic's reader (topic_tap.cpp)
+
+ private:
+  std::vector<topics::RecordedTopic> topics_;
+  std::vector<std::unique_ptr<Tap>> taps_;
+};
+
+}  // namespace ddsbot

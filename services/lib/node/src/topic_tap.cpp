@@ -1,0 +1,87 @@
+#include "ddsbot_node/topic_tap.hpp"
+
+#include <stdexcept>
+
+#include "msg/BodyPubSubTypes.h"
+#include "msg/LinkPubSubTypes.h"
+#include "msg/MonitorPubSubTypes.h"
+#include "msg/RecorderPubSubTypes.h"
+#include "msg/StatusPubSubTypes.h"
+#include "msg/WheelPubSubTypes.h"
+
+namespace ddsbot {
+
+struct TopicTap::Tap {
+  std::function<std::size_t(std::size_t index, const OnSample&)> drain;
+};
+
+namespace {
+
+template <class PubSub>
+std::unique_ptr<TopicTap::Tap> tap_of(NodeIo& io, const std::string& topic, bool before_ready) {
+  auto input = std::make_shared<Input<PubSub>>(
+      before_ready ? io.reader<PubSub>(topic, dds::Channel::stream, Match::before_ready)
+                   : io.reader<PubSub>(topic));
+  // One payload and one byte buffer per topic, reused: no allocation per
+  // sample once they have grown to the type's size.
+  auto payload = std::make_shared<eprosima::fastrtps::rtps::SerializedPayload_t>();
+  auto bytes = std::make_shared<std::vector<std::uint8_t>>();
+  auto tap = std::make_unique<TopicTap::Tap>();
+  tap->drain = [input, payload, bytes](std::size_t index, const TopicTap::OnSample& on_sample) {
+    PubSub type;
+    typename PubSub::type sample;
+    std::uint64_t writer = 0;
+    std::size_t n = 0;
+    while (input->take(sample, nullptr, &writer)) {
+      ++n;
+      const std::uint32_t size = type.getSerializedSizeProvider(&sample)();
+      if (payload->max_size < size) payload->reserve(size);
+      payload->length = 0;
+      payload->pos = 0;
+      if (!type.serialize(&sample, payload.get())) {
+        throw std::runtime_error("cannot serialize a sample of " + std::string(type.getName()));
+      }
+      bytes->assign(payload->data, payload->data + payload->length);
+      on_sample(TappedSample{index, sample.header().seq(), sample.header().stamp_ns(), writer,
+                             bytes.get()});
+    }
+    return n;
+  };
+  return tap;
+}
+
+// Every type of idl/ that a run's topics carry.
+std::unique_ptr<TopicTap::Tap> tap_for(NodeIo& io, const topics::RecordedTopic& t, bool first) {
+  const std::string& type = t.type_name;
+  if (type == msg::WheelStatePubSubType().getName()) return tap_of<msg::WheelStatePubSubType>(io, t.topic, first);
+  if (type == msg::WheelCommandPubSubType().getName()) return tap_of<msg::WheelCommandPubSubType>(io, t.topic, first);
+  if (type == msg::WheelSetpointPubSubType().getName()) return tap_of<msg::WheelSetpointPubSubType>(io, t.topic, first);
+  if (type == msg::BodyCommandPubSubType().getName()) return tap_of<msg::BodyCommandPubSubType>(io, t.topic, first);
+  if (type == msg::OdometryEstimatePubSubType().getName()) return tap_of<msg::OdometryEstimatePubSubType>(io, t.topic, first);
+  if (type == msg::Pose2DPubSubType().getName()) return tap_of<msg::Pose2DPubSubType>(io, t.topic, first);
+  if (type == msg::TickDigestBatchPubSubType().getName()) return tap_of<msg::TickDigestBatchPubSubType>(io, t.topic, first);
+  if (type == msg::LinkHealthPubSubType().getName()) return tap_of<msg::LinkHealthPubSubType>(io, t.topic, first);
+  if (type == msg::ServiceStatusPubSubType().getName()) return tap_of<msg::ServiceStatusPubSubType>(io, t.topic, first);
+  if (type == msg::RecorderProgressPubSubType().getName()) return tap_of<msg::RecorderProgressPubSubType>(io, t.topic, first);
+  throw std::logic_error("topic tap: no reader for " + t.topic + " (" + type + ")");
+}
+
+}  // namespace
+
+TopicTap::TopicTap(NodeIo& io, std::vector<topics::RecordedTopic> topics,
+                   const std::function<bool(const topics::RecordedTopic&)>& before_ready)
+    : topics_(std::move(topics)) {
+  for (const topics::RecordedTopic& t : topics_) {
+    taps_.push_back(tap_for(io, t, before_ready && before_ready(t)));
+  }
+}
+
+TopicTap::~TopicTap() = default;
+
+std::size_t TopicTap::drain(const OnSample& on_sample) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < taps_.size(); ++i) n += taps_[i]->drain(i, on_sample);
+  return n;
+}
+
+}  // namespace ddsbot
