@@ -21,6 +21,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(idl)
 add_subdirectory(services)

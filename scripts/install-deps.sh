@@ -8,8 +8,8 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless fastdds-tools
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libeigen3-dev libmatio-dev gnuplot-nox libpng-dev nlohmann-json3-dev
-  libzstd-dev zlib1g-dev
-  iproute2 stress-ng
+  libzstd-dev zlib1g-dev libwebsocketpp-dev libasio-dev
+  iproute2 stress-ng chromium
   gcc-avr avr-libc arduino-core-avr arduino-mk avrdude
   simavr libsimavr-dev libelf-dev
 )
@@ -27,14 +27,18 @@ if ((${#missing[@]})); then
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-# The tests' independent readers of recordings (tests/mcap_reader), pinned by
-# its lockfile; installed again only when the lockfile changed. Node and npm
-# come with the machine (Debian's own npm conflicts with a newer node).
+# The tests' independent clients (tests/mcap_reader: recordings;
+# tests/live_client: the Foxglove bridge and the live page), each pinned by
+# its lockfile and installed again only when the lockfile changed. Node and
+# npm come with the machine (Debian's own npm conflicts with a newer node).
+# puppeteer-core drives Debian's chromium and downloads no browser.
 command -v npm >/dev/null || { echo "install-deps: npm (with node) is needed for the tests" >&2; exit 1; }
-tests_js="$(cd "$(dirname "$0")/.." && pwd)/tests/mcap_reader"
-if [ ! -f "$tests_js/node_modules/.package-lock.json" ] ||
-   ! cmp -s "$tests_js/package-lock.json" "$tests_js/node_modules/.ddsbot-lock"; then
-  echo "install-deps: npm ci in tests/mcap_reader"
-  (cd "$tests_js" && npm ci --no-audit --no-fund --loglevel=error &&
-     cp package-lock.json node_modules/.ddsbot-lock)
-fi
+tests_root="$(cd "$(dirname "$0")/.." && pwd)/tests"
+for tests_js in "$tests_root/mcap_reader" "$tests_root/live_client"; do
+  if [ ! -f "$tests_js/node_modules/.package-lock.json" ] ||
+     ! cmp -s "$tests_js/package-lock.json" "$tests_js/node_modules/.ddsbot-lock"; then
+    echo "install-deps: npm ci in ${tests_js#"$tests_root"/}"
+    (cd "$tests_js" && PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error &&
+       cp package-lock.json node_modules/.ddsbot-lock)
+  fi
+done

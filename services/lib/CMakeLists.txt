@@ -9,6 +9,7 @@
 #   config          the declaration tables and the YAML validator
 #   recording_files recorded runs as files (TSV, MAT)
 #   mcap            the MCAP format: a streaming writer, a reader
+#   foxglove        pure: the Foxglove WebSocket protocol as bytes, a client's session
 #   identification  pure: system identification, controller design, prediction
 #   figures         the figures of a recording (gnuplot, HTML)
 #   node            the node runtime: one lifecycle, NodeIo, topics, conversions
@@ -19,6 +20,7 @@ add_subdirectory(dds)
 add_subdirectory(config)
 add_subdirectory(recording_files)
 add_subdirectory(mcap)
+add_subdirectory(foxglove)
 add_subdirectory(identification)
 add_subdirectory(figures)
 add_subdirectory(node)

@@ -24,13 +24,14 @@ const std::map<std::string, std::set<std::string>> kMayInclude = {
     {"config", {"ddsbot_config", "ddsbot_core", "ddsbot_protocol.h"}},
     {"recording_files", {"ddsbot_recording_files", "ddsbot_core"}},
     {"mcap", {"ddsbot_mcap"}},
+    {"foxglove", {"ddsbot_foxglove"}},
     {"identification", {"ddsbot_identification", "ddsbot_recording_files", "ddsbot_core"}},
     {"figures", {"ddsbot_figures", "ddsbot_recording_files", "ddsbot_core"}},
     {"node", {"ddsbot_node", "ddsbot_config", "ddsbot_dds", "ddsbot_core", "msg"}},
 };
 
-// Pure: models, estimation, the link's logic, identification.
-const std::set<std::string> kPure = {"core", "uno_link", "identification"};
+// Pure: models, estimation, the link's logic, identification, the bridge's protocol.
+const std::set<std::string> kPure = {"core", "uno_link", "identification", "foxglove"};
 const std::vector<std::string> kNotInPure = {
     "fastdds/", "fastrtps/", "yaml-cpp/", "CLI/",  "unistd.h", "sys/",    "pthread.h",
     "poll.h",   "fcntl.h",   "thread",    "mutex", "chrono",   "fstream", "filesystem"};

@@ -14,6 +14,7 @@ import { parseIDL } from "@foxglove/omgidl-parser";
 import { MessageReader } from "@foxglove/omgidl-serialization";
 import { decompress } from "fzstd";
 import { open, readFile } from "node:fs/promises";
+import { compare } from "./traces.mjs";
 
 const decompressHandlers = {
   zstd: (buffer, size) => decompress(buffer, new Uint8Array(Number(size))),
@@ -24,14 +25,6 @@ function readerFor(schema) {
   if (schema.encoding !== "omgidl") throw new Error(`schema ${schema.name}: encoding ${schema.encoding}`);
   if (/^\s*#/m.test(text)) throw new Error(`schema ${schema.name} holds a preprocessor line`);
   return new MessageReader(schema.name, parseIDL(text));
-}
-
-function csv(path) {
-  return readFile(path, "utf8").then((text) => {
-    const [head, ...rows] = text.trim().split("\n");
-    const names = head.split(",");
-    return rows.map((r) => Object.fromEntries(r.split(",").map((v, i) => [names[i], v])));
-  });
 }
 
 async function indexed(file, traceDir) {
@@ -81,58 +74,6 @@ async function indexed(file, traceDir) {
   if (traceDir) await compare(decoded, traceDir, out);
   await handle.close();
   return out;
-}
-
-// Each trace row against the decoded sample of the same seq.
-async function compare(decoded, traceDir, out) {
-  const mismatch = (what) => {
-    if (out.mismatches.length < 20) out.mismatches.push(what);
-  };
-  const plant = await csv(`${traceDir}/plant.csv`);
-  for (const side of ["left", "right"]) {
-    const states = new Map();
-    for (const s of decoded[`ddsbot/wheel/${side}/state`] ?? []) states.set(Number(s.header.seq), s);
-    let n = 0;
-    for (const row of plant) {
-      const s = states.get(Number(row.tick));
-      if (!s) continue;
-      ++n;
-      if (BigInt(s.counts) !== BigInt(row[`${side}_counts`])) {
-        mismatch(`${side} state ${row.tick}: counts ${s.counts}, plant trace ${row[`${side}_counts`]}`);
-      }
-    }
-    out.compared[`${side}_states`] = n;
-    const controller = await csv(`${traceDir}/controller_${side}.csv`);
-    const commands = new Map();
-    for (const c of decoded[`ddsbot/wheel/${side}/command`] ?? []) {
-      commands.set(Number(c.state_seq ?? c.header.seq), c);
-    }
-    n = 0;
-    for (const row of controller) {
-      const c = commands.get(Number(row.state_seq));
-      if (!c) continue;
-      ++n;
-      if (Math.abs(c.voltage_v - Number(row.voltage_v)) > 1e-9 * Math.max(1, Math.abs(c.voltage_v))) {
-        mismatch(`${side} command ${row.state_seq}: ${c.voltage_v} V, controller trace ${row.voltage_v}`);
-      }
-    }
-    out.compared[`${side}_commands`] = n;
-  }
-  const odometry = await csv(`${traceDir}/odometry.csv`);
-  const estimates = new Map();
-  for (const e of decoded["ddsbot/odometry"] ?? []) estimates.set(Number(e.header.seq), e);
-  let n = 0;
-  for (const row of odometry) {
-    const e = estimates.get(Number(row.seq ?? row.tick));
-    if (!e) continue;
-    ++n;
-    for (const key of ["x_m", "y_m", "phi_rad"]) {
-      if (Math.abs(e[key] - Number(row[key])) > 1e-9) {
-        mismatch(`odometry ${row.seq ?? row.tick} ${key}: ${e[key]}, trace ${row[key]}`);
-      }
-    }
-  }
-  out.compared.odometry = n;
 }
 
 async function stream(file) {

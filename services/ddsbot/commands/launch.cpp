@@ -125,6 +125,13 @@ CLI::App* add_launch_command(CLI::App& app, LaunchRequest& request) {
                      "record the run into this folder: every topic into recording.mcap as "
                      "it goes, and at the end recording.tsv and recording.mat (MATLAB and "
                      "Octave read both) derived from it, for ddsbot sysid and ddsbot plot");
+  launch->add_flag("--live", graph.live,
+                   "watch it live: add ddsbot-foxglove-bridge, every topic to Foxglove at "
+                   "ws://127.0.0.1:8765 and the live page at http://127.0.0.1:8765/ "
+                   "(bridge.address, bridge.port)");
+  launch->add_flag("--allow-drive", graph.allow_drive,
+                   "--live, and clients may drive the robot (bridge.allow_drive: true): "
+                   "Foxglove's teleop panel, the live page's keys");
   launch->add_flag("--force", graph.force,
                    "with --out: replace a recording already in the folder (and the files "
                    "derived from it: identified.yaml, the figures); without it such a "

@@ -73,6 +73,20 @@ void add_recorder(config::Config& config, const GraphRequest& request) {
   config.services.push_back(recorder);
 }
 
+// --live: the Foxglove bridge joins like the recorder (never the clock,
+// never restarted: its clients would lose their session anyway).
+void add_bridge(config::Config& config, const GraphRequest& request) {
+  for (const config::ServiceSpec& spec : config.services) {
+    if (spec.executable == kBridgeProgram) return;  // the config lists it already
+  }
+  config::ServiceSpec bridge;
+  bridge.name = kBridgeService;
+  bridge.executable = kBridgeProgram;
+  bridge.restart = config::RestartPolicy::never;
+  if (request.host) bridge.host = *request.host;
+  config.services.push_back(bridge);
+}
+
 }  // namespace
 
 std::string launcher_name(const std::optional<std::string>& host,
@@ -111,6 +125,8 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
   }
   if (request.trace_dir) config.run.trace_dir = *request.trace_dir;
   if (request.out_dir) add_recorder(config, request);
+  if (request.allow_drive) config.bridge.allow_drive = true;
+  if (request.live || request.allow_drive) add_bridge(config, request);
 
   std::vector<config::ConfigError> errors;
   graph.host = request.host;
@@ -138,6 +154,7 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
   const auto chosen = [&](const std::string& name) {
     // --out's recorder records where it was asked for.
     return request.only.empty() || (request.out_dir && name == kRecorderService) ||
+           ((request.live || request.allow_drive) && name == kBridgeService) ||
            std::find(request.only.begin(), request.only.end(), name) != request.only.end();
   };
   graph.launcher = launcher_name(request.host, request.only);

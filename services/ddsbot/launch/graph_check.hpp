@@ -20,6 +20,8 @@ struct GraphRequest {
   std::optional<std::string> duration;   // --duration, as typed
   std::optional<std::string> trace_dir;  // --trace-dir
   std::optional<std::string> out_dir;    // --out: add a recorder writing there
+  bool live = false;                     // --live: add the Foxglove bridge
+  bool allow_drive = false;              // --allow-drive: bridge.allow_drive: true
   bool force = false;                    // --force: it may replace a recording there
   bool lossless = false;                 // --lossless: a lost state fails the run
   std::optional<std::string> host;       // --host: only the services of this machine

@@ -113,6 +113,14 @@ struct SimavrSection {
   std::vector<Fault> faults;
 };
 
+// The Foxglove bridge (ddsbot-foxglove-bridge, `ddsbot launch --live`).
+struct BridgeSection {
+  std::string address;          // IPv4 to bind
+  int port{};
+  bool allow_drive{};           // clients may publish the body command
+  int client_queue_messages{};  // per client, before the oldest are dropped
+};
+
 struct ServiceSpec {
   std::string name;
   std::string executable;
@@ -152,6 +160,7 @@ struct Config {
   RunSection run;
   GatewaySection gateway;
   SimavrSection simavr;
+  BridgeSection bridge;
   std::vector<ServiceSpec> services;
 
   bool lockstep() const { return mode == Mode::simulated && plant.clock == PlantClock::lockstep; }

@@ -27,6 +27,7 @@ const Table<RunSection>& run_table();
 const Table<ServiceSpec>& service_table();
 const Table<GatewaySection>& gateway_table();
 const Table<SimavrSection>& simavr_table();
+const Table<BridgeSection>& bridge_table();
 const Table<Fault>& fault_table();
 
 // The reference of every key, as `ddsbot params` and docs/configuration.md show it.

@@ -169,6 +169,28 @@ const Table<RunSection>& run_table() {
   return table;
 }
 
+const Table<BridgeSection>& bridge_table() {
+  static const Table<BridgeSection> table({
+      text<&BridgeSection::address>(
+          "address", std::string("127.0.0.1"), TypeName{"IPv4"},
+          "where ddsbot-foxglove-bridge listens (WebSocket and the live page); 127.0.0.1: "
+          "this machine only; 0.0.0.0: every interface",
+          &check_ipv4),
+      integer<&BridgeSection::port>("port", 8765, Unit{""}, 1, 65535,
+                                    "the bridge's TCP port: ws://ADDRESS:PORT, and the page at "
+                                    "http://ADDRESS:PORT/"),
+      flag<&BridgeSection::allow_drive>(
+          "allow_drive", false,
+          "clients may publish the body command (ddsbot/body/command): Foxglove's teleop "
+          "panel, the page's keys; off: the bridge only shows"),
+      integer<&BridgeSection::client_queue_messages>(
+          "client_queue_messages", 2048, Unit{"messages"}, 16, 1000000,
+          "messages held for a client that reads slowly; past it its oldest are dropped and "
+          "counted, so that it never holds the graph back"),
+  });
+  return table;
+}
+
 const Table<Config>& graph_table() {
   static const Table<Config> table({
       choice<&Config::mode>("mode", Mode::simulated,
@@ -183,6 +205,7 @@ const Table<Config>& graph_table() {
       section<&Config::run>("run", &run_table),
       section<&Config::gateway>("gateway", &gateway_table),
       section<&Config::simavr>("simavr", &simavr_table),
+      section<&Config::bridge>("bridge", &bridge_table),
       services_param(),
   });
   return table;

@@ -19,6 +19,8 @@ std::vector<std::string> active_services(const config::Config& config);
 // The recorder's program, and the name `launch --out` gives its recorder.
 inline constexpr const char* kRecorderProgram = "ddsbot-recorder";
 inline constexpr const char* kRecorderService = "recorder";
+inline constexpr const char* kBridgeProgram = "ddsbot-foxglove-bridge";
+inline constexpr const char* kBridgeService = "bridge";
 // Whether the graph has a recorder in its mode (a lockstep clock waits for it).
 bool has_recorder(const config::Config& config);
 

@@ -1,0 +1,65 @@
+// The bridge's WebSocket server: Foxglove's protocol over websocketpp (Asio,
+// standalone), on a thread of its own. Whoever publishes (the bridge node,
+// on the graph's side) only puts frames into each subscribed client's
+// bounded queue and wakes the server's thread; that thread alone touches
+// sockets, and sends a client more only while its socket takes it. So a slow
+// client loses its own oldest messages, counted, and slows no one else.
+// GET / on the same port serves the live page.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ddsbot_foxglove/client_queue.hpp"
+#include "ddsbot_foxglove/protocol.hpp"
+#include "ddsbot_foxglove/session.hpp"
+
+namespace ddsbot::bridge {
+
+struct ServerOptions {
+  std::string address = "127.0.0.1";
+  int port = 8765;
+  std::size_t client_queue_messages = 2048;
+  std::string name;                       // serverInfo's name
+  std::vector<std::string> capabilities;  // serverInfo's
+  std::string page_html;                  // GET /
+};
+
+struct ServerStats {
+  std::size_t clients = 0;          // connected now
+  std::uint64_t connections = 0;    // since the start
+  std::uint64_t sent = 0;           // message frames handed to sockets
+  std::uint64_t dropped = 0;        // message frames dropped from full queues
+  std::uint64_t refused = 0;        // client frames answered with an error status
+};
+
+class WsServer {
+ public:
+  WsServer(ServerOptions options, std::vector<foxglove::ServerChannel> channels,
+           foxglove::SessionPolicy policy, foxglove::Host& host);
+  ~WsServer();
+  WsServer(const WsServer&) = delete;
+  WsServer& operator=(const WsServer&) = delete;
+
+  // Binds and starts the server's thread; throws std::runtime_error naming
+  // the address and port when it cannot listen.
+  void start();
+  void stop();
+
+  // Any thread; never waits on a socket.
+  void publish(std::uint32_t channel_id, std::uint64_t log_time_ns, const std::uint8_t* data,
+               std::size_t size);
+  void publish_time(std::uint64_t time_ns);  // to every client (capability "time")
+
+  ServerStats stats() const;
+
+  struct Impl;  // websocketpp (ws_server.cpp)
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ddsbot::bridge
