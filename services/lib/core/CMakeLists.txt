@@ -4,6 +4,7 @@ add_library(ddsbot_core STATIC
   src/motor_model.cpp
   src/pwm.cpp
   src/pose_integration.cpp
+  src/twist_limiter.cpp
   src/odometry.cpp
   src/kinematics.cpp
   src/velocity_estimator.cpp

@@ -109,6 +109,49 @@ const Table<PlantSection>& plant_table() {
   return table;
 }
 
+// One axis of the body-twist limiter, in that axis's units.
+Table<core::AxisLimits> axis_limits_table(const char* speed, const char* accel, const char* jerk,
+                                          const char* forward, const char* backward) {
+  using core::AxisLimits;
+  const std::string fwd(forward), back(backward);
+  return Table<AxisLimits>({
+      number<&AxisLimits::max_speed>("max_speed", 0.0, Unit{speed}, Range::between(0.0, 1000.0),
+                                     ("the fastest " + fwd + "; 0: no limit").c_str()),
+      number<&AxisLimits::max_reverse_speed>("max_reverse_speed", 0.0, Unit{speed},
+                                             Range::between(0.0, 1000.0),
+                                             ("the fastest " + back + ", as a magnitude; 0: no limit").c_str()),
+      number<&AxisLimits::max_acceleration>("max_acceleration", 0.0, Unit{accel},
+                                            Range::between(0.0, 1e6),
+                                            "speeding up at most this fast; 0: no limit"),
+      number<&AxisLimits::max_deceleration>("max_deceleration", 0.0, Unit{accel},
+                                            Range::between(0.0, 1e6),
+                                            "slowing down at most this fast; 0: no limit"),
+      number<&AxisLimits::max_jerk>("max_jerk", 0.0, Unit{jerk}, Range::between(0.0, 1e8),
+                                    "the acceleration changing at most this fast (S-curves); "
+                                    "0: no limit"),
+  });
+}
+
+const Table<core::AxisLimits>& linear_limits_table() {
+  static const Table<core::AxisLimits> table =
+      axis_limits_table("m/s", "m/s^2", "m/s^3", "forward speed", "backward speed");
+  return table;
+}
+
+const Table<core::AxisLimits>& angular_limits_table() {
+  static const Table<core::AxisLimits> table = axis_limits_table(
+      "rad/s", "rad/s^2", "rad/s^3", "counter-clockwise yaw rate", "clockwise yaw rate");
+  return table;
+}
+
+const Table<core::TwistLimits>& twist_limits_table() {
+  static const Table<core::TwistLimits> table({
+      section<&core::TwistLimits::linear>("linear", &linear_limits_table),
+      section<&core::TwistLimits::angular>("angular", &angular_limits_table),
+  });
+  return table;
+}
+
 const Table<ControllerSettings>& controller_table() {
   static const Table<ControllerSettings> table({
       number<&ControllerSettings::kp_v_s_per_rad>(

@@ -25,6 +25,8 @@ struct Reference {
   double velocity_rad_s = 0.0;  // 0 unless status is ok
   bool open_loop = false;       // an experiment's voltage, for the motor as it is
   double voltage_v = 0.0;       // 0 unless status is ok and open_loop
+  bool from_body = false;       // a body command's, through the kinematics
+  BodyTwist body;               // that body command, when from_body
 };
 
 class ReferenceTracker {
@@ -47,6 +49,8 @@ class ReferenceTracker {
     std::int64_t stamp_ns;
     double value;  // rad/s, or V when open_loop
     bool open_loop;
+    bool from_body = false;
+    BodyTwist body{};
   };
   void insert(const Entry& entry);
 

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "ddsbot_core/reference_tracker.hpp"
+#include "ddsbot_core/twist_limiter.hpp"
 #include "ddsbot_core/robot.hpp"
 #include "ddsbot_core/stamp.hpp"
 #include "ddsbot_core/velocity_controller.hpp"
@@ -37,6 +38,7 @@ struct ControllerSettings {
   double setpoint_timeout_s{};
   ReferenceSource setpoint_source{};
   VelocityEstimatorKind velocity_estimator{};
+  TwistLimits limits;  // on every body command, whatever its source
 };
 
 struct WheelControlLoopParams {
@@ -44,6 +46,7 @@ struct WheelControlLoopParams {
   ReferenceSource source = ReferenceSource::any;
   double reference_timeout_s{};
   VelocityControllerParams controller;
+  TwistLimits limits;
   // Lockstep: answer a state only once the reference stamped exactly at it
   // has arrived, so the outcome depends neither on which message won the
   // race nor on a lost one (a later reference alone would hide the loss).
@@ -81,6 +84,8 @@ class WheelControlLoop {
 
   WheelControlLoopParams params_;
   ReferenceTracker reference_;
+  DiffDriveKinematics kinematics_;
+  TwistLimiter limiter_;
   VelocityController controller_;
   std::unique_ptr<VelocityEstimator> estimator_;
   std::deque<WheelStateSample> pending_;

@@ -12,16 +12,16 @@ ReferenceTracker::ReferenceTracker(Side side, const DiffDriveKinematics& kinemat
     : side_(side), kinematics_(kinematics), source_(source), timeout_ns_(to_ns(timeout_s)) {}
 
 void ReferenceTracker::on_wheel_setpoint(std::int64_t stamp_ns, double velocity_rad_s) {
-  if (source_ != ReferenceSource::body) insert(Entry{stamp_ns, velocity_rad_s, false});
+  if (source_ != ReferenceSource::body) insert(Entry{stamp_ns, velocity_rad_s, false, false, BodyTwist{}});
 }
 
 void ReferenceTracker::on_wheel_voltage(std::int64_t stamp_ns, double voltage_v) {
-  if (source_ != ReferenceSource::body) insert(Entry{stamp_ns, voltage_v, true});
+  if (source_ != ReferenceSource::body) insert(Entry{stamp_ns, voltage_v, true, false, BodyTwist{}});
 }
 
 void ReferenceTracker::on_body_command(std::int64_t stamp_ns, const BodyTwist& twist) {
   if (source_ != ReferenceSource::wheel) {
-    insert(Entry{stamp_ns, kinematics_.wheel_speed_rad_s(side_, twist), false});
+    insert(Entry{stamp_ns, kinematics_.wheel_speed_rad_s(side_, twist), false, true, twist});
   }
 }
 
@@ -38,14 +38,26 @@ void ReferenceTracker::insert(const Entry& entry) {
 }
 
 Reference ReferenceTracker::at(std::int64_t now_ns) const {
+  Reference r;
   for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
     if (it->stamp_ns > now_ns) continue;
-    if (!std::isfinite(it->value)) return Reference{ReferenceStatus::none};
-    if (now_ns - it->stamp_ns > timeout_ns_) return Reference{ReferenceStatus::stale};
-    if (it->open_loop) return Reference{ReferenceStatus::ok, 0.0, true, it->value};
-    return Reference{ReferenceStatus::ok, it->value};
+    if (!std::isfinite(it->value)) return r;
+    if (now_ns - it->stamp_ns > timeout_ns_) {
+      r.status = ReferenceStatus::stale;
+      return r;
+    }
+    r.status = ReferenceStatus::ok;
+    if (it->open_loop) {
+      r.open_loop = true;
+      r.voltage_v = it->value;
+    } else {
+      r.velocity_rad_s = it->value;
+      r.from_body = it->from_body;
+      r.body = it->body;
+    }
+    return r;
   }
-  return Reference{ReferenceStatus::none};
+  return r;
 }
 
 bool ReferenceTracker::has_stamp(std::int64_t stamp_ns) const {

@@ -34,6 +34,7 @@ WheelControlLoopParams wheel_loop_params(const RobotParams& robot,
       settings.feedforward ? feedforward_v_s_per_rad(robot.motors[side]) : 0.0;
   p.controller.limit_v = robot.pwm.battery_v;
   p.wait_for_reference = wait_for_reference;
+  p.limits = settings.limits;
   return p;
 }
 
@@ -42,6 +43,8 @@ WheelControlLoop::WheelControlLoop(const WheelControlLoopParams& params,
                                    std::unique_ptr<VelocityEstimator> estimator)
     : params_(params),
       reference_(params.side, kinematics, params.source, params.reference_timeout_s),
+      kinematics_(kinematics),
+      limiter_(params.limits),
       controller_(params.controller),
       estimator_(std::move(estimator)) {}
 
@@ -96,7 +99,15 @@ VoltageCommand WheelControlLoop::compute(const WheelStateSample& state) {
 
   const std::optional<double> measured = estimator_->update(state);
   const double dt_s = interval_.advance(state.stamp_ns).value_or(0.0);
-  const Reference reference = reference_.at(state.stamp_ns);
+  Reference reference = reference_.at(state.stamp_ns);
+  if (reference.status == ReferenceStatus::ok && reference.from_body && limiter_.active()) {
+    // Both wheels' loops step the same limiter on the same stamps and body
+    // commands, so they limit the body's motion alike.
+    const BodyTwist limited = limiter_.step(reference.body, dt_s);
+    reference.velocity_rad_s = kinematics_.wheel_speed_rad_s(params_.side, limited);
+  } else {
+    limiter_.reset();
+  }
 
   if (reference.status != ReferenceStatus::ok) {
     // Without a valid goal the integrator's memory is meaningless.
