@@ -14,6 +14,7 @@ add_library(ddsbot_cli STATIC
   commands/export.cpp
   commands/recording_input.cpp
   commands/replay.cpp
+  commands/teleop.cpp
   commands/model_file.cpp
   commands/shipped_config.cpp
   launch/launcher.cpp

@@ -15,6 +15,7 @@
 #include "commands/params.hpp"
 #include "commands/plot.hpp"
 #include "commands/record.hpp"
+#include "commands/teleop.hpp"
 #include "commands/replay.hpp"
 #include "commands/sysid.hpp"
 #include "ddsbot_config/config_loader.hpp"
@@ -68,6 +69,8 @@ int main(int argc, char** argv) {
   CLI::App* recover_cmd = launcher::add_recover_command(app, recover);
   launcher::ReplayRequest replay;
   CLI::App* replay_cmd = launcher::add_replay_command(app, replay);
+  launcher::TeleopRequest teleop;
+  CLI::App* teleop_cmd = launcher::add_teleop_command(app, teleop);
 
   try {
     app.parse(argc, argv);
@@ -87,5 +90,9 @@ int main(int argc, char** argv) {
   if (*export_cmd) return guarded([&] { return launcher::run_export(export_request); });
   if (*recover_cmd) return guarded([&] { return launcher::run_recover(recover); });
   if (*replay_cmd) return guarded([&] { return launcher::run_replay(replay); });
+  if (*teleop_cmd) {
+    teleop.passed_on = teleop_cmd->remaining();
+    return guarded([&] { return launcher::run_teleop(teleop); });
+  }
   return kExitConfigError;
 }
