@@ -54,7 +54,10 @@ BridgeNode::BridgeNode(BridgeParams params, NodeIo& io) : params_(std::move(para
                         std::chrono::system_clock::now().time_since_epoch() -
                         Clock::now().time_since_epoch())
                         .count();
-  tap_ = std::make_unique<TopicTap>(io, topics::recorded_topics());
+  // Best effort: a live view may lose a sample on the wire, and a reliable
+  // reader would cost every writer acknowledgements and wake-ups on the
+  // graph's side (dds::Channel::latest).
+  tap_ = std::make_unique<TopicTap>(io, topics::recorded_topics(), nullptr, dds::Channel::latest);
   for (std::size_t i = 0; i < tap_->topics().size(); ++i) {
     const topics::RecordedTopic& t = tap_->topics()[i];
     channels_.push_back({static_cast<std::uint32_t>(i + 1), t.topic, topics::kMessageEncoding,
@@ -134,7 +137,8 @@ void BridgeNode::forward(const TappedSample& sample, std::uint64_t log_time_ns) 
         server_->publish_time(static_cast<std::uint64_t>(sample.stamp_ns));
       }
     }
-  } else if (sample.topic == odometry_ || sample.topic == truth_) {
+  } else if ((sample.topic == odometry_ || sample.topic == truth_) &&
+             server_->wanted(kFirstJsonChannel)) {
     PlanarPose pose;
     if (sample.topic == odometry_) {
       msg::OdometryEstimate e;

@@ -53,6 +53,7 @@ struct WsServer::Impl {
   std::map<Handle, std::shared_ptr<Client>, std::owner_less<Handle>> clients;
   std::atomic<std::uint64_t> connections{0}, sent{0}, dropped_closed{0}, refused_closed{0};
   std::atomic<bool> running{false};
+  std::atomic<std::size_t> open_clients{0};
   std::uint64_t session_counter = 0;
 
   Impl(ServerOptions o, std::vector<foxglove::ServerChannel> c, foxglove::SessionPolicy p,
@@ -115,6 +116,7 @@ struct WsServer::Impl {
     {
       std::lock_guard<std::mutex> lock(clients_mutex);
       clients[h] = client;
+      open_clients = clients.size();
     }
     ++connections;
     send_now(h, Frame{false, foxglove::server_info(options.name, options.capabilities,
@@ -133,6 +135,7 @@ struct WsServer::Impl {
       refused_closed += it->second->session.refused();
     }
     clients.erase(it);
+    open_clients = clients.size();
   }
 
   void on_message(Handle h, const Server::message_ptr& message) {
@@ -242,8 +245,18 @@ void WsServer::stop() {
   if (impl_->thread.joinable()) impl_->thread.join();
 }
 
+bool WsServer::wanted(std::uint32_t channel_id) const {
+  if (impl_->open_clients == 0) return false;
+  for (const auto& c : impl_->snapshot()) {
+    std::lock_guard<std::mutex> lock(c->mutex);
+    if (c->session.subscription_of(channel_id)) return true;
+  }
+  return false;
+}
+
 void WsServer::publish(std::uint32_t channel_id, std::uint64_t log_time_ns,
                        const std::uint8_t* data, std::size_t size) {
+  if (impl_->open_clients == 0) return;
   for (const auto& c : impl_->snapshot()) {
     {
       std::lock_guard<std::mutex> lock(c->mutex);
@@ -256,6 +269,7 @@ void WsServer::publish(std::uint32_t channel_id, std::uint64_t log_time_ns,
 }
 
 void WsServer::publish_time(std::uint64_t time_ns) {
+  if (impl_->open_clients == 0) return;
   for (const auto& c : impl_->snapshot()) {
     {
       std::lock_guard<std::mutex> lock(c->mutex);

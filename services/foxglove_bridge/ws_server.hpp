@@ -55,6 +55,8 @@ class WsServer {
   void publish_time(std::uint64_t time_ns);  // to every client (capability "time")
 
   ServerStats stats() const;
+  // Some client is subscribed to the channel (cheap when none is connected).
+  bool wanted(std::uint32_t channel_id) const;
 
   struct Impl;  // websocketpp (ws_server.cpp)
 

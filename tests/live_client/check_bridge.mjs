@@ -10,6 +10,7 @@
 //               message; the bridge must answer and stay up
 //   MODE slow:  subscribe to everything, then never read; the run must end
 //               as it would without the client
+//   MODE read:  subscribe to everything and read it all until the run ends
 //   MODE page:  the live page in headless Chromium (puppeteer-core, Debian's
 //               /usr/bin/chromium): its numbers against the traces, the
 //               arrow key driving the robot, a screenshot that is not blank
@@ -34,6 +35,7 @@ const fail = (what) => result.errors.push(what);
 
 function startRun(extra = []) {
   const argv = ["launch", args.config, "--live", "--domain", args.domain, "--trace-dir", args["trace-dir"], ...extra];
+  if (args.duration) argv.push("--duration", args.duration);
   const child = spawn(args.ddsbot, argv, { stdio: ["ignore", "pipe", "pipe"] });
   let output = "";
   child.stdout.on("data", (d) => (output += d));
@@ -227,6 +229,27 @@ async function abuse() {
   result.checks.launcher_exit = exit.code;
 }
 
+// The launcher's own speed line, for the benchmarks (scripts/bench-bridge.sh).
+function speedOf(output) {
+  const m = /sim\/wall ([0-9.]+)/.exec(output);
+  return m ? Number(m[1]) : null;
+}
+
+// Subscribed to everything and reading it all until the run ends.
+async function read() {
+  const run = startRun();
+  const deadline = Date.now() + TIMEOUT_MS;
+  const { client, channels: channelsPromise } = await connect(deadline);
+  const channels = await channelsPromise;
+  let seen = 0;
+  client.on("message", () => ++seen);
+  for (const c of channels) client.subscribe(c.id);
+  const exit = await run.exited;
+  result.checks.launcher_exit = exit.code;
+  result.checks.messages = seen;
+  result.checks.speed = speedOf(run.output());
+}
+
 async function slow() {
   const run = startRun();
   const deadline = Date.now() + TIMEOUT_MS;
@@ -243,6 +266,7 @@ async function slow() {
   result.checks.paused_at_ns = Number(newest);
   const exit = await run.exited;
   result.checks.launcher_exit = exit.code;
+  result.checks.speed = speedOf(run.output());
   ws.terminate();
 }
 
@@ -301,6 +325,7 @@ try {
   if (mode === "full") await full();
   else if (mode === "abuse") await abuse();
   else if (mode === "slow") await slow();
+  else if (mode === "read") await read();
   else if (mode === "page") await page();
   else throw new Error(`unknown mode ${mode}`);
   clearTimeout(timer);

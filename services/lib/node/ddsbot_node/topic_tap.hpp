@@ -28,9 +28,11 @@ class TopicTap {
  public:
   using OnSample = std::function<void(const TappedSample&)>;
   // A reader on each topic; `before_ready` says which must have matched a
-  // writer before the service is READY.
+  // writer before the service is READY. `channel`: stream (reliable) for
+  // whoever must see every sample, latest (best effort) for a live view.
   TopicTap(NodeIo& io, std::vector<topics::RecordedTopic> topics,
-           const std::function<bool(const topics::RecordedTopic&)>& before_ready = nullptr);
+           const std::function<bool(const topics::RecordedTopic&)>& before_ready = nullptr,
+           dds::Channel channel = dds::Channel::stream);
   ~TopicTap();
   TopicTap(const TopicTap&) = delete;
   TopicTap& operator=(const TopicTap&) = delete;

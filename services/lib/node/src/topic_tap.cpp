@@ -18,10 +18,10 @@ struct TopicTap::Tap {
 namespace {
 
 template <class PubSub>
-std::unique_ptr<TopicTap::Tap> tap_of(NodeIo& io, const std::string& topic, bool before_ready) {
+std::unique_ptr<TopicTap::Tap> tap_of(NodeIo& io, const std::string& topic, bool before_ready,
+                                      dds::Channel channel) {
   auto input = std::make_shared<Input<PubSub>>(
-      before_ready ? io.reader<PubSub>(topic, dds::Channel::stream, Match::before_ready)
-                   : io.reader<PubSub>(topic));
+      io.reader<PubSub>(topic, channel, before_ready ? Match::before_ready : Match::any_time));
   // One payload and one byte buffer per topic, reused: no allocation per
   // sample once they have grown to the type's size.
   auto payload = std::make_shared<eprosima::fastrtps::rtps::SerializedPayload_t>();
@@ -51,28 +51,30 @@ std::unique_ptr<TopicTap::Tap> tap_of(NodeIo& io, const std::string& topic, bool
 }
 
 // Every type of idl/ that a run's topics carry.
-std::unique_ptr<TopicTap::Tap> tap_for(NodeIo& io, const topics::RecordedTopic& t, bool first) {
+std::unique_ptr<TopicTap::Tap> tap_for(NodeIo& io, const topics::RecordedTopic& t, bool first,
+                                       dds::Channel c) {
   const std::string& type = t.type_name;
-  if (type == msg::WheelStatePubSubType().getName()) return tap_of<msg::WheelStatePubSubType>(io, t.topic, first);
-  if (type == msg::WheelCommandPubSubType().getName()) return tap_of<msg::WheelCommandPubSubType>(io, t.topic, first);
-  if (type == msg::WheelSetpointPubSubType().getName()) return tap_of<msg::WheelSetpointPubSubType>(io, t.topic, first);
-  if (type == msg::BodyCommandPubSubType().getName()) return tap_of<msg::BodyCommandPubSubType>(io, t.topic, first);
-  if (type == msg::OdometryEstimatePubSubType().getName()) return tap_of<msg::OdometryEstimatePubSubType>(io, t.topic, first);
-  if (type == msg::Pose2DPubSubType().getName()) return tap_of<msg::Pose2DPubSubType>(io, t.topic, first);
-  if (type == msg::TickDigestBatchPubSubType().getName()) return tap_of<msg::TickDigestBatchPubSubType>(io, t.topic, first);
-  if (type == msg::LinkHealthPubSubType().getName()) return tap_of<msg::LinkHealthPubSubType>(io, t.topic, first);
-  if (type == msg::ServiceStatusPubSubType().getName()) return tap_of<msg::ServiceStatusPubSubType>(io, t.topic, first);
-  if (type == msg::RecorderProgressPubSubType().getName()) return tap_of<msg::RecorderProgressPubSubType>(io, t.topic, first);
+  if (type == msg::WheelStatePubSubType().getName()) return tap_of<msg::WheelStatePubSubType>(io, t.topic, first, c);
+  if (type == msg::WheelCommandPubSubType().getName()) return tap_of<msg::WheelCommandPubSubType>(io, t.topic, first, c);
+  if (type == msg::WheelSetpointPubSubType().getName()) return tap_of<msg::WheelSetpointPubSubType>(io, t.topic, first, c);
+  if (type == msg::BodyCommandPubSubType().getName()) return tap_of<msg::BodyCommandPubSubType>(io, t.topic, first, c);
+  if (type == msg::OdometryEstimatePubSubType().getName()) return tap_of<msg::OdometryEstimatePubSubType>(io, t.topic, first, c);
+  if (type == msg::Pose2DPubSubType().getName()) return tap_of<msg::Pose2DPubSubType>(io, t.topic, first, c);
+  if (type == msg::TickDigestBatchPubSubType().getName()) return tap_of<msg::TickDigestBatchPubSubType>(io, t.topic, first, c);
+  if (type == msg::LinkHealthPubSubType().getName()) return tap_of<msg::LinkHealthPubSubType>(io, t.topic, first, c);
+  if (type == msg::ServiceStatusPubSubType().getName()) return tap_of<msg::ServiceStatusPubSubType>(io, t.topic, first, c);
+  if (type == msg::RecorderProgressPubSubType().getName()) return tap_of<msg::RecorderProgressPubSubType>(io, t.topic, first, c);
   throw std::logic_error("topic tap: no reader for " + t.topic + " (" + type + ")");
 }
 
 }  // namespace
 
 TopicTap::TopicTap(NodeIo& io, std::vector<topics::RecordedTopic> topics,
-                   const std::function<bool(const topics::RecordedTopic&)>& before_ready)
+                   const std::function<bool(const topics::RecordedTopic&)>& before_ready,
+                   dds::Channel channel)
     : topics_(std::move(topics)) {
   for (const topics::RecordedTopic& t : topics_) {
-    taps_.push_back(tap_for(io, t, before_ready && before_ready(t)));
+    taps_.push_back(tap_for(io, t, before_ready && before_ready(t), channel));
   }
 }
 
