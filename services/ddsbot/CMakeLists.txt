@@ -15,6 +15,7 @@ add_library(ddsbot_cli STATIC
   commands/recording_input.cpp
   commands/replay.cpp
   commands/teleop.cpp
+  commands/set.cpp
   commands/model_file.cpp
   commands/shipped_config.cpp
   launch/launcher.cpp

@@ -15,6 +15,7 @@
 #include "commands/params.hpp"
 #include "commands/plot.hpp"
 #include "commands/record.hpp"
+#include "commands/set.hpp"
 #include "commands/teleop.hpp"
 #include "commands/replay.hpp"
 #include "commands/sysid.hpp"
@@ -69,6 +70,8 @@ int main(int argc, char** argv) {
   CLI::App* recover_cmd = launcher::add_recover_command(app, recover);
   launcher::ReplayRequest replay;
   CLI::App* replay_cmd = launcher::add_replay_command(app, replay);
+  launcher::SetRequest set;
+  CLI::App* set_cmd = launcher::add_set_command(app, set);
   launcher::TeleopRequest teleop;
   CLI::App* teleop_cmd = launcher::add_teleop_command(app, teleop);
 
@@ -90,6 +93,7 @@ int main(int argc, char** argv) {
   if (*export_cmd) return guarded([&] { return launcher::run_export(export_request); });
   if (*recover_cmd) return guarded([&] { return launcher::run_recover(recover); });
   if (*replay_cmd) return guarded([&] { return launcher::run_replay(replay); });
+  if (*set_cmd) return guarded([&] { return launcher::run_set(set); });
   if (*teleop_cmd) {
     teleop.passed_on = teleop_cmd->remaining();
     return guarded([&] { return launcher::run_teleop(teleop); });

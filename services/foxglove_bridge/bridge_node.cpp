@@ -1,9 +1,12 @@
 #include "bridge_node.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <nlohmann/json.hpp>
 
+#include "ddsbot_config/live_tunable.hpp"
+#include "ddsbot_core/stamp.hpp"
 #include "ddsbot_node/log.hpp"
 #include "ddsbot_node/topics.hpp"
 
@@ -67,12 +70,14 @@ BridgeNode::BridgeNode(BridgeParams params, NodeIo& io) : params_(std::move(para
     if (t.topic == topics::wheel_state(Side::right)) right_state_ = i;
     if (t.topic == topics::kOdometry) odometry_ = i;
     if (t.topic == topics::kGroundTruth) truth_ = i;
+    if (t.topic == topics::kParameterChange) change_ = i;
   }
   channels_.push_back({kFirstJsonChannel, kTransformTopic, "json", kFrameTransformSchemaName,
                        frame_transform_schema(), "jsonschema"});
   channels_.push_back({kFirstJsonChannel + 1, kSceneTopic, "json", kSceneUpdateSchemaName,
                        scene_update_schema(), "jsonschema"});
   if (params_.bridge.allow_drive) body_ = io.writer<msg::BodyCommandPubSubType>(topics::kBodyCommand);
+  changes_ = io.writer<msg::ParameterChangePubSubType>(topics::kParameterChange);
   io.wake_on(wake_);
   trace_ = io.trace("connections,samples_forwarded,frames_sent,frames_dropped,client_frames_refused,body_commands");
   if (io.context().describe_only) return;
@@ -137,6 +142,14 @@ void BridgeNode::forward(const TappedSample& sample, std::uint64_t log_time_ns) 
         server_->publish_time(static_cast<std::uint64_t>(sample.stamp_ns));
       }
     }
+  } else if (sample.topic == change_) {
+    // A change from anyone (ddsbot set, this bridge): what clients read now.
+    msg::ParameterChange c;
+    if (!decode<msg::ParameterChange, msg::ParameterChangePubSubType>(*sample.cdr, c)) return;
+    std::lock_guard<std::mutex> lock(parameters_mutex_);
+    for (foxglove::Parameter& p : params_.parameters) {
+      if (p.name == c.key()) p.value = c.value();
+    }
   } else if ((sample.topic == odometry_ || sample.topic == truth_) &&
              server_->wanted(kFirstJsonChannel)) {
     PlanarPose pose;
@@ -167,9 +180,22 @@ void BridgeNode::publish_scene(std::uint64_t log_time_ns) {
 
 void BridgeNode::drive() {
   std::vector<msg::BodyCommand> commands;
+  std::vector<foxglove::Parameter> changes;
   {
     std::lock_guard<std::mutex> lock(inbox_mutex_);
     commands.swap(inbox_);
+    changes.swap(changes_inbox_);
+  }
+  for (const foxglove::Parameter& p : changes) {
+    msg::ParameterChange change;
+    change.header().seq(change_seq_++);
+    change.header().stamp_ns(newest_stamp_ns_ + core::to_ns(config::kLiveChangeLeadS));
+    change.key(p.name);
+    change.value(p.value.get<double>());
+    change.source("bridge");
+    changes_.write(change);
+    log::info("%s = %g from t=%.3f s (a client's setParameters)", p.name.c_str(), change.value(),
+              core::to_s(change.header().stamp_ns()));
   }
   if (!body_) return;
   for (msg::BodyCommand& c : commands) {
@@ -182,6 +208,7 @@ void BridgeNode::drive() {
 }
 
 std::vector<foxglove::Parameter> BridgeNode::parameters(const std::vector<std::string>& names) const {
+  std::lock_guard<std::mutex> lock(parameters_mutex_);
   if (names.empty()) return params_.parameters;
   std::vector<foxglove::Parameter> out;
   for (const std::string& name : names) {
@@ -193,10 +220,21 @@ std::vector<foxglove::Parameter> BridgeNode::parameters(const std::vector<std::s
 }
 
 std::string BridgeNode::set_parameter(const foxglove::Parameter& parameter) {
-  bool known = false;
-  for (const foxglove::Parameter& p : params_.parameters) known = known || p.name == parameter.name;
-  if (!known) return "no such parameter";
-  return "not live-tunable in this build: a restart with the changed config applies it";
+  if (!config::is_live_tunable(parameter.name)) {
+    return "not live-tunable (a restart with the changed config applies it)";
+  }
+  if (!parameter.value.is_number()) return "expected a number";
+  double value = 0;
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", parameter.value.get<double>());
+  const std::string problem = config::check_live_value(parameter.name, text, value);
+  if (!problem.empty()) return problem;
+  {
+    std::lock_guard<std::mutex> lock(inbox_mutex_);
+    changes_inbox_.push_back({parameter.name, value});
+  }
+  wake_.set_trigger_value(true);
+  return "";
 }
 
 std::string BridgeNode::publish(const std::string& topic, const std::string& encoding,

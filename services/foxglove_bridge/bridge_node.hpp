@@ -21,6 +21,7 @@
 #include "ddsbot_node/node_io.hpp"
 #include "ddsbot_node/topic_tap.hpp"
 #include "msg/BodyPubSubTypes.h"
+#include "msg/ParameterPubSubTypes.h"
 #include "scene_messages.hpp"
 #include "ws_server.hpp"
 
@@ -75,6 +76,10 @@ class BridgeNode final : public Node, private foxglove::Host {
   eprosima::fastdds::dds::GuardCondition wake_;
   std::mutex inbox_mutex_;
   std::vector<msg::BodyCommand> inbox_;  // from clients, for the node's thread
+  std::vector<foxglove::Parameter> changes_inbox_;  // setParameters, for the node's thread
+  Output<msg::ParameterChangePubSubType> changes_;
+  std::uint64_t change_seq_ = 0;
+  mutable std::mutex parameters_mutex_;  // params_.parameters: the server's thread reads them
   std::int64_t newest_stamp_ns_ = 0;     // message time: the newest wheel state's
   std::uint64_t body_seq_ = 0;
   std::uint64_t forwarded_ = 0;
@@ -82,7 +87,7 @@ class BridgeNode final : public Node, private foxglove::Host {
   Clock::time_point next_scene_{};
   CsvTrace trace_;  // one row at the end: what the clients got, and lost
   std::int64_t wall_offset_ns_ = 0;  // steady -> wall clock, for the frames' log times
-  std::size_t left_state_ = 0, right_state_ = 0, odometry_ = 0, truth_ = 0;  // tap indexes
+  std::size_t left_state_ = 0, right_state_ = 0, odometry_ = 0, truth_ = 0, change_ = 0;  // tap indexes
 };
 
 }  // namespace ddsbot::bridge

@@ -1,5 +1,6 @@
 #include "controller_node.hpp"
 
+#include "ddsbot_config/live_tunable.hpp"
 #include "ddsbot_node/convert.hpp"
 #include "ddsbot_node/topics.hpp"
 #include "ddsbot_core/stamp.hpp"
@@ -20,6 +21,8 @@ ControllerNode::ControllerNode(const ControllerParams& params, NodeIo& io)
                                                                dds::Channel::latest)),
       body_reader_(
           io.reader<msg::BodyCommandPubSubType>(topics::kBodyCommand, dds::Channel::latest)),
+      change_reader_(io.reader<msg::ParameterChangePubSubType>(topics::kParameterChange)),
+      settings_(params.settings),
       command_writer_(io.writer<msg::WheelCommandPubSubType>(topics::wheel_command(params.side))),
       trace_(io.trace("state_seq,t_s,reference_rad_s,measured_rad_s,voltage_v,reason")) {}
 
@@ -30,6 +33,14 @@ Verdict ControllerNode::react(Clock::time_point) {
 }
 
 void ControllerNode::drain_inputs() {
+  // Changes first: one stamped at a state in this batch applies to it.
+  msg::ParameterChange change;
+  while (change_reader_.take(change)) {
+    if (!config::apply_live_value(settings_, change.key(), change.value())) continue;
+    loop_.on_settings_change(change.header().stamp_ns(), settings_);
+    log::info("wheel %s: %s = %g from t=%.3f s (%s)", core::name(side_), change.key().c_str(),
+              change.value(), core::to_s(change.header().stamp_ns()), change.source().c_str());
+  }
   // References first: in lockstep the state they answer may be in this batch.
   msg::WheelSetpoint setpoint;
   while (setpoint_reader_.take(setpoint)) {

@@ -8,6 +8,7 @@
 #include "ddsbot_node/node_io.hpp"
 #include "ddsbot_core/wheel_control_loop.hpp"
 #include "msg/BodyPubSubTypes.h"
+#include "msg/ParameterPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
 
 namespace ddsbot::controller {
@@ -34,6 +35,10 @@ class ControllerNode final : public Node {
   Input<msg::WheelStatePubSubType> state_reader_;
   Input<msg::WheelSetpointPubSubType> setpoint_reader_;
   Input<msg::BodyCommandPubSubType> body_reader_;
+  // Live tuning: every change, reliably (a lost one would leave the wheels
+  // tuned apart).
+  Input<msg::ParameterChangePubSubType> change_reader_;
+  core::ControllerSettings settings_;  // as the newest change left them
   Output<msg::WheelCommandPubSubType> command_writer_;
   CsvTrace trace_;
   std::uint64_t command_seq_ = 0;

@@ -33,7 +33,8 @@ add_executable(test_integration
   test_graph.cpp
   test_recording_mcap.cpp
   test_foxglove_bridge.cpp
-  test_teleop.cpp)
+  test_teleop.cpp
+  test_live_tuning.cpp)
 target_link_libraries(test_integration PRIVATE ddsbot_launch_harness ddsbot::recording_files
   GTest::gtest_main)
 ddsbot_warnings(test_integration)

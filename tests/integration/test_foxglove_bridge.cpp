@@ -65,7 +65,7 @@ TEST(FoxgloveBridge, AFoxgloveClientDecodesEveryTopicAsTheTracesHaveItAndDrives)
   EXPECT_EQ(c["capabilities"], nlohmann::json::array({"parameters", "clientPublish"}));
   // Every recorded topic as cdr + omgidl (the client parsed each schema),
   // and the two JSON channels Foxglove's 3D panel draws.
-  EXPECT_EQ(c["channels"], 15);
+  EXPECT_EQ(c["channels"], 16);
   EXPECT_EQ(c["json_channels"], 2);
   EXPECT_GT(c["frames"]["base_link"].get<int>(), 0);
   EXPECT_GT(c["frames"]["truth"].get<int>(), 0);
@@ -74,12 +74,16 @@ TEST(FoxgloveBridge, AFoxgloveClientDecodesEveryTopicAsTheTracesHaveItAndDrives)
   for (const char* what : {"left_states", "right_states", "left_commands", "right_commands", "odometry"}) {
     EXPECT_GE(got["compared"][what].get<int>(), 100) << what << ": " << got["compared"].dump();
   }
-  // Every effective key readable; the config's gain; a set is refused
-  // (level 2) and the value stays.
+  // Every effective key readable; the config's gain; a live-tunable one set
+  // comes back as set; out of range or not live-tunable: refused (level 2).
   EXPECT_GT(c["parameters"].get<int>(), 50);
   EXPECT_EQ(c["kp"], 2.0);
-  EXPECT_EQ(c["kp_after_set"], 2.0);
-  EXPECT_EQ(c["set_status_level"], 2);
+  EXPECT_EQ(c["kp_after_set"], 3.0);
+  ASSERT_EQ(c["set_refusals"].size(), 2u) << c["set_refusals"].dump();
+  EXPECT_EQ(c["set_refusals"][0][0], 2);
+  EXPECT_NE(c["set_refusals"][0][1].get<std::string>().find("must be >= 0 and <= 1000 (got 5000)"),
+            std::string::npos);
+  EXPECT_NE(c["set_refusals"][1][1].get<std::string>().find("not live-tunable"), std::string::npos);
   // 0.3 m/s forward through clientPublish: the odometry went 10 cm forward.
   EXPECT_GT(c["drove_m"].get<double>(), 0.1);
   // Stopped by SIGINT, as Ctrl-C would.

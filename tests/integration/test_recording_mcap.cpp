@@ -53,7 +53,8 @@ TEST(RecordingMcap, AnIndependentReaderDecodesEveryMessageAsTheTracesHaveIt) {
   const std::set<std::string> schemas = got["schemas"];
   EXPECT_EQ(schemas, (std::set<std::string>{
                          "ddsbot::msg::BodyCommand", "ddsbot::msg::LinkHealth",
-                         "ddsbot::msg::OdometryEstimate", "ddsbot::msg::Pose2D",
+                         "ddsbot::msg::OdometryEstimate", "ddsbot::msg::ParameterChange",
+                         "ddsbot::msg::Pose2D",
                          "ddsbot::msg::ServiceStatus", "ddsbot::msg::TickDigestBatch",
                          "ddsbot::msg::WheelCommand", "ddsbot::msg::WheelSetpoint",
                          "ddsbot::msg::WheelState"}));

@@ -140,12 +140,23 @@ async function full() {
   const all = await next(client, "parameterValues", "parameterValues");
   result.checks.parameters = all.parameters.length;
   result.checks.kp = all.parameters.find((p) => p.name === "controller.kp_v_s_per_rad")?.value;
-  const before = statuses.length;
+  // A live-tunable gain set: it comes back through the graph (the bridge
+  // reads the change like any topic), and the controllers apply it.
   client.setParameters([{ name: "controller.kp_v_s_per_rad", value: 3.0 }], "set");
-  const after = await next(client, "parameterValues", "parameterValues after a set");
-  result.checks.kp_after_set = after.parameters[0]?.value;
-  await waitFor(() => statuses.length > before, "a status for the refused set");
-  result.checks.set_status_level = statuses.at(-1).level;
+  await next(client, "parameterValues", "parameterValues after a set");
+  let kp = null;
+  for (let i = 0; i < 200 && kp !== 3; ++i) {
+    client.getParameters(["controller.kp_v_s_per_rad"], "poll");
+    kp = (await next(client, "parameterValues", "parameterValues")).parameters[0]?.value;
+    if (kp !== 3) await new Promise((r) => setTimeout(r, 20));
+  }
+  result.checks.kp_after_set = kp;
+  // Out of its declared range, and not live-tunable: refused, with check's words.
+  const refusals = statuses.length;
+  client.setParameters([{ name: "controller.kp_v_s_per_rad", value: 5000 }], "bad");
+  client.setParameters([{ name: "robot.wheel_base_m", value: 0.3 }], "bad2");
+  await waitFor(() => statuses.length >= refusals + 2, "two refusals of bad sets");
+  result.checks.set_refusals = statuses.slice(refusals).map((s) => [s.level, s.message]);
 
   // Driving: a forward command, and the odometry moves forward.
   const drive = client.advertise({ topic: "ddsbot/body/command", encoding: "json", schemaName: "ddsbot::msg::BodyCommand" });

@@ -125,6 +125,10 @@ CLI::App* add_launch_command(CLI::App& app, LaunchRequest& request) {
                      "record the run into this folder: every topic into recording.mcap as "
                      "it goes, and at the end recording.tsv and recording.mat (MATLAB and "
                      "Octave read both) derived from it, for ddsbot sysid and ddsbot plot");
+  launch->add_option("--set", graph.changes,
+                     "change a live-tunable key at a run time, KEY=VALUE@T (message time, s), "
+                     "e.g. controller.kp_v_s_per_rad=4@10; in lockstep the same changes give "
+                     "the same traces every run (`ddsbot set` changes a run that is going)");
   launch->add_flag("--live", graph.live,
                    "watch it live: add ddsbot-foxglove-bridge, every topic to Foxglove at "
                    "ws://127.0.0.1:8765 and the live page at http://127.0.0.1:8765/ "

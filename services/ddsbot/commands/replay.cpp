@@ -12,6 +12,7 @@
 
 #include "commands/graph.hpp"
 #include "ddsbot_config/config.hpp"
+#include "ddsbot_core/text.hpp"
 #include "ddsbot_config/config_enums.hpp"
 #include "ddsbot_mcap/reader.hpp"
 #include "ddsbot_node/exit_codes.hpp"
@@ -47,11 +48,6 @@ class Span final : public mcap::Visitor {
   std::optional<std::uint16_t> channel_;
 };
 
-std::string join_names(const std::vector<std::string>& names) {
-  std::string list;
-  for (const std::string& n : names) list += (list.empty() ? "" : ",") + n;
-  return list;
-}
 
 // Lockstep: what answers a replayed tick. The per-tick topics the replayed
 // services write (asked of their programs, as `ddsbot graph` does), but
@@ -150,7 +146,7 @@ int run_replay(ReplayRequest request) {
     request.topics.push_back(topics::kTickDigest);
   }
   args.push_back("--topics");
-  args.push_back(join_names(request.topics));
+  args.push_back(core::join(request.topics, ","));
   replay["args"] = args;
   services.push_back(replay);
   for (const std::string& name : request.services) {
@@ -189,14 +185,14 @@ int run_replay(ReplayRequest request) {
       const std::vector<std::string> answers = answer_topics(graph.string(), request.topics);
       if (answers.empty()) {
         std::fprintf(stderr, "error: --lockstep: the services %s write no per-tick topic to await\n",
-                     join_names(request.services).c_str());
+                     core::join(request.services).c_str());
         fs::remove_all(work);
         return kExitConfigError;
       }
       YAML::Node replay_args = config["services"][0]["args"];
       replay_args.push_back("--lockstep");
       replay_args.push_back("--answers");
-      replay_args.push_back(join_names(answers));
+      replay_args.push_back(core::join(answers, ","));
       std::ofstream out(graph);
       out << "# ddsbot replay --lockstep of " << request.input << "\n" << config << "\n";
     }

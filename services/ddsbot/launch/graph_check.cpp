@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "ddsbot_config/config_enums.hpp"
+#include "ddsbot_config/live_tunable.hpp"
 #include "ddsbot_config/config_loader.hpp"
 #include "ddsbot_config/effective_config.hpp"
 #include "ddsbot_config/tables.hpp"
@@ -87,6 +88,26 @@ void add_bridge(config::Config& config, const GraphRequest& request) {
   config.services.push_back(bridge);
 }
 
+// "KEY=VALUE@T": checked as `ddsbot set` checks it.
+LiveChange parse_live_change(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  const std::size_t at = text.rfind('@');
+  if (eq == std::string::npos || at == std::string::npos || at < eq) {
+    throw std::invalid_argument("--set " + text + ": expected KEY=VALUE@T, e.g. controller.kp_v_s_per_rad=3@10");
+  }
+  LiveChange change;
+  change.key = text.substr(0, eq);
+  const std::string problem = config::check_live_value(change.key, text.substr(eq + 1, at - eq - 1), change.value);
+  if (!problem.empty()) throw std::invalid_argument("--set: " + problem);
+  char* end = nullptr;
+  const std::string when = text.substr(at + 1);
+  change.at_s = std::strtod(when.c_str(), &end);
+  if (when.empty() || *end != '\0' || !(change.at_s >= 0)) {
+    throw std::invalid_argument("--set " + text + ": the time after @ must be a run time in s, >= 0");
+  }
+  return change;
+}
+
 }  // namespace
 
 std::string launcher_name(const std::optional<std::string>& host,
@@ -125,6 +146,7 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
   }
   if (request.trace_dir) config.run.trace_dir = *request.trace_dir;
   if (request.out_dir) add_recorder(config, request);
+  for (const std::string& text : request.changes) graph.changes.push_back(parse_live_change(text));
   if (request.allow_drive) config.bridge.allow_drive = true;
   if (request.live || request.allow_drive) add_bridge(config, request);
 

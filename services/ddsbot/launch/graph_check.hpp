@@ -22,6 +22,7 @@ struct GraphRequest {
   std::optional<std::string> out_dir;    // --out: add a recorder writing there
   bool live = false;                     // --live: add the Foxglove bridge
   bool allow_drive = false;              // --allow-drive: bridge.allow_drive: true
+  std::vector<std::string> changes;      // --set KEY=VALUE@T, as typed
   bool force = false;                    // --force: it may replace a recording there
   bool lossless = false;                 // --lossless: a lost state fails the run
   std::optional<std::string> host;       // --host: only the services of this machine
@@ -33,7 +34,15 @@ struct PreparedService {
   std::string executable;  // absolute path
 };
 
+// A live-tunable key changed at a run time (launch --set), sent before the clock starts.
+struct LiveChange {
+  std::string key;
+  double value = 0;
+  double at_s = 0;
+};
+
 struct PreparedGraph {
+  std::vector<LiveChange> changes;
   config::Config config;                     // effective: overrides applied
   std::vector<PreparedService> services;     // this launcher's: of the mode (and --host), in order
   std::optional<std::string> host;           // --host: the graph spans machines

@@ -1,5 +1,8 @@
 #include "launch/launcher.hpp"
 
+#include "ddsbot_node/topics.hpp"
+#include "msg/ParameterPubSubTypes.h"
+
 #include <poll.h>
 #include <signal.h>
 
@@ -59,6 +62,7 @@ void Launcher::problem(const char* format, ...) {
 
 Launcher::Launcher(PreparedGraph graph, std::string run_id, const Scheduling& scheduling)
     : config_(std::move(graph.config)),
+      changes_(std::move(graph.changes)),
       name_(std::move(graph.launcher)),
       clock_waits_for_(std::move(graph.clock_waits_for)),
       run_id_(std::move(run_id)),
@@ -365,6 +369,21 @@ int Launcher::run() {
   const std::unique_ptr<ChildProcess> discovery_server = start_discovery_server(network);
   dds::Participant participant(config_.dds.domain_id, "launcher", partition_of(run_id_), false,
                                network);
+  // launch --set: the changes go out before this launcher is READY (so
+  // before the clock starts), kept for the services that join (transient local).
+  auto changes = participant.make_writer<msg::ParameterChangePubSubType>(topics::kParameterChange,
+                                                                       dds::Channel::stream);
+  std::uint64_t change_seq = 0;
+  for (const LiveChange& c : changes_) {
+    msg::ParameterChange change;
+    change.header().seq(change_seq++);
+    change.header().stamp_ns(core::to_ns(c.at_s));
+    change.key(c.key);
+    change.value(c.value);
+    change.source("ddsbot launch --set");
+    changes.write(change);
+    say("%s = %g from t=%.3f s", c.key.c_str(), c.value, c.at_s);
+  }
   auto monitor = std::make_unique<Monitor>(participant, shutdown, config_, name_);
   const double duration_s = config_.run.duration_s;
   char span[64] = "until Ctrl-C";

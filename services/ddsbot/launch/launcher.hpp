@@ -71,6 +71,7 @@ class Launcher {
   double now_s() const;
 
   config::Config config_;
+  std::vector<LiveChange> changes_;
   std::string name_;                          // in the run's status
   std::vector<std::string> clock_waits_for_;  // if the clock is here
   bool clock_here_ = false;                   // the clock is one of this launcher's services

@@ -7,6 +7,7 @@ add_library(ddsbot_config STATIC
   src/config_enums.cpp
   src/config_loader.cpp
   src/graph_tables.cpp
+  src/live_tunable.cpp
   src/hardware_tables.cpp
   src/list_tables.cpp
   src/param_reference.cpp

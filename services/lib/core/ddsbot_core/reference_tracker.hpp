@@ -43,6 +43,7 @@ class ReferenceTracker {
   Reference at(std::int64_t now_ns) const;
   // A reference stamped exactly then was received (and is still kept).
   bool has_stamp(std::int64_t stamp_ns) const;
+  void set_timeout(double timeout_s);
 
  private:
   struct Entry {

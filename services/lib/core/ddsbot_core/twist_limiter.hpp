@@ -35,6 +35,7 @@ class AxisLimiter {
   // The speed to command this tick, `dt_s` after the last, towards `target`.
   double step(double target, double dt_s);
   void reset() { speed_ = 0, acceleration_ = 0; }
+  void set_limits(const AxisLimits& limits) { limits_ = limits; }
   double speed() const { return speed_; }
   double acceleration() const { return acceleration_; }
 
@@ -52,6 +53,12 @@ class TwistLimiter {
   BodyTwist step(const BodyTwist& target, double dt_s) {
     if (!active_) return target;
     return BodyTwist{linear_.step(target.linear_m_s, dt_s), angular_.step(target.angular_rad_s, dt_s)};
+  }
+  // New bounds from the next step on, from where it is.
+  void set_limits(const TwistLimits& limits) {
+    active_ = limits.any();
+    linear_.set_limits(limits.linear);
+    angular_.set_limits(limits.angular);
   }
   // Not following a body command (a wheel setpoint, or none): from rest again.
   void reset() {

@@ -34,6 +34,11 @@ class VelocityController {
   // cannot wind up during a long saturated stretch.
   double update(double setpoint_rad_s, double measured_rad_s, double dt_s);
   void reset() { integral_v_ = 0.0; }
+  // New gains from the next update on; the integral (in volts) is kept.
+  void retune(double kp_v_s_per_rad, double ki_v_per_rad) {
+    params_.kp_v_s_per_rad = kp_v_s_per_rad;
+    params_.ki_v_per_rad = ki_v_per_rad;
+  }
   double integral_v() const { return integral_v_; }
 
  private:

@@ -70,6 +70,9 @@ class WheelControlLoop {
   void on_wheel_setpoint(std::int64_t stamp_ns, double velocity_rad_s);
   void on_wheel_voltage(std::int64_t stamp_ns, double voltage_v);
   void on_body_command(std::int64_t stamp_ns, const BodyTwist& twist);
+  // Live tuning: the gains, the setpoint timeout and the limits of
+  // `settings` apply from the first state stamped at or after `from_stamp_ns`.
+  void on_settings_change(std::int64_t from_stamp_ns, const ControllerSettings& settings);
 
   // The next command that can be computed, in state order.
   std::optional<VoltageCommand> next_command();
@@ -79,6 +82,7 @@ class WheelControlLoop {
 
  private:
   VoltageCommand compute(const WheelStateSample& state);
+  void apply_due_settings(std::int64_t stamp_ns);
 
   static constexpr std::size_t kMaxPending = 1024;
 
@@ -93,6 +97,7 @@ class WheelControlLoop {
   std::optional<VoltageCommand> last_command_;
   bool repeat_ = false;
   StampInterval interval_;
+  std::deque<std::pair<std::int64_t, ControllerSettings>> settings_due_;  // by stamp
 };
 
 }  // namespace ddsbot::core

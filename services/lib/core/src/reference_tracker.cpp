@@ -60,6 +60,8 @@ Reference ReferenceTracker::at(std::int64_t now_ns) const {
   return r;
 }
 
+void ReferenceTracker::set_timeout(double timeout_s) { timeout_ns_ = to_ns(timeout_s); }
+
 bool ReferenceTracker::has_stamp(std::int64_t stamp_ns) const {
   for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
     if (it->stamp_ns == stamp_ns) return true;

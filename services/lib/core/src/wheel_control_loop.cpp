@@ -1,6 +1,7 @@
 #include "ddsbot_core/wheel_control_loop.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <utility>
 
 namespace ddsbot::core {
@@ -74,6 +75,23 @@ void WheelControlLoop::on_body_command(std::int64_t stamp_ns, const BodyTwist& t
   reference_.on_body_command(stamp_ns, twist);
 }
 
+void WheelControlLoop::on_settings_change(std::int64_t from_stamp_ns,
+                                          const ControllerSettings& settings) {
+  auto it = settings_due_.end();
+  while (it != settings_due_.begin() && std::prev(it)->first > from_stamp_ns) --it;
+  settings_due_.insert(it, {from_stamp_ns, settings});
+}
+
+void WheelControlLoop::apply_due_settings(std::int64_t stamp_ns) {
+  while (!settings_due_.empty() && settings_due_.front().first <= stamp_ns) {
+    const ControllerSettings& s = settings_due_.front().second;
+    controller_.retune(s.kp_v_s_per_rad, s.ki_v_per_rad);
+    reference_.set_timeout(s.setpoint_timeout_s);
+    limiter_.set_limits(s.limits);
+    settings_due_.pop_front();
+  }
+}
+
 std::optional<VoltageCommand> WheelControlLoop::next_command() {
   if (pending_.empty()) return std::nullopt;
   const WheelStateSample state = pending_.front();
@@ -97,6 +115,7 @@ VoltageCommand WheelControlLoop::compute(const WheelStateSample& state) {
   command.state_seq = state.seq;
   command.stamp_ns = state.stamp_ns;
 
+  apply_due_settings(state.stamp_ns);
   const std::optional<double> measured = estimator_->update(state);
   const double dt_s = interval_.advance(state.stamp_ns).value_or(0.0);
   Reference reference = reference_.at(state.stamp_ns);

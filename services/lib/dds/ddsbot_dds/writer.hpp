@@ -21,6 +21,13 @@ class Writer {
 
   // Blocks until every matched reader has acknowledged every sample, or the
   // timeout passes; false on timeout. For a writer about to go away.
+  // How many readers it has matched now.
+  int matched_readers() const {
+    eprosima::fastdds::dds::PublicationMatchedStatus status;
+    if (writer_ == nullptr || writer_->get_publication_matched_status(status) != ReturnCode::RETCODE_OK) return 0;
+    return status.current_count;
+  }
+
   bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
     return writer_ != nullptr &&
            writer_->wait_for_acknowledgments(to_duration(timeout)) == ReturnCode::RETCODE_OK;

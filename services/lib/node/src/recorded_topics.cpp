@@ -6,6 +6,7 @@
 #include "msg/BodyPubSubTypes.h"
 #include "msg/LinkPubSubTypes.h"
 #include "msg/MonitorPubSubTypes.h"
+#include "msg/ParameterPubSubTypes.h"
 #include "msg/RecorderPubSubTypes.h"
 #include "msg/StatusPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
@@ -34,6 +35,7 @@ std::vector<RecordedTopic> recorded_topics() {
   out.push_back({topics::kTickDigest, type_name<msg::TickDigestBatchPubSubType>()});
   out.push_back({topics::kLinkHealth, type_name<msg::LinkHealthPubSubType>()});
   out.push_back({topics::kStatus, type_name<msg::ServiceStatusPubSubType>()});
+  out.push_back({topics::kParameterChange, type_name<msg::ParameterChangePubSubType>()});
   return out;
 }
 

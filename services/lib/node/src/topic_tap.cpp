@@ -5,6 +5,7 @@
 #include "msg/BodyPubSubTypes.h"
 #include "msg/LinkPubSubTypes.h"
 #include "msg/MonitorPubSubTypes.h"
+#include "msg/ParameterPubSubTypes.h"
 #include "msg/RecorderPubSubTypes.h"
 #include "msg/StatusPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
@@ -64,6 +65,7 @@ std::unique_ptr<TopicTap::Tap> tap_for(NodeIo& io, const topics::RecordedTopic& 
   if (type == msg::LinkHealthPubSubType().getName()) return tap_of<msg::LinkHealthPubSubType>(io, t.topic, first, c);
   if (type == msg::ServiceStatusPubSubType().getName()) return tap_of<msg::ServiceStatusPubSubType>(io, t.topic, first, c);
   if (type == msg::RecorderProgressPubSubType().getName()) return tap_of<msg::RecorderProgressPubSubType>(io, t.topic, first, c);
+  if (type == msg::ParameterChangePubSubType().getName()) return tap_of<msg::ParameterChangePubSubType>(io, t.topic, first, c);
   throw std::logic_error("topic tap: no reader for " + t.topic + " (" + type + ")");
 }
 

@@ -1,0 +1,31 @@
+// The keys a running graph takes changes of (`ddsbot set`, the Foxglove
+// bridge's setParameters): the controllers' gains, the setpoint timeout and
+// the body-twist limits. Declared here once, with how each is applied to
+// the controller's settings; validated against the key's own declaration
+// (its range), with the message `ddsbot check` gives.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ddsbot_core/wheel_control_loop.hpp"
+
+namespace ddsbot::config {
+
+// A change asked for now (`ddsbot set` without --at-s, the bridge) applies
+// from this long, in message time, after the newest wheel state the asker
+// has seen: enough to reach every controller before that tick comes.
+inline constexpr double kLiveChangeLeadS = 0.2;
+
+const std::vector<std::string>& live_tunable_keys();
+bool is_live_tunable(const std::string& key);
+
+// "" and `out` set when `text` is a number within `key`'s declared range;
+// otherwise why not: "controller.kp_v_s_per_rad: must be >= 0 and <= 1000 (got 5000)".
+std::string check_live_value(const std::string& key, const std::string& text, double& out);
+
+// The settings with `key` set to `value`; false (settings untouched) for a
+// key that is not live-tunable.
+bool apply_live_value(core::ControllerSettings& settings, const std::string& key, double value);
+
+}  // namespace ddsbot::config
