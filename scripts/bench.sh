@@ -10,6 +10,8 @@
 #     missed and the sample -> command delay at 100, 500 and 1000 Hz
 #   - the recorder: RSS over an hour of 1 kHz lockstep (RECORDER_SIM_S), the
 #     lockstep speed with and without it (scripts/bench-recorder.sh)
+#   - the Foxglove bridge: the lockstep speed with and without it and a client
+#     (scripts/bench-bridge.sh)
 # Usage: ./scripts/bench.sh [lockstep_sim_seconds] [realtime_seconds] [memory_sim_seconds]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -68,3 +70,7 @@ done
 echo
 echo "== the recorder: memory over a long 1 kHz recording, and its cost in lockstep speed"
 "$root/scripts/bench-recorder.sh" "${RECORDER_SIM_S:-3600}" 300
+
+echo
+echo "== the Foxglove bridge: the lockstep speed without it, with a reading client, with one that never reads"
+"$root/scripts/bench-bridge.sh" 300
