@@ -3,7 +3,9 @@
 # speed of the default graph over SIM_S simulated seconds, back to back:
 # without the bridge; with it and a client reading every topic (Foxglove's
 # own client, tests/live_client); with it and a client that subscribes to
-# every topic and then never reads.
+# every topic and then never reads. Then, in real time at 100 Hz and 1 kHz
+# with a reading client, the latency from a sample's writing to its frame
+# handed to the client's socket (the bridge's trace, bridge.csv).
 # Usage: ./scripts/bench-bridge.sh [sim_seconds] [BIN]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -25,4 +27,25 @@ for mode in read slow; do
     --duration "$sim_s" --trace-dir "$work/traces_$mode" --timeout-ms 3600000 >"$work/$mode.json"
   label=$([ "$mode" = read ] && echo "bridge, a reading client:" || echo "bridge, a client never reading:")
   printf '%-27s sim/wall %s\n' "$label" "$(node -e 'const r=require(process.argv[1]); console.log(r.checks.speed, r.errors.length ? "(errors: " + r.errors.join("; ") + ")" : "")' "$work/$mode.json")"
+done
+
+echo
+echo "== sample -> WebSocket frame latency, a reading client, real time (the bridge's trace)"
+for period in 0.01 0.001; do
+  sed -e "s|^sample_period_s: .*|sample_period_s: $period|" "$root/config/robot.yaml" >"$work/robot_$period.yaml"
+  cat >"$work/rt_$period.yaml" <<YAML
+robot: $work/robot_$period.yaml
+plant: { clock: realtime }
+scenario:
+  segments:
+    - { type: step, duration_s: 1.0e6, velocity_rad_s: 3.0 }
+bridge: { port: 18891 }
+services: $root/config/services.yaml
+YAML
+  node "$client" read --ddsbot "$bin/ddsbot" --config "$work/rt_$period.yaml" --domain 209 --port 18891 \
+    --duration 10 --trace-dir "$work/rt_$period" --timeout-ms 120000 >"$work/rt_$period.json"
+  awk -F, -v hz="$(awk "BEGIN { print 1 / $period }")" 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+    { printf "%5d Hz: %d frames, p50 %.0f us, p99 %.0f us, max %.0f us, %d dropped\n", hz,
+      $c["latency_frames"], $c["latency_p50_us"], $c["latency_p99_us"], $c["latency_max_us"], $c["frames_dropped"] }' \
+    "$work/rt_$period/bridge.csv"
 done

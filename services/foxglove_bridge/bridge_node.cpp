@@ -79,7 +79,9 @@ BridgeNode::BridgeNode(BridgeParams params, NodeIo& io) : params_(std::move(para
   if (params_.bridge.allow_drive) body_ = io.writer<msg::BodyCommandPubSubType>(topics::kBodyCommand);
   changes_ = io.writer<msg::ParameterChangePubSubType>(topics::kParameterChange);
   io.wake_on(wake_);
-  trace_ = io.trace("connections,samples_forwarded,frames_sent,frames_dropped,client_frames_refused,body_commands");
+  trace_ = io.trace(
+      "connections,samples_forwarded,frames_sent,frames_dropped,client_frames_refused,body_commands,"
+      "latency_frames,latency_p50_us,latency_p99_us,latency_max_us");
   if (io.context().describe_only) return;
 
   ServerOptions options;
@@ -133,7 +135,7 @@ std::optional<Node::Clock::time_point> BridgeNode::deadline() const { return nex
 
 void BridgeNode::forward(const TappedSample& sample, std::uint64_t log_time_ns) {
   const auto channel = static_cast<std::uint32_t>(sample.topic + 1);
-  server_->publish(channel, log_time_ns, sample.cdr->data(), sample.cdr->size());
+  server_->publish(channel, log_time_ns, sample.cdr->data(), sample.cdr->size(), sample.written_ns);
   ++forwarded_;
   if (sample.topic == left_state_ || sample.topic == right_state_) {
     if (sample.stamp_ns > newest_stamp_ns_) {
@@ -228,7 +230,9 @@ std::string BridgeNode::set_parameter(const foxglove::Parameter& parameter) {
   char text[40];
   std::snprintf(text, sizeof text, "%.17g", parameter.value.get<double>());
   const std::string problem = config::check_live_value(parameter.name, text, value);
-  if (!problem.empty()) return problem;
+  // The session names the key already.
+  const std::string named = parameter.name + ": ";
+  if (!problem.empty()) return problem.rfind(named, 0) == 0 ? problem.substr(named.size()) : problem;
   {
     std::lock_guard<std::mutex> lock(inbox_mutex_);
     changes_inbox_.push_back({parameter.name, value});
@@ -277,7 +281,9 @@ void BridgeNode::shutdown() {
   const ServerStats s = server_->stats();
   trace_.row({static_cast<double>(s.connections), static_cast<double>(forwarded_),
               static_cast<double>(s.sent), static_cast<double>(s.dropped),
-              static_cast<double>(s.refused), static_cast<double>(driven_)});
+              static_cast<double>(s.refused), static_cast<double>(driven_),
+              static_cast<double>(s.latency_count), static_cast<double>(s.latency_p50_ns) * 1e-3,
+              static_cast<double>(s.latency_p99_ns) * 1e-3, static_cast<double>(s.latency_max_ns) * 1e-3});
 }
 
 std::string BridgeNode::status_detail() const {
@@ -296,7 +302,10 @@ std::vector<std::string> BridgeNode::report() const {
           std::to_string(forwarded_) + " samples forwarded, " + std::to_string(s.sent) +
           " frames sent, " + std::to_string(s.dropped) + " dropped for slow clients, " +
           std::to_string(s.refused) + " client frames refused, " + std::to_string(driven_) +
-          " body commands from clients"};
+          " body commands from clients; sample -> frame p50 " +
+          std::to_string(s.latency_p50_ns / 1000) + " us, p99 " +
+          std::to_string(s.latency_p99_ns / 1000) + " us over " + std::to_string(s.latency_count) +
+          " frames"};
 }
 
 }  // namespace ddsbot::bridge

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "ddsbot_core/latency_histogram.hpp"
 #include "ddsbot_node/log.hpp"
 
 namespace ddsbot::bridge {
@@ -54,6 +55,8 @@ struct WsServer::Impl {
   std::atomic<std::uint64_t> connections{0}, sent{0}, dropped_closed{0}, refused_closed{0};
   std::atomic<bool> running{false};
   std::atomic<std::size_t> open_clients{0};
+  mutable std::mutex latency_mutex;
+  core::LatencyHistogram latency;  // the server's thread records, stats() reads
   std::uint64_t session_counter = 0;
 
   Impl(ServerOptions o, std::vector<foxglove::ServerChannel> c, foxglove::SessionPolicy p,
@@ -98,6 +101,13 @@ struct WsServer::Impl {
       }
       send_now(c->handle, f);
       ++sent;
+      if (f.source_ns > 0) {
+        const std::int64_t now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count();
+        std::lock_guard<std::mutex> lock(latency_mutex);
+        latency.record(now_ns - f.source_ns);
+      }
     }
     if (c->retry_pending) return;
     c->retry_pending = true;
@@ -255,14 +265,14 @@ bool WsServer::wanted(std::uint32_t channel_id) const {
 }
 
 void WsServer::publish(std::uint32_t channel_id, std::uint64_t log_time_ns,
-                       const std::uint8_t* data, std::size_t size) {
+                       const std::uint8_t* data, std::size_t size, std::int64_t source_ns) {
   if (impl_->open_clients == 0) return;
   for (const auto& c : impl_->snapshot()) {
     {
       std::lock_guard<std::mutex> lock(c->mutex);
       const std::optional<std::uint32_t> sub = c->session.subscription_of(channel_id);
       if (!sub) continue;
-      c->queue.push(Frame{true, foxglove::message_data(*sub, log_time_ns, data, size)});
+      c->queue.push(Frame{true, foxglove::message_data(*sub, log_time_ns, data, size), source_ns});
     }
     impl_->post_flush(c);
   }
@@ -285,6 +295,13 @@ ServerStats WsServer::stats() const {
   s.sent = impl_->sent;
   s.dropped = impl_->dropped_closed;
   s.refused = impl_->refused_closed;
+  {
+    std::lock_guard<std::mutex> lock(impl_->latency_mutex);
+    s.latency_count = impl_->latency.count();
+    s.latency_p50_ns = impl_->latency.quantile_ns(0.5);
+    s.latency_p99_ns = impl_->latency.quantile_ns(0.99);
+    s.latency_max_ns = impl_->latency.max_ns();
+  }
   for (const auto& c : impl_->snapshot()) {
     std::lock_guard<std::mutex> lock(c->mutex);
     s.dropped += c->queue.dropped();

@@ -34,6 +34,10 @@ struct ServerStats {
   std::uint64_t sent = 0;           // message frames handed to sockets
   std::uint64_t dropped = 0;        // message frames dropped from full queues
   std::uint64_t refused = 0;        // client frames answered with an error status
+  // From a sample's writing (its DDS source time) to its frame handed to the
+  // client's socket, over every frame sent: ns.
+  std::uint64_t latency_count = 0;
+  std::int64_t latency_p50_ns = 0, latency_p99_ns = 0, latency_max_ns = 0;
 };
 
 class WsServer {
@@ -50,8 +54,9 @@ class WsServer {
   void stop();
 
   // Any thread; never waits on a socket.
+  // `source_ns`: when the sample was written (wall clock), for the latency.
   void publish(std::uint32_t channel_id, std::uint64_t log_time_ns, const std::uint8_t* data,
-               std::size_t size);
+               std::size_t size, std::int64_t source_ns = 0);
   void publish_time(std::uint64_t time_ns);  // to every client (capability "time")
 
   ServerStats stats() const;

@@ -162,6 +162,11 @@ TEST(FoxgloveBridge, TheLivePageInABrowserShowsTheGraphsPoseAndDrivesWithTheArro
   EXPECT_GT(c["path_pixels"].get<int>(), 100);
   EXPECT_TRUE(c["outside_requests"].empty()) << c["outside_requests"].dump();
   EXPECT_GT(fs::file_size(dir + "/page.png"), 10000u);
+  // Kp typed into the page came back as the run's value; 5000 was refused
+  // with check's words.
+  EXPECT_EQ(c["page_kp_after_set"], 3.5);
+  EXPECT_NE(c["page_refusal"].get<std::string>().find("must be >= 0 and <= 1000 (got 5000)"), std::string::npos)
+      << c["page_refusal"];
 }
 
 }  // namespace

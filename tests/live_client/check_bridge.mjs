@@ -316,6 +316,17 @@ async function page() {
       for (let i = 3; i < d.length; i += 4) if (d[i] > 0) ++n;
       return n;
     });
+    // The gain, typed into the page and applied: the run's value follows.
+    await tab.$eval("#kp-input", (e) => { e.value = ""; });
+    await tab.type("#kp-input", "3.5");
+    await tab.click("#tune-apply");
+    await tab.waitForFunction(() => document.getElementById("kp").textContent === "3.50", { timeout: 20000 });
+    result.checks.page_kp_after_set = await number("kp");
+    await tab.$eval("#kp-input", (e) => { e.value = ""; });
+    await tab.type("#kp-input", "5000");
+    await tab.click("#tune-apply");
+    await tab.waitForFunction(() => document.getElementById("tune-status").textContent.includes("must be"), { timeout: 20000 });
+    result.checks.page_refusal = await tab.$eval("#tune-status", (e) => e.textContent);
     if (args.screenshot) await tab.screenshot({ path: args.screenshot });
     result.checks.outside_requests = outside;
     // Ctrl-C; then the shown pose must be one the odometry wrote (to the

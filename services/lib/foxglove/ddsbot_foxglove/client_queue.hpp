@@ -14,6 +14,7 @@ namespace ddsbot::foxglove {
 struct Frame {
   bool binary = false;
   std::string bytes;
+  std::int64_t source_ns = 0;  // when its sample was written (wall clock, ns); 0: not a sample
 };
 
 class ClientQueue {

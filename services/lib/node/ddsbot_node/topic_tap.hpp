@@ -21,6 +21,7 @@ struct TappedSample {
   std::uint64_t seq = 0;
   std::int64_t stamp_ns = 0;
   std::uint64_t writer = 0;  // differs between writers of one topic
+  std::int64_t written_ns = 0;  // when its writer wrote it: wall clock, ns since the epoch
   const std::vector<std::uint8_t>* cdr = nullptr;  // valid during the callback
 };
 

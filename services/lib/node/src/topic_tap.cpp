@@ -32,8 +32,9 @@ std::unique_ptr<TopicTap::Tap> tap_of(NodeIo& io, const std::string& topic, bool
     PubSub type;
     typename PubSub::type sample;
     std::uint64_t writer = 0;
+    std::int64_t written_ns = 0;
     std::size_t n = 0;
-    while (input->take(sample, nullptr, &writer)) {
+    while (input->take(sample, &written_ns, &writer)) {
       ++n;
       const std::uint32_t size = type.getSerializedSizeProvider(&sample)();
       if (payload->max_size < size) payload->reserve(size);
@@ -44,7 +45,7 @@ std::unique_ptr<TopicTap::Tap> tap_of(NodeIo& io, const std::string& topic, bool
       }
       bytes->assign(payload->data, payload->data + payload->length);
       on_sample(TappedSample{index, sample.header().seq(), sample.header().stamp_ns(), writer,
-                             bytes.get()});
+                             written_ns, bytes.get()});
     }
     return n;
   };
