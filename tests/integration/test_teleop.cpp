@@ -69,9 +69,14 @@ TEST(Teleop, KeysInATerminalDriveTheRobotAndQuitStopsIt) {
            "  - { name: odometry, executable: ddsbot-odometry }\n");
   const std::string run_id = "teleop-test-" + std::to_string(getpid());
   Tmux tmux("ddsbot-teleop-" + std::to_string(getpid()));
-  tmux.start("run", bin_path("ddsbot") + " launch " + config + " --domain 151 --run-id " + run_id +
-                        " --summary-json " + dir + "/summary.json");
-  tmux.start("teleop", bin_path("ddsbot") + " teleop " + config + " --domain 151 --run-id " + run_id);
+  // The run registry in the test's own folder: teleop, told nothing, joins
+  // the newest run there (this one), with its config and domain.
+  const std::string env = "XDG_RUNTIME_DIR=" + dir + " ";
+  tmux.start("run", env + bin_path("ddsbot") + " launch " + config + " --domain 151 --run-id " +
+                        run_id + " --summary-json " + dir + "/summary.json");
+  ASSERT_TRUE(eventually([&] { return fs::exists(dir + "/ddsbot-runs/" + run_id); }, std::chrono::seconds(30)))
+      << tmux.screen("run");
+  tmux.start("teleop", env + bin_path("ddsbot") + " teleop");
   ASSERT_TRUE(eventually([&] { return tmux.screen("teleop").find("| t ") != std::string::npos; },
                          std::chrono::seconds(60)))
       << tmux.screen("teleop") << tmux.screen("run");
@@ -102,6 +107,9 @@ TEST(Teleop, KeysInATerminalDriveTheRobotAndQuitStopsIt) {
                          std::chrono::seconds(30)))
       << tmux.screen("run");
   const nlohmann::json summary = nlohmann::json::parse(read_file(dir + "/summary.json"));
+  EXPECT_NE(tmux.screen("teleop").find("the newest run, " + run_id), std::string::npos) << tmux.screen("teleop");
+  // The run's entry went with it.
+  EXPECT_TRUE(eventually([&] { return !fs::exists(dir + "/ddsbot-runs/" + run_id); }, std::chrono::seconds(30)));
   // It went forward, and straight: some 0.122 m/s for about a second (less
   // the speed-up, and the status line it was timed by lags), heading about 0.
   EXPECT_GT(summary["pose"]["odometry"]["x_m"].get<double>(), 0.05)

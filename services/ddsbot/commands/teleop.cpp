@@ -9,6 +9,7 @@
 #include "ddsbot_config/config_enums.hpp"
 #include "ddsbot_node/exit_codes.hpp"
 #include "ddsbot_node/run_id.hpp"
+#include "ddsbot_node/run_registry.hpp"
 #include "launch/child_process.hpp"
 
 namespace ddsbot::launcher {
@@ -22,10 +23,12 @@ CLI::App* add_teleop_command(CLI::App& app, TeleopRequest& request) {
       "teleop",
       "drive a running graph from this terminal, as teleop_twist_keyboard does: w/s forward "
       "speed, a/d turn, space stop, q quit");
-  command.add_option("config", request.config_path, "the run's graph config")->required();
+  command.add_option("config", request.config_path,
+                     "the run's graph config (default: the one the newest run was launched with)");
   command
-      .add_option("--run-id", request.run_id, "the run to drive: the id `ddsbot launch` printed first")
-      ->required()
+      .add_option("--run-id", request.run_id,
+                  "the run to drive: the id `ddsbot launch` printed first (default: the newest "
+                  "run on this machine)")
       ->check([](const std::string& id) { return check_run_id(id); });
   command.add_option("--domain", request.domain_id, "DDS domain id, as given to launch")
       ->check(CLI::Range(0, config::kMaxDomainId));
@@ -40,7 +43,26 @@ CLI::App* add_teleop_command(CLI::App& app, TeleopRequest& request) {
   return &command;
 }
 
-int run_teleop(const TeleopRequest& request) {
+int run_teleop(TeleopRequest request) {
+  if (request.run_id.empty()) {
+    const std::optional<RunRecord> newest = newest_run();
+    if (!newest) {
+      std::fprintf(stderr,
+                   "error: no run is going on this machine (start one with `ddsbot launch`, "
+                   "or give --run-id for a run elsewhere)\n");
+      return kExitConfigError;
+    }
+    request.run_id = newest->run_id;
+    if (!request.domain_id) request.domain_id = newest->domain_id;
+    if (request.config_path.empty()) request.config_path = newest->config_path;
+    std::printf("ddsbot teleop: the newest run, %s (domain %d)\n", request.run_id.c_str(),
+                *request.domain_id);
+    std::fflush(stdout);
+  }
+  if (request.config_path.empty()) {
+    std::fprintf(stderr, "error: with --run-id, give the run's config too\n");
+    return kExitConfigError;
+  }
   const std::optional<std::string> program = find_executable(kTeleopProgram);
   if (!program) {
     std::fprintf(stderr, "error: %s not found next to ddsbot or on PATH\n", kTeleopProgram);

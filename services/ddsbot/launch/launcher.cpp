@@ -1,5 +1,6 @@
 #include "launch/launcher.hpp"
 
+#include "ddsbot_node/run_registry.hpp"
 #include "ddsbot_node/topics.hpp"
 #include "msg/ParameterPubSubTypes.h"
 
@@ -388,6 +389,8 @@ int Launcher::run() {
   const double duration_s = config_.run.duration_s;
   char span[64] = "until Ctrl-C";
   if (duration_s > 0.0) std::snprintf(span, sizeof span, "for %.2f simulated s", duration_s);
+  // Found by tools that join the newest run (ddsbot teleop without --run-id).
+  const RunRegistration registration({run_id_, config_.dds.domain_id, config_.path});
   say("run %s: DDS domain %d, partition %s", run_id_.c_str(), config_.dds.domain_id,
       partition_of(run_id_).c_str());
   say("%s: %zu services, mode %s, %s", config_.path.c_str(), services_.size(),

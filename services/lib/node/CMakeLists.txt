@@ -17,6 +17,7 @@ add_library(ddsbot_node STATIC
   src/tick_digest.cpp
   src/pty_link.cpp
   src/path_claim.cpp
+  src/run_registry.cpp
   src/exit_codes.cpp)
 add_library(ddsbot::node ALIAS ddsbot_node)
 target_include_directories(ddsbot_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
