@@ -93,15 +93,20 @@ TEST(ReplayNode, ATopicTheRecordingLacksIsRefused) {
   EXPECT_THROW(replay::ReplayNode(params_for(file, {topics::kOdometry}), io), ConfigRefused);
 }
 
-TEST(ReplayNode, InLockstepEachTickWaitsForTheAnswerToTheLast) {
-  const std::string file = recording(scratch_dir("replay_node_lockstep"));
-  TestBus bus;
-  NodeIo io = test_io(bus, "replay");
+// The left wheel's states in lockstep, each tick answered by an estimate.
+replay::ReplayParams lockstep_params(const std::string& file) {
   replay::ReplayParams params = params_for(file, {topics::wheel_state(Side::left)});
   params.lockstep = true;
   params.answers = {topics::kOdometry};
   params.answer_timeout_s = 1.0;
-  replay::ReplayNode node(params, io);
+  return params;
+}
+
+TEST(ReplayNode, InLockstepEachTickWaitsForTheAnswerToTheLast) {
+  const std::string file = recording(scratch_dir("replay_node_lockstep"));
+  TestBus bus;
+  NodeIo io = test_io(bus, "replay");
+  replay::ReplayNode node(lockstep_params(file), io);
   const auto published = [&] { return bus.written<msg::WheelState>(topics::wheel_state(Side::left)).size(); };
   // The tick stamped 0 goes out at once; however late, the next waits for
   // an estimate stamped 0 or later.
@@ -127,11 +132,7 @@ TEST(ReplayNode, InLockstepATickUnansweredForTheTimeoutFailsTheRunNamingTheTopic
   const std::string file = recording(scratch_dir("replay_node_lockstep_timeout"));
   TestBus bus;
   NodeIo io = test_io(bus, "replay");
-  replay::ReplayParams params = params_for(file, {topics::wheel_state(Side::left)});
-  params.lockstep = true;
-  params.answers = {topics::kOdometry};
-  params.answer_timeout_s = 1.0;
-  replay::ReplayNode node(params, io);
+  replay::ReplayNode node(lockstep_params(file), io);
   EXPECT_EQ(node.start(at(0)).kind, Verdict::Kind::carry_on);
   ASSERT_TRUE(node.deadline().has_value());
   EXPECT_EQ(*node.deadline(), at(1000 * kMs));
