@@ -28,13 +28,14 @@ if ((${#missing[@]})); then
 fi
 
 # The tests' independent clients (tests/mcap_reader: recordings;
-# tests/live_client: the Foxglove bridge and the live page), each pinned by
+# tests/live_client: the Foxglove bridge and the live page; tests/ros2_wire:
+# ROS 2's own decoder of what ddsbot-ros2 writes), each pinned by
 # its lockfile and installed again only when the lockfile changed. Node and
 # npm come with the machine (Debian's own npm conflicts with a newer node).
 # puppeteer-core drives Debian's chromium and downloads no browser.
 command -v npm >/dev/null || { echo "install-deps: npm (with node) is needed for the tests" >&2; exit 1; }
 tests_root="$(cd "$(dirname "$0")/.." && pwd)/tests"
-for tests_js in "$tests_root/mcap_reader" "$tests_root/live_client"; do
+for tests_js in "$tests_root/mcap_reader" "$tests_root/live_client" "$tests_root/ros2_wire"; do
   if [ ! -f "$tests_js/node_modules/.package-lock.json" ] ||
      ! cmp -s "$tests_js/package-lock.json" "$tests_js/node_modules/.ddsbot-lock"; then
     echo "install-deps: npm ci in ${tests_js#"$tests_root"/}"

@@ -34,7 +34,8 @@ add_executable(test_integration
   test_recording_mcap.cpp
   test_foxglove_bridge.cpp
   test_teleop.cpp
-  test_live_tuning.cpp)
+  test_live_tuning.cpp
+  test_ros2_wire.cpp)
 target_link_libraries(test_integration PRIVATE ddsbot_launch_harness ddsbot::recording_files
   GTest::gtest_main)
 ddsbot_warnings(test_integration)
@@ -49,7 +50,7 @@ ddsbot_warnings(test_hardware_integration)
 # The services must be built before these tests can run them.
 set(ddsbot_services ddsbot ddsbot-plant ddsbot-wheel-controller ddsbot-odometry
   ddsbot-scenario ddsbot-recorder ddsbot-test-node ddsbot-serial-gateway ddsbot-simavr firmware
-  firmware_wrong_version ddsbot-outside-client)
+  firmware_wrong_version ddsbot-outside-client ddsbot-ros2 ddsbot-ros2-probe)
 add_dependencies(test_integration ${ddsbot_services})
 add_dependencies(test_hardware_integration ${ddsbot_services})
 # A test that cannot run here (no network namespaces without root) is

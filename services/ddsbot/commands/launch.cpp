@@ -136,6 +136,10 @@ CLI::App* add_launch_command(CLI::App& app, LaunchRequest& request) {
   launch->add_flag("--allow-drive", graph.allow_drive,
                    "--live, and clients may drive the robot (bridge.allow_drive: true): "
                    "Foxglove's teleop panel, the live page's keys");
+  launch->add_flag("--ros2", graph.ros2,
+                   "speak ROS 2 too: add ddsbot-ros2, the robot's odom, tf, joint_states "
+                   "and diagnostics on ROS 2's topics, driven by its cmd_vel "
+                   "(ros2.domain_id, ros2.namespace; docs/ros2.md)");
   launch->add_flag("--force", graph.force,
                    "with --out: replace a recording already in the folder (and the files "
                    "derived from it: identified.yaml, the figures); without it such a "

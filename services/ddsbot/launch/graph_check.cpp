@@ -88,6 +88,22 @@ void add_bridge(config::Config& config, const GraphRequest& request) {
   config.services.push_back(bridge);
 }
 
+// --ros2: ddsbot-ros2 joins as the bridge does; restarted on failure, since
+// ROS 2 tools rediscover it by themselves.
+void add_ros2(config::Config& config, const GraphRequest& request) {
+  for (const config::ServiceSpec& spec : config.services) {
+    if (spec.executable == kRos2Program) return;  // the config lists it already
+  }
+  config::ServiceSpec ros2;
+  ros2.name = kRos2Service;
+  ros2.executable = kRos2Program;
+  ros2.restart = config::RestartPolicy::on_failure;
+  ros2.max_restarts = 3;
+  ros2.backoff_s = 0.5;
+  if (request.host) ros2.host = *request.host;
+  config.services.push_back(ros2);
+}
+
 // "KEY=VALUE@T": checked as `ddsbot set` checks it.
 LiveChange parse_live_change(const std::string& text) {
   const std::size_t eq = text.find('=');
@@ -149,6 +165,7 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
   for (const std::string& text : request.changes) graph.changes.push_back(parse_live_change(text));
   if (request.allow_drive) config.bridge.allow_drive = true;
   if (request.live || request.allow_drive) add_bridge(config, request);
+  if (request.ros2) add_ros2(config, request);
 
   std::vector<config::ConfigError> errors;
   graph.host = request.host;
@@ -177,6 +194,7 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
     // --out's recorder records where it was asked for.
     return request.only.empty() || (request.out_dir && name == kRecorderService) ||
            ((request.live || request.allow_drive) && name == kBridgeService) ||
+           (request.ros2 && name == kRos2Service) ||
            std::find(request.only.begin(), request.only.end(), name) != request.only.end();
   };
   graph.launcher = launcher_name(request.host, request.only);

@@ -6,6 +6,7 @@ add_library(ddsbot_core STATIC
   src/pose_integration.cpp
   src/twist_limiter.cpp
   src/odometry.cpp
+  src/odometry_covariance.cpp
   src/kinematics.cpp
   src/velocity_estimator.cpp
   src/velocity_controller.cpp

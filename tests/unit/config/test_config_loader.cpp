@@ -803,4 +803,77 @@ services:
   EXPECT_NE(errors[1].find("services[0].host"), std::string::npos) << errors[1];
 }
 
+TEST_F(ConfigLoaderTest, Ros2NamesAreRos2sAndTheRobotNameIsOneToken) {
+  write("robot_a.yaml", std::string(kRobotYaml) + "name: robot_a\n");
+  const cfg::Config c = cfg::load_config(write("ok.yaml", std::string(R"(robot: robot_a.yaml
+ros2:
+  namespace: /fleet/{robot}
+  discovery: localhost
+  cmd_vel_stamped: false
+services:
+  - { name: plant, executable: ddsbot-plant, clock: true }
+)")));
+  EXPECT_EQ(c.robot_name, "robot_a");
+  EXPECT_EQ(c.ros2.ros_namespace, "/fleet/{robot}");
+  EXPECT_EQ(cfg::with_robot_name(c.ros2.ros_namespace, c.robot_name), "/fleet/robot_a");
+  EXPECT_EQ(c.ros2.frame_prefix, "{robot}/");  // the default
+  EXPECT_EQ(c.ros2.discovery, cfg::Ros2Discovery::localhost);
+  EXPECT_FALSE(c.ros2.cmd_vel_stamped);
+
+  write("robot_bad.yaml", std::string(kRobotYaml) + "name: 2nd robot\n");
+  const std::string bad = write("bad.yaml", std::string(R"(robot: robot_bad.yaml
+ros2:
+  namespace: robot_a/
+  frame_prefix: robot_a
+  base_frame: "base link"
+  domain_id: 300
+services:
+  - { name: plant, executable: ddsbot-plant, clock: true }
+)"));
+  const std::vector<std::string> errors = errors_of(bad);
+  ASSERT_EQ(errors.size(), 5u) << ::testing::PrintToString(errors);
+  EXPECT_EQ(errors[0], bad + ":3:14: ros2.namespace: expected / or an absolute ROS 2 namespace "
+                             "such as /robot_a (tokens of letters, digits and _, not starting "
+                             "with a digit; {robot} for robot.name), got 'robot_a/'");
+  EXPECT_EQ(errors[1], bad + ":4:17: ros2.frame_prefix: expected empty or a prefix ending in / "
+                             "such as robot_a/ ({robot} for robot.name), got 'robot_a'");
+  EXPECT_NE(errors[2].find(":5:15: ros2.base_frame: expected a frame id"), std::string::npos)
+      << errors[2];
+  EXPECT_NE(errors[3].find(":6:14: ros2.domain_id:"), std::string::npos) << errors[3];
+  EXPECT_NE(errors[4].find("robot_bad.yaml"), std::string::npos) << errors[4];
+  EXPECT_NE(errors[4].find("name: expected a ROS 2 name token such as robot_a"), std::string::npos)
+      << errors[4];
+}
+
+// controller.limits, as docs/live.md and docs/model-and-control.md write it.
+TEST_F(ConfigLoaderTest, TheLimiterIsConfiguredUnderControllerLimits) {
+  write_robot();
+  const cfg::Config c = cfg::load_config(write("ok.yaml", std::string(R"(robot: robot.yaml
+controller:
+  limits:
+    linear: { max_speed: 0.3, max_reverse_speed: 0.1, max_acceleration: 0.5, max_deceleration: 1.0 }
+    angular: { max_speed: 2.0, max_jerk: 40.0 }
+services:
+  - { name: plant, executable: ddsbot-plant, clock: true }
+)")));
+  EXPECT_EQ(c.controller.limits.linear.max_speed, 0.3);
+  EXPECT_EQ(c.controller.limits.linear.max_reverse_speed, 0.1);
+  EXPECT_EQ(c.controller.limits.linear.max_acceleration, 0.5);
+  EXPECT_EQ(c.controller.limits.linear.max_deceleration, 1.0);
+  EXPECT_EQ(c.controller.limits.angular.max_speed, 2.0);
+  EXPECT_EQ(c.controller.limits.angular.max_jerk, 40.0);
+  EXPECT_EQ(c.controller.limits.angular.max_acceleration, 0.0);  // the default: no limit
+  const std::string bad = write("bad.yaml", std::string(R"(robot: robot.yaml
+controller:
+  limits:
+    linear: { max_speed: -1 }
+services:
+  - { name: plant, executable: ddsbot-plant, clock: true }
+)"));
+  const std::vector<std::string> errors = errors_of(bad);
+  ASSERT_EQ(errors.size(), 1u) << ::testing::PrintToString(errors);
+  EXPECT_NE(errors[0].find(bad + ":4:26: controller.limits.linear.max_speed:"), std::string::npos)
+      << errors[0];
+}
+
 }  // namespace

@@ -36,6 +36,21 @@ TEST(EffectiveConfig, AMalformedEnvironmentIsAnErrorEvenWithTheFlag) {
   unsetenv("DDSBOT_DOMAIN_ID");
 }
 
+// ROS 2's own variable sets the ROS 2 domain, as it does for every ROS 2
+// program, and only that one: the graph's domain stays the file's.
+TEST(EffectiveConfig, RosDomainIdSetsTheRos2DomainOnly) {
+  unsetenv("ROS_DOMAIN_ID");
+  EXPECT_EQ(ddsbot::config::load_effective_config(kSimYaml, std::nullopt, 3).ros2.domain_id, 0);
+  setenv("ROS_DOMAIN_ID", "31", 1);
+  const auto config = ddsbot::config::load_effective_config(kSimYaml, std::nullopt, 3);
+  EXPECT_EQ(config.ros2.domain_id, 31);
+  EXPECT_EQ(config.dds.domain_id, 3);
+  setenv("ROS_DOMAIN_ID", "300", 1);
+  EXPECT_THROW(ddsbot::config::load_effective_config(kSimYaml, std::nullopt, 3),
+               std::invalid_argument);
+  unsetenv("ROS_DOMAIN_ID");
+}
+
 TEST(EffectiveConfig, ModeFlagOverridesTheFileAndOnlyLockstepSimulationWaits) {
   const auto simulated = ddsbot::config::load_effective_config(kSimYaml, std::nullopt, 1);
   EXPECT_EQ(simulated.mode, ddsbot::config::Mode::simulated);

@@ -4,6 +4,7 @@ add_executable(test_core
   test_closed_loop.cpp
   test_velocity_controller.cpp
   test_odometry.cpp
+  test_odometry_covariance.cpp
   test_kinematics.cpp
   test_wheel_control_loop.cpp
   test_plant.cpp

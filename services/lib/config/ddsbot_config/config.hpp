@@ -78,10 +78,12 @@ struct RobotHardware {
   bool invert_right_motor{};
 };
 
-// The robot file (config/robot.yaml): the constants, and how it is connected.
+// The robot file (config/robot.yaml): the constants, how it is connected,
+// and its name among other robots.
 struct RobotFile {
   core::RobotParams constants;
   std::optional<RobotHardware> hardware;  // absent: a robot that is only simulated
+  std::string name;  // a ROS 2 name token: its ROS 2 namespace and frames
 };
 
 // The serial gateway to the Arduino (hardware mode): how it runs the link.
@@ -121,6 +123,23 @@ struct BridgeSection {
   int client_queue_messages{};  // per client, before the oldest are dropped
 };
 
+// How ddsbot-ros2 finds ROS 2 tools: as ROS_AUTOMATIC_DISCOVERY_RANGE does.
+enum class Ros2Discovery { subnet, localhost };
+
+// ddsbot-ros2 (`ddsbot launch --ros2`): the robot on ROS 2's topics.
+// "{robot}" in a name stands for robot.name.
+struct Ros2Section {
+  int domain_id{};               // ROS_DOMAIN_ID in the environment overrides it
+  std::string ros_namespace;     // e.g. /{robot}; "/": none
+  std::string frame_prefix;      // e.g. {robot}/; "": none
+  std::string odom_frame;        // the pose's frame, before the prefix
+  std::string base_frame;        // the robot's frame, before the prefix
+  bool cmd_vel_stamped{};        // cmd_vel is geometry_msgs/TwistStamped, else Twist
+  bool publish_tf{};             // odom -> base_link on tf
+  Ros2Discovery discovery{};
+  double diagnostics_period_s{};  // message time between two diagnostics
+};
+
 struct ServiceSpec {
   std::string name;
   std::string executable;
@@ -150,6 +169,7 @@ struct Config {
   Mode mode{};
   core::RobotParams robot;
   std::optional<RobotHardware> hardware;  // from the robot file; required in hardware mode
+  std::string robot_name;                 // from the robot file
   SourcePlace robot_place;                // the robot file's map (or the inline one)
   SourcePlace baud_place;                 // its hardware.baud, or where it would be
   DdsSection dds;
@@ -161,6 +181,7 @@ struct Config {
   GatewaySection gateway;
   SimavrSection simavr;
   BridgeSection bridge;
+  Ros2Section ros2;
   std::vector<ServiceSpec> services;
 
   bool lockstep() const { return mode == Mode::simulated && plant.clock == PlantClock::lockstep; }

@@ -19,6 +19,8 @@ const std::vector<std::string>& enum_names<Mode>();
 template <>
 const std::vector<std::string>& enum_names<PlantClock>();
 template <>
+const std::vector<std::string>& enum_names<Ros2Discovery>();
+template <>
 const std::vector<std::string>& enum_names<RestartPolicy>();
 template <>
 const std::vector<std::string>& enum_names<OdometryInput>();

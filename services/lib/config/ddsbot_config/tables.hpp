@@ -28,6 +28,11 @@ const Table<ServiceSpec>& service_table();
 const Table<GatewaySection>& gateway_table();
 const Table<SimavrSection>& simavr_table();
 const Table<BridgeSection>& bridge_table();
+const Table<Ros2Section>& ros2_table();
+// A robot.name's problem ("" if it has none): a ROS 2 name token.
+std::string check_ros2_name(const std::string& text);
+// ros2.namespace and ros2.frame_prefix with "{robot}" replaced by robot.name.
+std::string with_robot_name(std::string text, const std::string& robot_name);
 const Table<Fault>& fault_table();
 
 // The reference of every key, as `ddsbot params` and docs/configuration.md show it.

@@ -9,6 +9,12 @@ const std::vector<std::string>& enum_names<Mode>() {
 }
 
 template <>
+const std::vector<std::string>& enum_names<Ros2Discovery>() {
+  static const std::vector<std::string> names{"subnet", "localhost"};
+  return names;
+}
+
+template <>
 const std::vector<std::string>& enum_names<PlantClock>() {
   static const std::vector<std::string> names{"lockstep", "realtime"};
   return names;

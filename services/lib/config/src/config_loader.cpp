@@ -104,6 +104,7 @@ void read_robot(const Value& robot, Config& out) {
     robot_file_table().read(MapReader(v), file);
     out.robot = file.constants;
     out.hardware = file.hardware;
+    out.robot_name = file.name;
     const auto place = [&](const YAML::Node& node) {
       return SourcePlace{v.source().file, node.Mark().line + 1, node.Mark().column + 1};
     };
@@ -212,7 +213,7 @@ Param<Config> robot_param() {
   p.read = [](const Value& v, Config& c) { read_robot(v, c); };
   p.write = [](const Config& c, YAML::Emitter& out) {
     out << YAML::Key << "robot" << YAML::Value;
-    robot_file_table().write(RobotFile{c.robot, c.hardware}, out);
+    robot_file_table().write(RobotFile{c.robot, c.hardware, c.robot_name}, out);
   };
   return p;
 }

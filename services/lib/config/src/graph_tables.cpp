@@ -1,5 +1,6 @@
 // The graph config's sections (config/sim.yaml). Every time and duration is
 // bounded, far below what int64 nanoseconds hold (2.9e11 years).
+#include <cctype>
 #include <cstdint>
 
 #include "ddsbot_config/param_builders.hpp"
@@ -24,7 +25,66 @@ std::string check_server(const std::string& text) {
   return text.empty() ? "" : core::parse_ipv4_port(text).problem;
 }
 
+// ROS 2's names (the "Topic and Service names" design article): tokens of
+// letters, digits and underscores, not starting with a digit.
+bool is_ros2_token(const std::string& token) {
+  if (token.empty() || std::isdigit(static_cast<unsigned char>(token[0]))) return false;
+  for (char c : token) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  }
+  return true;
+}
+
+// "{robot}" is checked as robot.name is: a token.
+std::string with_robot_token(const std::string& text) { return with_robot_name(text, "robot"); }
+
+// Tokens joined by `/`, none empty.
+bool is_ros2_path(const std::string& text) {
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t slash = text.find('/', start);
+    if (!is_ros2_token(text.substr(start, slash - start))) return false;
+    if (slash == std::string::npos) return true;
+    start = slash + 1;
+  }
+}
+
+std::string check_ros2_namespace(const std::string& raw) {
+  const std::string text = with_robot_token(raw);
+  if (text == "/" || (text.size() > 1 && text[0] == '/' && is_ros2_path(text.substr(1)))) return "";
+  return "expected / or an absolute ROS 2 namespace such as /robot_a (tokens of letters, digits "
+         "and _, not starting with a digit; {robot} for robot.name), got '" + raw + "'";
+}
+
+std::string check_ros2_frame_prefix(const std::string& raw) {
+  const std::string text = with_robot_token(raw);
+  if (text.empty() || (text.back() == '/' && is_ros2_path(text.substr(0, text.size() - 1))))
+    return "";
+  return "expected empty or a prefix ending in / such as robot_a/ ({robot} for robot.name), got '" +
+         raw + "'";
+}
+
+std::string check_ros2_frame(const std::string& text) {
+  if (is_ros2_path(text)) return "";
+  return "expected a frame id such as odom (letters, digits and _), got '" + text + "'";
+}
+
 }  // namespace
+
+std::string with_robot_name(std::string text, const std::string& robot_name) {
+  static const std::string placeholder = "{robot}";
+  for (std::size_t at = text.find(placeholder); at != std::string::npos;
+       at = text.find(placeholder, at + robot_name.size())) {
+    text.replace(at, placeholder.size(), robot_name);
+  }
+  return text;
+}
+
+std::string check_ros2_name(const std::string& text) {
+  if (is_ros2_token(text)) return "";
+  return "expected a ROS 2 name token such as robot_a (letters, digits and _, not starting with "
+         "a digit), got '" + text + "'";
+}
 
 const Table<DdsSection>& dds_table() {
   static const Table<DdsSection> table({
@@ -173,6 +233,7 @@ const Table<ControllerSettings>& controller_table() {
           "wheel speed: the difference quotient (as in the course), or edge timing (times of encoder "
           "edges); automatic: edge timing in hardware mode, the difference quotient in "
           "simulated mode"),
+      section<&ControllerSettings::limits>("limits", &twist_limits_table),
   });
   return table;
 }
@@ -234,6 +295,46 @@ const Table<BridgeSection>& bridge_table() {
   return table;
 }
 
+const Table<Ros2Section>& ros2_table() {
+  static const Table<Ros2Section> table({
+      integer<&Ros2Section::domain_id>(
+          "domain_id", 0, Unit{""}, 0, kMaxDomainId,
+          "the ROS 2 domain ddsbot-ros2 joins; ROS_DOMAIN_ID in the environment overrides it"),
+      text<&Ros2Section::ros_namespace>(
+          "namespace", std::string("/{robot}"), TypeName{"ROS 2 namespace"},
+          "the namespace of the robot's ROS 2 topics (/{robot}/odom, ...); {robot} is "
+          "robot.name; /: none",
+          &check_ros2_namespace),
+      text<&Ros2Section::frame_prefix>(
+          "frame_prefix", std::string("{robot}/"), TypeName{"text"},
+          "put before every frame id ({robot}/odom, {robot}/base_link, ...); {robot} is "
+          "robot.name; empty: none",
+          &check_ros2_frame_prefix),
+      text<&Ros2Section::odom_frame>("odom_frame", std::string("odom"), TypeName{"frame id"},
+                                     "the frame odometry's pose is in (REP 105)",
+                                     &check_ros2_frame),
+      text<&Ros2Section::base_frame>("base_frame", std::string("base_link"),
+                                     TypeName{"frame id"},
+                                     "the robot's frame: on the ground, midway between the wheels",
+                                     &check_ros2_frame),
+      flag<&Ros2Section::cmd_vel_stamped>(
+          "cmd_vel_stamped", true,
+          "cmd_vel is geometry_msgs/TwistStamped (diff_drive_controller's default); false: "
+          "geometry_msgs/Twist (teleop_twist_keyboard's default)"),
+      flag<&Ros2Section::publish_tf>("publish_tf", true,
+                                     "odom -> base_link on tf; off when another node (an EKF) "
+                                     "publishes it"),
+      choice<&Ros2Section::discovery>(
+          "discovery", Ros2Discovery::subnet,
+          "subnet: multicast discovery, as ROS 2's default; localhost: this machine only, as "
+          "ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST"),
+      number<&Ros2Section::diagnostics_period_s>(
+          "diagnostics_period_s", 1.0, Unit{"s"}, Range::above(0.0, 3600.0),
+          "run time between two diagnostics messages"),
+  });
+  return table;
+}
+
 const Table<Config>& graph_table() {
   static const Table<Config> table({
       choice<&Config::mode>("mode", Mode::simulated,
@@ -249,6 +350,7 @@ const Table<Config>& graph_table() {
       section<&Config::gateway>("gateway", &gateway_table),
       section<&Config::simavr>("simavr", &simavr_table),
       section<&Config::bridge>("bridge", &bridge_table),
+      section<&Config::ros2>("ros2", &ros2_table),
       services_param(),
   });
   return table;

@@ -1,4 +1,4 @@
-// The robot constants file (config/robot.yaml). No key has a default: a
+// The robot constants file (config/robot.yaml). No constant has a default: a
 // constant that is silently defaulted is a robot that drives wrong. The upper
 // bounds are sanity limits for a small differential-drive robot: a value
 // beyond them is almost certainly a unit mistake (mm for m, ...).
@@ -95,6 +95,11 @@ const Table<RobotFile>& robot_file_table() {
     std::vector<Param<RobotFile>> params = lifted<&RobotFile::constants>(robot_table());
     params.push_back(optional_section<&RobotFile::hardware>("hardware", &robot_hardware_table,
                                                             "the block: needed in hardware mode"));
+    params.push_back(text<&RobotFile::name>(
+        "name", std::string("ddsbot"), TypeName{"ROS 2 name"},
+        "the robot's name among others on one network: its ROS 2 namespace and frame prefix "
+        "(ros2.namespace, ros2.frame_prefix)",
+        &check_ros2_name));
     return params;
   }());
   return table;

@@ -37,6 +37,21 @@ eprosima::fastdds::dds::DomainParticipantQos participant_qos(const std::string& 
 eprosima::fastdds::dds::DataWriterQos writer_qos(Channel channel);
 eprosima::fastdds::dds::DataReaderQos reader_qos(Channel channel);
 
+// ROS 2's side (ddsbot-ros2): what ROS 2's own programs use, so that they
+// match. Its participant talks UDP only (no shared memory: nothing is left in
+// /dev/shm), on every interface with multicast discovery as ROS 2's default,
+// or on the loopback one with unicast discovery as
+// ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST. Its user data names the security
+// enclave as ROS 2's participants do ("enclave=/;").
+eprosima::fastdds::dds::DomainParticipantQos ros2_participant_qos(const std::string& name,
+                                                                  bool localhost_only);
+// ROS 2's profiles: the default one (reliable, volatile, keep last 10), and
+// the latched one of /tf_static and ros_discovery_info (reliable, transient
+// local, keep last 1).
+enum class Ros2Profile { default_profile, latched };
+eprosima::fastdds::dds::DataWriterQos ros2_writer_qos(Ros2Profile profile);
+eprosima::fastdds::dds::DataReaderQos ros2_reader_qos(Ros2Profile profile);
+
 // Samples of history a stream writer keeps: 1 s at 100 Hz.
 inline constexpr int kStreamDepth = 100;
 

@@ -108,4 +108,67 @@ fdds::DataReaderQos reader_qos(Channel channel) {
   return qos;
 }
 
+namespace {
+
+constexpr int kRos2DefaultDepth = 10;  // rmw_qos_profile_default
+constexpr int kRos2LatchedDepth = 1;
+
+template <typename Qos>
+void apply_ros2_profile(Qos& qos, Ros2Profile profile) {
+  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  const bool latched = profile == Ros2Profile::latched;
+  qos.durability().kind =
+      latched ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
+  qos.history().depth = latched ? kRos2LatchedDepth : kRos2DefaultDepth;
+  qos.data_sharing().off();
+  // ROS 2's messages have unbounded strings and sequences: samples are
+  // allocated as big as they come, as rmw_fastrtps does.
+  qos.endpoint().history_memory_policy =
+      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+}
+
+}  // namespace
+
+fdds::DomainParticipantQos ros2_participant_qos(const std::string& name, bool localhost_only) {
+  fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
+  qos.name(name);
+  const std::string enclave = "enclave=/;";
+  qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(enclave.begin(), enclave.end()));
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  qos.transport().use_builtin_transports = false;
+  if (localhost_only) {
+    const std::string loopback = "127.0.0.1";
+    udp->interfaceWhiteList.push_back(loopback);
+    udp->maxInitialPeersRange = kMaxParticipantsPerHost;
+    auto& builtin = qos.wire_protocol().builtin;
+    builtin.metatrafficUnicastLocatorList.clear();
+    builtin.metatrafficUnicastLocatorList.push_back(locator_at(loopback));
+    builtin.initialPeersList.clear();
+    builtin.initialPeersList.push_back(locator_at(loopback));
+    qos.wire_protocol().default_unicast_locator_list.clear();
+    qos.wire_protocol().default_unicast_locator_list.push_back(locator_at(loopback));
+  }
+  qos.transport().user_transports.push_back(udp);
+  // Announced quickly at start, as the graph's are, so that a ROS 2 tool
+  // started at the same time matches within a fraction of a second instead
+  // of at the next announcement (3 s by default).
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  discovery.initial_announcements.count = 5;
+  discovery.initial_announcements.period = {0, 50'000'000};
+  return qos;
+}
+
+fdds::DataWriterQos ros2_writer_qos(Ros2Profile profile) {
+  fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
+  apply_ros2_profile(qos, profile);
+  return qos;
+}
+
+fdds::DataReaderQos ros2_reader_qos(Ros2Profile profile) {
+  fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
+  apply_ros2_profile(qos, profile);
+  return qos;
+}
+
 }  // namespace ddsbot::dds

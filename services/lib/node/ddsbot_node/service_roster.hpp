@@ -21,6 +21,8 @@ inline constexpr const char* kRecorderProgram = "ddsbot-recorder";
 inline constexpr const char* kRecorderService = "recorder";
 inline constexpr const char* kBridgeProgram = "ddsbot-foxglove-bridge";
 inline constexpr const char* kBridgeService = "bridge";
+inline constexpr const char* kRos2Program = "ddsbot-ros2";
+inline constexpr const char* kRos2Service = "ros2";
 // Whether the graph has a recorder in its mode (a lockstep clock waits for it).
 bool has_recorder(const config::Config& config);
 
