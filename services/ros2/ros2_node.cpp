@@ -25,9 +25,17 @@ Ros2Node::Ros2Node(const Ros2NodeParams& params, NodeIo& io, std::unique_ptr<Ros
       names_(params.ros2, params.robot_name),
       covariance_(params.robot, params.robot.sample_period_s),
       link_(std::move(link)),
-      state_readers_{io.reader<msg::WheelStatePubSubType>(topics::wheel_state(core::Side::left)),
-                     io.reader<msg::WheelStatePubSubType>(topics::wheel_state(core::Side::right))},
-      odometry_reader_(io.reader<msg::OdometryEstimatePubSubType>(topics::kOdometry)),
+      // The states best effort too (see the odometry's reader below).
+      state_readers_{io.reader<msg::WheelStatePubSubType>(topics::wheel_state(core::Side::left),
+                                                          dds::Channel::latest),
+                     io.reader<msg::WheelStatePubSubType>(topics::wheel_state(core::Side::right),
+                                                          dds::Channel::latest)},
+      // Best effort, as the control path reads (dds::Channel::latest): the
+      // graph's writers then keep no acknowledgement state for this reader,
+      // which cost 8 % of the lockstep speed measured (docs/performance.md);
+      // a sample lost on the loopback is one ROS 2 does not see.
+      odometry_reader_(
+          io.reader<msg::OdometryEstimatePubSubType>(topics::kOdometry, dds::Channel::latest)),
       status_reader_(io.reader<msg::ServiceStatusPubSubType>(topics::kStatus, dds::Channel::status)),
       body_writer_(io.writer<msg::BodyCommandPubSubType>(topics::kBodyCommand)),
       // Per odometry sample: when its tick's left wheel state was written,

@@ -366,6 +366,17 @@ TEST(Ros2Wire, Ros2sOwnDecoderReadsOdomTfAndJointStatesAsTheTracesHaveThem) {
                                       {"--ros2", "--trace-dir", traces}, std::chrono::seconds(120));
   ASSERT_EQ(run.verdict(), "complete") << run.text();
   ASSERT_EQ(probe.stop(), 0);
+  // Read by ROS 2 and not driven by it, the graph is the graph without it:
+  // in lockstep the traces are byte for byte those of a run without --ros2.
+  const LaunchResult plain = run_launch(lockstep_graph(dir, 153), 152,
+                                        {"--trace-dir", dir + "/plain"}, std::chrono::seconds(120));
+  ASSERT_EQ(plain.verdict(), "complete") << plain.text();
+  for (const char* trace : {"plant.csv", "controller_left.csv", "controller_right.csv",
+                            "odometry.csv"}) {
+    const std::string with_ros2 = read_file(traces + "/" + trace);
+    EXPECT_GT(with_ros2.size(), 10000u) << trace;  // 14 s at 100 Hz: over 1400 rows
+    EXPECT_EQ(with_ros2, read_file(dir + "/plain/" + trace)) << trace;
+  }
 
   const CsvTable odometry = read_csv(traces + "/odometry.csv");
   const CsvTable plant = read_csv(traces + "/plant.csv");
