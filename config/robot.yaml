@@ -6,6 +6,10 @@
 # shield, two Pololu 37D 50:1 motors). `ddsbot params` lists every key with
 # its unit and range; none has a default but the baud rate.
 
+# Its name among other robots on one network: its ROS 2 namespace and frames
+# with `ddsbot launch --ros2` (/ddsbot/odom, ddsbot/base_link; docs/ros2.md).
+name: ddsbot
+
 # Half the tyre's outer diameter: measure the diameter across the tread with
 # calipers, or roll the wheel one turn and divide the distance by 2*pi.
 wheel_radius_m: 0.035

@@ -4,8 +4,9 @@
 # reader (tests/ros2_wire's probe), in real time at 100 Hz over RT_S
 # seconds, median, p99 and max, and the part of it inside ddsbot (to the
 # odom's writing, ros2.csv); then the lockstep speed of the default graph
-# over SIM_S simulated seconds, back to back, without and with --ros2 (a
-# probe reading every ROS 2 topic).
+# over SIM_S simulated seconds, back to back: without --ros2, with it and
+# no ROS 2 reader, with it and a probe reading every ROS 2 topic (on the
+# same cores, writing what it reads to CSV files).
 # Usage: ./scripts/bench-ros2.sh [rt_seconds] [sim_seconds] [BIN]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -61,6 +62,8 @@ echo
 echo "== lockstep speed over $sim_s simulated s"
 "$bin/ddsbot" launch "$work/sim.yaml" --domain 212 --duration "$sim_s" >"$work/plain.log" 2>&1
 echo "without ddsbot-ros2:           $(grep -o 'sim/wall [0-9.]*' "$work/plain.log")"
+"$bin/ddsbot" launch "$work/sim.yaml" --domain 212 --duration "$sim_s" --ros2 >"$work/alone.log" 2>&1
+echo "with it, no ROS 2 reader:      $(grep -o 'sim/wall [0-9.]*' "$work/alone.log")"
 start_probe "$work/probe_lockstep"
 "$bin/ddsbot" launch "$work/sim.yaml" --domain 212 --duration "$sim_s" --ros2 >"$work/ros2.log" 2>&1
 stop_probe

@@ -12,6 +12,8 @@
 #     lockstep speed with and without it (scripts/bench-recorder.sh)
 #   - the Foxglove bridge: the lockstep speed with and without it and a client
 #     (scripts/bench-bridge.sh)
+#   - ddsbot-ros2: the latency from a wheel state to odom at a ROS 2 reader,
+#     and the lockstep speed with and without it (scripts/bench-ros2.sh)
 # Usage: ./scripts/bench.sh [lockstep_sim_seconds] [realtime_seconds] [memory_sim_seconds]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -74,3 +76,7 @@ echo "== the recorder: memory over a long 1 kHz recording, and its cost in locks
 echo
 echo "== the Foxglove bridge: the lockstep speed without it, with a reading client, with one that never reads"
 "$root/scripts/bench-bridge.sh" 300
+
+echo
+echo "== ddsbot-ros2: wheel state -> odom at a ROS 2 reader, and its cost in lockstep speed"
+"$root/scripts/bench-ros2.sh" 60 300

@@ -13,6 +13,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -74,7 +76,8 @@ TextCsv read_text_csv(const std::string& path) {
 }
 
 // Waits, bounded, until `done()`: woken by each file written or moved into
-// `dir` (inotify), not by a sleep.
+// `dir` (inotify), and at least every 250 ms for what no file in it shows
+// (the run ended, say).
 bool wait_in_dir(const std::string& dir, const std::function<bool()>& done,
                  std::chrono::milliseconds timeout) {
   const int fd = inotify_init1(IN_CLOEXEC | IN_NONBLOCK);
@@ -85,7 +88,7 @@ bool wait_in_dir(const std::string& dir, const std::function<bool()>& done,
   while (!ok && Clock::now() < deadline) {
     pollfd pfd{fd, POLLIN, 0};
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-    poll(&pfd, 1, static_cast<int>(std::max<long>(1, left.count())));
+    poll(&pfd, 1, static_cast<int>(std::clamp<long>(left.count(), 1, 250)));
     char events[4096];
     while (read(fd, events, sizeof events) > 0) {
     }
@@ -93,6 +96,13 @@ bool wait_in_dir(const std::string& dir, const std::function<bool()>& done,
   }
   close(fd);
   return ok;
+}
+
+std::string read_file_if_any(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 // ddsbot-ros2-probe as a child process, on loopback discovery.
@@ -135,7 +145,7 @@ class Probe {
   // Until it has discovered the product's writer of `topic`.
   bool wait_for_writer(const std::string& topic) {
     return wait_in_dir(out_dir_, [&] {
-      const std::string text = read_file_or_empty(out_dir_ + "/endpoints.csv");
+      const std::string text = read_file_if_any(out_dir_ + "/endpoints.csv");
       return text.find("writer," + topic + ",") != std::string::npos;
     }, std::chrono::seconds(20));
   }
@@ -167,16 +177,10 @@ class Probe {
     return status_;
   }
   std::string file(const std::string& name) const { return out_dir_ + "/" + name; }
+
   nlohmann::json summary() const { return nlohmann::json::parse(read_file(file("summary.json"))); }
 
  private:
-  static std::string read_file_or_empty(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-
   std::string out_dir_;
   pid_t pid_ = -1;
   bool exited_ = false;
@@ -254,6 +258,44 @@ LineHook when_ready(const std::function<void()>& start) {
   };
 }
 
+// A real-time run of the default graph with --ros2, until the probe in
+// `probe_dir` has seen `enough()`; then SIGINT to the launcher, as Ctrl-C.
+// Matching ROS 2's side takes what discovery takes on a loaded machine, so
+// the run lasts until the probe has its samples, not for a set time.
+struct UntilResult {
+  LaunchResult run;
+  bool enough = false;
+};
+UntilResult run_until(const std::string& dir, int domain, int ros_domain,
+                      const std::string& probe_dir, const std::function<bool()>& enough) {
+  const std::string graph = write_graph(
+      dir, "plant: { clock: realtime }\nrun: { duration_s: 0 }\nros2: { domain_id: " +
+               std::to_string(ros_domain) + ", discovery: localhost }\n" +
+               default_services("never", 0.2));
+  UntilResult result;
+  std::atomic<bool> ended{false};
+  std::thread waiter;
+  result.run = run_launch(
+      graph, domain, {"--ros2", "--trace-dir", dir + "/traces"}, std::chrono::seconds(150),
+      [&](const std::string& line, pid_t launcher, const std::map<std::string, std::vector<pid_t>>&) {
+        if (waiter.joinable() || line.find("[launch] all services ready") == std::string::npos) return;
+        waiter = std::thread([&, launcher] {
+          result.enough = wait_in_dir(probe_dir, [&] { return ended || enough(); },
+                                      std::chrono::seconds(90)) && !ended;
+          if (!ended) kill(launcher, SIGINT);
+        });
+      });
+  ended = true;
+  if (waiter.joinable()) waiter.join();
+  return result;
+}
+
+std::size_t lines_in(const std::string& path) {
+  std::ifstream in(path);
+  return static_cast<std::size_t>(std::count(std::istreambuf_iterator<char>(in),
+                                             std::istreambuf_iterator<char>(), '\n'));
+}
+
 // What the product's participant announced: (kind, topic, type, reliability,
 // durability) of every endpoint of the participant that holds rt/ddsbot/odom.
 std::set<std::vector<std::string>> product_endpoints(const TextCsv& endpoints,
@@ -274,11 +316,21 @@ TEST(Ros2Wire, Ros2ToolsDiscoverRos2sTopicNamesTypeNamesQosAndTheNode) {
   const std::string dir = make_test_dir("ros2_discovery");
   Probe probe(dir + "/probe", 151, "/ddsbot");
   ASSERT_TRUE(probe.wait_ready());
-  const LaunchResult run =
-      run_launch(lockstep_graph(dir, 151), 150, {"--ros2", "--trace-dir", dir + "/traces"},
-                 std::chrono::seconds(120));
-  ASSERT_EQ(run.verdict(), "complete") << run.text();
-  ASSERT_TRUE(probe.wait_for_writer("ros_discovery_info"));
+  const auto seen_everything = [&] {
+    const std::string endpoints = read_file_if_any(probe.file("endpoints.csv"));
+    const std::string diagnostics = read_file_if_any(probe.file("diagnostics.csv"));
+    for (const char* topic : {"odom", "tf", "tf_static", "joint_states", "diagnostics", "cmd_vel"}) {
+      if (endpoints.find(std::string(",rt/ddsbot/") + topic + ",") == std::string::npos) return false;
+    }
+    for (const char* service : {"plant", "controller_left", "controller_right", "odometry", "scenario"}) {
+      if (diagnostics.find(std::string("ddsbot: ") + service) == std::string::npos) return false;
+    }
+    return endpoints.find(",ros_discovery_info,") != std::string::npos &&
+           lines_in(probe.file("tf_static.csv")) == 3 && lines_in(probe.file("discovery_info.csv")) == 2;
+  };
+  const UntilResult until = run_until(dir, 150, 151, dir + "/probe", seen_everything);
+  ASSERT_TRUE(until.enough) << until.run.text();
+  EXPECT_EQ(until.run.verdict(), "stopped") << until.run.text();
   ASSERT_EQ(probe.stop(), 0);
 
   std::string prefix;
@@ -347,14 +399,36 @@ TEST(Ros2Wire, Ros2ToolsDiscoverRos2sTopicNamesTypeNamesQosAndTheNode) {
   EXPECT_EQ(mounts.at(0, "child_frame_id"), "ddsbot/left_wheel");
   EXPECT_EQ(mounts.at(1, "child_frame_id"), "ddsbot/right_wheel");
 
-  // Diagnostics once a simulated second (14 s), each service's state in them.
+  // Diagnostics, each service's state in them.
   const TextCsv diagnostics = read_text_csv(probe.file("diagnostics.csv"));
   std::set<std::string> named;
   for (std::size_t i = 0; i < diagnostics.rows.size(); ++i) named.insert(diagnostics.at(i, "name"));
   for (const char* service : {"plant", "controller_left", "controller_right", "odometry", "scenario"}) {
     EXPECT_EQ(named.count(std::string("ddsbot: ") + service), 1u) << service;
   }
-  EXPECT_GE(probe.summary()["diagnostics"].get<int>(), 10);
+  EXPECT_GE(probe.summary()["diagnostics"].get<int>(), 1);
+}
+
+// Read by ROS 2 and not driven by it, the graph is the graph without it:
+// in lockstep the traces are byte for byte those of a run without --ros2.
+TEST(Ros2Wire, ReadByRos2TheLockstepTracesAreThoseOfARunWithoutIt) {
+  const std::string dir = make_test_dir("ros2_identical");
+  Probe probe(dir + "/probe", 161, "/ddsbot");
+  ASSERT_TRUE(probe.wait_ready());
+  const LaunchResult run = run_launch(lockstep_graph(dir, 161), 160,
+                                      {"--ros2", "--trace-dir", dir + "/traces"},
+                                      std::chrono::seconds(120));
+  ASSERT_EQ(run.verdict(), "complete") << run.text();
+  ASSERT_EQ(probe.stop(), 0);
+  const LaunchResult plain = run_launch(lockstep_graph(dir, 161), 160,
+                                        {"--trace-dir", dir + "/plain"}, std::chrono::seconds(120));
+  ASSERT_EQ(plain.verdict(), "complete") << plain.text();
+  for (const char* trace : {"plant.csv", "controller_left.csv", "controller_right.csv",
+                            "odometry.csv"}) {
+    const std::string with_ros2 = read_file(dir + "/traces/" + trace);
+    EXPECT_GT(with_ros2.size(), 10000u) << trace;  // 14 s at 100 Hz: over 1400 rows
+    EXPECT_EQ(with_ros2, read_file(dir + "/plain/" + trace)) << trace;
+  }
 }
 
 TEST(Ros2Wire, Ros2sOwnDecoderReadsOdomTfAndJointStatesAsTheTracesHaveThem) {
@@ -362,21 +436,12 @@ TEST(Ros2Wire, Ros2sOwnDecoderReadsOdomTfAndJointStatesAsTheTracesHaveThem) {
   Probe probe(dir + "/probe", 153, "/ddsbot");
   ASSERT_TRUE(probe.wait_ready());
   const std::string traces = dir + "/traces";
-  const LaunchResult run = run_launch(lockstep_graph(dir, 153), 152,
-                                      {"--ros2", "--trace-dir", traces}, std::chrono::seconds(120));
-  ASSERT_EQ(run.verdict(), "complete") << run.text();
+  const UntilResult until = run_until(dir, 152, 153, dir + "/probe", [&] {
+    return lines_in(probe.file("raw_odom.txt")) >= 200 && lines_in(probe.file("raw_tf.txt")) >= 200 &&
+           lines_in(probe.file("raw_joint_states.txt")) >= 200;
+  });
+  ASSERT_TRUE(until.enough) << until.run.text();
   ASSERT_EQ(probe.stop(), 0);
-  // Read by ROS 2 and not driven by it, the graph is the graph without it:
-  // in lockstep the traces are byte for byte those of a run without --ros2.
-  const LaunchResult plain = run_launch(lockstep_graph(dir, 153), 152,
-                                        {"--trace-dir", dir + "/plain"}, std::chrono::seconds(120));
-  ASSERT_EQ(plain.verdict(), "complete") << plain.text();
-  for (const char* trace : {"plant.csv", "controller_left.csv", "controller_right.csv",
-                            "odometry.csv"}) {
-    const std::string with_ros2 = read_file(traces + "/" + trace);
-    EXPECT_GT(with_ros2.size(), 10000u) << trace;  // 14 s at 100 Hz: over 1400 rows
-    EXPECT_EQ(with_ros2, read_file(dir + "/plain/" + trace)) << trace;
-  }
 
   const CsvTable odometry = read_csv(traces + "/odometry.csv");
   const CsvTable plant = read_csv(traces + "/plant.csv");
@@ -532,7 +597,11 @@ TEST(Ros2Wire, TwoRobotsOnOneNetworkEachFollowOnlyTheirOwnCmdVel) {
     const std::string robot_dir = dir + "/" + name;
     fs::create_directories(robot_dir);
     write_robot(robot_dir, {});
-    write_file(robot_dir + "/robot.yaml", read_file(robot_dir + "/robot.yaml") + "name: " + name + "\n");
+    std::string robot = read_file(robot_dir + "/robot.yaml");
+    const std::size_t at = robot.find("\nname: ddsbot\n");
+    ASSERT_NE(at, std::string::npos) << "config/robot.yaml names its robot";
+    robot.replace(at, 13, "\nname: " + name);
+    write_file(robot_dir + "/robot.yaml", robot);
     graphs[name] = with_robot_file(driven_graph(robot_dir, 159, 5.0), robot_dir + "/robot.yaml");
   }
   Probe watcher(dir + "/watch_b", 159, "/robot_b");  // reads robot_b, drives nothing
