@@ -38,6 +38,10 @@ struct ReplayNode::Answer {
 namespace {
 
 constexpr auto kFinalDeliveryTimeout = std::chrono::milliseconds(2000);
+// Lockstep: an awaited tick goes out again after this long unanswered (wall
+// time), the first one sooner: as the plant's (plant_node.cpp).
+constexpr std::int64_t kResendAfterNs = 20'000'000;
+constexpr std::int64_t kFirstResendAfterNs = 5'000'000;
 
 // Which IDL type each replayable topic carries.
 struct Reading final : mcap::Visitor {
@@ -216,6 +220,14 @@ bool ReplayNode::answered() const {
   return true;
 }
 
+void ReplayNode::publish_range(std::size_t begin, std::size_t end, bool again) {
+  for (std::size_t i = begin; i < end; ++i) {
+    Publisher& p = *publishers_[samples_[i].publisher];
+    p.publish(samples_[i].data);
+    if (!again) ++p.published;
+  }
+}
+
 Verdict ReplayNode::react_lockstep(Clock::time_point now) {
   for (const auto& a : answers_) a->drain();
   while (answered()) {
@@ -224,18 +236,28 @@ Verdict ReplayNode::react_lockstep(Clock::time_point now) {
     // One tick: every sample of the next stamp, in recorded order.
     const std::uint64_t stamp = samples_[next_].publish_time_ns;
     bool holds_state = false;
+    tick_begin_ = next_;
     while (next_ < samples_.size() && samples_[next_].publish_time_ns == stamp) {
-      Publisher& p = *publishers_[samples_[next_].publisher];
-      p.publish(samples_[next_].data);
-      ++p.published;
       holds_state = holds_state || samples_[next_].is_tick;
       ++next_;
     }
+    tick_end_ = next_;
+    publish_range(tick_begin_, tick_end_, false);
     if (holds_state && !answers_.empty()) {
       awaited_ns_ = static_cast<std::int64_t>(stamp);
       waited_since_ns_ = to_ns(now);
+      resend_at_ns_ = waited_since_ns_ + (ticks_ == 0 ? kFirstResendAfterNs : kResendAfterNs);
       ++ticks_;
     }
+  }
+  // As the plant does: the replayed services read their states best effort,
+  // so a tick they never got (the first, before every endpoint matched; one
+  // lost on the wire) goes out again; a state they already answered they
+  // answer again, and odometry pairs each tick once.
+  if (to_ns(now) >= resend_at_ns_) {
+    publish_range(tick_begin_, tick_end_, true);
+    ++resends_;
+    resend_at_ns_ = to_ns(now) + kResendAfterNs;
   }
   const double waited_s = static_cast<double>(to_ns(now) - waited_since_ns_) * 1e-9;
   if (waited_s < params_.answer_timeout_s) return Verdict::carry_on();
@@ -252,7 +274,8 @@ std::optional<Node::Clock::time_point> ReplayNode::deadline() const {
   if (!started_ || next_ >= samples_.size()) return std::nullopt;
   if (params_.lockstep) {
     if (!awaited_ns_) return std::nullopt;
-    return time_point_at_ns(waited_since_ns_ + core::to_ns(params_.answer_timeout_s));
+    return time_point_at_ns(
+        std::min(resend_at_ns_, waited_since_ns_ + core::to_ns(params_.answer_timeout_s)));
   }
   return due_at(samples_[next_]);
 }
@@ -268,6 +291,11 @@ std::vector<std::string> ReplayNode::report() const {
   std::vector<std::string> lines;
   for (const auto& p : publishers_) {
     lines.push_back("replayed " + std::to_string(p->published) + " samples of " + p->topic);
+  }
+  if (resends_ > 0) {
+    lines.push_back(std::to_string(resends_) + " tick(s) sent again, unanswered for " +
+                    std::to_string(kResendAfterNs / 1'000'000) + " ms (a sample lost, or a " +
+                    "service not yet matched)");
   }
   return lines;
 }

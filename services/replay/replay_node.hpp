@@ -60,13 +60,17 @@ class ReplayNode final : public Node {
   Clock::time_point due_at(const Due& due) const;
   Verdict react_lockstep(Clock::time_point now);
   bool answered() const;  // every answer reached the last published tick
+  void publish_range(std::size_t begin, std::size_t end, bool again);
 
   ReplayParams params_;
   std::vector<std::unique_ptr<Publisher>> publishers_;
   std::vector<std::unique_ptr<Answer>> answers_;
   std::optional<std::int64_t> awaited_ns_;  // lockstep: the tick being answered
   std::int64_t waited_since_ns_ = 0;
+  std::int64_t resend_at_ns_ = 0;           // lockstep: when the awaited tick goes out again
+  std::size_t tick_begin_ = 0, tick_end_ = 0;  // lockstep: its samples
   std::size_t ticks_ = 0;
+  std::size_t resends_ = 0;
   std::vector<Due> samples_;  // the replayed topics, in recorded order
   std::size_t next_ = 0;
   std::optional<Clock::time_point> started_;

@@ -521,7 +521,7 @@ TEST(Ros2Wire, CmdVelFromAnOutsidePublisherDrivesTheRobotThroughTheLimiter) {
   const std::string traces = dir + "/traces";
   std::unique_ptr<Probe> probe;
   const LaunchResult run = run_launch(
-      driven_graph(dir, 155, 5.0), 154, {"--ros2", "--trace-dir", traces}, std::chrono::seconds(120),
+      driven_graph(dir, 155, 8.0), 154, {"--ros2", "--trace-dir", traces}, std::chrono::seconds(120),
       when_ready([&] {
         probe = std::make_unique<Probe>(dir + "/probe", 155, "/ddsbot",
                                         std::vector<std::string>{"--cmd-vel", "0.1,0.3"});
@@ -555,15 +555,15 @@ TEST(Ros2Wire, CmdVelFromAnOutsidePublisherDrivesTheRobotThroughTheLimiter) {
 }
 
 // cmd_vel as geometry_msgs/Twist (ros2.cmd_vel_stamped: false, as
-// teleop_twist_keyboard sends it) from a publisher that dies by SIGKILL after
-// 1.5 s, sending no last zero: the controllers' setpoint timeout (0.5 s)
+// teleop_twist_keyboard sends it) from a publisher that dies by SIGKILL 1.5 s
+// after it matched, sending no last zero: the controllers' setpoint timeout (0.5 s)
 // stops the robot all the same.
 TEST(Ros2Wire, APublisherThatDiesLeavesTheRobotStoppedByTheSetpointTimeout) {
   const std::string dir = make_test_dir("ros2_crash");
   const std::string traces = dir + "/traces";
   std::unique_ptr<Probe> probe;
   const LaunchResult run = run_launch(
-      driven_graph(dir, 157, 6.0, ", cmd_vel_stamped: false"), 156,
+      driven_graph(dir, 157, 10.0, ", cmd_vel_stamped: false"), 156,
       {"--ros2", "--trace-dir", traces}, std::chrono::seconds(120), when_ready([&] {
         probe = std::make_unique<Probe>(
             dir + "/probe", 157, "/ddsbot",
@@ -602,14 +602,14 @@ TEST(Ros2Wire, TwoRobotsOnOneNetworkEachFollowOnlyTheirOwnCmdVel) {
     ASSERT_NE(at, std::string::npos) << "config/robot.yaml names its robot";
     robot.replace(at, 13, "\nname: " + name);
     write_file(robot_dir + "/robot.yaml", robot);
-    graphs[name] = with_robot_file(driven_graph(robot_dir, 159, 5.0), robot_dir + "/robot.yaml");
+    graphs[name] = with_robot_file(driven_graph(robot_dir, 159, 7.0), robot_dir + "/robot.yaml");
   }
   Probe watcher(dir + "/watch_b", 159, "/robot_b");  // reads robot_b, drives nothing
   ASSERT_TRUE(watcher.wait_ready());
   LaunchResult run_b;
   std::thread robot_b([&] {
     run_b = run_launch(graphs["robot_b"], 158,
-                       {"--ros2", "--trace-dir", dir + "/robot_b/traces", "--duration", "8"},
+                       {"--ros2", "--trace-dir", dir + "/robot_b/traces", "--duration", "11"},
                        std::chrono::seconds(120));
   });
   std::unique_ptr<Probe> driver;

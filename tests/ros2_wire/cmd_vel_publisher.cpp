@@ -1,6 +1,7 @@
 #include "cmd_vel_publisher.hpp"
 
 #include <cstdint>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
@@ -71,6 +72,13 @@ void CmdVelPublisher::wait_delivered(double timeout_s) {
   const auto whole_s = static_cast<std::int32_t>(timeout_s);
   const auto rest_ns = static_cast<std::uint32_t>((timeout_s - whole_s) * 1e9);
   writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(whole_s, rest_ns));
+}
+
+bool CmdVelPublisher::matched() const {
+  eprosima::fastdds::dds::PublicationMatchedStatus status;
+  return writer_ != nullptr && writer_->get_publication_matched_status(status) ==
+                                   eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK &&
+         status.current_count > 0;
 }
 
 }  // namespace ros2_probe

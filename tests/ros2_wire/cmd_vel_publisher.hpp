@@ -23,6 +23,8 @@ class CmdVelPublisher {
   // linear.x and angular.z; the other components are zero.
   bool publish(const CmdVel& cmd_vel);
   std::size_t published_count() const { return published_count_; }
+  // A reader of cmd_vel has matched this writer.
+  bool matched() const;
   // Waits until every reader acknowledged what was written, at most timeout_s.
   void wait_delivered(double timeout_s);
 

@@ -161,8 +161,8 @@ std::string usage_text() {
          "    [--cmd-vel-rate-hz 20]\n"
          "    [--raw-count 50]               raw samples kept per captured topic\n"
          "    [--duration-s 0]               0: until SIGINT or SIGTERM\n"
-         "    [--crash-after-s S]            die by SIGKILL after S s: a publisher that\n"
-         "                                   crashes, with no last zero twist\n"
+         "    [--crash-after-s S]            die by SIGKILL S s after cmd_vel matched a reader:\n"
+         "                                   a publisher that crashes, with no last zero twist\n"
          "    [--ready-file PATH]            created once all DDS entities exist\n";
 }
 

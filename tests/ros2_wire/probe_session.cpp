@@ -7,6 +7,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
 #include <utility>
 
@@ -215,13 +216,17 @@ void ProbeSession::run_until(const std::atomic<bool>& stop_requested) {
   const auto cmd_vel_period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(1.0 / options_.cmd_vel_rate_hz));
   auto next_cmd_vel = start;
+  std::optional<Clock::time_point> matched_at;
   while (!stop_requested.load()) {
     const auto now = Clock::now();
     if (options_.duration_s > 0.0 && now - start >= duration) {
       break;
     }
-    if (options_.crash_after_s > 0.0 &&
-        std::chrono::duration<double>(now - start).count() >= options_.crash_after_s) {
+    // The crash counts from the first command a reader could get: on a
+    // loaded machine discovery alone may take longer than the delay.
+    if (cmd_vel_ && !matched_at && cmd_vel_->matched()) matched_at = now;
+    if (options_.crash_after_s > 0.0 && matched_at &&
+        std::chrono::duration<double>(now - *matched_at).count() >= options_.crash_after_s) {
       std::raise(SIGKILL);
     }
     if (cmd_vel_ && now >= next_cmd_vel) {
