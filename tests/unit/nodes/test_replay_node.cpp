@@ -107,25 +107,38 @@ TEST(ReplayNode, InLockstepEachTickWaitsForTheAnswerToTheLast) {
   TestBus bus;
   NodeIo io = test_io(bus, "replay");
   replay::ReplayNode node(lockstep_params(file), io);
-  const auto published = [&] { return bus.written<msg::WheelState>(topics::wheel_state(Side::left)).size(); };
+  // The stamps of the states published so far, resends included (ms).
+  const auto published = [&] {
+    std::vector<std::int64_t> stamps;
+    for (const auto& s : bus.written<msg::WheelState>(topics::wheel_state(Side::left))) {
+      stamps.push_back(s.header().stamp_ns() / kMs);
+    }
+    return stamps;
+  };
+  using Stamps = std::vector<std::int64_t>;
   // The tick stamped 0 goes out at once; however late, the next waits for
-  // an estimate stamped 0 or later.
+  // an estimate stamped 0 or later. Unanswered, the tick goes out again
+  // (the first after 5 ms, then every 20 ms: the plant's resend).
   EXPECT_EQ(node.start(at(0)).kind, Verdict::Kind::carry_on);
-  EXPECT_EQ(published(), 1u);
+  EXPECT_EQ(published(), (Stamps{0}));
+  EXPECT_EQ(*node.deadline(), at(5 * kMs));
   EXPECT_EQ(node.react(at(500 * kMs)).kind, Verdict::Kind::carry_on);
-  EXPECT_EQ(published(), 1u);
+  EXPECT_EQ(published(), (Stamps{0, 0}));
+  EXPECT_EQ(*node.deadline(), at(520 * kMs));
   bus.feed(topics::kOdometry, estimate_at(0));
   EXPECT_EQ(node.react(at(600 * kMs)).kind, Verdict::Kind::carry_on);
-  EXPECT_EQ(published(), 2u);  // the tick stamped 10 ms
+  EXPECT_EQ(published(), (Stamps{0, 0, 10}));  // the tick stamped 10 ms
+  EXPECT_EQ(*node.deadline(), at(620 * kMs));
   // An answer to an older tick does not answer this one.
   bus.feed(topics::kOdometry, estimate_at(0));
   EXPECT_EQ(node.react(at(700 * kMs)).kind, Verdict::Kind::carry_on);
-  EXPECT_EQ(published(), 2u);
+  EXPECT_EQ(published(), (Stamps{0, 0, 10, 10}));
   bus.feed(topics::kOdometry, estimate_at(10 * kMs));
-  EXPECT_EQ(node.react(at(800 * kMs)).kind, Verdict::Kind::carry_on);
-  EXPECT_EQ(published(), 3u);
+  EXPECT_EQ(node.react(at(710 * kMs)).kind, Verdict::Kind::carry_on);
+  EXPECT_EQ(published(), (Stamps{0, 0, 10, 10, 20}));
   bus.feed(topics::kOdometry, estimate_at(20 * kMs));
-  EXPECT_EQ(node.react(at(900 * kMs)).kind, Verdict::Kind::finished);
+  EXPECT_EQ(node.react(at(715 * kMs)).kind, Verdict::Kind::finished);
+  EXPECT_EQ(published().size(), 5u);
 }
 
 TEST(ReplayNode, InLockstepATickUnansweredForTheTimeoutFailsTheRunNamingTheTopic) {
@@ -134,6 +147,8 @@ TEST(ReplayNode, InLockstepATickUnansweredForTheTimeoutFailsTheRunNamingTheTopic
   NodeIo io = test_io(bus, "replay");
   replay::ReplayNode node(lockstep_params(file), io);
   EXPECT_EQ(node.start(at(0)).kind, Verdict::Kind::carry_on);
+  // Sent again at 990 ms; the next resend (1010 ms) is after the timeout.
+  EXPECT_EQ(node.react(at(990 * kMs)).kind, Verdict::Kind::carry_on);
   ASSERT_TRUE(node.deadline().has_value());
   EXPECT_EQ(*node.deadline(), at(1000 * kMs));
   EXPECT_EQ(node.react(at(999 * kMs)).kind, Verdict::Kind::carry_on);
