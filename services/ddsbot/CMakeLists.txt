@@ -16,6 +16,8 @@ add_library(ddsbot_cli STATIC
   commands/replay.cpp
   commands/teleop.cpp
   commands/set.cpp
+  commands/keys.cpp
+  commands/security_documents.cpp
   commands/model_file.cpp
   commands/shipped_config.cpp
   launch/launcher.cpp

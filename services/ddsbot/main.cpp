@@ -16,6 +16,7 @@
 #include "commands/plot.hpp"
 #include "commands/record.hpp"
 #include "commands/set.hpp"
+#include "commands/keys.hpp"
 #include "commands/teleop.hpp"
 #include "commands/replay.hpp"
 #include "commands/sysid.hpp"
@@ -72,6 +73,8 @@ int main(int argc, char** argv) {
   CLI::App* replay_cmd = launcher::add_replay_command(app, replay);
   launcher::SetRequest set;
   CLI::App* set_cmd = launcher::add_set_command(app, set);
+  launcher::KeysRequest keys;
+  const launcher::KeysCommands keys_cmd = launcher::add_keys_command(app, keys);
   launcher::TeleopRequest teleop;
   CLI::App* teleop_cmd = launcher::add_teleop_command(app, teleop);
 
@@ -94,6 +97,8 @@ int main(int argc, char** argv) {
   if (*recover_cmd) return guarded([&] { return launcher::run_recover(recover); });
   if (*replay_cmd) return guarded([&] { return launcher::run_replay(replay); });
   if (*set_cmd) return guarded([&] { return launcher::run_set(set); });
+  if (*keys_cmd.init) return guarded([&] { return launcher::run_keys_init(keys); });
+  if (*keys_cmd.add) return guarded([&] { return launcher::run_keys_add(keys); });
   if (*teleop_cmd) {
     teleop.passed_on = teleop_cmd->remaining();
     return guarded([&] { return launcher::run_teleop(teleop); });

@@ -35,7 +35,8 @@ add_executable(test_integration
   test_foxglove_bridge.cpp
   test_teleop.cpp
   test_live_tuning.cpp
-  test_ros2_wire.cpp)
+  test_ros2_wire.cpp
+  test_security.cpp)
 target_link_libraries(test_integration PRIVATE ddsbot_launch_harness ddsbot::recording_files
   GTest::gtest_main)
 ddsbot_warnings(test_integration)

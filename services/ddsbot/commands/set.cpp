@@ -11,6 +11,8 @@
 #include "ddsbot_dds/network.hpp"
 #include "ddsbot_dds/participant.hpp"
 #include "ddsbot_node/exit_codes.hpp"
+#include "ddsbot_node/graph_network.hpp"
+#include "ddsbot_node/service_roster.hpp"
 #include "ddsbot_node/run_id.hpp"
 #include "ddsbot_node/topics.hpp"
 #include "msg/ParameterPubSubTypes.h"
@@ -79,8 +81,8 @@ int run_set(const SetRequest& request) {
   const config::Config config = config::load_effective_config(
       request.config_path, std::nullopt,
       request.domain_id ? request.domain_id : config::domain_id_from_environment());
-  dds::Participant participant(config.dds.domain_id, "ddsbot-set", partition_of(request.run_id),
-                               false, dds::network_for(config.dds.peers, config.dds.discovery_server));
+  dds::Participant participant(config.dds.domain_id, kSetIdentity, partition_of(request.run_id),
+                               false, graph_network(config, kSetIdentity));
   auto writer = participant.make_writer<msg::ParameterChangePubSubType>(topics::kParameterChange,
                                                                       dds::Channel::stream);
   auto state = participant.make_reader<msg::WheelStatePubSubType>(

@@ -16,6 +16,7 @@
 #include "ddsbot_config/effective_config.hpp"
 #include "ddsbot_config/tables.hpp"
 #include "ddsbot_dds/network.hpp"
+#include "ddsbot_node/graph_network.hpp"
 #include "ddsbot_node/pty_link.hpp"
 #include "ddsbot_node/service_main.hpp"
 #include "ddsbot_node/service_roster.hpp"
@@ -244,7 +245,8 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
     }
   }
   try {
-    dds::network_for(config.dds.peers, config.dds.discovery_server);
+    graph_network(config, kLauncherIdentity);
+    for (const PreparedService& service : graph.services) graph_network(config, service.spec.name);
   } catch (const std::invalid_argument& e) {
     errors.push_back(config::ConfigError{config.path, 0, 0, "", e.what()});
   }

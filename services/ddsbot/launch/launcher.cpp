@@ -1,5 +1,6 @@
 #include "launch/launcher.hpp"
 
+#include "ddsbot_node/graph_network.hpp"
 #include "ddsbot_node/run_registry.hpp"
 #include "ddsbot_node/topics.hpp"
 #include "msg/ParameterPubSubTypes.h"
@@ -365,11 +366,11 @@ void Launcher::stop_discovery_server(ChildProcess& server) {
 
 int Launcher::run() {
   dds::ShutdownSignal shutdown;
-  const dds::Network network = dds::network_for(config_.dds.peers, config_.dds.discovery_server);
+  const dds::Network network = graph_network(config_, kLauncherIdentity);
   // First, so that every client (this launcher's participant too) finds it.
   const std::unique_ptr<ChildProcess> discovery_server = start_discovery_server(network);
-  dds::Participant participant(config_.dds.domain_id, "launcher", partition_of(run_id_), false,
-                               network);
+  dds::Participant participant(config_.dds.domain_id, kLauncherIdentity, partition_of(run_id_),
+                               false, network);
   // launch --set: the changes go out before this launcher is READY (so
   // before the clock starts), kept for the services that join (transient local).
   auto changes = participant.make_writer<msg::ParameterChangePubSubType>(topics::kParameterChange,

@@ -7,8 +7,10 @@ add_library(ddsbot_dds STATIC
   src/shutdown_signal.cpp
   src/exclusive_writer_watch.cpp
   src/network.cpp
-  src/discovery_server.cpp)
+  src/discovery_server.cpp
+  src/security_check.cpp)
 add_library(ddsbot::dds ALIAS ddsbot_dds)
 target_include_directories(ddsbot_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ddsbot_dds PUBLIC ddsbot::core fastrtps fastcdr Threads::Threads)
+target_link_libraries(ddsbot_dds PUBLIC ddsbot::core fastrtps fastcdr Threads::Threads
+  PRIVATE OpenSSL::Crypto)
 ddsbot_warnings(ddsbot_dds)

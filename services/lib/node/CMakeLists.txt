@@ -7,6 +7,7 @@ add_library(ddsbot_node STATIC
   src/lifecycle.cpp
   src/reactor.cpp
   src/node_io.cpp
+  src/graph_network.cpp
   src/service_main.cpp
   src/memory_lock.cpp
   src/status_reporter.cpp

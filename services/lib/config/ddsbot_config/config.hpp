@@ -29,11 +29,17 @@ enum class OdometryInput { automatic, wheel_states };
 // dds.domain_id, --domain and DDSBOT_DOMAIN_ID are all checked against it.
 inline constexpr int kMaxDomainId = 232;
 
+// DDS Security for every participant of the graph (docs/security.md).
+struct DdsSecurity {
+  std::string keys;  // the keystore of `ddsbot keys init`; "": security off
+};
+
 struct DdsSection {
   int domain_id{};
   std::vector<std::string> peers;  // IPv4: every host of the graph; empty: one host, loopback
   std::string discovery_server;    // "IPv4:PORT" of a Fast DDS discovery server; "": none
   bool start_discovery_server{};   // the launcher on the server's host starts it
+  DdsSecurity security;
 };
 
 // Faults the plant stages on purpose, to show that the graph rides them out.

@@ -86,6 +86,17 @@ std::string check_ros2_name(const std::string& text) {
          "a digit), got '" + text + "'";
 }
 
+const Table<DdsSecurity>& dds_security_table() {
+  static const Table<DdsSecurity> table({
+      text<&DdsSecurity::keys>(
+          "keys", std::string(), TypeName{"path"},
+          "DDS Security for every participant of the graph: the keystore `ddsbot keys init DIR` "
+          "made (authenticated, access-controlled, encrypted), relative to the working folder; "
+          "empty: off"),
+  });
+  return table;
+}
+
 const Table<DdsSection>& dds_table() {
   static const Table<DdsSection> table({
       integer<&DdsSection::domain_id>(
@@ -105,6 +116,7 @@ const Table<DdsSection>& dds_table() {
           "start_discovery_server", false,
           "the launcher of the host that owns discovery_server's address starts the server, "
           "and stops it after the run"),
+      section<&DdsSection::security>("security", &dds_security_table),
   });
   return table;
 }

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "ddsbot_dds/keystore.hpp"
+
 namespace ddsbot::dds {
 
 struct Network {
@@ -18,6 +20,9 @@ struct Network {
   // every participant is its client. Port 0: none.
   std::string discovery_server_address;
   int discovery_server_port = 0;
+  // DDS Security (dds.security.keys): authenticated, access-controlled and
+  // encrypted with these files; nullopt: none.
+  std::optional<SecurityFiles> security;
 };
 
 // The network for `peers` (dds.peers): this host's address is the one of

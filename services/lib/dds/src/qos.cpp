@@ -41,6 +41,26 @@ void apply_channel(Qos& qos, Channel channel, int status_depth) {
   qos.history().depth = channel == Channel::status ? status_depth : kStreamDepth;
 }
 
+// Fast DDS's built-in DDS Security plugins, as the OMG specification names
+// them: PKI-DH authentication, permissions access control, AES-GCM-GMAC
+// cryptography.
+void add_security(fdds::DomainParticipantQos& qos, const SecurityFiles& files) {
+  auto& properties = qos.properties().properties();
+  const auto set = [&](const std::string& name, const std::string& value) {
+    properties.emplace_back(name, value);
+  };
+  const auto file = [](const std::string& path) { return "file://" + path; };
+  set("dds.sec.auth.plugin", "builtin.PKI-DH");
+  set("dds.sec.auth.builtin.PKI-DH.identity_ca", file(files.ca_certificate));
+  set("dds.sec.auth.builtin.PKI-DH.identity_certificate", file(files.certificate));
+  set("dds.sec.auth.builtin.PKI-DH.private_key", file(files.private_key));
+  set("dds.sec.access.plugin", "builtin.Access-Permissions");
+  set("dds.sec.access.builtin.Access-Permissions.permissions_ca", file(files.ca_certificate));
+  set("dds.sec.access.builtin.Access-Permissions.governance", file(files.governance));
+  set("dds.sec.access.builtin.Access-Permissions.permissions", file(files.permissions));
+  set("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 }  // namespace
 
 fdds::DomainParticipantQos participant_qos(const std::string& name, const Network& network) {
@@ -88,6 +108,7 @@ fdds::DomainParticipantQos participant_qos(const std::string& name, const Networ
   builtin.discovery_config.initial_announcements.period = {0, 50'000'000};
   builtin.discovery_config.leaseDuration_announcementperiod = {0, 250'000'000};
   builtin.discovery_config.leaseDuration = {kDiscoveryLeaseS, 0};
+  if (network.security) add_security(qos, *network.security);
   return qos;
 }
 

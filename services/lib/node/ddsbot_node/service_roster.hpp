@@ -23,6 +23,10 @@ inline constexpr const char* kBridgeProgram = "ddsbot-foxglove-bridge";
 inline constexpr const char* kBridgeService = "bridge";
 inline constexpr const char* kRos2Program = "ddsbot-ros2";
 inline constexpr const char* kRos2Service = "ros2";
+// The participants of a run that are no service of it: their DDS names, and
+// their identities in a keystore (dds.security.keys).
+inline constexpr const char* kLauncherIdentity = "launcher";
+inline constexpr const char* kSetIdentity = "ddsbot-set";
 // Whether the graph has a recorder in its mode (a lockstep clock waits for it).
 bool has_recorder(const config::Config& config);
 

@@ -1,5 +1,7 @@
 #include "ddsbot_node/service_main.hpp"
 
+#include "ddsbot_node/graph_network.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -113,7 +115,7 @@ int ServiceMain::run(int argc, char** argv, const MakeNode& make) {
   try {
     Reactor reactor;  // first, so that it outlives the readers it listens to
     dds::Participant participant(config.dds.domain_id, name_, partition_of(run_id_), restart_ > 0,
-                                 dds::network_for(config.dds.peers, config.dds.discovery_server));
+                                 graph_network(config, name_));
     dds::Waiter waiter(shutdown_);
     waiter.attach(participant.conflict_condition());
     waiter.attach(reactor.missed());

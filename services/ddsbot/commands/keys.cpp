@@ -1,0 +1,189 @@
+#include "commands/keys.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "commands/security_documents.hpp"
+#include "ddsbot_config/effective_config.hpp"
+#include "ddsbot_dds/keystore.hpp"
+#include "ddsbot_node/exit_codes.hpp"
+#include "ddsbot_node/service_roster.hpp"
+
+extern char** environ;
+
+namespace ddsbot::launcher {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// What every identity may do: write and read the graph's topics in a run's
+// partition, nothing in another domain's or a foreign partition.
+const std::vector<std::string> kGraphTopics{"ddsbot/*"};
+const std::vector<std::string> kRunPartitions{"ddsbot-run-*"};
+
+// `openssl ARGS...`; its error output in the exception when it fails.
+void openssl(const std::vector<std::string>& args) {
+  std::vector<std::string> argv{"openssl"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> raw;
+  for (std::string& a : argv) raw.push_back(a.data());
+  raw.push_back(nullptr);
+  const std::string log = (fs::temp_directory_path() / ("ddsbot-openssl-" + std::to_string(getpid()))).string();
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, "openssl", &actions, nullptr, raw.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) throw std::runtime_error("cannot run openssl (Debian's openssl package)");
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::ifstream in(log);
+  std::ostringstream errors_text;
+  errors_text << in.rdbuf();
+  const std::string errors = errors_text.str();
+  fs::remove(log);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw std::runtime_error("openssl " + args.front() + " failed: " + errors);
+  }
+}
+
+std::string utc(std::time_t t) {
+  char text[32];
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &tm);
+  return text;
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out.flush()) throw std::runtime_error("cannot write " + path);
+}
+
+// S/MIME, as DDS Security reads its documents: signed by the CA, the text in clear.
+void sign(const std::string& dir, const std::string& xml_path, const std::string& signed_path) {
+  openssl({"smime", "-sign", "-text", "-in", xml_path, "-out", signed_path, "-signer",
+           dds::keystore::ca_certificate(dir), "-inkey", dds::keystore::ca_key(dir)});
+}
+
+void make_identity(const std::string& dir, const std::string& name, int days) {
+  const dds::SecurityFiles files = dds::keystore::files_for(dir, name);
+  const std::string own = dds::keystore::identity_dir(dir, name);
+  fs::create_directories(own);
+  const std::string request = own + "/cert.csr";
+  openssl({"req", "-new", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes",
+           "-keyout", files.private_key, "-out", request, "-subj", "/CN=" + name});
+  openssl({"x509", "-req", "-in", request, "-CA", files.ca_certificate, "-CAkey",
+           dds::keystore::ca_key(dir), "-CAserial", dir + "/ca.srl", "-CAcreateserial", "-out",
+           files.certificate, "-days", std::to_string(days)});
+  fs::remove(request);
+  const std::time_t now = std::time(nullptr);
+  Grant grant;
+  grant.identity = name;
+  grant.subject_name = "CN=" + name;
+  grant.not_before = utc(now - 60);  // a minute's slack for clocks a little apart
+  grant.not_after = utc(now + static_cast<std::time_t>(days) * 86400);
+  grant.publish = kGraphTopics;
+  grant.subscribe = kGraphTopics;
+  grant.partitions = kRunPartitions;
+  write_text(own + "/permissions.xml", permissions_xml(grant));
+  sign(dir, own + "/permissions.xml", files.permissions);
+}
+
+// The identities a graph needs: every service of the config, in any mode,
+// and the participants that are no service (the launcher, `ddsbot set`) or
+// that launch adds (--out, --live, --ros2) or that join (`ddsbot teleop`).
+std::vector<std::string> identities_of(const config::Config& config) {
+  std::vector<std::string> names{kLauncherIdentity, kSetIdentity, kRecorderService,
+                                 kBridgeService, kRos2Service, "teleop"};
+  for (const config::ServiceSpec& spec : config.services) {
+    if (std::find(names.begin(), names.end(), spec.name) == names.end()) names.push_back(spec.name);
+  }
+  return names;
+}
+
+}  // namespace
+
+KeysCommands add_keys_command(CLI::App& app, KeysRequest& request) {
+  CLI::App* keys = app.add_subcommand(
+      "keys", "DDS Security keystores: `keys init DIR --config FILE`, then dds.security.keys: DIR");
+  keys->require_subcommand(1);
+  KeysCommands commands;
+  commands.init = keys->add_subcommand(
+      "init", "make a keystore in DIR: a CA, the governance, and an identity with permissions for "
+              "every participant of the config's graph");
+  commands.init->add_option("dir", request.dir, "the keystore's folder (made 0700)")->required();
+  commands.init->add_option("--config", request.config_path, "the graph config")->required();
+  commands.init->add_option("--days", request.days, "validity of the certificates, in days")
+      ->check(CLI::Range(1, 36500));
+  commands.init->add_flag("--force", request.force, "replace a keystore already in DIR");
+  commands.add = keys->add_subcommand("add", "one more identity in the config's keystore");
+  commands.add->add_option("name", request.name, "the identity: a service's name")->required();
+  commands.add->add_option("--config", request.config_path,
+                           "the graph config (its dds.security.keys is the keystore)")
+      ->required();
+  commands.add->add_option("--dir", request.dir, "the keystore, instead of dds.security.keys");
+  commands.add->add_option("--days", request.days, "validity, in days")->check(CLI::Range(1, 36500));
+  return commands;
+}
+
+int run_keys_init(const KeysRequest& request) {
+  const config::Config config = config::load_effective_config(request.config_path, std::nullopt, std::nullopt);
+  const std::string& dir = request.dir;
+  if (fs::exists(dds::keystore::ca_certificate(dir)) && !request.force) {
+    std::fprintf(stderr, "error: %s holds a keystore already (--force replaces it)\n", dir.c_str());
+    return kExitConfigError;
+  }
+  fs::create_directories(dir);
+  fs::permissions(dir, fs::perms::owner_all, fs::perm_options::replace);
+  openssl({"req", "-x509", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes",
+           "-keyout", dds::keystore::ca_key(dir), "-out", dds::keystore::ca_certificate(dir),
+           "-days", std::to_string(request.days), "-subj", "/CN=ddsbot CA"});
+  write_text(dir + "/governance.xml", governance_xml());
+  sign(dir, dir + "/governance.xml", dds::keystore::governance(dir));
+  const std::vector<std::string> names = identities_of(config);
+  for (const std::string& name : names) {
+    make_identity(dir, name, request.days);
+    std::printf("identity %s\n", name.c_str());
+  }
+  std::printf("keystore %s: a CA, the governance and %zu identities, valid %d days; "
+              "set dds.security.keys: %s\n",
+              dir.c_str(), names.size(), request.days, dir.c_str());
+  return 0;
+}
+
+int run_keys_add(const KeysRequest& request) {
+  const config::Config config = config::load_effective_config(request.config_path, std::nullopt, std::nullopt);
+  const std::string dir = request.dir.empty() ? config.dds.security.keys : request.dir;
+  if (dir.empty()) {
+    std::fprintf(stderr, "error: %s sets no dds.security.keys (or give --dir)\n",
+                 request.config_path.c_str());
+    return kExitConfigError;
+  }
+  if (!fs::exists(dds::keystore::ca_key(dir))) {
+    std::fprintf(stderr, "error: %s is no keystore (no %s): ddsbot keys init first\n", dir.c_str(),
+                 dds::keystore::ca_key(dir).c_str());
+    return kExitConfigError;
+  }
+  make_identity(dir, request.name, request.days);
+  std::printf("identity %s in %s\n", request.name.c_str(), dir.c_str());
+  return 0;
+}
+
+}  // namespace ddsbot::launcher

@@ -1,0 +1,170 @@
+// DDS Security (dds.security.keys): a keystore made by `ddsbot keys init`,
+// checked by Debian's `openssl` program (which shares nothing with ddsbot's
+// own checks); the secure graph gives the traces of the graph without it; a
+// participant without keys sees nothing of it; a bad keystore is refused at
+// start, naming the file and why, exit 2.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <filesystem>
+#include <thread>
+
+#include "launch_harness.hpp"
+
+namespace ddsbot::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+LaunchResult keys_init(const std::string& keys, const std::string& config) {
+  return run_program({bin_path("ddsbot"), "keys", "init", keys, "--config", config},
+                     std::chrono::seconds(120));
+}
+
+// `openssl ARGS...`: its exit status and output.
+LaunchResult openssl(const std::vector<std::string>& args) {
+  std::vector<std::string> argv{"/usr/bin/openssl"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return run_program(argv, std::chrono::seconds(30));
+}
+
+// The default graph with the keystore `keys` on (or off, keys "").
+std::string secure_graph(const std::string& dir, const std::string& name, const std::string& keys,
+                         const std::string& sections = "") {
+  const std::string path = dir + "/" + name + ".yaml";
+  write_file(path, graph_config((keys.empty() ? "" : "dds: { security: { keys: " + keys + " } }\n") +
+                                sections + default_services("never", 0.2)));
+  return path;
+}
+
+TEST(Security, KeysInitMakesAKeystoreOpensslVerifies) {
+  const std::string dir = make_test_dir("security_keys");
+  const std::string keys = dir + "/keys";
+  const LaunchResult init = keys_init(keys, secure_graph(dir, "graph", keys));
+  ASSERT_EQ(init.exit_code, 0) << init.text();
+  EXPECT_EQ(fs::status(keys).permissions() & fs::perms::all, fs::perms::owner_all);
+  for (const char* identity : {"launcher", "plant", "controller_left", "controller_right",
+                               "odometry", "scenario", "recorder", "bridge", "ros2"}) {
+    const std::string own = keys + "/identities/" + identity;
+    const LaunchResult chain = openssl({"verify", "-CAfile", keys + "/ca.pem", own + "/cert.pem"});
+    EXPECT_EQ(chain.exit_code, 0) << identity << ": " << chain.text();
+    const LaunchResult subject =
+        openssl({"x509", "-in", own + "/cert.pem", "-noout", "-subject", "-nameopt", "RFC2253"});
+    EXPECT_EQ(subject.text(), std::string("subject=CN=") + identity + "\n");
+    // ECDSA on P-256.
+    const LaunchResult key = openssl({"pkey", "-in", own + "/key.pem", "-noout", "-text"});
+    EXPECT_NE(key.text().find("NIST CURVE: P-256"), std::string::npos) << key.text();
+    const LaunchResult signature =
+        openssl({"smime", "-verify", "-in", own + "/permissions.p7s", "-CAfile", keys + "/ca.pem",
+                 "-out", "/dev/null"});
+    EXPECT_EQ(signature.exit_code, 0) << identity << ": " << signature.text();
+  }
+  const LaunchResult governance = openssl(
+      {"smime", "-verify", "-in", keys + "/governance.p7s", "-CAfile", keys + "/ca.pem", "-out",
+       "/dev/null"});
+  EXPECT_EQ(governance.exit_code, 0) << governance.text();
+  // A keystore is not replaced unasked.
+  EXPECT_EQ(keys_init(keys, dir + "/graph.yaml").exit_code, 2);
+}
+
+TEST(Security, TheSecureGraphGivesTheTracesOfTheGraphWithout) {
+  const std::string dir = make_test_dir("security_traces");
+  const std::string keys = dir + "/keys";
+  ASSERT_EQ(keys_init(keys, secure_graph(dir, "secure", keys)).exit_code, 0);
+  const LaunchResult secure =
+      run_launch(dir + "/secure.yaml", 170, {"--trace-dir", dir + "/secure"}, std::chrono::seconds(120));
+  ASSERT_EQ(secure.verdict(), "complete") << secure.text();
+  const LaunchResult plain = run_launch(secure_graph(dir, "plain", ""), 170,
+                                        {"--trace-dir", dir + "/plain"}, std::chrono::seconds(120));
+  ASSERT_EQ(plain.verdict(), "complete") << plain.text();
+  for (const char* trace : {"plant.csv", "controller_left.csv", "controller_right.csv", "odometry.csv"}) {
+    const std::string with_security = read_file(dir + "/secure/" + trace);
+    EXPECT_GT(with_security.size(), 10000u) << trace;
+    EXPECT_EQ(with_security, read_file(dir + "/plain/" + trace)) << trace;
+  }
+}
+
+// A participant with no keys, on the graph's domain and partition, with the
+// profile that lets an outside tool read a graph without security
+// (config/fastdds_client.xml; OutsideClient tests read one so): it matches
+// no writer, so not one wheel state reaches it.
+TEST(Security, AParticipantWithoutKeysReceivesNothingOfTheGraph) {
+  const std::string dir = make_test_dir("security_stranger");
+  const std::string keys = dir + "/keys";
+  ASSERT_EQ(keys_init(keys, secure_graph(dir, "secure", keys,
+                                         "plant: { clock: realtime }\nrun: { duration_s: 0 }\n"))
+                .exit_code,
+            0);
+  LaunchResult stranger;
+  std::thread client;
+  std::string partition;
+  const LaunchResult run = run_launch(
+      dir + "/secure.yaml", 171, {}, std::chrono::seconds(120),
+      [&](const std::string& line, pid_t launcher, const std::map<std::string, std::vector<pid_t>>&) {
+        static const std::string partition_mark = "partition ";
+        const std::size_t at = line.find(partition_mark);
+        if (partition.empty() && at != std::string::npos && line.find("[launch] run ") == 0) {
+          partition = line.substr(at + partition_mark.size());
+        }
+        // Once the graph runs: the client waits 4 s for a sample.
+        if (client.joinable() || partition.empty() ||
+            line.find("[launch] all services ready") == std::string::npos) {
+          return;
+        }
+        client = std::thread([&, launcher] {
+          setenv("FASTRTPS_DEFAULT_PROFILES_FILE", source_path("config/fastdds_client.xml").c_str(), 1);
+          stranger = run_program({bin_path("ddsbot-outside-client"), "--domain", "171",
+                                  "--partition", partition, "--count", "1", "--timeout-s", "4"},
+                                 std::chrono::seconds(60));
+          kill(launcher, SIGINT);
+        });
+      });
+  if (client.joinable()) client.join();
+  unsetenv("FASTRTPS_DEFAULT_PROFILES_FILE");
+  EXPECT_EQ(run.verdict(), "stopped") << run.text();
+  // Exit 1: no sample within its timeout, while the graph ran throughout.
+  EXPECT_EQ(stranger.exit_code, 1) << stranger.text();
+  EXPECT_GT(run.summary["sim_s"].get<double>(), 3.0) << run.summary.dump();
+}
+
+// Each refused at start, nothing started, exit 2, the message naming the
+// file and why.
+TEST(Security, ABadKeystoreIsRefusedAtStartNamingTheFileAndWhy) {
+  const std::string dir = make_test_dir("security_refused");
+  const std::string keys = dir + "/keys", other = dir + "/other";
+  const std::string graph = secure_graph(dir, "secure", keys);
+  ASSERT_EQ(keys_init(keys, graph).exit_code, 0);
+  ASSERT_EQ(keys_init(other, graph).exit_code, 0);
+  const std::string plant = keys + "/identities/plant";
+  const auto refused = [&](const std::string& what, const std::string& file, const std::string& why) {
+    const LaunchResult run = run_launch(graph, 172, {}, std::chrono::seconds(60));
+    EXPECT_EQ(run.exit_code, 2) << what << ": " << run.text();
+    EXPECT_TRUE(run.pids.empty()) << what << ": nothing starts";
+    EXPECT_TRUE(run.has_line(file)) << what << ": " << run.text();
+    EXPECT_TRUE(run.has_line(why)) << what << ": " << run.text();
+  };
+  // A certificate (and its key) from another keystore's CA.
+  fs::copy_file(plant + "/cert.pem", dir + "/cert.pem");
+  fs::copy_file(plant + "/key.pem", dir + "/key.pem");
+  fs::copy_file(other + "/identities/plant/cert.pem", plant + "/cert.pem", fs::copy_options::overwrite_existing);
+  fs::copy_file(other + "/identities/plant/key.pem", plant + "/key.pem", fs::copy_options::overwrite_existing);
+  refused("another CA", plant + "/cert.pem", "certificate signature failure");
+  // Its own certificate with another identity's key.
+  fs::copy_file(dir + "/cert.pem", plant + "/cert.pem", fs::copy_options::overwrite_existing);
+  fs::copy_file(keys + "/identities/odometry/key.pem", plant + "/key.pem", fs::copy_options::overwrite_existing);
+  refused("a key not the certificate's", plant + "/key.pem", "not the key of");
+  fs::copy_file(dir + "/key.pem", plant + "/key.pem", fs::copy_options::overwrite_existing);
+  // The permissions edited after signing: one topic more for the plant.
+  std::string permissions = read_file(plant + "/permissions.p7s");
+  const std::size_t at = permissions.find("<topic>ddsbot/*</topic>");
+  ASSERT_NE(at, std::string::npos);
+  permissions.replace(at, 23, "<topic>*</topic>");
+  write_file(plant + "/permissions.p7s", permissions);
+  refused("permissions edited", plant + "/permissions.p7s", "does not verify against the keystore's CA");
+  // An identity missing altogether.
+  fs::remove_all(plant);
+  refused("no identity", plant, "ddsbot keys add plant");
+}
+
+}  // namespace
+}  // namespace ddsbot::testing
