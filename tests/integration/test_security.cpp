@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <thread>
 
@@ -59,6 +60,18 @@ TEST(Security, KeysInitMakesAKeystoreOpensslVerifies) {
                  "-out", "/dev/null"});
     EXPECT_EQ(signature.exit_code, 0) << identity << ": " << signature.text();
   }
+  // Least privilege: a wheel's controller may write that wheel's command
+  // (and its status), not the other's; teleop may write the body command only.
+  const std::string left = read_file(keys + "/identities/controller_left/permissions.xml");
+  const std::string publish = left.substr(left.find("<publish>"), left.find("</publish>") - left.find("<publish>"));
+  EXPECT_NE(publish.find("<topic>ddsbot/wheel/left/command</topic>"), std::string::npos) << left;
+  EXPECT_NE(publish.find("<topic>ddsbot/status</topic>"), std::string::npos) << left;
+  EXPECT_EQ(publish.find("right"), std::string::npos) << left;
+  EXPECT_EQ(std::count(publish.begin(), publish.end(), '\n'), 8) << publish;  // those two only
+  const std::string teleop = read_file(keys + "/identities/teleop/permissions.xml");
+  EXPECT_NE(teleop.find("<topic>ddsbot/body/command</topic>"), std::string::npos) << teleop;
+  EXPECT_EQ(teleop.find("wheel/left/command"), std::string::npos) << teleop;
+  EXPECT_EQ(teleop.find("wheel/right/command"), std::string::npos) << teleop;
   const LaunchResult governance = openssl(
       {"smime", "-verify", "-in", keys + "/governance.p7s", "-CAfile", keys + "/ca.pem", "-out",
        "/dev/null"});
@@ -127,6 +140,45 @@ TEST(Security, AParticipantWithoutKeysReceivesNothingOfTheGraph) {
   EXPECT_GT(run.summary["sim_s"].get<double>(), 3.0) << run.summary.dump();
 }
 
+// teleop's identity may write the body command and nothing else: a wheel
+// controller started under it (as a stranger holding teleop's keys would)
+// is refused its endpoints by access control and ends, and the plant
+// applies nothing of it: the run's traces are those of a run without it.
+TEST(Security, AnAuthenticatedParticipantWithoutTheGrantCannotCommandTheWheels) {
+  const std::string dir = make_test_dir("security_grant");
+  const std::string keys = dir + "/keys";
+  const std::string sections = "run: { duration_s: 40 }\n";
+  ASSERT_EQ(keys_init(keys, secure_graph(dir, "secure", keys, sections)).exit_code, 0);
+  LaunchResult impostor;
+  std::thread thread;
+  std::string run_id;
+  const LaunchResult run = run_launch(
+      dir + "/secure.yaml", 173, {"--trace-dir", dir + "/secure"}, std::chrono::seconds(120),
+      [&](const std::string& line, pid_t, const std::map<std::string, std::vector<pid_t>>&) {
+        static const std::string mark = "[launch] run ";
+        if (run_id.empty() && line.rfind(mark, 0) == 0) {
+          run_id = line.substr(mark.size(), line.find(':') - mark.size());
+        }
+        if (thread.joinable() || line.find("[launch] all services ready") == std::string::npos) return;
+        thread = std::thread([&] {
+          impostor = run_program({bin_path("ddsbot-wheel-controller"), "--config",
+                                  dir + "/secure.yaml", "--domain", "173", "--name", "teleop",
+                                  "--wheel", "left", "--run-id", run_id},
+                                 std::chrono::seconds(60));
+        });
+      });
+  if (thread.joinable()) thread.join();
+  ASSERT_EQ(run.verdict(), "complete") << run.text();
+  EXPECT_NE(impostor.exit_code, 0) << impostor.text();
+  EXPECT_FALSE(impostor.timed_out);
+  const LaunchResult plain = run_launch(secure_graph(dir, "plain", "", sections), 173,
+                                        {"--trace-dir", dir + "/plain"}, std::chrono::seconds(120));
+  ASSERT_EQ(plain.verdict(), "complete") << plain.text();
+  for (const char* trace : {"plant.csv", "controller_left.csv", "odometry.csv"}) {
+    EXPECT_EQ(read_file(dir + "/secure/" + trace), read_file(dir + "/plain/" + trace)) << trace;
+  }
+}
+
 // Each refused at start, nothing started, exit 2, the message naming the
 // file and why.
 TEST(Security, ABadKeystoreIsRefusedAtStartNamingTheFileAndWhy) {
@@ -154,11 +206,12 @@ TEST(Security, ABadKeystoreIsRefusedAtStartNamingTheFileAndWhy) {
   fs::copy_file(keys + "/identities/odometry/key.pem", plant + "/key.pem", fs::copy_options::overwrite_existing);
   refused("a key not the certificate's", plant + "/key.pem", "not the key of");
   fs::copy_file(dir + "/key.pem", plant + "/key.pem", fs::copy_options::overwrite_existing);
-  // The permissions edited after signing: one topic more for the plant.
+  // The permissions edited after signing: every topic for the plant.
   std::string permissions = read_file(plant + "/permissions.p7s");
-  const std::size_t at = permissions.find("<topic>ddsbot/*</topic>");
+  const std::string granted = "<topic>ddsbot/status</topic>";
+  const std::size_t at = permissions.find(granted);
   ASSERT_NE(at, std::string::npos);
-  permissions.replace(at, 23, "<topic>*</topic>");
+  permissions.replace(at, granted.size(), "<topic>*</topic>");
   write_file(plant + "/permissions.p7s", permissions);
   refused("permissions edited", plant + "/permissions.p7s", "does not verify against the keystore's CA");
   // An identity missing altogether.

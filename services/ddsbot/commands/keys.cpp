@@ -11,15 +11,24 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <optional>
+#include <set>
+#include <tuple>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
+#include "commands/graph.hpp"
 #include "commands/security_documents.hpp"
+#include "launch/child_process.hpp"
+#include "launch/config_handoff.hpp"
+#include "launch/graph_check.hpp"
 #include "ddsbot_config/effective_config.hpp"
 #include "ddsbot_dds/keystore.hpp"
 #include "ddsbot_node/exit_codes.hpp"
 #include "ddsbot_node/service_roster.hpp"
+#include "ddsbot_node/topics.hpp"
 
 extern char** environ;
 
@@ -29,10 +38,77 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// What every identity may do: write and read the graph's topics in a run's
-// partition, nothing in another domain's or a foreign partition.
-const std::vector<std::string> kGraphTopics{"ddsbot/*"};
+// Every grant is in a run's partition only.
 const std::vector<std::string> kRunPartitions{"ddsbot-run-*"};
+
+// What one identity may write and read.
+struct Topics {
+  std::set<std::string> publish, subscribe;
+};
+using Grants = std::map<std::string, Topics>;
+
+// Least privilege, generated: each service may write and read exactly the
+// topics its program declares (its --print-io, as `ddsbot graph` asks), in
+// either mode, and its status; the participants that are no service get
+// theirs from what their code opens. Launch's additions (--out, --live,
+// --ros2) and `ddsbot teleop` are asked as services; so the clock's grant
+// has what it reads when a recorder is in the run.
+Grants graph_grants(const std::string& config_path) {
+  Grants grants;
+  const auto both = [&](const std::string& identity, const std::string& topic) {
+    grants[identity].publish.insert(topic);
+    grants[identity].subscribe.insert(topic);
+  };
+  for (const char* mode : {"simulated", "hardware"}) {
+    GraphRequest request;
+    request.config_path = config_path;
+    request.mode = std::string(mode);
+    request.check_keys = false;  // the keystore is what is being made
+    request.live = true;
+    request.ros2 = true;
+    request.out_dir = "recording";  // asked for its topics, a recorder leaves its folder alone
+    PreparedGraph graph;
+    try {
+      graph = prepare_graph(request);
+    } catch (const std::exception& e) {
+      std::printf("keys: no %s mode in %s (%s): its services get no grant\n", mode,
+                  config_path.c_str(), e.what());
+      continue;
+    }
+    for (const auto& [name, program, args] :
+         {std::tuple{"teleop", "ddsbot-teleop", std::vector<std::string>{}}}) {
+      bool listed = false;
+      for (const PreparedService& s : graph.services) listed = listed || s.spec.name == name;
+      const std::optional<std::string> path = find_executable(program);
+      if (listed || !path) continue;
+      config::ServiceSpec spec;
+      spec.name = name;
+      spec.executable = program;
+      spec.args = args;
+      graph.services.push_back(PreparedService{spec, *path});
+    }
+    const ConfigHandoff handoff(graph.config);
+    for (const PreparedService& service : graph.services) {
+      const ServiceTopics topics = service_topics(service, handoff);
+      Topics& own = grants[service.spec.name];
+      own.publish.insert(topics.writes.begin(), topics.writes.end());
+      own.subscribe.insert(topics.reads.begin(), topics.reads.end());
+      both(service.spec.name, topics::kStatus);  // every service's lifecycle
+    }
+  }
+  // The bridge drives and tunes only when its config says so
+  // (bridge.allow_drive, launch --allow-drive): it may, and it checks.
+  grants[kBridgeService].publish.insert({topics::kBodyCommand, topics::kParameterChange});
+  // The launcher: the monitor's readers; its status (the clock waits for its READY), the resume and --set writers.
+  Topics& launcher = grants[kLauncherIdentity];
+  launcher.subscribe.insert({topics::kStatus, topics::kTickDigest, topics::kOdometry,
+                             topics::kGroundTruth, topics::kLinkHealth});
+  launcher.publish.insert({topics::kStatus, topics::kOdometryResume, topics::kParameterChange});
+  // ddsbot set: the newest wheel state's stamp in, the change out.
+  grants[kSetIdentity].subscribe.insert(topics::wheel_state(core::Side::left));
+  grants[kSetIdentity].publish.insert(topics::kParameterChange);
+  return grants;
+}
 
 // `openssl ARGS...`; its error output in the exception when it fails.
 void openssl(const std::vector<std::string>& args) {
@@ -82,7 +158,7 @@ void sign(const std::string& dir, const std::string& xml_path, const std::string
            dds::keystore::ca_certificate(dir), "-inkey", dds::keystore::ca_key(dir)});
 }
 
-void make_identity(const std::string& dir, const std::string& name, int days) {
+void make_identity(const std::string& dir, const std::string& name, int days, const Topics& topics) {
   const dds::SecurityFiles files = dds::keystore::files_for(dir, name);
   const std::string own = dds::keystore::identity_dir(dir, name);
   fs::create_directories(own);
@@ -99,24 +175,13 @@ void make_identity(const std::string& dir, const std::string& name, int days) {
   grant.subject_name = "CN=" + name;
   grant.not_before = utc(now - 60);  // a minute's slack for clocks a little apart
   grant.not_after = utc(now + static_cast<std::time_t>(days) * 86400);
-  grant.publish = kGraphTopics;
-  grant.subscribe = kGraphTopics;
+  grant.publish.assign(topics.publish.begin(), topics.publish.end());
+  grant.subscribe.assign(topics.subscribe.begin(), topics.subscribe.end());
   grant.partitions = kRunPartitions;
   write_text(own + "/permissions.xml", permissions_xml(grant));
   sign(dir, own + "/permissions.xml", files.permissions);
 }
 
-// The identities a graph needs: every service of the config, in any mode,
-// and the participants that are no service (the launcher, `ddsbot set`) or
-// that launch adds (--out, --live, --ros2) or that join (`ddsbot teleop`).
-std::vector<std::string> identities_of(const config::Config& config) {
-  std::vector<std::string> names{kLauncherIdentity, kSetIdentity, kRecorderService,
-                                 kBridgeService, kRos2Service, "teleop"};
-  for (const config::ServiceSpec& spec : config.services) {
-    if (std::find(names.begin(), names.end(), spec.name) == names.end()) names.push_back(spec.name);
-  }
-  return names;
-}
 
 }  // namespace
 
@@ -144,7 +209,6 @@ KeysCommands add_keys_command(CLI::App& app, KeysRequest& request) {
 }
 
 int run_keys_init(const KeysRequest& request) {
-  const config::Config config = config::load_effective_config(request.config_path, std::nullopt, std::nullopt);
   const std::string& dir = request.dir;
   if (fs::exists(dds::keystore::ca_certificate(dir)) && !request.force) {
     std::fprintf(stderr, "error: %s holds a keystore already (--force replaces it)\n", dir.c_str());
@@ -157,14 +221,15 @@ int run_keys_init(const KeysRequest& request) {
            "-days", std::to_string(request.days), "-subj", "/CN=ddsbot CA"});
   write_text(dir + "/governance.xml", governance_xml());
   sign(dir, dir + "/governance.xml", dds::keystore::governance(dir));
-  const std::vector<std::string> names = identities_of(config);
-  for (const std::string& name : names) {
-    make_identity(dir, name, request.days);
-    std::printf("identity %s\n", name.c_str());
+  const Grants grants = graph_grants(request.config_path);
+  for (const auto& [name, topics] : grants) {
+    make_identity(dir, name, request.days, topics);
+    std::printf("identity %s: writes %zu topics, reads %zu\n", name.c_str(), topics.publish.size(),
+                topics.subscribe.size());
   }
   std::printf("keystore %s: a CA, the governance and %zu identities, valid %d days; "
               "set dds.security.keys: %s\n",
-              dir.c_str(), names.size(), request.days, dir.c_str());
+              dir.c_str(), grants.size(), request.days, dir.c_str());
   return 0;
 }
 
@@ -181,8 +246,20 @@ int run_keys_add(const KeysRequest& request) {
                  dds::keystore::ca_key(dir).c_str());
     return kExitConfigError;
   }
-  make_identity(dir, request.name, request.days);
-  std::printf("identity %s in %s\n", request.name.c_str(), dir.c_str());
+  // A service of the graph gets its grants; any other name reads every
+  // topic and writes only its status (a tool that watches).
+  const Grants grants = graph_grants(request.config_path);
+  const auto found = grants.find(request.name);
+  Topics topics;
+  if (found != grants.end()) {
+    topics = found->second;
+  } else {
+    topics.subscribe = {"ddsbot/*"};
+    topics.publish = {topics::kStatus};
+  }
+  make_identity(dir, request.name, request.days, topics);
+  std::printf("identity %s in %s: writes %zu topics, reads %zu\n", request.name.c_str(), dir.c_str(),
+              topics.publish.size(), topics.subscribe.size());
   return 0;
 }
 

@@ -245,6 +245,7 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
     }
   }
   try {
+    if (!request.check_keys) config.dds.security.keys.clear();
     graph_network(config, kLauncherIdentity);
     for (const PreparedService& service : graph.services) graph_network(config, service.spec.name);
   } catch (const std::invalid_argument& e) {

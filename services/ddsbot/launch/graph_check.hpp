@@ -23,6 +23,7 @@ struct GraphRequest {
   bool live = false;                     // --live: add the Foxglove bridge
   bool allow_drive = false;              // --allow-drive: bridge.allow_drive: true
   bool ros2 = false;                     // --ros2: add ddsbot-ros2
+  bool check_keys = true;                // with dds.security.keys: every identity's files
   std::vector<std::string> changes;      // --set KEY=VALUE@T, as typed
   bool force = false;                    // --force: it may replace a recording there
   bool lossless = false;                 // --lossless: a lost state fails the run
