@@ -24,6 +24,7 @@
 #include "launch/child_process.hpp"
 #include "launch/config_handoff.hpp"
 #include "launch/graph_check.hpp"
+#include "ddsbot_config/config_enums.hpp"
 #include "ddsbot_config/effective_config.hpp"
 #include "ddsbot_dds/keystore.hpp"
 #include "ddsbot_node/exit_codes.hpp"
@@ -59,10 +60,10 @@ Grants graph_grants(const std::string& config_path) {
     grants[identity].publish.insert(topic);
     grants[identity].subscribe.insert(topic);
   };
-  for (const char* mode : {"simulated", "hardware"}) {
+  for (const std::string& mode : config::enum_names<config::Mode>()) {
     GraphRequest request;
     request.config_path = config_path;
-    request.mode = std::string(mode);
+    request.mode = mode;
     request.check_keys = false;  // the keystore is what is being made
     request.live = true;
     request.ros2 = true;
@@ -71,7 +72,7 @@ Grants graph_grants(const std::string& config_path) {
     try {
       graph = prepare_graph(request);
     } catch (const std::exception& e) {
-      std::printf("keys: no %s mode in %s (%s): its services get no grant\n", mode,
+      std::printf("keys: no %s mode in %s (%s): its services get no grant\n", mode.c_str(),
                   config_path.c_str(), e.what());
       continue;
     }
