@@ -317,11 +317,15 @@ async function page() {
       return n;
     });
     // The gain, typed into the page and applied: the run's value follows.
+    // Focused first, as a user's click does: the page refills an empty
+    // field that is not focused with the run's value, once a second.
+    await tab.focus("#kp-input");
     await tab.$eval("#kp-input", (e) => { e.value = ""; });
     await tab.type("#kp-input", "3.5");
     await tab.click("#tune-apply");
     await tab.waitForFunction(() => document.getElementById("kp").textContent === "3.50", { timeout: 20000 });
     result.checks.page_kp_after_set = await number("kp");
+    await tab.focus("#kp-input");
     await tab.$eval("#kp-input", (e) => { e.value = ""; });
     await tab.type("#kp-input", "5000");
     await tab.click("#tune-apply");
