@@ -1,6 +1,7 @@
 #include "ros2_node.hpp"
 
 #include "ddsbot_core/stamp.hpp"
+#include "ddsbot_node/convert.hpp"
 #include "ddsbot_node/log.hpp"
 #include "ddsbot_node/topics.hpp"
 
@@ -153,11 +154,7 @@ void Ros2Node::take_cmd_vel() {
 }
 
 void Ros2Node::write_body(const core::BodyTwist& twist) {
-  msg::BodyCommand command;
-  command.header().seq(body_seq_++);
-  command.header().stamp_ns(newest_stamp_ns_);
-  command.linear_m_s(twist.linear_m_s);
-  command.angular_rad_s(twist.angular_rad_s);
+  msg::BodyCommand command = convert::to_msg(twist, body_seq_++, newest_stamp_ns_);
   body_writer_.write(command);
 }
 

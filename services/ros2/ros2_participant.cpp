@@ -76,12 +76,9 @@ Ros2Participant::Ros2Participant(const Ros2ParticipantParams& params, const Name
   const fdds::TypeSupport twist_type =
       stamped_ ? fdds::TypeSupport(new geometry_msgs::msg::dds_::TwistStamped_PubSubType())
                : fdds::TypeSupport(new geometry_msgs::msg::dds_::Twist_PubSubType());
-  twist_type.register_type(participant_);
   const std::string cmd_vel_topic = names.dds_topic(kCmdVelTopic);
-  fdds::Topic* topic = participant_->create_topic(cmd_vel_topic, twist_type.get_type_name(),
-                                                  fdds::TOPIC_QOS_DEFAULT);
-  check(topic, "topic " + cmd_vel_topic);
-  cmd_vel_ = subscriber_->create_datareader(topic, dds::ros2_reader_qos(Ros2Profile::default_profile));
+  cmd_vel_ = subscriber_->create_datareader(topic(cmd_vel_topic, twist_type),
+                                            dds::ros2_reader_qos(Ros2Profile::default_profile));
   check(cmd_vel_, "reader of " + cmd_vel_topic);
   cmd_vel_->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
   discovery_info_ = make_writer(
@@ -97,15 +94,19 @@ Ros2Participant::~Ros2Participant() {
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
+// tf and tf_static share a type; each name is one topic.
+fdds::Topic* Ros2Participant::topic(const std::string& dds_topic, fdds::TypeSupport type) {
+  type.register_type(participant_);
+  fdds::Topic* made =
+      participant_->create_topic(dds_topic, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  check(made, "topic " + dds_topic);
+  return made;
+}
+
 fdds::DataWriter* Ros2Participant::make_writer(const std::string& dds_topic,
                                                fdds::TypeSupport type, dds::Ros2Profile profile) {
-  type.register_type(participant_);
-  fdds::Topic* topic = participant_->find_topic(dds_topic, {0, 0});
-  if (topic == nullptr) {
-    topic = participant_->create_topic(dds_topic, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-  }
-  check(topic, "topic " + dds_topic);
-  fdds::DataWriter* writer = publisher_->create_datawriter(topic, dds::ros2_writer_qos(profile));
+  fdds::DataWriter* writer =
+      publisher_->create_datawriter(topic(dds_topic, type), dds::ros2_writer_qos(profile));
   check(writer, "writer of " + dds_topic);
   return writer;
 }

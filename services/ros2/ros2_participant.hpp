@@ -10,6 +10,7 @@
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,8 @@ class Ros2Participant final : public Ros2Link {
   eprosima::fastdds::dds::Condition& cmd_vel_condition();
 
  private:
+  eprosima::fastdds::dds::Topic* topic(const std::string& dds_topic,
+                                       eprosima::fastdds::dds::TypeSupport type);
   eprosima::fastdds::dds::DataWriter* make_writer(const std::string& dds_topic,
                                                   eprosima::fastdds::dds::TypeSupport type,
                                                   dds::Ros2Profile profile);

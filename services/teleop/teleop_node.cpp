@@ -1,5 +1,6 @@
 #include "teleop_node.hpp"
 
+#include "ddsbot_node/convert.hpp"
 #include "ddsbot_node/topics.hpp"
 #include "terminal.hpp"
 
@@ -44,11 +45,8 @@ Verdict TeleopNode::react(Clock::time_point now) {
 }
 
 void TeleopNode::publish(const TeleopTwist& twist) {
-  msg::BodyCommand command;
-  command.header().seq(seq_++);
-  command.header().stamp_ns(newest_stamp_ns_);
-  command.linear_m_s(twist.linear_m_s);
-  command.angular_rad_s(twist.angular_rad_s);
+  msg::BodyCommand command =
+      convert::to_msg(core::BodyTwist{twist.linear_m_s, twist.angular_rad_s}, seq_++, newest_stamp_ns_);
   body_.write(command);
 }
 

@@ -169,7 +169,10 @@ TEST(Security, AnAuthenticatedParticipantWithoutTheGrantCannotCommandTheWheels) 
       });
   if (thread.joinable()) thread.join();
   ASSERT_EQ(run.verdict(), "complete") << run.text();
-  EXPECT_NE(impostor.exit_code, 0) << impostor.text();
+  ASSERT_FALSE(run_id.empty()) << run.text();
+  // Exit 3, a runtime failure: its config and keys passed their checks
+  // (exit 2 would be those), and DDS refused it its endpoints.
+  EXPECT_EQ(impostor.exit_code, 3) << impostor.text();
   EXPECT_FALSE(impostor.timed_out);
   const LaunchResult plain = run_launch(secure_graph(dir, "plain", "", sections), 173,
                                         {"--trace-dir", dir + "/plain"}, std::chrono::seconds(120));

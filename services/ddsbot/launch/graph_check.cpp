@@ -75,34 +75,23 @@ void add_recorder(config::Config& config, const GraphRequest& request) {
   config.services.push_back(recorder);
 }
 
-// --live: the Foxglove bridge joins like the recorder (never the clock,
-// never restarted: its clients would lose their session anyway).
-void add_bridge(config::Config& config, const GraphRequest& request) {
+// A service launch adds (--live, --ros2), unless the config lists its
+// program already; never the clock.
+void add_service(config::Config& config, const GraphRequest& request, const char* name,
+                 const char* program, config::RestartPolicy restart) {
   for (const config::ServiceSpec& spec : config.services) {
-    if (spec.executable == kBridgeProgram) return;  // the config lists it already
+    if (spec.executable == program) return;
   }
-  config::ServiceSpec bridge;
-  bridge.name = kBridgeService;
-  bridge.executable = kBridgeProgram;
-  bridge.restart = config::RestartPolicy::never;
-  if (request.host) bridge.host = *request.host;
-  config.services.push_back(bridge);
-}
-
-// --ros2: ddsbot-ros2 joins as the bridge does; restarted on failure, since
-// ROS 2 tools rediscover it by themselves.
-void add_ros2(config::Config& config, const GraphRequest& request) {
-  for (const config::ServiceSpec& spec : config.services) {
-    if (spec.executable == kRos2Program) return;  // the config lists it already
+  config::ServiceSpec spec;
+  spec.name = name;
+  spec.executable = program;
+  spec.restart = restart;
+  if (restart == config::RestartPolicy::on_failure) {
+    spec.max_restarts = 3;
+    spec.backoff_s = 0.5;
   }
-  config::ServiceSpec ros2;
-  ros2.name = kRos2Service;
-  ros2.executable = kRos2Program;
-  ros2.restart = config::RestartPolicy::on_failure;
-  ros2.max_restarts = 3;
-  ros2.backoff_s = 0.5;
-  if (request.host) ros2.host = *request.host;
-  config.services.push_back(ros2);
+  if (request.host) spec.host = *request.host;
+  config.services.push_back(spec);
 }
 
 // "KEY=VALUE@T": checked as `ddsbot set` checks it.
@@ -165,8 +154,14 @@ PreparedGraph prepare_graph(const GraphRequest& request) {
   if (request.out_dir) add_recorder(config, request);
   for (const std::string& text : request.changes) graph.changes.push_back(parse_live_change(text));
   if (request.allow_drive) config.bridge.allow_drive = true;
-  if (request.live || request.allow_drive) add_bridge(config, request);
-  if (request.ros2) add_ros2(config, request);
+  // The bridge is never restarted: its clients would lose their session
+  // anyway. ddsbot-ros2 is, as ROS 2 tools find it again by themselves.
+  if (request.live || request.allow_drive) {
+    add_service(config, request, kBridgeService, kBridgeProgram, config::RestartPolicy::never);
+  }
+  if (request.ros2) {
+    add_service(config, request, kRos2Service, kRos2Program, config::RestartPolicy::on_failure);
+  }
 
   std::vector<config::ConfigError> errors;
   graph.host = request.host;
