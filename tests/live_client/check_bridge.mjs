@@ -308,7 +308,11 @@ async function page() {
     result.checks.page_drove_m = (await number("x")) - x0;
     result.checks.page_command = await tab.$eval("#command", (e) => e.textContent);
     // What it shows now, and a screenshot.
-    const shown = { x: await number("x"), y: await number("y"), phi: await number("phi"), kp: await number("kp") };
+    // Read in one evaluation: the page writes x, y and φ together from one
+    // odometry sample, and separate reads could straddle an update (seen
+    // under load: x of one sample with φ of the next).
+    const shown = await tab.evaluate(() =>
+      Object.fromEntries(["x", "y", "phi", "kp"].map((id) => [id, Number(document.getElementById(id).textContent)])));
     result.checks.shown = shown;
     result.checks.path_pixels = await tab.$eval("#path", (c) => {
       const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
@@ -338,9 +342,9 @@ async function page() {
     run.child.kill("SIGINT");
     result.checks.launcher_exit = (await run.exited).code;
     const rows = await csv(`${args["trace-dir"]}/odometry.csv`);
-    result.checks.shown_pose_in_trace = rows.some(
-      (r) => Math.abs(Number(r.x_m) - shown.x) <= 0.0005 && Math.abs(Number(r.y_m) - shown.y) <= 0.0005 && Math.abs(Number(r.phi_rad) - shown.phi) <= 0.0005,
-    );
+    // Half a unit of the third decimal, plus a hair for binary rounding.
+    const near = (a, b) => Math.abs(Number(a) - b) <= 0.0005 + 1e-9;
+    result.checks.shown_pose_in_trace = rows.some((r) => near(r.x_m, shown.x) && near(r.y_m, shown.y) && near(r.phi_rad, shown.phi));
   } finally {
     await browser.close();
   }
