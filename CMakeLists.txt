@@ -23,6 +23,7 @@ find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenSSL 3 REQUIRED)
+find_package(tinyxml2 REQUIRED)
 
 add_subdirectory(idl)
 add_subdirectory(services)

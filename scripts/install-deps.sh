@@ -8,7 +8,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless fastdds-tools
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libeigen3-dev libmatio-dev gnuplot-nox libpng-dev nlohmann-json3-dev
-  libzstd-dev zlib1g-dev libwebsocketpp-dev libasio-dev libssl-dev openssl
+  libzstd-dev zlib1g-dev libwebsocketpp-dev libasio-dev libssl-dev openssl libtinyxml2-dev
   iproute2 stress-ng chromium tmux
   gcc-avr avr-libc arduino-core-avr arduino-mk avrdude
   simavr libsimavr-dev libelf-dev

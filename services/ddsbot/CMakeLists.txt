@@ -18,6 +18,7 @@ add_library(ddsbot_cli STATIC
   commands/set.cpp
   commands/keys.cpp
   commands/security_documents.cpp
+  commands/permission_coverage.cpp
   commands/model_file.cpp
   commands/shipped_config.cpp
   launch/launcher.cpp
@@ -33,7 +34,8 @@ target_include_directories(ddsbot_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The recorder's node library for the recording's export (MCAP -> tables), the
 # replayer's for the topics it replays by default.
 target_link_libraries(ddsbot_cli PUBLIC ddsbot::node ddsbot::recording_files ddsbot::identification
-  ddsbot::figures ddsbot_recorder_node ddsbot_replay_node CLI11::CLI11)
+  ddsbot::figures ddsbot_recorder_node ddsbot_replay_node CLI11::CLI11
+  PRIVATE tinyxml2::tinyxml2)
 ddsbot_warnings(ddsbot_cli)
 
 add_executable(ddsbot main.cpp)

@@ -3,7 +3,8 @@
 add_library(ddsbot_bridge_node STATIC bridge_node.cpp ws_server.cpp scene_messages.cpp
   config_parameters.cpp ${CMAKE_CURRENT_BINARY_DIR}/live_page.cpp)
 target_include_directories(ddsbot_bridge_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ddsbot_bridge_node PUBLIC ddsbot::node ddsbot::foxglove yaml-cpp Threads::Threads)
+target_link_libraries(ddsbot_bridge_node PUBLIC ddsbot::node ddsbot::foxglove yaml-cpp Threads::Threads
+  PRIVATE OpenSSL::SSL OpenSSL::Crypto)
 ddsbot_warnings(ddsbot_bridge_node)
 # Asio's and websocketpp's own code, inlined into the server, trips the
 # strict warnings (a null check GCC cannot follow); the warnings stay on for

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "ddsbot_config/live_tunable.hpp"
@@ -16,6 +17,28 @@ using core::Side;
 using nlohmann::json;
 
 namespace {
+
+// The token of bridge.token_file: its first line, without surrounding blanks.
+// Short tokens are refused, since anyone who guesses it may watch (and, with
+// bridge.allow_drive, drive) the robot.
+constexpr std::size_t kMinTokenLength = 16;
+std::string read_token(const std::string& path) {
+  std::ifstream file(path);
+  std::string line;
+  if (!file || !std::getline(file, line)) {
+    throw ConfigRefused("bridge.token_file " + path + " cannot be read");
+  }
+  const std::size_t first = line.find_first_not_of(" \t\r");
+  const std::size_t last = line.find_last_not_of(" \t\r");
+  const std::string token = first == std::string::npos ? "" : line.substr(first, last - first + 1);
+  if (token.size() < kMinTokenLength) {
+    throw ConfigRefused("bridge.token_file " + path + ": its token has " +
+                        std::to_string(token.size()) + " characters; it needs " +
+                        std::to_string(kMinTokenLength) +
+                        " or more (such as the output of `openssl rand -hex 16`)");
+  }
+  return token;
+}
 
 // Foxglove's 3D panel keeps the newest scene; once a second is enough for a
 // client that joins late to see the robot.
@@ -93,6 +116,9 @@ BridgeNode::BridgeNode(BridgeParams params, NodeIo& io) : params_(std::move(para
   if (params_.bridge.allow_drive) options.capabilities.push_back(foxglove::kCapClientPublish);
   if (params_.lockstep) options.capabilities.push_back(foxglove::kCapTime);
   options.page_html = params_.page_html;
+  options.tls_certificate = params_.bridge.tls_certificate;
+  options.tls_key = params_.bridge.tls_key;
+  if (!params_.bridge.token_file.empty()) options.token = read_token(params_.bridge.token_file);
   foxglove::SessionPolicy policy;
   policy.allow_drive = params_.bridge.allow_drive;
   policy.drive_topic = topics::kBodyCommand;
@@ -102,10 +128,15 @@ BridgeNode::BridgeNode(BridgeParams params, NodeIo& io) : params_(std::move(para
     server_->start();
   } catch (const std::exception& e) {
     throw ConfigRefused(std::string("bridge: ") + e.what() +
-                        " (bridge.address, bridge.port; is another run's bridge there?)");
+                        (options.tls_certificate.empty()
+                             ? " (bridge.address, bridge.port; is another run's bridge there?)"
+                             : ""));
   }
-  log::info("Foxglove bridge on ws://%s:%d, the live page at http://%s:%d/; %s",
-            options.address.c_str(), options.port, options.address.c_str(), options.port,
+  const bool tls = !options.tls_certificate.empty();
+  const std::string token = options.token.empty() ? "" : "?token=...";
+  log::info("Foxglove bridge on %s://%s:%d/%s, the live page at %s://%s:%d/%s; %s",
+            tls ? "wss" : "ws", options.address.c_str(), options.port, token.c_str(),
+            tls ? "https" : "http", options.address.c_str(), options.port, token.c_str(),
             params_.bridge.allow_drive ? "clients may drive (bridge.allow_drive: true)"
                                        : "clients only watch (bridge.allow_drive: false)");
 }

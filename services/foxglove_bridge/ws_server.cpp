@@ -1,8 +1,11 @@
 #include "ws_server.hpp"
 
 #define ASIO_STANDALONE
+#include <websocketpp/config/asio.hpp>
 #include <websocketpp/config/asio_no_tls.hpp>
 #include <websocketpp/server.hpp>
+
+#include <openssl/crypto.h>
 
 #include <map>
 #include <mutex>
@@ -15,7 +18,6 @@
 namespace ddsbot::bridge {
 
 using foxglove::Frame;
-using Server = websocketpp::server<websocketpp::config::asio>;
 using Handle = websocketpp::connection_hdl;
 
 namespace {
@@ -28,6 +30,22 @@ constexpr auto kRetryPeriod = std::chrono::milliseconds(2);
 // A frame from a client larger than this closes its connection (1009,
 // "message too big"): the bridge takes small requests only.
 constexpr std::size_t kMaxClientFrameBytes = 1u << 20;
+
+// The value of `name` in a request's query ("/?token=abc": "abc").
+std::string query_value(const std::string& resource, const std::string& name) {
+  const std::size_t question = resource.find('?');
+  if (question == std::string::npos) return "";
+  std::size_t at = question + 1;
+  while (at < resource.size()) {
+    const std::size_t end = std::min(resource.find('&', at), resource.size());
+    const std::string pair = resource.substr(at, end - at);
+    if (pair.rfind(name + "=", 0) == 0) return pair.substr(name.size() + 1);
+    at = end + 1;
+  }
+  return "";
+}
+
+std::string path_of(const std::string& resource) { return resource.substr(0, resource.find('?')); }
 
 }  // namespace
 
@@ -43,7 +61,24 @@ struct Client {
   bool retry_pending = false;  // the server thread's own
 };
 
+// What WsServer does, whatever its transport (plain or TLS).
 struct WsServer::Impl {
+  virtual ~Impl() = default;
+  virtual void start() = 0;
+  virtual void stop() = 0;
+  virtual void publish(std::uint32_t channel_id, std::uint64_t log_time_ns,
+                       const std::uint8_t* data, std::size_t size, std::int64_t source_ns) = 0;
+  virtual void publish_time(std::uint64_t time_ns) = 0;
+  virtual ServerStats stats() const = 0;
+  virtual bool wanted(std::uint32_t channel_id) const = 0;
+};
+
+namespace {
+
+// websocketpp's server for its config: asio (ws://) or asio_tls (wss://).
+template <typename Config>
+struct ServerImpl final : WsServer::Impl {
+  using Server = websocketpp::server<Config>;
   ServerOptions options;
   std::vector<foxglove::ServerChannel> channels;
   foxglove::SessionPolicy policy;
@@ -59,9 +94,67 @@ struct WsServer::Impl {
   core::LatencyHistogram latency;  // the server's thread records, stats() reads
   std::uint64_t session_counter = 0;
 
-  Impl(ServerOptions o, std::vector<foxglove::ServerChannel> c, foxglove::SessionPolicy p,
-       foxglove::Host& h)
-      : options(std::move(o)), channels(std::move(c)), policy(std::move(p)), host(h) {}
+  ServerImpl(ServerOptions o, std::vector<foxglove::ServerChannel> c, foxglove::SessionPolicy p,
+             foxglove::Host& h)
+      : options(std::move(o)), channels(std::move(c)), policy(std::move(p)), host(h) {
+    Server& s = server;
+    s.clear_access_channels(websocketpp::log::alevel::all);
+    s.clear_error_channels(websocketpp::log::elevel::all);
+    s.init_asio();
+    s.set_reuse_addr(true);
+    s.set_max_message_size(kMaxClientFrameBytes);
+    s.set_open_handler([this](Handle h) { on_open(h); });
+    s.set_close_handler([this](Handle h) { on_close(h); });
+    s.set_fail_handler([this](Handle h) { on_close(h); });
+    s.set_message_handler([this](Handle h, typename Server::message_ptr m) { on_message(h, m); });
+    s.set_http_handler([this](Handle h) { on_http(h); });
+    s.set_validate_handler([this](Handle h) { return on_validate(h); });
+    set_tls(s);
+  }
+  ~ServerImpl() override { stop(); }
+
+  // TLS: the certificate and key of the options, TLS 1.2 or later.
+  std::shared_ptr<asio::ssl::context> tls_context() const {
+    auto context = std::make_shared<asio::ssl::context>(asio::ssl::context::tls_server);
+    context->set_options(asio::ssl::context::default_workarounds | asio::ssl::context::no_sslv2 |
+                         asio::ssl::context::no_sslv3 | asio::ssl::context::no_tlsv1 |
+                         asio::ssl::context::no_tlsv1_1);
+    context->use_certificate_chain_file(options.tls_certificate);
+    context->use_private_key_file(options.tls_key, asio::ssl::context::pem);
+    return context;
+  }
+  void set_tls(websocketpp::server<websocketpp::config::asio>&) {}
+  void set_tls(websocketpp::server<websocketpp::config::asio_tls>& s) {
+    s.set_tls_init_handler([this](Handle) { return tls_context(); });
+  }
+  // At start, not at the first client: a certificate that does not load, or
+  // a key that is not its, refuses the bridge.
+  void check_tls(websocketpp::server<websocketpp::config::asio>&) const {}
+  void check_tls(websocketpp::server<websocketpp::config::asio_tls>&) const {
+    try {
+      auto context = tls_context();
+      if (SSL_CTX_check_private_key(context->native_handle()) != 1) {
+        throw asio::system_error(asio::error::invalid_argument, "SSL_CTX_check_private_key");
+      }
+    } catch (const asio::system_error& e) {
+      throw std::runtime_error("bridge.tls_key " + options.tls_key +
+                               " does not go with bridge.tls_certificate " +
+                               options.tls_certificate +
+                               " (a file missing, not PEM, or a key that is not the "
+                               "certificate's): " + e.what());
+    }
+  }
+
+  // The token, when the options have one: from the query (?token=) or an
+  // "Authorization: Bearer" header, compared in constant time.
+  bool authorized(const typename Server::connection_ptr& con) const {
+    if (options.token.empty()) return true;
+    std::string given = query_value(con->get_resource(), "token");
+    const std::string header = con->get_request_header("Authorization");
+    if (given.empty() && header.rfind("Bearer ", 0) == 0) given = header.substr(7);
+    return given.size() == options.token.size() &&
+           CRYPTO_memcmp(given.data(), options.token.data(), given.size()) == 0;
+  }
 
   std::vector<std::shared_ptr<Client>> snapshot() const {
     std::lock_guard<std::mutex> lock(clients_mutex);
@@ -90,7 +183,7 @@ struct WsServer::Impl {
   void flush(const std::shared_ptr<Client>& c) {
     c->flush_posted = false;
     websocketpp::lib::error_code ec;
-    Server::connection_ptr con = server.get_con_from_hdl(c->handle, ec);
+    typename Server::connection_ptr con = server.get_con_from_hdl(c->handle, ec);
     if (ec || con->get_state() != websocketpp::session::state::open) return;
     while (con->get_buffered_amount() < kMaxBufferedBytes) {
       Frame f;
@@ -148,7 +241,7 @@ struct WsServer::Impl {
     open_clients = clients.size();
   }
 
-  void on_message(Handle h, const Server::message_ptr& message) {
+  void on_message(Handle h, const typename Server::message_ptr& message) {
     std::shared_ptr<Client> client;
     {
       std::lock_guard<std::mutex> lock(clients_mutex);
@@ -167,9 +260,13 @@ struct WsServer::Impl {
   }
 
   void on_http(Handle h) {
-    Server::connection_ptr con = server.get_con_from_hdl(h);
-    const std::string resource = con->get_resource();
-    if (resource == "/" || resource == "/index.html") {
+    typename Server::connection_ptr con = server.get_con_from_hdl(h);
+    const std::string resource = path_of(con->get_resource());
+    if (!authorized(con)) {
+      con->set_status(websocketpp::http::status_code::unauthorized);
+      con->append_header("Content-Type", "text/plain");
+      con->set_body("this bridge needs its token: open /?token=TOKEN (bridge.token_file)\n");
+    } else if (resource == "/" || resource == "/index.html") {
       con->set_status(websocketpp::http::status_code::ok);
       con->append_header("Content-Type", "text/html; charset=utf-8");
       con->append_header("Cache-Control", "no-store");
@@ -183,7 +280,12 @@ struct WsServer::Impl {
 
   // A WebSocket client must ask for Foxglove's subprotocol.
   bool on_validate(Handle h) {
-    Server::connection_ptr con = server.get_con_from_hdl(h);
+    typename Server::connection_ptr con = server.get_con_from_hdl(h);
+    if (!authorized(con)) {
+      con->set_status(websocketpp::http::status_code::unauthorized);
+      con->set_body("this bridge needs its token: ?token=TOKEN or Authorization: Bearer TOKEN\n");
+      return false;
+    }
     for (const std::string& p : con->get_requested_subprotocols()) {
       if (p == foxglove::kSubprotocol) {
         con->select_subprotocol(p);
@@ -193,122 +295,133 @@ struct WsServer::Impl {
     con->set_body(std::string("ask for the WebSocket subprotocol ") + foxglove::kSubprotocol + "\n");
     return false;
   }
+
+  void start() override {
+    Server& s = server;
+    check_tls(s);
+    asio::error_code ec;
+    const asio::ip::address address = asio::ip::make_address(options.address, ec);
+    if (ec) throw std::runtime_error("bridge.address " + options.address + ": " + ec.message());
+    const asio::ip::tcp::endpoint endpoint(address, static_cast<unsigned short>(options.port));
+    websocketpp::lib::error_code wec;
+    s.listen(endpoint, wec);
+    if (wec) {
+      throw std::runtime_error("cannot listen on " + options.address + ":" +
+                               std::to_string(options.port) + ": " + wec.message());
+    }
+    s.start_accept(wec);
+    if (wec) throw std::runtime_error("cannot accept connections: " + wec.message());
+    running = true;
+    thread = std::thread([this] {
+      try {
+        server.run();
+      } catch (const std::exception& e) {
+        log::warn("bridge: the WebSocket server stopped: %s", e.what());
+      }
+    });
+  }
+
+  void stop() override {
+    if (!running.exchange(false)) return;
+    asio::post(server.get_io_service(), [this] {
+      websocketpp::lib::error_code ec;
+      server.stop_listening(ec);
+      for (const auto& c : snapshot()) {
+        server.close(c->handle, websocketpp::close::status::going_away, "the run ended", ec);
+      }
+    });
+    // Closing handshakes get a moment; then the loop stops regardless.
+    auto timer = std::make_shared<asio::steady_timer>(server.get_io_service(),
+                                                      std::chrono::milliseconds(200));
+    timer->async_wait([this, timer](const asio::error_code&) { server.stop(); });
+    if (thread.joinable()) thread.join();
+  }
+
+  bool wanted(std::uint32_t channel_id) const override {
+    if (open_clients == 0) return false;
+    for (const auto& c : snapshot()) {
+      std::lock_guard<std::mutex> lock(c->mutex);
+      if (c->session.subscription_of(channel_id)) return true;
+    }
+    return false;
+  }
+
+  void publish(std::uint32_t channel_id, std::uint64_t log_time_ns, const std::uint8_t* data,
+               std::size_t size, std::int64_t source_ns) override {
+    if (open_clients == 0) return;
+    for (const auto& c : snapshot()) {
+      {
+        std::lock_guard<std::mutex> lock(c->mutex);
+        const std::optional<std::uint32_t> sub = c->session.subscription_of(channel_id);
+        if (!sub) continue;
+        c->queue.push(Frame{true, foxglove::message_data(*sub, log_time_ns, data, size), source_ns});
+      }
+      post_flush(c);
+    }
+  }
+
+  void publish_time(std::uint64_t time_ns) override {
+    if (open_clients == 0) return;
+    for (const auto& c : snapshot()) {
+      {
+        std::lock_guard<std::mutex> lock(c->mutex);
+        c->queue.push(Frame{true, foxglove::time_frame(time_ns)});
+      }
+      post_flush(c);
+    }
+  }
+
+  ServerStats stats() const override {
+    ServerStats s;
+    s.connections = connections;
+    s.sent = sent;
+    s.dropped = dropped_closed;
+    s.refused = refused_closed;
+    {
+      std::lock_guard<std::mutex> lock(latency_mutex);
+      s.latency_count = latency.count();
+      s.latency_p50_ns = latency.quantile_ns(0.5);
+      s.latency_p99_ns = latency.quantile_ns(0.99);
+      s.latency_max_ns = latency.max_ns();
+    }
+    for (const auto& c : snapshot()) {
+      std::lock_guard<std::mutex> lock(c->mutex);
+      s.dropped += c->queue.dropped();
+      s.refused += c->session.refused();
+      ++s.clients;
+    }
+    return s;
+  }
 };
 
+}  // namespace
+
 WsServer::WsServer(ServerOptions options, std::vector<foxglove::ServerChannel> channels,
-                   foxglove::SessionPolicy policy, foxglove::Host& host)
-    : impl_(std::make_unique<Impl>(std::move(options), std::move(channels), std::move(policy), host)) {
-  Server& s = impl_->server;
-  s.clear_access_channels(websocketpp::log::alevel::all);
-  s.clear_error_channels(websocketpp::log::elevel::all);
-  s.init_asio();
-  s.set_reuse_addr(true);
-  s.set_max_message_size(kMaxClientFrameBytes);
-  Impl* impl = impl_.get();
-  s.set_open_handler([impl](Handle h) { impl->on_open(h); });
-  s.set_close_handler([impl](Handle h) { impl->on_close(h); });
-  s.set_fail_handler([impl](Handle h) { impl->on_close(h); });
-  s.set_message_handler([impl](Handle h, Server::message_ptr m) { impl->on_message(h, m); });
-  s.set_http_handler([impl](Handle h) { impl->on_http(h); });
-  s.set_validate_handler([impl](Handle h) { return impl->on_validate(h); });
-}
-
-WsServer::~WsServer() { stop(); }
-
-void WsServer::start() {
-  Server& s = impl_->server;
-  asio::error_code ec;
-  const asio::ip::address address = asio::ip::make_address(impl_->options.address, ec);
-  if (ec) throw std::runtime_error("bridge.address " + impl_->options.address + ": " + ec.message());
-  const asio::ip::tcp::endpoint endpoint(address, static_cast<unsigned short>(impl_->options.port));
-  websocketpp::lib::error_code wec;
-  s.listen(endpoint, wec);
-  if (wec) {
-    throw std::runtime_error("cannot listen on " + impl_->options.address + ":" +
-                             std::to_string(impl_->options.port) + ": " + wec.message());
+                   foxglove::SessionPolicy policy, foxglove::Host& host) {
+  if (options.tls_certificate.empty()) {
+    impl_ = std::make_unique<ServerImpl<websocketpp::config::asio>>(
+        std::move(options), std::move(channels), std::move(policy), host);
+  } else {
+    impl_ = std::make_unique<ServerImpl<websocketpp::config::asio_tls>>(
+        std::move(options), std::move(channels), std::move(policy), host);
   }
-  s.start_accept(wec);
-  if (wec) throw std::runtime_error("cannot accept connections: " + wec.message());
-  impl_->running = true;
-  impl_->thread = std::thread([this] {
-    try {
-      impl_->server.run();
-    } catch (const std::exception& e) {
-      log::warn("bridge: the WebSocket server stopped: %s", e.what());
-    }
-  });
 }
 
-void WsServer::stop() {
-  if (!impl_->running.exchange(false)) return;
-  asio::post(impl_->server.get_io_service(), [impl = impl_.get()] {
-    websocketpp::lib::error_code ec;
-    impl->server.stop_listening(ec);
-    for (const auto& c : impl->snapshot()) {
-      impl->server.close(c->handle, websocketpp::close::status::going_away, "the run ended", ec);
-    }
-  });
-  // Closing handshakes get a moment; then the loop stops regardless.
-  auto timer = std::make_shared<asio::steady_timer>(impl_->server.get_io_service(),
-                                                    std::chrono::milliseconds(200));
-  timer->async_wait([impl = impl_.get(), timer](const asio::error_code&) { impl->server.stop(); });
-  if (impl_->thread.joinable()) impl_->thread.join();
-}
+WsServer::~WsServer() { impl_->stop(); }
 
-bool WsServer::wanted(std::uint32_t channel_id) const {
-  if (impl_->open_clients == 0) return false;
-  for (const auto& c : impl_->snapshot()) {
-    std::lock_guard<std::mutex> lock(c->mutex);
-    if (c->session.subscription_of(channel_id)) return true;
-  }
-  return false;
-}
+void WsServer::start() { impl_->start(); }
+
+void WsServer::stop() { impl_->stop(); }
+
+bool WsServer::wanted(std::uint32_t channel_id) const { return impl_->wanted(channel_id); }
 
 void WsServer::publish(std::uint32_t channel_id, std::uint64_t log_time_ns,
                        const std::uint8_t* data, std::size_t size, std::int64_t source_ns) {
-  if (impl_->open_clients == 0) return;
-  for (const auto& c : impl_->snapshot()) {
-    {
-      std::lock_guard<std::mutex> lock(c->mutex);
-      const std::optional<std::uint32_t> sub = c->session.subscription_of(channel_id);
-      if (!sub) continue;
-      c->queue.push(Frame{true, foxglove::message_data(*sub, log_time_ns, data, size), source_ns});
-    }
-    impl_->post_flush(c);
-  }
+  impl_->publish(channel_id, log_time_ns, data, size, source_ns);
 }
 
-void WsServer::publish_time(std::uint64_t time_ns) {
-  if (impl_->open_clients == 0) return;
-  for (const auto& c : impl_->snapshot()) {
-    {
-      std::lock_guard<std::mutex> lock(c->mutex);
-      c->queue.push(Frame{true, foxglove::time_frame(time_ns)});
-    }
-    impl_->post_flush(c);
-  }
-}
+void WsServer::publish_time(std::uint64_t time_ns) { impl_->publish_time(time_ns); }
 
-ServerStats WsServer::stats() const {
-  ServerStats s;
-  s.connections = impl_->connections;
-  s.sent = impl_->sent;
-  s.dropped = impl_->dropped_closed;
-  s.refused = impl_->refused_closed;
-  {
-    std::lock_guard<std::mutex> lock(impl_->latency_mutex);
-    s.latency_count = impl_->latency.count();
-    s.latency_p50_ns = impl_->latency.quantile_ns(0.5);
-    s.latency_p99_ns = impl_->latency.quantile_ns(0.99);
-    s.latency_max_ns = impl_->latency.max_ns();
-  }
-  for (const auto& c : impl_->snapshot()) {
-    std::lock_guard<std::mutex> lock(c->mutex);
-    s.dropped += c->queue.dropped();
-    s.refused += c->session.refused();
-    ++s.clients;
-  }
-  return s;
-}
+ServerStats WsServer::stats() const { return impl_->stats(); }
 
 }  // namespace ddsbot::bridge

@@ -4,7 +4,9 @@
 // bounded queue and wakes the server's thread; that thread alone touches
 // sockets, and sends a client more only while its socket takes it. So a slow
 // client loses its own oldest messages, counted, and slows no one else.
-// GET / on the same port serves the live page.
+// GET / on the same port serves the live page. With a certificate it speaks
+// TLS (websocketpp's Asio TLS over OpenSSL); with a token it answers only
+// requests that carry it.
 #pragma once
 
 #include <atomic>
@@ -26,6 +28,13 @@ struct ServerOptions {
   std::string name;                       // serverInfo's name
   std::vector<std::string> capabilities;  // serverInfo's
   std::string page_html;                  // GET /
+  // wss:// and https:// with this certificate (chain) and key, both PEM;
+  // empty: ws:// and http://.
+  std::string tls_certificate;
+  std::string tls_key;
+  // Non-empty: every request (the WebSocket, the page) must present it, as
+  // ?token= or "Authorization: Bearer"; others get 401.
+  std::string token;
 };
 
 struct ServerStats {
@@ -63,7 +72,7 @@ class WsServer {
   // Some client is subscribed to the channel (cheap when none is connected).
   bool wanted(std::uint32_t channel_id) const;
 
-  struct Impl;  // websocketpp (ws_server.cpp)
+  struct Impl;  // websocketpp, plain or TLS (ws_server.cpp)
 
  private:
   std::unique_ptr<Impl> impl_;

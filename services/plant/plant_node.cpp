@@ -33,10 +33,11 @@ using ddsbot::to_ns;
 
 PlantParams plant_params(const config::Config& config, const ServiceContext& context) {
   PlantParams p{config.robot, config.plant, std::nullopt,
-                config.lockstep() && has_recorder(config)};
+                config.lockstep() && has_recorder(config), {}};
   if (context.clock && context.duration_s > 0.0) {
     p.last_tick = core::ticks_in(context.duration_s, config.robot.sample_period_ns());
   }
+  for (Side side : core::kSides) p.command_writers[side] = wheel_command_writers(config, side);
   return p;
 }
 
@@ -53,8 +54,7 @@ PlantNode::PlantNode(const PlantParams& params, NodeIo& io)
   for (Side side : core::kSides) {
     state_writers_[side] =
         io.writer<msg::WheelStatePubSubType>(topics::wheel_state(side), dds::Writers::exclusive);
-    command_readers_[side] =
-        io.reader<msg::WheelCommandPubSubType>(topics::wheel_command(side), dds::Channel::latest);
+    command_readers_[side] = guarded_command_reader(io, side, params.command_writers[side]);
   }
   if (params_.wait_for_recorder && lockstep_) {
     progress_reader_ = io.reader<msg::RecorderProgressPubSubType>(topics::kRecorderProgress);

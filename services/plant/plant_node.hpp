@@ -12,6 +12,7 @@
 #include "ddsbot_node/csv_trace.hpp"
 #include "ddsbot_node/log.hpp"
 #include "ddsbot_node/node.hpp"
+#include "ddsbot_node/command_guard.hpp"
 #include "ddsbot_node/node_io.hpp"
 #include "ddsbot_node/tick_digest.hpp"
 #include "ddsbot_core/cyclic_clock.hpp"
@@ -31,6 +32,9 @@ struct PlantParams {
   config::PlantSection plant;
   std::optional<std::uint64_t> last_tick;  // as the clock, the run ends here
   bool wait_for_recorder = false;          // lockstep: the graph has a recorder
+  // The graph's own writers of each wheel's commands (wheel_command_writers);
+  // empty: not guarded.
+  core::PerWheel<std::set<std::string>> command_writers;
 };
 
 // Lockstep: how far the clock may run ahead of the recorder's progress. The

@@ -61,8 +61,7 @@ GatewayNode::GatewayNode(const GatewayParams& params, NodeIo& io, std::unique_pt
   for (Side side : core::kSides) {
     state_writers_[side] =
         io.writer<msg::WheelStatePubSubType>(topics::wheel_state(side), dds::Writers::exclusive);
-    command_readers_[side] =
-        io.reader<msg::WheelCommandPubSubType>(topics::wheel_command(side), dds::Channel::latest);
+    command_readers_[side] = guarded_command_reader(io, side, params.command_writers[side]);
   }
   io.wake_on(wake_);
   link_ = link ? std::move(link) : std::make_unique<SerialLink>(link_params(params), wake_);

@@ -14,6 +14,7 @@
 #include "ddsbot_core/latency_histogram.hpp"
 #include "ddsbot_node/csv_trace.hpp"
 #include "ddsbot_node/node.hpp"
+#include "ddsbot_node/command_guard.hpp"
 #include "ddsbot_node/node_io.hpp"
 #include "ddsbot_node/tick_digest.hpp"
 #include "ddsbot_uno_link/command_assembler.hpp"
@@ -29,6 +30,9 @@ struct GatewayParams {
   config::RobotHardware hardware;  // port, rate, wheel directions
   config::GatewaySection gateway;
   std::optional<std::uint64_t> last_tick;  // as the clock, the run ends here
+  // The graph's own writers of each wheel's commands (wheel_command_writers);
+  // empty: not guarded.
+  core::PerWheel<std::set<std::string>> command_writers;
 };
 
 class GatewayNode final : public Node {

@@ -26,7 +26,10 @@ int main(int argc, char** argv) {
           "the robot file has no hardware: block (port, baud, wheel directions)");
     }
     ddsbot::gateway::GatewayParams params{config.robot, *config.hardware, config.gateway,
-                                          std::nullopt};
+                                          std::nullopt, {}};
+    for (ddsbot::core::Side side : ddsbot::core::kSides) {
+      params.command_writers[side] = ddsbot::wheel_command_writers(config, side);
+    }
     if (!port.empty()) params.hardware.port = port;
     if (baud != 0) params.hardware.baud = baud;
     if (io.context().clock && io.context().duration_s > 0.0) {

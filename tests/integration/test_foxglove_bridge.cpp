@@ -169,5 +169,85 @@ TEST(FoxgloveBridge, TheLivePageInABrowserShowsTheGraphsPoseAndDrivesWithTheArro
       << c["page_refusal"];
 }
 
+// A self-signed certificate for 127.0.0.1 and its key, from Debian's openssl.
+void make_certificate(const std::string& dir) {
+  const LaunchResult made = run_program(
+      {"/usr/bin/openssl", "req", "-x509", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:P-256",
+       "-nodes", "-keyout", dir + "/tls.key", "-out", dir + "/tls.crt", "-days", "2", "-subj",
+       "/CN=127.0.0.1", "-addext", "subjectAltName=IP:127.0.0.1"},
+      std::chrono::seconds(30));
+  ASSERT_EQ(made.exit_code, 0) << made.text();
+}
+
+// Bound to every interface, with TLS and a token: Foxglove's client over
+// wss:// with the token gets the graph; without the token, with a wrong one,
+// or in plain ws://, it is refused; the page likewise.
+TEST(FoxgloveBridge, OffLoopbackItSpeaksTlsAndAnswersOnlyItsToken) {
+  const std::string dir = make_test_dir("bridge_tls");
+  make_certificate(dir);
+  const std::string token = "3f9c2a7b5d1e4c60a8b2";  // 20 characters
+  write_file(dir + "/token", token + "\n");
+  const std::string config = write_graph(
+      dir, "plant: { clock: realtime }\nrun: { duration_s: 0 }\n"
+           "bridge: { address: 0.0.0.0, port: 18816, tls_certificate: " + dir + "/tls.crt, tls_key: " +
+               dir + "/tls.key, token_file: " + dir + "/token }\n" + default_services("never", 0.2));
+  const nlohmann::json got = bridge_client("tls", config, 147, 18816, dir + "/traces",
+                                           {"--ca", dir + "/tls.crt", "--token", token});
+  ASSERT_TRUE(got["errors"].empty()) << got.dump();
+  const nlohmann::json& c = got["checks"];
+  EXPECT_GE(c["messages"].get<int>(), 10);
+  EXPECT_EQ(c["bearer"], "open");
+  EXPECT_EQ(c["no_token"], 401);
+  EXPECT_EQ(c["wrong_token"], 401);
+  EXPECT_EQ(c["plain_ws"], "error");  // no HTTP answer: the port speaks TLS only
+  EXPECT_EQ(c["page"]["status"], 200);
+  EXPECT_TRUE(c["page"]["html"].get<bool>());
+  EXPECT_EQ(c["page_no_token"]["status"], 401);
+  EXPECT_EQ(c["launcher_exit"], 130);
+}
+
+// Off loopback without TLS and a token, the config is refused before
+// anything starts (exit 2, naming the key); so are half a TLS pair, a short
+// token and a key that is not the certificate's, each naming its file.
+TEST(FoxgloveBridge, OffLoopbackWithoutTlsAndATokenItRefusesToStart) {
+  const std::string dir = make_test_dir("bridge_no_tls");
+  make_certificate(dir);
+  const LaunchResult other_key = run_program(
+      {"/usr/bin/openssl", "genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:P-256",
+       "-out", dir + "/other.key"},
+      std::chrono::seconds(30));
+  ASSERT_EQ(other_key.exit_code, 0) << other_key.text();
+  write_file(dir + "/short", "abc\n");
+  write_file(dir + "/token", "0123456789abcdef0123\n");
+  const auto launch = [&](const std::string& name, const std::string& bridge) {
+    const std::string config = dir + "/" + name + ".yaml";
+    write_file(config, graph_config("run: { duration_s: 5 }\nbridge: { " + bridge + " }\n" +
+                                    default_services("never", 0.2)));
+    return run_launch(config, 148, {"--live"}, std::chrono::seconds(60));
+  };
+  const LaunchResult open = launch("open", "address: 0.0.0.0, port: 18817");
+  EXPECT_EQ(open.exit_code, 2) << open.text();
+  EXPECT_TRUE(open.has_line("bridge.address: 0.0.0.0 lets other machines reach the bridge")) << open.text();
+  EXPECT_FALSE(open.has_line("[launch] all services ready")) << open.text();
+  const LaunchResult half = launch("half", "address: 0.0.0.0, port: 18817, tls_certificate: " + dir + "/tls.crt");
+  EXPECT_EQ(half.exit_code, 2) << half.text();
+  EXPECT_TRUE(half.has_line("bridge.tls_key")) << half.text();
+  const std::string tls = "address: 0.0.0.0, port: 18817, tls_certificate: " + dir + "/tls.crt, ";
+  // These two pass the config's checks; the bridge refuses them at its start
+  // (exit 2: bad configuration, not restarted), which fails the run. Its
+  // reason reaches the summary through its FAILED status, or, if it exits
+  // before the launcher hears that, its own stderr.
+  const auto refused = [&](const LaunchResult& run, const std::string& fragment) {
+    EXPECT_EQ(run.exit_code, 1) << run.text();
+    EXPECT_TRUE(run.has_problem("bridge failed (bad configuration")) << run.text();
+    EXPECT_EQ(run.service("bridge")["exits"][0]["code"], 2) << run.text();
+    EXPECT_TRUE(run.has_problem(fragment) || run.has_line(fragment)) << run.text();
+  };
+  refused(launch("short", tls + "tls_key: " + dir + "/tls.key, token_file: " + dir + "/short"),
+          dir + "/short: its token has 3 characters");
+  refused(launch("mismatch", tls + "tls_key: " + dir + "/other.key, token_file: " + dir + "/token"),
+          "bridge.tls_key " + dir + "/other.key does not go with bridge.tls_certificate " + dir + "/tls.crt");
+}
+
 }  // namespace
 }  // namespace ddsbot::testing

@@ -119,11 +119,8 @@ TEST(Security, AParticipantWithoutKeysReceivesNothingOfTheGraph) {
         if (partition.empty() && at != std::string::npos && line.find("[launch] run ") == 0) {
           partition = line.substr(at + partition_mark.size());
         }
-        // Once the graph runs: the client waits 4 s for a sample.
-        if (client.joinable() || partition.empty() ||
-            line.find("[launch] all services ready") == std::string::npos) {
-          return;
-        }
+        // Once the graph steps (1 s of it): the client waits 4 s for a sample.
+        if (client.joinable() || partition.empty() || line.find("[plant] t=1.0 s") != 0) return;
         client = std::thread([&, launcher] {
           setenv("FASTRTPS_DEFAULT_PROFILES_FILE", source_path("config/fastdds_client.xml").c_str(), 1);
           stranger = run_program({bin_path("ddsbot-outside-client"), "--domain", "171",
@@ -134,10 +131,58 @@ TEST(Security, AParticipantWithoutKeysReceivesNothingOfTheGraph) {
       });
   if (client.joinable()) client.join();
   unsetenv("FASTRTPS_DEFAULT_PROFILES_FILE");
+  // Stopped by the test once the client ended: the graph ran throughout
+  // the client's wait, which began after its first simulated second.
   EXPECT_EQ(run.verdict(), "stopped") << run.text();
-  // Exit 1: no sample within its timeout, while the graph ran throughout.
+  EXPECT_GT(run.summary["sim_s"].get<double>(), 1.0) << run.summary.dump();
+  // Exit 1: no sample within its timeout.
   EXPECT_EQ(stranger.exit_code, 1) << stranger.text();
-  EXPECT_GT(run.summary["sim_s"].get<double>(), 3.0) << run.summary.dump();
+}
+
+// Without security, the stranger of the issue: it reads every wheel state
+// (partition "*") and answers each with its own +6 V (writer partition
+// "ddsbot-run-*", so every run). The plant admits wheel commands only from
+// the graph's own controller of that wheel: the run fails, naming the
+// writer, and the plant's trace up to then is the trace of a run without the
+// stranger (lockstep: the same rows, byte for byte). Had one 6 V command been
+// applied, the left wheel's voltage and speed would differ from then on.
+TEST(Security, WithoutSecurityAForeignCommandWriterFailsTheRunAndIsNeverApplied) {
+  const std::string dir = make_test_dir("security_foreign_writer");
+  const std::string config = secure_graph(dir, "plain", "", "run: { duration_s: 60 }\n");
+  LaunchResult stranger;
+  std::thread client;
+  const LaunchResult run = run_launch(
+      config, 174, {"--trace-dir", dir + "/stranger"}, std::chrono::seconds(120),
+      [&](const std::string& line, pid_t, const std::map<std::string, std::vector<pid_t>>&) {
+        if (client.joinable() || line.find("[launch] all services ready") == std::string::npos) return;
+        client = std::thread([&] {
+          setenv("FASTRTPS_DEFAULT_PROFILES_FILE", source_path("config/fastdds_client.xml").c_str(), 1);
+          stranger = run_program({bin_path("ddsbot-outside-client"), "--domain", "174",
+                                  "--partition", "*", "--writer-partition", "ddsbot-run-*",
+                                  "--drive", "6", "--count", "100000", "--timeout-s", "5"},
+                                 std::chrono::seconds(60));
+        });
+      });
+  if (client.joinable()) client.join();
+  unsetenv("FASTRTPS_DEFAULT_PROFILES_FILE");
+  EXPECT_EQ(run.exit_code, 1) << run.text();
+  EXPECT_TRUE(run.has_problem("is not the graph's own writer of it")) << run.text();
+  EXPECT_TRUE(run.has_problem("ddsbot/wheel/left/command")) << run.text();
+  // It got a wheel state before it made its writer (ddsbot-outside-client
+  // --drive), so it was answering the graph when the plant caught it.
+  EXPECT_TRUE(stranger.has_line("seq=")) << stranger.text();
+  const LaunchResult plain = run_launch(config, 174, {"--trace-dir", dir + "/plain"},
+                                        std::chrono::seconds(120));
+  ASSERT_EQ(plain.verdict(), "complete") << plain.text();
+  const std::string failed = read_file(dir + "/stranger/plant.csv");
+  const std::string whole = read_file(dir + "/plain/plant.csv");
+  ASSERT_GT(std::count(failed.begin(), failed.end(), '\n'), 10) << "the plant ran a while";
+  EXPECT_LT(failed.size(), whole.size());
+  // The first row that differs, if any (not the whole trace in a message).
+  const auto [at, _] = std::mismatch(failed.begin(), failed.end(), whole.begin());
+  const std::size_t row_start = failed.rfind('\n', static_cast<std::size_t>(at - failed.begin())) + 1;
+  EXPECT_TRUE(at == failed.end()) << "first differing row: "
+                                  << failed.substr(row_start, failed.find('\n', row_start) - row_start);
 }
 
 // teleop's identity may write the body command and nothing else: a wheel
@@ -180,6 +225,39 @@ TEST(Security, AnAuthenticatedParticipantWithoutTheGrantCannotCommandTheWheels) 
   for (const char* trace : {"plant.csv", "controller_left.csv", "odometry.csv"}) {
     EXPECT_EQ(read_file(dir + "/secure/" + trace), read_file(dir + "/plain/" + trace)) << trace;
   }
+}
+
+// `ddsbot check` holds each service's grant against what its program
+// declares. The keystore was made for a graph whose "odometry" was a second
+// scenario; the graph checked has the real odometry under that name: its
+// identity is valid and signed, but may not write ddsbot/odometry.
+TEST(Security, CheckNamesWhatAServicesPermissionsDoNotCover) {
+  const std::string dir = make_test_dir("security_coverage");
+  const std::string keys = dir + "/keys";
+  const std::string made = secure_graph(dir, "made", keys);
+  ASSERT_EQ(keys_init(keys, made).exit_code, 0);
+  const LaunchResult same = run_program({bin_path("ddsbot"), "check", made}, std::chrono::seconds(60));
+  EXPECT_EQ(same.exit_code, 0) << same.text();
+  std::string other = read_file(made);
+  const std::string odometry = "{ name: odometry, executable: ddsbot-odometry }";
+  ASSERT_NE(other.find(odometry), std::string::npos);
+  other.replace(other.find(odometry), odometry.size(), "{ name: odometry, executable: ddsbot-scenario }");
+  const std::string mismatched = dir + "/mismatched.yaml";
+  write_file(mismatched, other);
+  ASSERT_EQ(keys_init(keys + "2", mismatched).exit_code, 0);
+  // The real graph, with the grants made for the other one.
+  std::string real = read_file(made);
+  real.replace(real.find(keys), keys.size(), keys + "2");
+  const std::string checked = dir + "/checked.yaml";
+  write_file(checked, real);
+  const LaunchResult check = run_program({bin_path("ddsbot"), "check", checked}, std::chrono::seconds(60));
+  EXPECT_EQ(check.exit_code, 2) << check.text();
+  EXPECT_TRUE(check.has_line(keys + "2/identities/odometry/permissions.p7s:0:0: dds.security.keys: "
+                             "identity 'odometry' is not granted what ddsbot-odometry declares: "
+                             "write ddsbot/odometry"))
+      << check.text();
+  // The other services' grants cover them: only odometry is named.
+  EXPECT_FALSE(check.has_line("identity 'plant'")) << check.text();
 }
 
 // Each refused at start, nothing started, exit 2, the message naming the

@@ -14,10 +14,15 @@
 //   MODE page:  the live page in headless Chromium (puppeteer-core, Debian's
 //               /usr/bin/chromium): its numbers against the traces, the
 //               arrow key driving the robot, a screenshot that is not blank
+//   MODE tls:   a bridge with TLS and a token (--ca CERT --token T): wss://
+//               with the token works; without it, with a wrong one, or over
+//               plain ws://, refused; the page over https likewise
 import wsProtocol from "@foxglove/ws-protocol";
 import { parseIDL } from "@foxglove/omgidl-parser";
 import { MessageReader } from "@foxglove/omgidl-serialization";
 import { spawn } from "node:child_process";
+import { readFileSync } from "node:fs";
+import https from "node:https";
 import WebSocket from "ws";
 
 const { FoxgloveClient } = wsProtocol;
@@ -47,9 +52,9 @@ function startRun(extra = []) {
 // A connection, tried again until the bridge listens (or the time is up).
 // The client listens from the start: the bridge's serverInfo and advertise
 // come the moment the connection opens.
-async function connect(deadline) {
+async function connect(deadline, target = url, options = {}) {
   for (;;) {
-    const ws = new WebSocket(url, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]);
+    const ws = new WebSocket(target, [FoxgloveClient.SUPPORTED_SUBPROTOCOL], options);
     const client = new FoxgloveClient({ ws });
     const info = next(client, "serverInfo", "serverInfo");
     const channels = next(client, "advertise", "advertise");
@@ -62,7 +67,7 @@ async function connect(deadline) {
       });
       return { ws, client, info, channels };
     } catch (e) {
-      if (Date.now() > deadline) throw new Error(`no bridge at ${url}: ${e.message}`);
+      if (Date.now() > deadline) throw new Error(`no bridge at ${target}: ${e.message}`);
       await new Promise((r) => setTimeout(r, 50));
     }
   }
@@ -350,6 +355,54 @@ async function page() {
   }
 }
 
+// What a WebSocket handshake that should fail got: the HTTP status of the
+// refusal, or "error" when no HTTP answer came at all (a TLS server asked
+// in plain text).
+function refusal(target, options = {}) {
+  return new Promise((resolve) => {
+    const ws = new WebSocket(target, [FoxgloveClient.SUPPORTED_SUBPROTOCOL], options);
+    ws.on("unexpected-response", (_req, res) => { resolve(res.statusCode); ws.terminate(); });
+    ws.on("open", () => { resolve("open"); ws.close(); });
+    ws.on("error", () => resolve("error"));
+  });
+}
+
+function getPage(path, ca) {
+  return new Promise((resolve) => {
+    // A connection of its own each time: the bridge closes one after its answer.
+    https.get({ host: "127.0.0.1", port: Number(args.port), path, ca, agent: false }, (res) => {
+      let body = "";
+      res.on("data", (d) => (body += d));
+      res.on("end", () => resolve({ status: res.statusCode, html: body.includes("<html") }));
+    }).on("error", (e) => resolve({ status: "error", error: e.message }));
+  });
+}
+
+async function tls() {
+  const ca = readFileSync(args.ca);
+  const run = startRun();
+  const deadline = Date.now() + TIMEOUT_MS;
+  const secure = `wss://127.0.0.1:${args.port}`;
+  const { ws, client, info, channels: channelsPromise } = await connect(deadline, `${secure}/?token=${args.token}`, { ca });
+  result.checks.server_name = (await info).name;
+  const channels = await channelsPromise;
+  let seen = 0;
+  client.on("message", () => ++seen);
+  for (const c of channels) client.subscribe(c.id);
+  await waitFor(() => seen >= 10, "messages over wss");
+  result.checks.messages = seen;
+  // An Authorization header does as well as the query.
+  result.checks.bearer = await refusal(`${secure}/`, { ca, headers: { Authorization: `Bearer ${args.token}` } });
+  result.checks.no_token = await refusal(`${secure}/`, { ca });
+  result.checks.wrong_token = await refusal(`${secure}/?token=${"x".repeat(args.token.length)}`, { ca });
+  result.checks.plain_ws = await refusal(`ws://127.0.0.1:${args.port}/?token=${args.token}`);
+  result.checks.page = await getPage(`/?token=${args.token}`, ca);
+  result.checks.page_no_token = await getPage("/", ca);
+  ws.close();
+  run.child.kill("SIGINT");
+  result.checks.launcher_exit = (await run.exited).code;
+}
+
 try {
   const timer = setTimeout(() => { fail(`the check took longer than ${TIMEOUT_MS} ms`); console.log(JSON.stringify(result)); process.exit(1); }, TIMEOUT_MS + 30000);
   if (mode === "full") await full();
@@ -357,6 +410,7 @@ try {
   else if (mode === "slow") await slow();
   else if (mode === "read") await read();
   else if (mode === "page") await page();
+  else if (mode === "tls") await tls();
   else throw new Error(`unknown mode ${mode}`);
   clearTimeout(timer);
 } catch (e) {

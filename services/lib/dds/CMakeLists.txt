@@ -5,7 +5,7 @@ add_library(ddsbot_dds STATIC
   src/qos.cpp
   src/waiter.cpp
   src/shutdown_signal.cpp
-  src/exclusive_writer_watch.cpp
+  src/writer_watch.cpp
   src/network.cpp
   src/discovery_server.cpp
   src/security_check.cpp)

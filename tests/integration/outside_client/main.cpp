@@ -11,6 +11,11 @@
 // Prints each sample's sequence number and stamp; exits 0 after --count
 // samples, 1 if they did not all come within --timeout-s, 2 on bad arguments.
 //
+// --drive VOLTS makes it the stranger of the DDS Security issue: it answers
+// each wheel state with its own WheelCommand of VOLTS on that wheel's command
+// topic, its Publisher in --writer-partition (default: --partition; a
+// wildcard such as "ddsbot-run-*" reaches every run).
+//
 // The default DataReader is best-effort and volatile, which matches the
 // graph's reliable, transient-local writers (a reader may ask for less than
 // a writer offers), and keeps only the newest sample: a slow reader skips
@@ -20,9 +25,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
@@ -46,12 +55,15 @@ struct Options {
   std::string topic = "ddsbot/wheel/left/state";
   long count = 10;
   double timeout_s = 10.0;
+  bool drive = false;
+  double drive_v = 0.0;
+  std::string writer_partition;  // --drive: empty means --partition
 };
 
 int usage(const char* program) {
   std::fprintf(stderr,
                "usage: %s [--domain N] [--partition NAME] [--topic NAME] [--count K] "
-               "[--timeout-s T]\n"
+               "[--timeout-s T] [--drive VOLTS [--writer-partition NAME]]\n"
                "reads K WheelState samples of a running ddsbot graph; the partition is "
                "ddsbot-run-<id>, from the launcher's first line\n",
                program);
@@ -76,6 +88,12 @@ bool parse(int argc, char** argv, Options& options) {
     } else if (flag == "--topic") {
       options.topic = value;
       continue;
+    } else if (flag == "--drive") {
+      options.drive = true;
+      options.drive_v = std::strtod(value, &end);
+    } else if (flag == "--writer-partition") {
+      options.writer_partition = value;
+      continue;
     } else {
       return false;
     }
@@ -84,8 +102,19 @@ bool parse(int argc, char** argv, Options& options) {
   return options.domain >= 0 && options.count > 0 && options.timeout_s > 0;
 }
 
+// The command topic of the wheel whose state topic is `state_topic`.
+std::string command_topic(const std::string& state_topic) {
+  const std::size_t at = state_topic.rfind("/state");
+  return state_topic.substr(0, at) + "/command";
+}
+
 // Takes samples until `count` arrived or the deadline passed; returns how many.
-long read_samples(fdds::DataReader& reader, long count, double timeout_s) {
+// With `make_command`, answers each with a WheelCommand of `volts`, on the
+// writer it makes once the first state came (so that it has read the graph
+// before the graph can see it write).
+long read_samples(fdds::DataReader& reader, long count, double timeout_s,
+                  const std::function<fdds::DataWriter*()>& make_command = {}, double volts = 0.0) {
+  fdds::DataWriter* command = nullptr;
   fdds::WaitSet waitset;
   reader.get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
   waitset.attach_condition(reader.get_statuscondition());
@@ -108,6 +137,15 @@ long read_samples(fdds::DataReader& reader, long count, double timeout_s) {
                   static_cast<long long>(state.header().stamp_ns()));
       std::fflush(stdout);
       ++received;
+      if (make_command && command == nullptr) command = make_command();
+      if (command != nullptr) {
+        ddsbot::msg::WheelCommand answer;
+        answer.header().seq(state.header().seq());
+        answer.header().stamp_ns(state.header().stamp_ns());
+        answer.state_seq(state.header().seq());
+        answer.voltage_v(volts);
+        command->write(&answer);
+      }
     }
   }
   return received;
@@ -145,8 +183,27 @@ int main(int argc, char** argv) {
           ? nullptr
           : subscriber->create_datareader(topic, fdds::DATAREADER_QOS_DEFAULT);
 
+  std::function<fdds::DataWriter*()> make_command;
+  if (options.drive) {
+    make_command = [&]() -> fdds::DataWriter* {
+      fdds::TypeSupport command_type(new ddsbot::msg::WheelCommandPubSubType());
+      command_type.register_type(participant);
+      fdds::Topic* command_topic_entity = participant->create_topic(
+          command_topic(options.topic), command_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+      fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
+      const std::string& writer_partition =
+          options.writer_partition.empty() ? options.partition : options.writer_partition;
+      if (!writer_partition.empty()) publisher_qos.partition().push_back(writer_partition.c_str());
+      fdds::Publisher* publisher = participant->create_publisher(publisher_qos);
+      if (publisher == nullptr || command_topic_entity == nullptr) return nullptr;
+      return publisher->create_datawriter(command_topic_entity, fdds::DATAWRITER_QOS_DEFAULT);
+    };
+  }
+
   long received = 0;
-  if (reader != nullptr) received = read_samples(*reader, options.count, options.timeout_s);
+  if (reader != nullptr) {
+    received = read_samples(*reader, options.count, options.timeout_s, make_command, options.drive_v);
+  }
 
   participant->delete_contained_entities();
   factory->delete_participant(participant);

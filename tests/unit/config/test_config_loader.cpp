@@ -549,6 +549,38 @@ services:
                        "no address to start it on (IPv4:PORT, such as 192.168.1.20:11811)"}));
 }
 
+// A bridge other machines can reach needs TLS and a token; a TLS pair is
+// given whole. Each error points at the key it is about (line:column counted
+// in the text below).
+TEST_F(ConfigLoaderTest, ABridgeOffLoopbackNeedsTlsAndATokenAndTlsComesAsAPair) {
+  write_robot();
+  const std::string services = "services:\n  - { name: plant, executable: ddsbot-plant, clock: true }\n";
+  const std::string open = write("open.yaml", "robot: robot.yaml\nbridge:\n  address: 0.0.0.0\n" + services);
+  EXPECT_EQ(errors_of(open),
+            (std::vector<std::string>{
+                open + ":3:12: bridge.address: 0.0.0.0 lets other machines reach the bridge: it "
+                       "then needs TLS and a token (bridge.tls_certificate, bridge.tls_key, "
+                       "bridge.token_file; see docs/security.md), or bind 127.0.0.1"}));
+  // TLS without a token is not enough off loopback either.
+  const std::string no_token = write(
+      "no_token.yaml", "robot: robot.yaml\nbridge:\n  address: 192.168.1.20\n  tls_certificate: c.pem\n"
+                       "  tls_key: k.pem\n" + services);
+  ASSERT_EQ(errors_of(no_token).size(), 1u);
+  EXPECT_EQ(errors_of(no_token)[0].rfind(no_token + ":3:12: bridge.address: 192.168.1.20 lets", 0), 0u);
+  // "  tls_certificate: c.pem": the value at column 20.
+  const std::string half = write("half.yaml", "robot: robot.yaml\nbridge:\n  tls_certificate: c.pem\n" + services);
+  EXPECT_EQ(errors_of(half), (std::vector<std::string>{
+                                 half + ":3:20: bridge.tls_certificate: bridge.tls_certificate and "
+                                        "bridge.tls_key go together: give both, or neither"}));
+  // Off loopback with all three, and on loopback with none: both load.
+  const std::string closed = write(
+      "closed.yaml", "robot: robot.yaml\nbridge:\n  address: 0.0.0.0\n  tls_certificate: c.pem\n"
+                     "  tls_key: k.pem\n  token_file: t\n" + services);
+  EXPECT_EQ(cfg::load_config(closed).bridge.token_file, "t");
+  const std::string local = write("local.yaml", "robot: robot.yaml\nbridge:\n  address: 127.0.0.1\n" + services);
+  EXPECT_TRUE(cfg::load_config(local).bridge.tls_certificate.empty());
+}
+
 TEST_F(ConfigLoaderTest, HardwareModeTakesThePortAndTheWheelDirectionsFromTheRobotFile) {
   const std::string robot = write("robot.yaml", std::string(kRobotYaml) + kRobotHardwareYaml);
   const std::string graph = write("graph.yaml", R"(mode: hardware

@@ -127,6 +127,9 @@ struct BridgeSection {
   int port{};
   bool allow_drive{};           // clients may publish the body command
   int client_queue_messages{};  // per client, before the oldest are dropped
+  std::string tls_certificate;  // PEM; with tls_key: wss:// and https://
+  std::string tls_key;          // PEM
+  std::string token_file;       // its first line: the token every client must give
 };
 
 // How ddsbot-ros2 finds ROS 2 tools: as ROS_AUTOMATIC_DISCOVERY_RANGE does.

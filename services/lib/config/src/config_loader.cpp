@@ -188,6 +188,34 @@ void check_dds(const Config& config, const YAML::Node& root, std::vector<ConfigE
                                "(IPv4:PORT, such as 192.168.1.20:11811)"});
 }
 
+// Across keys: a bridge other machines can reach speaks TLS and asks for a
+// token, so that no one on the network watches or drives the robot unasked.
+void check_bridge(const Config& config, const YAML::Node& root, std::vector<ConfigError>& errors) {
+  const BridgeSection& b = config.bridge;
+  const auto mark_of = [&](const char* key) {
+    if (root.IsMap() && root["bridge"] && root["bridge"].IsMap() && root["bridge"][key]) {
+      return root["bridge"][key].Mark();
+    }
+    return root.Mark();
+  };
+  const auto add = [&](const char* key, std::string message) {
+    const YAML::Mark mark = mark_of(key);
+    errors.push_back(ConfigError{config.path, mark.line + 1, mark.column + 1,
+                                 std::string("bridge.") + key, std::move(message)});
+  };
+  if (b.tls_certificate.empty() != b.tls_key.empty()) {
+    add(b.tls_key.empty() ? "tls_certificate" : "tls_key",
+        "bridge.tls_certificate and bridge.tls_key go together: give both, or neither");
+    return;
+  }
+  const bool loopback = b.address.rfind("127.", 0) == 0;
+  if (loopback || (!b.tls_certificate.empty() && !b.token_file.empty())) return;
+  add("address", b.address +
+                     " lets other machines reach the bridge: it then needs TLS and a token "
+                     "(bridge.tls_certificate, bridge.tls_key, bridge.token_file; see "
+                     "docs/security.md), or bind 127.0.0.1");
+}
+
 }  // namespace
 
 std::string ConfigError::to_string() const {
@@ -233,6 +261,7 @@ Config load_config(const std::string& path, const Overrides& overrides) {
       if (errors.empty()) check_graph(config, errors);
       if (errors.empty()) check_hardware(config, errors);
       if (errors.empty()) check_dds(config, *root, errors);
+      if (errors.empty()) check_bridge(config, *root, errors);
     }
   } catch (const YAML::Exception& e) {
     // Not expected (every node access is checked), but a yaml-cpp exception

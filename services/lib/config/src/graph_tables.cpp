@@ -290,7 +290,8 @@ const Table<BridgeSection>& bridge_table() {
       text<&BridgeSection::address>(
           "address", std::string("127.0.0.1"), TypeName{"IPv4"},
           "where ddsbot-foxglove-bridge listens (WebSocket and the live page); 127.0.0.1: "
-          "this machine only; 0.0.0.0: every interface",
+          "this machine only; 0.0.0.0: every interface, which needs tls_certificate, tls_key "
+          "and token_file",
           &check_ipv4),
       integer<&BridgeSection::port>("port", 8765, Unit{""}, 1, 65535,
                                     "the bridge's TCP port: ws://ADDRESS:PORT, and the page at "
@@ -303,6 +304,16 @@ const Table<BridgeSection>& bridge_table() {
           "client_queue_messages", 2048, Unit{"messages"}, 16, 1000000,
           "messages held for a client that reads slowly; past it its oldest are dropped and "
           "counted, so that it never holds the graph back"),
+      text<&BridgeSection::tls_certificate>(
+          "tls_certificate", std::string(), TypeName{"path"},
+          "the bridge's TLS certificate (PEM, its chain after it), relative to the working "
+          "folder: wss:// and https:// instead of ws:// and http://; needed off 127.0.0.1"),
+      text<&BridgeSection::tls_key>("tls_key", std::string(), TypeName{"path"},
+                                    "the private key of tls_certificate (PEM, not encrypted)"),
+      text<&BridgeSection::token_file>(
+          "token_file", std::string(), TypeName{"path"},
+          "a file whose first line (16 characters or more) every client must give, as "
+          "?token=... or 'Authorization: Bearer ...'; needed off 127.0.0.1"),
   });
   return table;
 }

@@ -5,7 +5,9 @@
 // one domain never see each other. Topics that must have a single writer in a
 // graph (wheel state, ground truth) are watched: a writer of one of them in
 // another participant of the same partition is a second plant or gateway, and
-// conflict() says so.
+// conflict() says so. Topics only the graph's own writer may write (the wheel
+// commands) are guarded: another writer is a conflict too, and its samples are
+// dropped (WriterWatch).
 #pragma once
 
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
@@ -19,6 +21,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "ddsbot_dds/qos.hpp"
@@ -27,7 +30,7 @@
 
 namespace ddsbot::dds {
 
-class ExclusiveWriterWatch;
+class WriterWatch;
 
 // Whether a topic may have other writers in the same run.
 enum class Writers { shared, exclusive };
@@ -61,6 +64,17 @@ class Participant {
     check(reader, "reader", topic_name);
     return Reader<PubSubType>(reader);
   }
+  // A reader of a topic only the participants named in `writers` may write
+  // in this run: another writer is a conflict(), and its samples are dropped.
+  template <typename PubSubType>
+  Reader<PubSubType> make_guarded_reader(const std::string& topic_name, Channel channel,
+                                         std::set<std::string> writers) {
+    auto admits = guard(topic_name, std::move(writers));
+    auto* reader =
+        subscriber_->create_datareader(topic<PubSubType>(topic_name), reader_qos(channel));
+    check(reader, "reader", topic_name);
+    return Reader<PubSubType>(reader, std::move(admits));
+  }
 
   // Deletes a reader that is no longer needed, so its samples stop coming.
   template <typename PubSubType>
@@ -88,11 +102,12 @@ class Participant {
   eprosima::fastdds::dds::Topic* create_topic(const std::string& name,
                                               const eprosima::fastdds::dds::TypeSupport& type);
   void watch_exclusive(const std::string& topic_name);
+  ReaderAdmits guard(const std::string& topic_name, std::set<std::string> writers);
   static void check(const void* entity, const char* what, const std::string& topic_name);
 
   int domain_id_;
   std::string partition_;
-  std::unique_ptr<ExclusiveWriterWatch> watch_;
+  std::unique_ptr<WriterWatch> watch_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -1,12 +1,16 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/core/status/StatusMask.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 namespace ddsbot::dds {
+
+// Whether a writer's samples are to be used.
+using ReaderAdmits = std::function<bool(const eprosima::fastdds::dds::InstanceHandle_t& writer)>;
 
 // A typed handle; the Participant that made it owns the entity. Its condition
 // triggers when data is available, for use in a Waiter.
@@ -16,7 +20,11 @@ class Reader {
   using Sample = typename PubSubType::type;
 
   Reader() = default;
-  explicit Reader(eprosima::fastdds::dds::DataReader* reader) : reader_(reader) {
+  using Admits = ReaderAdmits;
+  // `admits`, if given, says whether a writer's samples are to be used (a
+  // guarded topic, see WriterWatch); the others are dropped unseen.
+  explicit Reader(eprosima::fastdds::dds::DataReader* reader, Admits admits = {})
+      : reader_(reader), admits_(std::move(admits)) {
     reader_->get_statuscondition().set_enabled_statuses(
         eprosima::fastdds::dds::StatusMask::data_available());
   }
@@ -28,7 +36,7 @@ class Reader {
     if (reader_ == nullptr) return false;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
-      if (!info.valid_data) continue;
+      if (!info.valid_data || !admitted(info.publication_handle)) continue;
       if (written_ns != nullptr) *written_ns = info.source_timestamp.to_ns();
       if (writer != nullptr) *writer = writer_id(info.publication_handle);
       return true;
@@ -41,6 +49,13 @@ class Reader {
   eprosima::fastdds::dds::DataReader* entity() const { return reader_; }
 
  private:
+  // One writer feeds a guarded topic: the answer for the last one is kept.
+  bool admitted(const eprosima::fastdds::dds::InstanceHandle_t& writer) {
+    if (!admits_ || writer == last_admitted_) return true;
+    if (!admits_(writer)) return false;
+    last_admitted_ = writer;
+    return true;
+  }
   static std::uint64_t writer_id(const eprosima::fastdds::dds::InstanceHandle_t& handle) {
     // FNV-1a over the writer's GUID (the handle's 16 bytes).
     std::uint64_t hash = 1469598103934665603ULL;
@@ -51,6 +66,8 @@ class Reader {
   }
   using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  Admits admits_;
+  eprosima::fastdds::dds::InstanceHandle_t last_admitted_;
 };
 
 }  // namespace ddsbot::dds

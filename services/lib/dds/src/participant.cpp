@@ -3,7 +3,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <stdexcept>
 
-#include "ddsbot_dds/exclusive_writer_watch.hpp"
+#include "ddsbot_dds/writer_watch.hpp"
 
 namespace ddsbot::dds {
 
@@ -13,7 +13,7 @@ Participant::Participant(int domain_id, const std::string& name, const std::stri
                          bool restarted, const Network& network)
     : domain_id_(domain_id),
       partition_(partition),
-      watch_(std::make_unique<ExclusiveWriterWatch>(partition, restarted ? name : "")) {
+      watch_(std::make_unique<WriterWatch>(partition, restarted ? name : "")) {
   // The listener only hears discovery; every data event goes to WaitSets.
   participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
       static_cast<fdds::DomainId_t>(domain_id), participant_qos(name, network), watch_.get(),
@@ -22,6 +22,7 @@ Participant::Participant(int domain_id, const std::string& name, const std::stri
     throw std::runtime_error("cannot create a DDS participant on domain " +
                              std::to_string(domain_id));
   }
+  watch_->set_own(participant_->guid().guidPrefix);
   fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
   fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
   if (!partition.empty()) {
@@ -43,6 +44,14 @@ Participant::~Participant() {
 }
 
 void Participant::watch_exclusive(const std::string& topic_name) { watch_->watch(topic_name); }
+
+ReaderAdmits Participant::guard(const std::string& topic_name, std::set<std::string> writers) {
+  watch_->guard(topic_name, std::move(writers));
+  WriterWatch* watch = watch_.get();
+  return [watch, topic_name](const fdds::InstanceHandle_t& writer) {
+    return watch->admits(topic_name, eprosima::fastrtps::rtps::iHandle2GUID(writer));
+  };
+}
 
 std::optional<std::string> Participant::conflict() const { return watch_->conflict(); }
 

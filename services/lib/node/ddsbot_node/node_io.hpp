@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -64,6 +65,18 @@ class NodeIo {
     auto reader = participant_->make_reader<PubSubType>(topic, channel);
     reactor_->listen(*reader.entity());
     if (match == Match::before_ready) must_match_.emplace_back(topic, reader.entity());
+    return Input<PubSubType>(reader);
+  }
+  // A reader of a topic only the services named in `writers` may write in
+  // this run (dds::Participant::make_guarded_reader). Outside a launched run
+  // there is no graph to name them, and it is a plain reader.
+  template <typename PubSubType>
+  Input<PubSubType> guarded_reader(const std::string& topic, std::set<std::string> writers,
+                                   dds::Channel channel = dds::Channel::stream) {
+    if (bus_ != nullptr || context_.run_id.empty()) return reader<PubSubType>(topic, channel);
+    reads_.push_back(topic);
+    auto reader = participant_->make_guarded_reader<PubSubType>(topic, channel, std::move(writers));
+    reactor_->listen(*reader.entity());
     return Input<PubSubType>(reader);
   }
   // The topics of Match::before_ready readers that have no writer yet.

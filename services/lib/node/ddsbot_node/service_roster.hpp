@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ddsbot_config/config.hpp"
+#include "ddsbot_core/side.hpp"
 #include "ddsbot_core/text.hpp"
 #include "msg/Status.h"
 
@@ -27,6 +28,13 @@ inline constexpr const char* kRos2Service = "ros2";
 // their identities in a keystore (dds.security.keys).
 inline constexpr const char* kLauncherIdentity = "launcher";
 inline constexpr const char* kSetIdentity = "ddsbot-set";
+// The wheel controller's program and its option naming the wheel.
+inline constexpr const char* kWheelControllerProgram = "ddsbot-wheel-controller";
+inline constexpr const char* kReplayProgram = "ddsbot-replay";
+// The services of the config's mode that are the graph's own writers of a
+// wheel's commands: its controller (`--wheel SIDE`), and a replay, which
+// plays recorded commands back. Nothing else may write them (WriterWatch).
+std::set<std::string> wheel_command_writers(const config::Config& config, core::Side side);
 // Whether the graph has a recorder in its mode (a lockstep clock waits for it).
 bool has_recorder(const config::Config& config);
 

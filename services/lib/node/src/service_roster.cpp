@@ -18,3 +18,38 @@ bool has_recorder(const config::Config& config) {
 }
 
 }  // namespace ddsbot
+
+namespace ddsbot {
+namespace {
+
+std::string program_of(const config::ServiceSpec& spec) {
+  const std::size_t slash = spec.executable.rfind('/');
+  return slash == std::string::npos ? spec.executable : spec.executable.substr(slash + 1);
+}
+
+// The wheel a controller's arguments name, as its CLI reads them: "--wheel
+// left", "-w left", "--wheel=left".
+std::string wheel_argument(const std::vector<std::string>& args) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if ((args[i] == "--wheel" || args[i] == "-w") && i + 1 < args.size()) return args[i + 1];
+    if (args[i].rfind("--wheel=", 0) == 0) return args[i].substr(8);
+  }
+  return "";
+}
+
+}  // namespace
+
+std::set<std::string> wheel_command_writers(const config::Config& config, core::Side side) {
+  std::set<std::string> names;
+  for (const config::ServiceSpec& spec : config.services) {
+    if (!config::runs_in_mode(spec, config.mode)) continue;
+    const std::string program = program_of(spec);
+    if ((program == kWheelControllerProgram && wheel_argument(spec.args) == core::name(side)) ||
+        program == kReplayProgram) {
+      names.insert(spec.name);
+    }
+  }
+  return names;
+}
+
+}  // namespace ddsbot
