@@ -10,6 +10,10 @@
 #include <filesystem>
 #include <thread>
 
+#include <openssl/evp.h>
+#include <openssl/pem.h>
+#include <openssl/x509.h>
+
 #include "launch_harness.hpp"
 
 namespace ddsbot::testing {
@@ -27,6 +31,32 @@ LaunchResult openssl(const std::vector<std::string>& args) {
   std::vector<std::string> argv{"/usr/bin/openssl"};
   argv.insert(argv.end(), args.begin(), args.end());
   return run_program(argv, std::chrono::seconds(30));
+}
+
+// Re-dates the certificate at `path` to have expired a day ago (valid from
+// two days to one day back) and signs it again with the keystore's CA, as a
+// certificate left to run out would be. OpenSSL 3.0's `openssl x509` cannot
+// set past dates; its library can.
+void expire_certificate(const std::string& keys, const std::string& path) {
+  const auto read_pem = [](const std::string& file, auto reader) {
+    FILE* f = std::fopen(file.c_str(), "r");
+    EXPECT_NE(f, nullptr) << file;
+    auto* object = f == nullptr ? nullptr : reader(f, nullptr, nullptr, nullptr);
+    if (f != nullptr) std::fclose(f);
+    return object;
+  };
+  X509* cert = read_pem(path, PEM_read_X509);
+  EVP_PKEY* ca_key = read_pem(keys + "/ca_key.pem", PEM_read_PrivateKey);
+  ASSERT_TRUE(cert != nullptr && ca_key != nullptr);
+  X509_gmtime_adj(X509_getm_notBefore(cert), -2L * 24 * 3600);
+  X509_gmtime_adj(X509_getm_notAfter(cert), -1L * 24 * 3600);
+  ASSERT_GT(X509_sign(cert, ca_key, EVP_sha256()), 0);
+  FILE* out = std::fopen(path.c_str(), "w");
+  ASSERT_NE(out, nullptr);
+  PEM_write_X509(out, cert);
+  std::fclose(out);
+  X509_free(cert);
+  EVP_PKEY_free(ca_key);
 }
 
 // The default graph with the keystore `keys` on (or off, keys "").
@@ -287,6 +317,10 @@ TEST(Security, ABadKeystoreIsRefusedAtStartNamingTheFileAndWhy) {
   fs::copy_file(keys + "/identities/odometry/key.pem", plant + "/key.pem", fs::copy_options::overwrite_existing);
   refused("a key not the certificate's", plant + "/key.pem", "not the key of");
   fs::copy_file(dir + "/key.pem", plant + "/key.pem", fs::copy_options::overwrite_existing);
+  // Its own certificate, run out yesterday (signed by the right CA).
+  expire_certificate(keys, plant + "/cert.pem");
+  refused("expired", plant + "/cert.pem", "certificate has expired");
+  fs::copy_file(dir + "/cert.pem", plant + "/cert.pem", fs::copy_options::overwrite_existing);
   // The permissions edited after signing: every topic for the plant.
   std::string permissions = read_file(plant + "/permissions.p7s");
   const std::string granted = "<topic>ddsbot/status</topic>";
