@@ -48,16 +48,24 @@ ddsbot_warnings(test_integration)
 add_executable(test_hardware_integration test_hardware_mode.cpp)
 target_link_libraries(test_hardware_integration PRIVATE ddsbot_launch_harness GTest::gtest_main)
 ddsbot_warnings(test_hardware_integration)
+# Shared memory (dds.transport: automatic): alone, since the launcher tests
+# check that a UDP run leaves nothing in /dev/shm, and its next launch cleans
+# what it finds there.
+add_executable(test_shared_memory test_shared_memory.cpp)
+target_link_libraries(test_shared_memory PRIVATE ddsbot_launch_harness GTest::gtest_main)
+ddsbot_warnings(test_shared_memory)
 # The services must be built before these tests can run them.
 set(ddsbot_services ddsbot ddsbot-plant ddsbot-wheel-controller ddsbot-odometry
   ddsbot-scenario ddsbot-recorder ddsbot-test-node ddsbot-serial-gateway ddsbot-simavr firmware
   firmware_wrong_version ddsbot-outside-client ddsbot-ros2 ddsbot-ros2-probe)
 add_dependencies(test_integration ${ddsbot_services})
 add_dependencies(test_hardware_integration ${ddsbot_services})
+add_dependencies(test_shared_memory ${ddsbot_services})
 # A test that cannot run here (no network namespaces without root) is
 # skipped, and ctest says so rather than counting it as passed.
 gtest_discover_tests(test_integration PROPERTIES LABELS integration TIMEOUT 120
   SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+gtest_discover_tests(test_shared_memory PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)
 # The label matches -L integration too.
 gtest_discover_tests(test_hardware_integration
   PROPERTIES LABELS integration-hardware TIMEOUT 120 RUN_SERIAL TRUE)

@@ -217,15 +217,16 @@ TEST(Security, WithoutSecurityAForeignCommandWriterFailsTheRunAndIsNeverApplied)
 
 // teleop's identity may write the body command and nothing else: a wheel
 // controller started under it (as a stranger holding teleop's keys would)
-// is refused its endpoints by access control and ends, and the plant
-// applies nothing of it: the run's traces are those of a run without it.
+// is refused its endpoints by access control and ends; a participant with
+// no keys writes +6 V commands blindly all the while. The plant applies
+// nothing of either: the run's traces are those of a run without them.
 TEST(Security, AnAuthenticatedParticipantWithoutTheGrantCannotCommandTheWheels) {
   const std::string dir = make_test_dir("security_grant");
   const std::string keys = dir + "/keys";
   const std::string sections = "run: { duration_s: 40 }\n";
   ASSERT_EQ(keys_init(keys, secure_graph(dir, "secure", keys, sections)).exit_code, 0);
-  LaunchResult impostor;
-  std::thread thread;
+  LaunchResult impostor, stranger;
+  std::thread thread, stranger_thread;
   std::string run_id;
   const LaunchResult run = run_launch(
       dir + "/secure.yaml", 173, {"--trace-dir", dir + "/secure"}, std::chrono::seconds(120),
@@ -241,10 +242,25 @@ TEST(Security, AnAuthenticatedParticipantWithoutTheGrantCannotCommandTheWheels) 
                                   "--wheel", "left", "--run-id", run_id},
                                  std::chrono::seconds(60));
         });
+        // And a participant without keys that writes +6 V every 10 ms
+        // into every run, reading nothing.
+        // Its profile in its own environment only (not setenv: the
+        // impostor starts from another thread at the same time).
+        stranger_thread = std::thread([&] {
+          stranger = run_program({"/usr/bin/env",
+                                  "FASTRTPS_DEFAULT_PROFILES_FILE=" + source_path("config/fastdds_client.xml"),
+                                  bin_path("ddsbot-outside-client"), "--domain", "173", "--partition",
+                                  "*", "--writer-partition", "ddsbot-run-*", "--drive", "6",
+                                  "--blind-every-ms", "10", "--count", "1", "--timeout-s", "3"},
+                                 std::chrono::seconds(60));
+        });
       });
   if (thread.joinable()) thread.join();
+  if (stranger_thread.joinable()) stranger_thread.join();
   ASSERT_EQ(run.verdict(), "complete") << run.text();
   ASSERT_FALSE(run_id.empty()) << run.text();
+  // The stranger saw nothing of the graph (exit 1: no state within 3 s).
+  EXPECT_EQ(stranger.exit_code, 1) << stranger.text();
   // Exit 3, a runtime failure: its config and keys passed their checks
   // (exit 2 would be those), and DDS refused it its endpoints.
   EXPECT_EQ(impostor.exit_code, 3) << impostor.text();

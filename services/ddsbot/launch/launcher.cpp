@@ -22,6 +22,7 @@
 #include "ddsbot_node/run_id.hpp"
 #include "ddsbot_node/service_roster.hpp"
 #include "launch/monitor.hpp"
+#include "launch/shm_cleanup.hpp"
 
 namespace ddsbot::launcher {
 
@@ -364,8 +365,21 @@ void Launcher::stop_discovery_server(ChildProcess& server) {
   }
 }
 
+void Launcher::clean_shared_memory() {
+  const std::optional<ShmCleanup> cleaned = clean_fastdds_shm();
+  if (!cleaned) return;
+  if (!cleaned->problem.empty()) {
+    say("cannot clean /dev/shm of what a killed run left: %s", cleaned->problem.c_str());
+  } else if (cleaned->zombie_segments + cleaned->zombie_ports > 0) {
+    say("cleaned /dev/shm of %d shared-memory segment(s) and %d port(s) a killed run left "
+        "(fastdds shm clean)",
+        cleaned->zombie_segments, cleaned->zombie_ports);
+  }
+}
+
 int Launcher::run() {
   dds::ShutdownSignal shutdown;
+  clean_shared_memory();
   const dds::Network network = graph_network(config_, kLauncherIdentity);
   // First, so that every client (this launcher's participant too) finds it.
   const std::unique_ptr<ChildProcess> discovery_server = start_discovery_server(network);

@@ -67,6 +67,8 @@ class Launcher {
   void forward_output(Service& service);
   void stop_all();
   std::unique_ptr<ChildProcess> start_discovery_server(const dds::Network& network);
+  // What a killed run left in /dev/shm, removed and said (shm_cleanup.hpp).
+  void clean_shared_memory();
   void stop_discovery_server(ChildProcess& server);
   double now_s() const;
 

@@ -14,7 +14,9 @@
 // --drive VOLTS makes it the stranger of the DDS Security issue: it answers
 // each wheel state with its own WheelCommand of VOLTS on that wheel's command
 // topic, its Publisher in --writer-partition (default: --partition; a
-// wildcard such as "ddsbot-run-*" reaches every run).
+// wildcard such as "ddsbot-run-*" reaches every run). With --blind-every-ms
+// N it also writes one every N ms from the start, whether it reads anything
+// or not (a stranger that cannot see the graph still tries to drive it).
 //
 // The default DataReader is best-effort and volatile, which matches the
 // graph's reliable, transient-local writers (a reader may ask for less than
@@ -24,6 +26,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <functional>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
@@ -58,12 +62,13 @@ struct Options {
   bool drive = false;
   double drive_v = 0.0;
   std::string writer_partition;  // --drive: empty means --partition
+  double blind_period_s = 0.0;   // --blind-every-ms / 1000; 0: only answers
 };
 
 int usage(const char* program) {
   std::fprintf(stderr,
                "usage: %s [--domain N] [--partition NAME] [--topic NAME] [--count K] "
-               "[--timeout-s T] [--drive VOLTS [--writer-partition NAME]]\n"
+               "[--timeout-s T] [--drive VOLTS [--writer-partition NAME] [--blind-every-ms N]]\n"
                "reads K WheelState samples of a running ddsbot graph; the partition is "
                "ddsbot-run-<id>, from the launcher's first line\n",
                program);
@@ -91,6 +96,8 @@ bool parse(int argc, char** argv, Options& options) {
     } else if (flag == "--drive") {
       options.drive = true;
       options.drive_v = std::strtod(value, &end);
+    } else if (flag == "--blind-every-ms") {
+      options.blind_period_s = std::strtod(value, &end) / 1000.0;
     } else if (flag == "--writer-partition") {
       options.writer_partition = value;
       continue;
@@ -113,8 +120,12 @@ std::string command_topic(const std::string& state_topic) {
 // writer it makes once the first state came (so that it has read the graph
 // before the graph can see it write).
 long read_samples(fdds::DataReader& reader, long count, double timeout_s,
-                  const std::function<fdds::DataWriter*()>& make_command = {}, double volts = 0.0) {
+                  const std::function<fdds::DataWriter*()>& make_command = {}, double volts = 0.0,
+                  double blind_period_s = 0.0) {
   fdds::DataWriter* command = nullptr;
+  std::uint64_t blind_seq = 0;
+  const auto start = std::chrono::steady_clock::now();
+  if (make_command && blind_period_s > 0) command = make_command();
   fdds::WaitSet waitset;
   reader.get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
   waitset.attach_condition(reader.get_statuscondition());
@@ -124,11 +135,24 @@ long read_samples(fdds::DataReader& reader, long count, double timeout_s,
     const double left_s =
         std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
     if (left_s <= 0) break;
+    if (command != nullptr && blind_period_s > 0) {
+      const double since_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      while (static_cast<double>(blind_seq) * blind_period_s <= since_s) {
+        ddsbot::msg::WheelCommand blind;
+        blind.header().seq(blind_seq);
+        blind.header().stamp_ns(static_cast<std::int64_t>(static_cast<double>(blind_seq) * 1e7));
+        blind.state_seq(blind_seq);
+        blind.voltage_v(volts);
+        command->write(&blind);
+        ++blind_seq;
+      }
+    }
+    const double slice_s = blind_period_s > 0 ? std::min(left_s, blind_period_s) : left_s;
     fdds::ConditionSeq triggered;
-    const double whole_s = std::floor(left_s);
+    const double whole_s = std::floor(slice_s);
     waitset.wait(triggered,
                  eprosima::fastrtps::Duration_t(static_cast<int32_t>(whole_s),
-                                                static_cast<uint32_t>((left_s - whole_s) * 1e9)));
+                                                static_cast<uint32_t>((slice_s - whole_s) * 1e9)));
     ddsbot::msg::WheelState state;
     fdds::SampleInfo info;
     while (received < count && reader.take_next_sample(&state, &info) == ReturnCode_t::RETCODE_OK) {
@@ -202,7 +226,8 @@ int main(int argc, char** argv) {
 
   long received = 0;
   if (reader != nullptr) {
-    received = read_samples(*reader, options.count, options.timeout_s, make_command, options.drive_v);
+    received = read_samples(*reader, options.count, options.timeout_s, make_command, options.drive_v,
+                            options.blind_period_s);
   }
 
   participant->delete_contained_entities();

@@ -34,8 +34,13 @@ struct DdsSecurity {
   std::string keys;  // the keystore of `ddsbot keys init`; "": security off
 };
 
+// How a graph's participants talk: UDP only, or shared memory between the
+// processes of one host with UDP to the others (dds.transport).
+enum class DdsTransport { udp, automatic };
+
 struct DdsSection {
   int domain_id{};
+  DdsTransport transport{};
   std::vector<std::string> peers;  // IPv4: every host of the graph; empty: one host, loopback
   std::string discovery_server;    // "IPv4:PORT" of a Fast DDS discovery server; "": none
   bool start_discovery_server{};   // the launcher on the server's host starts it

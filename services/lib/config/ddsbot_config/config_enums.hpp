@@ -21,6 +21,8 @@ const std::vector<std::string>& enum_names<PlantClock>();
 template <>
 const std::vector<std::string>& enum_names<Ros2Discovery>();
 template <>
+const std::vector<std::string>& enum_names<DdsTransport>();
+template <>
 const std::vector<std::string>& enum_names<RestartPolicy>();
 template <>
 const std::vector<std::string>& enum_names<OdometryInput>();

@@ -15,6 +15,12 @@ const std::vector<std::string>& enum_names<Ros2Discovery>() {
 }
 
 template <>
+const std::vector<std::string>& enum_names<DdsTransport>() {
+  static const std::vector<std::string> names{"udp", "automatic"};
+  return names;
+}
+
+template <>
 const std::vector<std::string>& enum_names<PlantClock>() {
   static const std::vector<std::string> names{"lockstep", "realtime"};
   return names;

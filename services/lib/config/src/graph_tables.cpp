@@ -102,6 +102,11 @@ const Table<DdsSection>& dds_table() {
       integer<&DdsSection::domain_id>(
           "domain_id", 0, Unit{""}, 0, kMaxDomainId,
           "DDS domain; --domain, else DDSBOT_DOMAIN_ID in the environment, overrides it"),
+      choice<&DdsSection::transport>(
+          "transport", DdsTransport::udp,
+          "udp: every sample over UDP; automatic: Fast DDS's shared memory between the "
+          "processes of one host (UDP to other hosts and for discovery); a killed run's "
+          "segments are cleaned by the next launch"),
       text_list<&DdsSection::peers>(
           "peers",
           "a graph over several hosts: every host's IPv4 address, the same list on each; a "

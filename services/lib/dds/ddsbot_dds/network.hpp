@@ -23,6 +23,10 @@ struct Network {
   // DDS Security (dds.security.keys): authenticated, access-controlled and
   // encrypted with these files; nullopt: none.
   std::optional<SecurityFiles> security;
+  // Shared memory between the participants of this host, as well as UDP
+  // (dds.transport: automatic): Fast DDS sends over it to a participant
+  // that announces a segment on this host, and over UDP to the others.
+  bool shared_memory = false;
 };
 
 // The network for `peers` (dds.peers): this host's address is the one of

@@ -30,8 +30,10 @@ enum class Channel {
 
 // Participants talk over UDP on one interface only (the loopback one unless
 // the graph spans hosts), with unicast discovery: no multicast leaves the
-// machine, and, unlike the shared-memory transport, a killed process leaves
-// no segments behind in /dev/shm.
+// machine. With network.shared_memory (dds.transport: automatic) the user
+// data between participants of one host goes over Fast DDS's shared-memory
+// transport instead; a killed process then leaves its segments in /dev/shm,
+// which the next launch cleans (ddsbot launch's shm_cleanup).
 eprosima::fastdds::dds::DomainParticipantQos participant_qos(const std::string& name,
                                                              const Network& network = {});
 eprosima::fastdds::dds::DataWriterQos writer_qos(Channel channel);

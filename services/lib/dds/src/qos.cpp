@@ -2,6 +2,7 @@
 
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
 #include <memory>
@@ -18,6 +19,7 @@ namespace {
 // each process takes the next free participant id.
 constexpr std::uint32_t kMaxParticipantsPerHost = 32;
 constexpr std::uint32_t kReceiveBufferBytes = 4u << 20;
+constexpr std::uint32_t kShmPortQueueMessages = 4096;
 // A late joiner learns each service's latest states, READY among them.
 constexpr int kStatusWriterDepth = 8;
 // Keep-last counts per instance, and the status topic has one instance for all
@@ -76,6 +78,14 @@ fdds::DomainParticipantQos participant_qos(const std::string& name, const Networ
   udp->receiveBufferSize = kReceiveBufferBytes;
   qos.transport().use_builtin_transports = false;
   qos.transport().user_transports.push_back(udp);
+  if (network.shared_memory) {
+    // Its default segment (512 KiB) holds the graph's small samples many
+    // times over; a port queue the kernel's receive buffer's size in
+    // messages rides out a receive thread left unscheduled, as above.
+    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+    shm->port_queue_capacity(kShmPortQueueMessages);
+    qos.transport().user_transports.push_back(shm);
+  }
 
   auto& builtin = qos.wire_protocol().builtin;
   builtin.metatrafficUnicastLocatorList.clear();
@@ -86,7 +96,11 @@ fdds::DomainParticipantQos participant_qos(const std::string& name, const Networ
     if (peer != network.address) builtin.initialPeersList.push_back(locator_at(peer));
   }
   qos.wire_protocol().default_unicast_locator_list.clear();
-  qos.wire_protocol().default_unicast_locator_list.push_back(locator_at(network.address));
+  // With shared memory the user data's locators are left to Fast DDS: one
+  // of each transport (UDP only on network.address, by its whitelist).
+  if (!network.shared_memory) {
+    qos.wire_protocol().default_unicast_locator_list.push_back(locator_at(network.address));
+  }
   if (network.discovery_server_port > 0) {
     // A client of `fastdds discovery -i 0`: the server introduces everyone,
     // so no participant needs to know another's address.

@@ -1,0 +1,96 @@
+// dds.transport: automatic, Fast DDS's shared memory between the processes of
+// one host. The lockstep graph gives the traces it gives over UDP, byte for
+// byte, while its segments are in /dev/shm; a clean end removes them; a run
+// killed outright (SIGKILL of the launcher and every service) leaves them,
+// and the next launch removes them. Its own executable, run alone: the
+// launcher tests check that a UDP run leaves nothing in /dev/shm, and the
+// next launch here cleans what it finds.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <filesystem>
+#include <set>
+
+#include "launch_harness.hpp"
+
+namespace ddsbot::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Fast DDS's files in /dev/shm (segments, ports, their locks).
+std::set<std::string> fastdds_shm_files() {
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator("/dev/shm")) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("fastrtps_", 0) == 0) names.insert(name);
+  }
+  return names;
+}
+
+std::string graph_over(const std::string& dir, const std::string& name, const std::string& transport,
+                       const std::string& sections) {
+  const std::string path = dir + "/" + name + ".yaml";
+  write_file(path, graph_config("dds: { transport: " + transport + " }\n" + sections +
+                                default_services("never", 0.2)));
+  return path;
+}
+
+TEST(SharedMemory, TheLockstepGraphGivesTheTracesOfUdpAndLeavesNothingAtItsEnd) {
+  const std::string dir = make_test_dir("shm_traces");
+  const std::string sections = "run: { duration_s: 30 }\n";
+  std::set<std::string> during;
+  const LaunchResult shm = run_launch(
+      graph_over(dir, "shm", "automatic", sections), 181, {"--trace-dir", dir + "/shm"},
+      std::chrono::seconds(120),
+      [&](const std::string& line, pid_t, const std::map<std::string, std::vector<pid_t>>&) {
+        if (during.empty() && line.rfind("[plant] t=1.0 s", 0) == 0) during = fastdds_shm_files();
+      });
+  ASSERT_EQ(shm.verdict(), "complete") << shm.text();
+  // It did run over shared memory: the services' segments were there.
+  EXPECT_FALSE(during.empty()) << shm.text();
+  const LaunchResult udp = run_launch(graph_over(dir, "udp", "udp", sections), 181,
+                                      {"--trace-dir", dir + "/udp"}, std::chrono::seconds(120));
+  ASSERT_EQ(udp.verdict(), "complete") << udp.text();
+  for (const char* trace : {"plant.csv", "controller_left.csv", "controller_right.csv", "odometry.csv"}) {
+    EXPECT_EQ(read_file(dir + "/shm/" + trace), read_file(dir + "/udp/" + trace)) << trace;
+  }
+  // Every participant closed its segments as it ended.
+  std::set<std::string> left;
+  for (const std::string& name : during) {
+    if (fs::exists("/dev/shm/" + name)) left.insert(name);
+  }
+  EXPECT_TRUE(left.empty()) << *left.begin();
+}
+
+TEST(SharedMemory, AKilledRunsSegmentsAreRemovedByTheNextLaunch) {
+  const std::string dir = make_test_dir("shm_killed");
+  std::set<std::string> during;
+  const LaunchResult killed = run_launch(
+      graph_over(dir, "killed", "automatic", "plant: { clock: realtime }\nrun: { duration_s: 0 }\n"),
+      182, {}, std::chrono::seconds(60),
+      [&](const std::string& line, pid_t launcher, const std::map<std::string, std::vector<pid_t>>& pids) {
+        if (!during.empty() || line.rfind("[plant] t=1.0 s", 0) != 0) return;
+        during = fastdds_shm_files();
+        // The whole group at once, as the OOM killer or a power cut would.
+        kill(launcher, SIGKILL);
+        for (const auto& [service, service_pids] : pids) {
+          for (pid_t pid : service_pids) kill(pid, SIGKILL);
+        }
+      });
+  ASSERT_EQ(killed.exit_code, 128 + SIGKILL) << killed.text();
+  ASSERT_FALSE(during.empty()) << killed.text();
+  std::set<std::string> left;
+  for (const std::string& name : during) {
+    if (fs::exists("/dev/shm/" + name)) left.insert(name);
+  }
+  // Killed, nobody closed them.
+  ASSERT_FALSE(left.empty());
+  const LaunchResult next = run_launch(graph_over(dir, "next", "automatic", "run: { duration_s: 2 }\n"),
+                                       182, {}, std::chrono::seconds(60));
+  EXPECT_EQ(next.verdict(), "complete") << next.text();
+  for (const std::string& name : left) EXPECT_FALSE(fs::exists("/dev/shm/" + name)) << name;
+}
+
+}  // namespace
+}  // namespace ddsbot::testing
