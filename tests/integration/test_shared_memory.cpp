@@ -2,14 +2,15 @@
 // one host. The lockstep graph gives the traces it gives over UDP, byte for
 // byte, while its segments are in /dev/shm; a clean end removes them; a run
 // killed outright (SIGKILL of the launcher and every service) leaves them,
-// and the next launch removes them. Its own executable, run alone: the
-// launcher tests check that a UDP run leaves nothing in /dev/shm, and the
-// next launch here cleans what it finds.
+// and the next launch removes them; two runs at once stay exact. Its own
+// executable, run alone: the launcher tests check that a UDP run leaves
+// nothing in /dev/shm, and the next launch here cleans what it finds.
 #include <gtest/gtest.h>
 #include <signal.h>
 
 #include <filesystem>
 #include <set>
+#include <thread>
 
 #include "launch_harness.hpp"
 
@@ -90,6 +91,31 @@ TEST(SharedMemory, AKilledRunsSegmentsAreRemovedByTheNextLaunch) {
                                        182, {}, std::chrono::seconds(60));
   EXPECT_EQ(next.verdict(), "complete") << next.text();
   for (const std::string& name : left) EXPECT_FALSE(fs::exists("/dev/shm/" + name)) << name;
+}
+
+// Two runs on one domain at once, both over shared memory, each in its own
+// partition: each gives the solo run's traces. The second launch's cleaner
+// runs while the first run's segments are in use, and must leave them.
+TEST(SharedMemory, TwoRunsAtOnceOnOneDomainStayIsolatedAndExact) {
+  const std::string dir = make_test_dir("shm_two_runs");
+  const std::string config = graph_over(dir, "graph", "automatic", "run: { duration_s: 20 }\n");
+  const auto launch = [&](const std::string& name) {
+    return run_launch(config, 183, {"--trace-dir", dir + "/" + name}, std::chrono::seconds(120));
+  };
+  const LaunchResult solo = launch("solo");
+  ASSERT_EQ(solo.verdict(), "complete") << solo.text();
+  LaunchResult second;
+  std::thread other([&] { second = launch("b"); });
+  const LaunchResult first = launch("a");
+  other.join();
+  ASSERT_EQ(first.verdict(), "complete") << first.text();
+  ASSERT_EQ(second.verdict(), "complete") << second.text();
+  for (const char* trace : {"plant.csv", "controller_left.csv", "controller_right.csv", "odometry.csv"}) {
+    const std::string expected = read_file(dir + "/solo/" + trace);
+    ASSERT_GT(expected.size(), 1000u) << trace;
+    EXPECT_EQ(read_file(dir + "/a/" + trace), expected) << trace;
+    EXPECT_EQ(read_file(dir + "/b/" + trace), expected) << trace;
+  }
 }
 
 }  // namespace
