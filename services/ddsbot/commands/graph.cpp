@@ -1,7 +1,5 @@
 #include "commands/graph.hpp"
 
-#include <poll.h>
-#include <signal.h>
 
 #include <chrono>
 #include <cstdio>
@@ -32,35 +30,23 @@ ServiceTopics service_topics(const PreparedService& service, const ConfigHandoff
   std::vector<std::string> args{"--config", handoff.path(), "--name", service.spec.name};
   args.insert(args.end(), service.spec.args.begin(), service.spec.args.end());
   args.push_back("--print-io");
-  ChildProcess child(service.executable, args, nullptr, handoff.fd());
-  std::vector<std::string> lines;
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::seconds(kAnswerTimeoutS);
-  // Its output to the end of the pipe, then its exit.
-  while (!child.poll_exit() || child.output_fd() >= 0) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      child.send_signal(SIGKILL);
-      throw std::runtime_error(service.spec.name + " (" + service.executable +
-                               ") did not say its topics within " +
-                               std::to_string(kAnswerTimeoutS) + " s");
-    }
-    pollfd fd{child.output_fd(), POLLIN, 0};
-    if (child.output_fd() >= 0) {
-      poll(&fd, 1, 100);
-      child.read_output(lines);
-    } else {
-      poll(nullptr, 0, 5);  // the pipe closed; the exit is a moment away
-    }
+  const FinishedProgram child = run_to_end(service.executable, args,
+                                           std::chrono::seconds(kAnswerTimeoutS), handoff.fd());
+  if (child.timed_out) {
+    throw std::runtime_error(service.spec.name + " (" + service.executable +
+                             ") did not say its topics within " + std::to_string(kAnswerTimeoutS) +
+                             " s");
   }
+  const std::vector<std::string>& lines = child.lines;
   std::string answer;
   for (const std::string& line : lines) {
     if (line.rfind("{\"service\"", 0) == 0) answer = line;
   }
-  if (child.exit_info()->failed() || answer.empty()) {
+  if (child.exit.failed() || answer.empty()) {
     std::string said;
     for (const std::string& line : lines) said += "\n  " + line;
     throw std::runtime_error(service.spec.name + " (" + service.executable + " --print-io) " +
-                             child.exit_info()->describe() + " without saying its topics" + said);
+                             child.exit.describe() + " without saying its topics" + said);
   }
   const nlohmann::json json = nlohmann::json::parse(answer);
   return ServiceTopics{service.spec.name, service.spec.executable, service.spec.clock,

@@ -1,12 +1,7 @@
 #include "commands/keys.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -15,7 +10,6 @@
 #include <optional>
 #include <set>
 #include <tuple>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -30,8 +24,6 @@
 #include "ddsbot_node/exit_codes.hpp"
 #include "ddsbot_node/service_roster.hpp"
 #include "ddsbot_node/topics.hpp"
-
-extern char** environ;
 
 namespace ddsbot::launcher {
 
@@ -111,31 +103,17 @@ Grants graph_grants(const std::string& config_path) {
   return grants;
 }
 
-// `openssl ARGS...`; its error output in the exception when it fails.
+// `openssl ARGS...`; its output in the exception when it fails.
+constexpr auto kOpensslTimeout = std::chrono::seconds(60);
 void openssl(const std::vector<std::string>& args) {
-  std::vector<std::string> argv{"openssl"};
-  argv.insert(argv.end(), args.begin(), args.end());
-  std::vector<char*> raw;
-  for (std::string& a : argv) raw.push_back(a.data());
-  raw.push_back(nullptr);
-  const std::string log = (fs::temp_directory_path() / ("ddsbot-openssl-" + std::to_string(getpid()))).string();
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-  pid_t pid = 0;
-  const int spawned = posix_spawnp(&pid, "openssl", &actions, nullptr, raw.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) throw std::runtime_error("cannot run openssl (Debian's openssl package)");
-  int status = 0;
-  waitpid(pid, &status, 0);
-  std::ifstream in(log);
-  std::ostringstream errors_text;
-  errors_text << in.rdbuf();
-  const std::string errors = errors_text.str();
-  fs::remove(log);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw std::runtime_error("openssl " + args.front() + " failed: " + errors);
+  const std::optional<std::string> program = find_executable("openssl");
+  if (!program) throw std::runtime_error("cannot run openssl (Debian's openssl package)");
+  const FinishedProgram run = run_to_end(*program, args, kOpensslTimeout);
+  if (run.timed_out || run.exit.failed()) {
+    std::string said;
+    for (const std::string& line : run.lines) said += "\n  " + line;
+    throw std::runtime_error("openssl " + args.front() + " " +
+                             (run.timed_out ? "took longer than 60 s" : run.exit.describe()) + said);
   }
 }
 

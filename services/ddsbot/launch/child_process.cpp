@@ -1,6 +1,7 @@
 #include "launch/child_process.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -165,6 +166,29 @@ std::optional<std::string> find_executable(const std::string& name) {
     start = end + 1;
   }
   return std::nullopt;
+}
+
+FinishedProgram run_to_end(const std::string& executable, const std::vector<std::string>& args,
+                           std::chrono::seconds timeout, int inherit_fd) {
+  ChildProcess child(executable, args, nullptr, inherit_fd);
+  FinishedProgram finished;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  // Its output to the end of the pipe, then its exit.
+  while (!child.poll_exit() || child.output_fd() >= 0) {
+    if (!finished.timed_out && std::chrono::steady_clock::now() > deadline) {
+      child.send_signal(SIGKILL);
+      finished.timed_out = true;
+    }
+    if (child.output_fd() >= 0) {
+      pollfd fd{child.output_fd(), POLLIN, 0};
+      poll(&fd, 1, 100);
+      child.read_output(finished.lines);
+    } else {
+      poll(nullptr, 0, 5);  // the pipe closed; the exit is a moment away
+    }
+  }
+  finished.exit = *child.exit_info();
+  return finished;
 }
 
 }  // namespace ddsbot::launcher

@@ -5,6 +5,7 @@
 
 #include <sys/types.h>
 
+#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,6 +60,18 @@ struct MemoryReading {
   long peak_rss_kib = 0;
 };
 std::optional<MemoryReading> read_memory(pid_t pid);
+
+// A program run to its end (`ddsbot graph`'s --print-io, the keystore's
+// openssl, the shared-memory cleaner): every line it wrote (stdout and
+// stderr), and how it ended. One that is not done within `timeout` is
+// killed, and timed_out says so.
+struct FinishedProgram {
+  ExitInfo exit;
+  std::vector<std::string> lines;
+  bool timed_out = false;
+};
+FinishedProgram run_to_end(const std::string& executable, const std::vector<std::string>& args,
+                           std::chrono::seconds timeout, int inherit_fd = -1);
 
 // An executable next to the launcher itself, else on PATH; nullopt if neither.
 std::optional<std::string> find_executable(const std::string& name);

@@ -1,8 +1,5 @@
 #include "launch/shm_cleanup.hpp"
 
-#include <poll.h>
-#include <signal.h>
-
 #include <chrono>
 #include <filesystem>
 #include <vector>
@@ -14,8 +11,6 @@ namespace {
 
 constexpr auto kCleanerTimeout = std::chrono::seconds(20);
 
-}  // namespace
-
 bool fastdds_shm_in_use() {
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator("/dev/shm", ec)) {
@@ -24,18 +19,21 @@ bool fastdds_shm_in_use() {
   return false;
 }
 
-int count_in(const std::string& output, const std::string& what) {
-  // Lines such as "3 zombie segments cleaned".
-  const std::size_t at = output.find(" " + what);
-  if (at == std::string::npos) return 0;
-  std::size_t start = output.rfind('\n', at);
-  start = start == std::string::npos ? 0 : start + 1;
-  try {
-    return std::stoi(output.substr(start, at - start));
-  } catch (const std::exception&) {
-    return 0;
+// "3 zombie segments cleaned" in the cleaner's lines: 3; 0 when absent.
+int count_in(const std::vector<std::string>& lines, const std::string& what) {
+  for (const std::string& line : lines) {
+    const std::size_t at = line.find(" " + what);
+    if (at == std::string::npos) continue;
+    try {
+      return std::stoi(line.substr(0, at));
+    } catch (const std::exception&) {
+      return 0;
+    }
   }
+  return 0;
 }
+
+}  // namespace
 
 std::optional<ShmCleanup> clean_fastdds_shm() {
   if (!fastdds_shm_in_use()) return std::nullopt;
@@ -45,25 +43,14 @@ std::optional<ShmCleanup> clean_fastdds_shm() {
     result.problem = "fastdds (Debian: fastdds-tools) not found";
     return result;
   }
-  ChildProcess cleaner(*tool, {"shm", "clean"});
-  std::vector<std::string> lines;
-  const auto deadline = std::chrono::steady_clock::now() + kCleanerTimeout;
-  while (!cleaner.poll_exit()) {
-    cleaner.read_output(lines);
-    if (std::chrono::steady_clock::now() > deadline) {
-      cleaner.send_signal(SIGKILL);
-      result.problem = "fastdds shm clean took longer than 20 s";
-    }
-    pollfd pfd{cleaner.output_fd(), POLLIN, 0};
-    poll(&pfd, 1, 20);
+  const FinishedProgram cleaner = run_to_end(*tool, {"shm", "clean"}, kCleanerTimeout);
+  if (cleaner.timed_out) {
+    result.problem = "fastdds shm clean took longer than 20 s";
+  } else if (cleaner.exit.failed()) {
+    result.problem = "fastdds shm clean " + cleaner.exit.describe();
   }
-  cleaner.read_output(lines);
-  std::string output;
-  for (const std::string& line : lines) output += line + "\n";
-  const ExitInfo& exit = *cleaner.exit_info();
-  if (result.problem.empty() && exit.failed()) result.problem = "fastdds shm clean " + exit.describe();
-  result.zombie_segments = count_in(output, "zombie segments cleaned");
-  result.zombie_ports = count_in(output, "zombie ports cleaned");
+  result.zombie_segments = count_in(cleaner.lines, "zombie segments cleaned");
+  result.zombie_ports = count_in(cleaner.lines, "zombie ports cleaned");
   return result;
 }
 

@@ -15,17 +15,11 @@ struct ShmCleanup {
   std::string problem;  // non-empty: the cleaner could not run, and why
 };
 
-// Whether /dev/shm holds anything of Fast DDS's (its fastrtps_* files).
-bool fastdds_shm_in_use();
-
 // Removes the segments and ports of processes that are gone: Fast DDS's own
 // `fastdds shm clean` (fastdds-tools), which knows them by their free locks,
 // and leaves those of live processes (another run's) alone. It takes most of
 // a second, so it runs only when /dev/shm holds Fast DDS files at all;
 // nullopt when it holds none.
 std::optional<ShmCleanup> clean_fastdds_shm();
-
-// "N zombie segments cleaned" in the cleaner's output: N; 0 when absent.
-int count_in(const std::string& output, const std::string& what);
 
 }  // namespace ddsbot::launcher

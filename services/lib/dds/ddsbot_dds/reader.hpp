@@ -20,10 +20,9 @@ class Reader {
   using Sample = typename PubSubType::type;
 
   Reader() = default;
-  using Admits = ReaderAdmits;
   // `admits`, if given, says whether a writer's samples are to be used (a
   // guarded topic, see WriterWatch); the others are dropped unseen.
-  explicit Reader(eprosima::fastdds::dds::DataReader* reader, Admits admits = {})
+  explicit Reader(eprosima::fastdds::dds::DataReader* reader, ReaderAdmits admits = {})
       : reader_(reader), admits_(std::move(admits)) {
     reader_->get_statuscondition().set_enabled_statuses(
         eprosima::fastdds::dds::StatusMask::data_available());
@@ -66,7 +65,7 @@ class Reader {
   }
   using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
-  Admits admits_;
+  ReaderAdmits admits_;
   eprosima::fastdds::dds::InstanceHandle_t last_admitted_;
 };
 

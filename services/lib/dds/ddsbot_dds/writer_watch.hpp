@@ -43,8 +43,6 @@ class WriterWatch : public eprosima::fastdds::dds::DomainParticipantListener {
   // participant was never discovered is not admitted; Fast DDS reports a
   // participant before it matches any of its endpoints.
   bool admits(const std::string& topic_name, const eprosima::fastrtps::rtps::GUID_t& writer);
-  // Samples admits() refused.
-  std::size_t refused_samples() const;
 
   std::optional<std::string> conflict() const;
   // The other writer of the conflict has gone away (its participant left).
@@ -76,7 +74,6 @@ class WriterWatch : public eprosima::fastdds::dds::DomainParticipantListener {
   // Other participants' writers in this run, by topic: discovery may well
   // report them before this participant has said what it reads and writes.
   std::multimap<std::string, OtherWriter> others_;
-  std::size_t refused_samples_ = 0;
   std::optional<std::string> conflict_;
   std::string conflict_writer_;
   bool conflict_gone_ = false;

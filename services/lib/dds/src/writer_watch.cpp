@@ -40,14 +40,7 @@ bool WriterWatch::admits(const std::string& topic_name, const GUID_t& writer) {
   const auto guard = guarded_.find(topic_name);
   if (guard == guarded_.end() || writer.guidPrefix == own_prefix_) return true;
   const auto name = names_.find(writer.guidPrefix);
-  const bool ok = name != names_.end() && guard->second.count(name->second) != 0;
-  if (!ok) ++refused_samples_;
-  return ok;
-}
-
-std::size_t WriterWatch::refused_samples() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return refused_samples_;
+  return name != names_.end() && guard->second.count(name->second) != 0;
 }
 
 bool WriterWatch::conflict_gone() const {
