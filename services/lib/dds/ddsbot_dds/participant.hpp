@@ -18,6 +18,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <optional>
@@ -82,6 +83,13 @@ class Participant {
     if (reader.entity() != nullptr) subscriber_->delete_datareader(reader.entity());
     reader = Reader<PubSubType>();
   }
+
+  // Waits, at most `timeout` in all, until every reader matched to this
+  // participant's writers has acknowledged every sample written so far.
+  // A process that exits at once takes with it the only copy of samples
+  // still to be re-sent (a datagram lost under load): this is said before
+  // it goes. False if some reader had not acknowledged in time.
+  bool deliver_written(std::chrono::milliseconds timeout);
 
   int domain_id() const { return domain_id_; }
   const std::string& partition() const { return partition_; }

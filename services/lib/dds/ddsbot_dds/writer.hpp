@@ -19,8 +19,6 @@ class Writer {
   // False if the middleware refused the sample (the caller throttles its log).
   bool write(Sample& sample) { return writer_ != nullptr && writer_->write(&sample); }
 
-  // Blocks until every matched reader has acknowledged every sample, or the
-  // timeout passes; false on timeout. For a writer about to go away.
   // How many readers it has matched now.
   int matched_readers() const {
     eprosima::fastdds::dds::PublicationMatchedStatus status;
@@ -28,6 +26,8 @@ class Writer {
     return status.current_count;
   }
 
+  // Blocks until every matched reader has acknowledged every sample, or the
+  // timeout passes; false on timeout. For a writer about to go away.
   bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
     return writer_ != nullptr &&
            writer_->wait_for_acknowledgments(to_duration(timeout)) == ReturnCode::RETCODE_OK;

@@ -43,6 +43,11 @@ Participant::~Participant() {
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
+bool Participant::deliver_written(std::chrono::milliseconds timeout) {
+  return publisher_->wait_for_acknowledgments(to_duration(timeout)) ==
+         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+}
+
 void Participant::watch_exclusive(const std::string& topic_name) { watch_->watch(topic_name); }
 
 ReaderAdmits Participant::guard(const std::string& topic_name, std::set<std::string> writers) {

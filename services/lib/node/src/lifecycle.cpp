@@ -13,7 +13,14 @@
 
 namespace ddsbot {
 
-namespace {}  // namespace
+namespace {
+// A service's last samples (odometry's last estimates, a controller's last
+// command) may have been lost once under load and wait for a re-send, which
+// only this process can make: it waits for them to be acknowledged before it
+// goes. A heartbeat comes every 100 ms, so this allows three rounds, and
+// stays well inside the launcher's stop grace with the recorder's linger.
+constexpr auto kFinalDelivery = std::chrono::milliseconds(300);
+}  // namespace
 
 Lifecycle::Lifecycle(const config::Config& config, dds::Participant& participant,
                      dds::ShutdownSignal& shutdown, dds::Waiter& waiter, Reactor& reactor,
@@ -188,6 +195,7 @@ void Lifecycle::report_detail(std::string detail) {
 
 int Lifecycle::end(Node& node, const Verdict& verdict) {
   node.shutdown();
+  participant_.deliver_written(kFinalDelivery);
   if (verdict.kind == Verdict::Kind::finished) {
     node.finish();
     log_report(node);
@@ -208,6 +216,7 @@ int Lifecycle::fail(const std::string& why, int code) {
 
 int Lifecycle::stopped(Node& node) {
   node.shutdown();
+  participant_.deliver_written(kFinalDelivery);
   log_report(node);
   status_.report(msg::SERVICE_STOPPING);
   status_.flush();
