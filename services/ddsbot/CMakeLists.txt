@@ -21,6 +21,12 @@ add_library(ddsbot_cli STATIC
   commands/permission_coverage.cpp
   commands/model_file.cpp
   commands/shipped_config.cpp
+  commands/sweep.cpp
+  commands/sweep_config.cpp
+  commands/sweep_metrics.cpp
+  commands/sweep_plan.cpp
+  commands/sweep_runner.cpp
+  commands/sweep_table.cpp
   launch/launcher.cpp
   launch/child_process.cpp
   launch/config_handoff.cpp

@@ -19,8 +19,10 @@
 #include "commands/keys.hpp"
 #include "commands/teleop.hpp"
 #include "commands/replay.hpp"
+#include "commands/sweep.hpp"
 #include "commands/sysid.hpp"
 #include "ddsbot_config/config_loader.hpp"
+#include "ddsbot_dds/process_exit.hpp"
 #include "ddsbot_node/exit_codes.hpp"
 
 namespace {
@@ -39,7 +41,7 @@ int guarded(Body body) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int dispatch(int argc, char** argv) {
   // SIGCHLD is reaped by polling; block nothing else here: the launcher's
   // ShutdownSignal takes SIGINT and SIGTERM.
   // A file-size limit (ulimit -f) makes a write fail, said as such, rather
@@ -75,6 +77,8 @@ int main(int argc, char** argv) {
   CLI::App* set_cmd = launcher::add_set_command(app, set);
   launcher::KeysRequest keys;
   const launcher::KeysCommands keys_cmd = launcher::add_keys_command(app, keys);
+  launcher::SweepRequest sweep;
+  CLI::App* sweep_cmd = launcher::add_sweep_command(app, sweep);
   launcher::TeleopRequest teleop;
   CLI::App* teleop_cmd = launcher::add_teleop_command(app, teleop);
 
@@ -96,6 +100,7 @@ int main(int argc, char** argv) {
   if (*export_cmd) return guarded([&] { return launcher::run_export(export_request); });
   if (*recover_cmd) return guarded([&] { return launcher::run_recover(recover); });
   if (*replay_cmd) return guarded([&] { return launcher::run_replay(replay); });
+  if (*sweep_cmd) return guarded([&] { return launcher::run_sweep(sweep); });
   if (*set_cmd) return guarded([&] { return launcher::run_set(set); });
   if (*keys_cmd.init) return guarded([&] { return launcher::run_keys_init(keys); });
   if (*keys_cmd.add) return guarded([&] { return launcher::run_keys_add(keys); });
@@ -105,3 +110,6 @@ int main(int argc, char** argv) {
   }
   return kExitConfigError;
 }
+
+// Every command's participants are gone when dispatch returns.
+int main(int argc, char** argv) { ddsbot::dds::end_process(dispatch(argc, argv)); }

@@ -36,7 +36,8 @@ add_executable(test_integration
   test_teleop.cpp
   test_live_tuning.cpp
   test_ros2_wire.cpp
-  test_security.cpp)
+  test_security.cpp
+  test_sweep.cpp)
 target_link_libraries(test_integration PRIVATE ddsbot_launch_harness ddsbot::recording_files OpenSSL::Crypto
   GTest::gtest_main)
 ddsbot_warnings(test_integration)

@@ -282,6 +282,23 @@ CsvTable read_csv(const std::string& path) {
   return table;
 }
 
+pid_t find_process(const std::vector<std::string>& fragments) {
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline;
+    try {
+      cmdline = read_file((entry.path() / "cmdline").string());
+    } catch (const std::exception&) {
+      continue;  // it ended meanwhile
+    }
+    bool all = true;
+    for (const std::string& fragment : fragments) all = all && cmdline.find(fragment) != std::string::npos;
+    if (all) return static_cast<pid_t>(std::stoi(name));
+  }
+  return 0;
+}
+
 bool process_alive(pid_t pid) {
   // A zombie waiting for init to reap it is as dead as it gets.
   std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");

@@ -103,5 +103,8 @@ struct CsvTable {
 CsvTable read_csv(const std::string& path);
 
 bool process_alive(pid_t pid);
+// The pid of a process whose command line holds every one of `fragments`
+// (argv joined by NULs, so "launch" + '\0' matches the whole argument), or 0.
+pid_t find_process(const std::vector<std::string>& fragments);
 
 }  // namespace ddsbot::testing

@@ -71,25 +71,6 @@ TEST(RecordingMcap, AnIndependentReaderDecodesEveryMessageAsTheTracesHaveIt) {
   EXPECT_TRUE(got["mismatches"].empty()) << got["mismatches"].dump();
 }
 
-// The pid of the recorder recording into `out`, or 0.
-pid_t recorder_pid(const std::string& out) {
-  for (const auto& entry : fs::directory_iterator("/proc")) {
-    const std::string name = entry.path().filename().string();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::string cmdline;
-    try {
-      cmdline = read_file((entry.path() / "cmdline").string());
-    } catch (const std::exception&) {
-      continue;  // it ended meanwhile
-    }
-    if (cmdline.find("ddsbot-recorder") != std::string::npos &&
-        cmdline.find(out) != std::string::npos) {
-      return static_cast<pid_t>(std::stoi(name));
-    }
-  }
-  return 0;
-}
-
 TEST(RecordingMcap, ARecorderKilledMidRunLeavesAReadableFileThatRecoverMakesWhole) {
   const std::string dir = make_test_dir("mcap_killed");
   const std::string out = dir + "/rec";
@@ -106,7 +87,7 @@ TEST(RecordingMcap, ARecorderKilledMidRunLeavesAReadableFileThatRecoverMakesWhol
                                   std::future_status::timeout;
        ++i) {
     if (fs::exists(mcap, ec) && fs::file_size(mcap, ec) > 200'000) {
-      pid = recorder_pid(out);
+      pid = find_process({"ddsbot-recorder", out});
       if (pid != 0) break;
     }
   }

@@ -7,7 +7,8 @@ add_library(ddsbot_figures STATIC
   src/path_figures.cpp
   src/html.cpp
   src/figures.cpp
-  src/envelope.cpp)
+  src/envelope.cpp
+  src/sweep_figure.cpp)
 add_library(ddsbot::figures ALIAS ddsbot_figures)
 target_include_directories(ddsbot_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ddsbot_figures PUBLIC ddsbot::recording_files ddsbot::core)

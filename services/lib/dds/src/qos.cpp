@@ -5,6 +5,7 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include <cstdint>
 #include <memory>
 
 namespace ddsbot::dds {
@@ -126,13 +127,21 @@ fdds::DomainParticipantQos participant_qos(const std::string& name, const Networ
   return qos;
 }
 
+constexpr std::uint32_t kHeartbeatPeriodNs = 20'000'000;
+
 fdds::DataWriterQos writer_qos(Channel channel) {
   // Writers are reliable on every channel: a reader chooses.
   if (channel == Channel::latest) channel = Channel::stream;
   fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
   apply_channel(qos, channel, kStatusWriterDepth);
   qos.data_sharing().off();  // data sharing would map segments in /dev/shm
-  qos.reliable_writer_qos().times.heartbeatPeriod = {0, 100'000'000};
+  // A reliable writer learns that its samples arrived only from the answer
+  // to its heartbeat: the end of every run (the plant's last ticks, each
+  // service's last samples and status) waits about a period for it, once
+  // per writer. 20 ms rather than 100 keeps that short for many short runs
+  // (ddsbot sweep); a heartbeat goes only while samples are unacknowledged,
+  // so 50 a second per writer is little beside a lockstep graph's thousands.
+  qos.reliable_writer_qos().times.heartbeatPeriod = {0, kHeartbeatPeriodNs};
   return qos;
 }
 

@@ -31,11 +31,16 @@ class ServiceMain {
 
   // Add service-specific options before run().
   CLI::App& cli() { return app_; }
+  // Returns only for --help, --print-io or a bad command line or config;
+  // a service that joined the graph ends the process with its exit code
+  // (dds::end_process) once its participant is gone.
   int run(int argc, char** argv, const MakeNode& make);
 
  private:
   std::optional<int> parse(int argc, char** argv);
   int print_io(const config::Config& config, const ServiceContext& context, const MakeNode& make);
+  int run_in_graph(const config::Config& config, const ServiceContext& context,
+                   const MakeNode& make);
 
   dds::ShutdownSignal shutdown_;
   CLI::App app_;

@@ -17,8 +17,9 @@ namespace {
 // A service's last samples (odometry's last estimates, a controller's last
 // command) may have been lost once under load and wait for a re-send, which
 // only this process can make: it waits for them to be acknowledged before it
-// goes. A heartbeat comes every 100 ms, so this allows three rounds, and
-// stays well inside the launcher's stop grace with the recorder's linger.
+// goes. A heartbeat comes every 20 ms (dds/src/qos.cpp), so this allows
+// many rounds, and stays well inside the launcher's stop grace with the
+// recorder's linger.
 constexpr auto kFinalDelivery = std::chrono::milliseconds(300);
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include "ddsbot_config/config_enums.hpp"
 #include "ddsbot_config/config_loader.hpp"
 #include "ddsbot_dds/network.hpp"
+#include "ddsbot_dds/process_exit.hpp"
 #include "ddsbot_node/log.hpp"
 #include "ddsbot_node/memory_lock.hpp"
 #include "ddsbot_node/run_id.hpp"
@@ -78,6 +79,32 @@ std::optional<int> ServiceMain::parse(int argc, char** argv) {
   return std::nullopt;
 }
 
+int ServiceMain::run_in_graph(const config::Config& config, const ServiceContext& context,
+                              const MakeNode& make) {
+  try {
+    Reactor reactor;  // first, so that it outlives the readers it listens to
+    dds::Participant participant(config.dds.domain_id, name_, partition_of(run_id_), restart_ > 0,
+                                 graph_network(config, name_));
+    dds::Waiter waiter(shutdown_);
+    waiter.attach(participant.conflict_condition());
+    waiter.attach(reactor.missed());
+    StatusReporter status(participant, name_);
+    status.report(msg::SERVICE_STARTING);
+    NodeIo io(participant, waiter, reactor, context);
+    Lifecycle lifecycle(config, participant, shutdown_, waiter, reactor, status, io, wait_for_);
+    try {
+      const std::unique_ptr<Node> node = make(config, io);
+      return lifecycle.run(*node);
+    } catch (const ConfigRefused& e) {
+      return lifecycle.fail(e.what(), kExitConfigError);
+    } catch (const std::exception& e) {
+      return lifecycle.fail(e.what());
+    }
+  } catch (...) {
+    return exit_code_of_current_exception();
+  }
+}
+
 int ServiceMain::run(int argc, char** argv, const MakeNode& make) {
   // Lines reach the launcher's pipe as they are written.
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
@@ -112,28 +139,7 @@ int ServiceMain::run(int argc, char** argv, const MakeNode& make) {
       log::warn("--lock-memory: %s; running unlocked", refused.c_str());
     }
   }
-  try {
-    Reactor reactor;  // first, so that it outlives the readers it listens to
-    dds::Participant participant(config.dds.domain_id, name_, partition_of(run_id_), restart_ > 0,
-                                 graph_network(config, name_));
-    dds::Waiter waiter(shutdown_);
-    waiter.attach(participant.conflict_condition());
-    waiter.attach(reactor.missed());
-    StatusReporter status(participant, name_);
-    status.report(msg::SERVICE_STARTING);
-    NodeIo io(participant, waiter, reactor, context);
-    Lifecycle lifecycle(config, participant, shutdown_, waiter, reactor, status, io, wait_for_);
-    try {
-      const std::unique_ptr<Node> node = make(config, io);
-      return lifecycle.run(*node);
-    } catch (const ConfigRefused& e) {
-      return lifecycle.fail(e.what(), kExitConfigError);
-    } catch (const std::exception& e) {
-      return lifecycle.fail(e.what());
-    }
-  } catch (...) {
-    return exit_code_of_current_exception();
-  }
+  dds::end_process(run_in_graph(config, context, make));
 }
 
 }  // namespace ddsbot

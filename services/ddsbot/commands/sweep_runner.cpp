@@ -1,0 +1,70 @@
+#include "commands/sweep_runner.hpp"
+
+#include <poll.h>
+
+#include <chrono>
+#include <fstream>
+#include <memory>
+
+#include "launch/child_process.hpp"
+
+namespace ddsbot::launcher {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Running {
+  std::size_t index;
+  std::unique_ptr<ChildProcess> child;
+  std::ofstream log;
+  Clock::time_point started;
+  bool output_open = true;
+};
+
+}  // namespace
+
+void run_jobs(const std::string& executable, const std::vector<Job>& jobs, std::size_t parallel,
+              const std::function<void(const JobEnd&)>& ended) {
+  if (parallel == 0) parallel = 1;
+  std::vector<std::unique_ptr<Running>> running;
+  std::size_t next = 0;
+  while (next < jobs.size() || !running.empty()) {
+    while (next < jobs.size() && running.size() < parallel) {
+      auto run = std::make_unique<Running>();
+      run->index = next;
+      run->log.open(jobs[next].log_path);
+      run->started = Clock::now();
+      run->child = std::make_unique<ChildProcess>(executable, jobs[next].args);
+      running.push_back(std::move(run));
+      ++next;
+    }
+    // Wait for output from any of them; an exit closes its pipe, which
+    // counts as output, so no end is noticed late.
+    std::vector<pollfd> fds;
+    for (const auto& run : running) {
+      if (run->output_open) fds.push_back({run->child->output_fd(), POLLIN, 0});
+    }
+    poll(fds.data(), fds.size(), fds.empty() ? 10 : 200);
+    for (std::size_t i = 0; i < running.size();) {
+      Running& run = *running[i];
+      std::vector<std::string> lines;
+      if (run.output_open) run.output_open = run.child->read_output(lines);
+      for (const std::string& line : lines) run.log << line << '\n';
+      if (run.output_open || !run.child->poll_exit()) {
+        ++i;
+        continue;
+      }
+      const ExitInfo& exit = *run.child->exit_info();
+      JobEnd end;
+      end.index = run.index;
+      end.exit_code = exit.signaled ? 128 + exit.code : exit.code;
+      end.wall_s = std::chrono::duration<double>(Clock::now() - run.started).count();
+      run.log.close();
+      running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
+      ended(end);
+    }
+  }
+}
+
+}  // namespace ddsbot::launcher
