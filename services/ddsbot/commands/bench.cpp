@@ -7,7 +7,9 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -41,14 +43,19 @@ const char* const kHelp = R"(Each figure, and where it comes from:
   lockstep_reliable_round_trips      lockstep_tick_p50 / pingpong_reliable_p50
   lockstep_speed                     simulated s per wall s of that run, launch included
   matched_ms                         launch until the first tick was stepped
-  rt10_*, rt1_*                      realtime plant at 10 ms and 1 ms: the state -> command
-      round trip p50, p99, max (us), the cyclic clock's overruns and skipped ticks
-      (with --rt: launched with --rt)
-  timer_1ms_*                        the platform's own floor: one thread of this process
-      sleeping to absolute 1 ms deadlines (SCHED_FIFO where permitted), as the plant's
-      clock does, with no DDS and no graph: its wake-up latency p99 and max (us), its
-      overruns and skipped ticks. A machine that misses here misses at 1 kHz whatever
-      the graph does (a virtual machine's vCPU can be descheduled for milliseconds)
+  rt10_*                             realtime plant at 10 ms: the state -> command round
+      trip p50, p99, max (us), the cyclic clock's overruns and skipped ticks (with --rt:
+      launched with --rt)
+  rt1_*, timer_1ms_*, rt1_skip_ratio  the 1 kHz comparison, interleaved: slices of 10 s
+      of the graph at 1 ms (rt1_: as rt10_; p50 the slices' median, p99 and max the
+      worst slice's) and of the platform's own floor, one thread of this process sleeping
+      to absolute 1 ms deadlines (SCHED_FIFO where permitted) as the plant's clock does,
+      with no DDS and no graph (timer_1ms_: its wake-up latency p99 and max in us, its
+      overruns and skipped ticks), alternating until each has had --kilohertz-s; the
+      ratio of their skipped ticks (null when the timer skipped none). A machine that
+      misses in the timer misses at 1 kHz whatever the graph does (a virtual machine's
+      vCPU can be descheduled for milliseconds); interleaving puts both under the same
+      weather
   rss_mib                            each process's resident memory at the run's end)";
 
 struct Run {
@@ -161,6 +168,8 @@ struct TimerProbe {
   bool fifo = false;
 };
 
+constexpr double kKilohertzSlice_s = 10.0;
+
 // The plant's cyclic clock alone, in a thread of its own.
 TimerProbe timer_probe(double duration_s) {
   TimerProbe probe;
@@ -192,6 +201,47 @@ TimerProbe timer_probe(double duration_s) {
   return probe;
 }
 
+// The graph at 1 ms and the bare timer, slice by slice in turn, so that what
+// the machine does meanwhile (a vCPU descheduled, a neighbour's load)
+// weighs on both alike.
+struct Kilohertz {
+  Realtime graph{};
+  TimerProbe timer{};
+  int slices = 0;
+};
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n == 0 ? 0.0 : n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+Kilohertz compare_kilohertz(const fs::path& work, const fs::path& config, double total_s,
+                            int domain_id, const std::vector<std::string>& options,
+                            const std::function<void(const std::string&)>& say) {
+  Kilohertz k;
+  std::vector<double> p50s;
+  for (double done_s = 0.0; done_s < total_s - 1e-9; done_s += kKilohertzSlice_s) {
+    const double slice_s = std::min(kKilohertzSlice_s, total_s - done_s);
+    ++k.slices;
+    say("1 kHz, slice " + std::to_string(k.slices) + ": the bare timer, then the graph");
+    const TimerProbe timer = timer_probe(slice_s);
+    k.timer.fifo = timer.fifo;
+    k.timer.p99_us = std::max(k.timer.p99_us, timer.p99_us);
+    k.timer.max_us = std::max(k.timer.max_us, timer.max_us);
+    k.timer.overruns += timer.overruns;
+    k.timer.skipped += timer.skipped;
+    const Realtime graph = realtime_run(work, config, 0.001, slice_s, domain_id, options);
+    p50s.push_back(graph.p50_us);
+    k.graph.p99_us = std::max(k.graph.p99_us, graph.p99_us);
+    k.graph.max_us = std::max(k.graph.max_us, graph.max_us);
+    k.graph.overruns += graph.overruns;
+    k.graph.skipped += graph.skipped;
+  }
+  k.graph.p50_us = median(p50s);
+  return k;
+}
+
 }  // namespace
 
 CLI::App* add_bench_command(CLI::App& app, BenchRequest& request) {
@@ -200,7 +250,12 @@ CLI::App* add_bench_command(CLI::App& app, BenchRequest& request) {
   command->footer(kHelp);
   command->add_option("--lockstep-s", request.lockstep_s, "simulated seconds of the lockstep run")
       ->check(CLI::Range(1.0, 3600.0));
-  command->add_option("--realtime-s", request.realtime_s, "wall seconds of each realtime run")
+  command->add_option("--realtime-s", request.realtime_s, "wall seconds of the 10 ms realtime run")
+      ->check(CLI::Range(1.0, 3600.0));
+  command
+      ->add_option("--kilohertz-s", request.kilohertz_s,
+                   "wall seconds of the graph at 1 ms, and as many of the bare timer, "
+                   "interleaved in 10 s slices (default 60)")
       ->check(CLI::Range(1.0, 3600.0));
   command->add_option("--samples", request.samples, "ping-pong round trips measured")
       ->check(CLI::Range(100, 1'000'000));
@@ -252,12 +307,18 @@ int run_bench(const BenchRequest& request) {
                                : std::vector<std::string>{};
   const Realtime rt10 =
       realtime_run(work, config, 0.01, request.realtime_s, request.domain_id - 1, rt_options);
-  say("realtime at 1 ms");
-  const Realtime rt1 =
-      realtime_run(work, config, 0.001, request.realtime_s, request.domain_id - 2, rt_options);
-  say("a bare 1 ms timer, for the platform's floor");
-  const TimerProbe timer = timer_probe(request.realtime_s);
+  const Kilohertz kilohertz =
+      compare_kilohertz(work, config, request.kilohertz_s, request.domain_id - 2, rt_options,
+                        [&](const std::string& text) { say(text.c_str()); });
+  const Realtime& rt1 = kilohertz.graph;
+  const TimerProbe& timer = kilohertz.timer;
   fs::remove_all(work);
+  // How many times the bare timer's misses the graph's are; none to compare
+  // with when the timer missed nothing.
+  const std::optional<double> skip_ratio =
+      timer.skipped > 0 ? std::optional<double>(rt1.skipped / timer.skipped) : std::nullopt;
+  char ratio_text[32] = "null";
+  if (skip_ratio) std::snprintf(ratio_text, sizeof ratio_text, "%.2f", *skip_ratio);
 
   const double round_trips = tick[0] / rtt[0];
   const double reliable_round_trips = tick[0] / reliable_rtt[0];
@@ -286,6 +347,12 @@ int run_bench(const BenchRequest& request) {
         "skipped\n",
         timer.fifo ? "SCHED_FIFO" : "normal", timer.p99_us, timer.max_us, timer.overruns,
         timer.skipped);
+    std::printf(
+        "1 kHz, %d interleaved slices of each: the graph skipped %.0f ticks, the bare timer "
+        "%.0f: %s\n",
+        kilohertz.slices, rt1.skipped, timer.skipped,
+        skip_ratio ? (std::string(ratio_text) + " times as many").c_str()
+                   : "no ratio (the timer skipped none)");
     for (const auto& [name, mib] : rss) std::printf("rss %-22s %6.1f MiB\n", name.c_str(), mib);
     if (request.realtime_options) std::printf("(the realtime runs with --rt)\n");
   }
@@ -305,11 +372,12 @@ int run_bench(const BenchRequest& request) {
       "\"rt10_overruns\":%.0f,\"rt10_skipped\":%.0f,\"rt1_p50_us\":%.0f,\"rt1_p99_us\":%.0f,"
       "\"rt1_max_us\":%.0f,\"rt1_overruns\":%.0f,\"rt1_skipped\":%.0f,\"timer_1ms_p99_us\":%.0f,"
       "\"timer_1ms_max_us\":%.0f,\"timer_1ms_overruns\":%.0f,\"timer_1ms_skipped\":%.0f,"
-      "\"rss_mib\":{%s},\"rt\":%s}\n",
+      "\"rt1_skip_ratio\":%s,\"kilohertz_slices\":%d,\"rss_mib\":{%s},\"rt\":%s}\n",
       rtt[0], rtt[1], reliable_rtt[0], reliable_rtt[1], tick[0], tick[1], round_trips,
       reliable_round_trips, speed[0], matched[0], rt10.p50_us, rt10.p99_us, rt10.max_us,
       rt10.overruns, rt10.skipped, rt1.p50_us, rt1.p99_us, rt1.max_us, rt1.overruns, rt1.skipped,
-      timer.p99_us, timer.max_us, timer.overruns, timer.skipped, rss_json.c_str(),
+      timer.p99_us, timer.max_us, timer.overruns, timer.skipped, ratio_text, kilohertz.slices,
+      rss_json.c_str(),
       request.realtime_options ? "true" : "false");
   return 0;
 }

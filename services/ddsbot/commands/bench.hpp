@@ -17,7 +17,10 @@ namespace ddsbot::launcher {
 
 struct BenchRequest {
   double lockstep_s = 60.0;  // simulated seconds of the lockstep run
-  double realtime_s = 10.0;  // wall seconds of each realtime run
+  double realtime_s = 10.0;  // wall seconds of the 10 ms realtime run
+  // The 1 kHz comparison: this many wall seconds of the graph and as many of
+  // the bare timer, interleaved in slices of kKilohertzSlice_s.
+  double kilohertz_s = 60.0;
   int samples = 5000;        // ping-pong round trips
   int domain_id = 230;       // the runs use this domain and the two below it
   bool json_only = false;
