@@ -14,6 +14,8 @@
 #     (scripts/bench-bridge.sh)
 #   - ddsbot-ros2: the latency from a wheel state to odom at a ROS 2 reader,
 #     and the lockstep speed with and without it (scripts/bench-ros2.sh)
+#   - ddsbot sweep: its throughput with 1 and 2 jobs, against the in-process
+#     prediction's bound
 # Usage: ./scripts/bench.sh [lockstep_sim_seconds] [realtime_seconds] [memory_sim_seconds]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -33,7 +35,7 @@ echo "== sysid and design (Google Benchmark): a 3 s step identified (goal < 50 m
 "$bin/bench_identification" --benchmark_min_time=0.2 2>/dev/null | grep -E '^(BM_|Benchmark|-)'
 
 echo
-echo "== ddsbot bench: DDS round trip, lockstep tick, realtime loop at 10 and 1 ms, memory"
+echo "== ddsbot bench: DDS round trip, lockstep tick, realtime loop at 10 ms, 1 kHz against the bare timer, memory"
 "$bin/ddsbot" bench --lockstep-s "$sim_s" --realtime-s "$rt_s"
 
 echo
@@ -80,3 +82,10 @@ echo "== the Foxglove bridge: the lockstep speed without it, with a reading clie
 echo
 echo "== ddsbot-ros2: wheel state -> odom at a ROS 2 reader, and its cost in lockstep speed"
 "$root/scripts/bench-ros2.sh" 60 300
+
+echo
+echo "== ddsbot sweep: 8 runs of the default graph (4 gains x 2 seeds), 1 and 2 at a time"
+for jobs in 1 2; do
+  "$bin/ddsbot" sweep "$root/config/sim.yaml" --set controller.kp_v_s_per_rad=1:1:4 --seeds 2 \
+    --jobs "$jobs" --no-figures --domain 205 --out "$work/sweep_$jobs" | tail -1
+done

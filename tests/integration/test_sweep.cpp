@@ -178,7 +178,10 @@ TEST(Sweep, ARunKilledMidSweepIsAFailedRowAndTheOthersStand) {
       {step_config(dir), "--set", "run.duration_s=2.5,2000", "--jobs", "2", "--no-figures",
        "--domain", "219", "--out", out},
       std::chrono::seconds(180), [&](const std::string& line, pid_t, const auto&) {
-        if (killed || line.rfind("[1/2]", 0) != 0) return;
+        // Once run 1 has written its summary (the sweep then says so),
+        // run 2 is running.
+        (void)line;
+        if (killed || !fs::exists(out + "/runs/0001/summary.json")) return;
         const pid_t pid = find_process({std::string("launch") + '\0', out + "/runs/0002/config.yaml"});
         ASSERT_NE(pid, 0) << "run 2 is not running";
         ASSERT_EQ(kill(pid, SIGKILL), 0);
