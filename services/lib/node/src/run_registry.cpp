@@ -23,6 +23,15 @@ fs::path registry_dir() {
   return fs::temp_directory_path() / ("ddsbot-runs-" + std::to_string(getuid()));
 }
 
+// Whether the run `path` records still has its launcher; the file of one
+// that is gone (killed, so its destructor never ran) is removed.
+bool alive_or_removed(const std::string& path) {
+  if (claimed_elsewhere(kClaimKind, path)) return true;
+  std::error_code ec;
+  fs::remove(path, ec);
+  return false;
+}
+
 }  // namespace
 
 struct RunRegistration::Claim {
@@ -35,6 +44,9 @@ RunRegistration::RunRegistration(const RunRecord& run) {
   const fs::path dir = registry_dir();
   fs::create_directories(dir, ec);
   if (ec) return;
+  // A killed launcher's file would stay for good if nobody looked: each new
+  // run clears them.
+  for (const auto& entry : fs::directory_iterator(dir, ec)) alive_or_removed(entry.path().string());
   path_ = (dir / run.run_id).string();
   claim_ = std::make_unique<Claim>(path_);
   std::ofstream out(path_);
@@ -53,10 +65,7 @@ std::optional<RunRecord> newest_run() {
   fs::file_time_type newest_time{};
   for (const auto& entry : fs::directory_iterator(registry_dir(), ec)) {
     const std::string path = entry.path().string();
-    if (!claimed_elsewhere(kClaimKind, path)) {
-      fs::remove(path, ec);  // its launcher is gone
-      continue;
-    }
+    if (!alive_or_removed(path)) continue;
     RunRecord run;
     std::ifstream in(path);
     std::string domain;
