@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "launch_harness.hpp"
 
@@ -196,6 +197,39 @@ TEST(Sweep, ARunKilledMidSweepIsAFailedRowAndTheOthersStand) {
   EXPECT_EQ(runs[1]["exit_code"], 128 + SIGKILL);
   EXPECT_FALSE(runs[1].contains("metrics"));
   EXPECT_TRUE(runs[1]["predicted"].is_object());  // what it would have done
+}
+
+TEST(Sweep, AnInterruptedSweepStopsItsRunsAndWritesWhatEnded) {
+  const std::string dir = make_test_dir("sweep_interrupted");
+  const std::string out = dir + "/sweep";
+  bool interrupted = false;
+  const LaunchResult run = sweep(
+      {step_config(dir), "--set", "run.duration_s=2000,2000,2000", "--jobs", "1", "--no-figures",
+       "--domain", "221", "--out", out},
+      std::chrono::seconds(180), [&](const std::string&, pid_t sweep_pid, const auto&) {
+        if (interrupted) return;
+        // Once run 1's graph is up: Ctrl-C, as a user would.
+        for (int i = 0; i < 400; ++i) {
+          if (find_process({std::string("launch") + '\0', out + "/runs/0001/config.yaml"}) != 0) {
+            ASSERT_EQ(kill(sweep_pid, SIGINT), 0);
+            interrupted = true;
+            return;
+          }
+          std::this_thread::sleep_for(std::chrono::milliseconds(50));  // /proc has no event
+        }
+      });
+  ASSERT_TRUE(interrupted) << run.text();
+  EXPECT_EQ(run.exit_code, 128 + SIGINT) << run.text();
+  const nlohmann::json runs = read_json(out + "/sweep.json")["runs"];
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(runs[0]["status"], "stopped") << runs[0].dump();
+  EXPECT_EQ(runs[0]["exit_code"], 128 + SIGTERM);  // the launch stopped cleanly on its SIGTERM
+  for (std::size_t i = 1; i < 3; ++i) {
+    EXPECT_EQ(runs[i]["status"], "not-run");
+    EXPECT_FALSE(fs::exists(out + "/runs/000" + std::to_string(i + 1) + "/summary.json"));
+  }
+  // The stopped run's launch still wrote its summary.
+  EXPECT_EQ(read_json(out + "/runs/0001/summary.json")["verdict"], "stopped");
 }
 
 }  // namespace

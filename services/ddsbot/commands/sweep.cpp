@@ -1,7 +1,11 @@
 #include "commands/sweep.hpp"
 
+#include <signal.h>
+
 #include <algorithm>
 #include <chrono>
+#include <csignal>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -79,6 +83,34 @@ std::string short_metrics(const RunMetrics& m) {
   }
   return text;
 }
+
+// SIGINT and SIGTERM while the runs go: no run starts any more, the running
+// ones stop as a launch does, and the table is written of what ended.
+volatile std::sig_atomic_t interrupted_by = 0;
+void on_interrupt(int signal_number) { interrupted_by = signal_number; }
+
+class InterruptGuard {
+ public:
+  InterruptGuard() {
+    interrupted_by = 0;
+    struct sigaction action {};
+    action.sa_handler = on_interrupt;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~InterruptGuard() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+  int signal() const { return interrupted_by; }
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
 
 sysid::Prediction predict(const config::Config& config, double duration_s) {
   return sysid::predict_closed_loop(
@@ -225,6 +257,10 @@ int run_sweep(const SweepRequest& request) {
   std::fflush(stdout);
 
   std::vector<SweepRunResult> results(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    results[i].point = points[i];
+    results[i].duration_s = request.duration_s.value_or(configs[i].run.duration_s);
+  }
   SweepTotals totals;
   totals.jobs = jobs;
   totals.cores = cores;
@@ -239,13 +275,13 @@ int run_sweep(const SweepRequest& request) {
   } while (totals.prediction_wall_s < kBoundTiming_s);
   std::size_t finished = 0;
   const auto started = Clock::now();
-  run_jobs(*self, work, jobs, [&](const JobEnd& end) {
+  const InterruptGuard interrupt;
+  const std::size_t not_run = run_jobs(*self, work, jobs, [&](const JobEnd& end) {
     SweepRunResult& r = results[end.index];
-    r.point = points[end.index];
     r.exit_code = end.exit_code;
     r.wall_s = end.wall_s;
+    r.stopped = interrupt.signal() != 0;
     const config::Config& config = configs[end.index];
-    r.duration_s = request.duration_s.value_or(config.run.duration_s);
     const fs::path dir = out / "runs" / run_name(end.index);
     r.predicted = metrics_from_prediction(predict(config, r.duration_s));
     if (r.exit_code == 0) {
@@ -257,6 +293,8 @@ int run_sweep(const SweepRequest& request) {
         r.problem = e.what();
       }
       if (!request.keep) fs::remove_all(dir / "traces", error);
+    } else if (r.stopped) {
+      r.problem = "stopped with the sweep";
     } else {
       r.problem = "the run failed (exit " + std::to_string(r.exit_code) + "): see " +
                   (dir / "launch.log").string();
@@ -264,11 +302,18 @@ int run_sweep(const SweepRequest& request) {
     ++finished;
     std::printf("[%zu/%zu] %s: %s (%.1f s)\n", finished, points.size(),
                 describe(plan, r.point).c_str(),
-                r.metrics ? short_metrics(*r.metrics).c_str() : ("FAILED: " + r.problem).c_str(),
+                r.metrics   ? short_metrics(*r.metrics).c_str()
+                : r.stopped ? "stopped"
+                            : ("FAILED: " + r.problem).c_str(),
                 r.wall_s);
     std::fflush(stdout);
-  });
+  }, [&] { return interrupt.signal() != 0; });
   totals.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
+  if (interrupt.signal() != 0) {
+    std::printf("%s: the running runs were stopped, %zu never started; the table holds what "
+                "ended\n",
+                strsignal(interrupt.signal()), not_run);
+  }
 
   write_sweep_tsv((out / "sweep.tsv").string(), plan, results);
   const nlohmann::json summary = sweep_json(request.config, plan, results, totals);
@@ -294,6 +339,7 @@ int run_sweep(const SweepRequest& request) {
       summary["throughput_sim_s_per_s"].get<double>(), jobs, jobs == 1 ? "" : "s", cores,
       cores == 1 ? "" : "s", summary["prediction_throughput_sim_s_per_s_per_core"].get<double>(),
       100.0 * summary["share_of_prediction_bound"].get<double>());
+  if (interrupt.signal() != 0) return 128 + interrupt.signal();
   return totals.succeeded == points.size() ? 0 : 1;
 }
 

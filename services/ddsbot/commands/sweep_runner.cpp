@@ -2,6 +2,8 @@
 
 #include <poll.h>
 
+#include <csignal>
+
 #include <chrono>
 #include <fstream>
 #include <memory>
@@ -24,13 +26,19 @@ struct Running {
 
 }  // namespace
 
-void run_jobs(const std::string& executable, const std::vector<Job>& jobs, std::size_t parallel,
-              const std::function<void(const JobEnd&)>& ended) {
+std::size_t run_jobs(const std::string& executable, const std::vector<Job>& jobs,
+                     std::size_t parallel, const std::function<void(const JobEnd&)>& ended,
+                     const std::function<bool()>& stopping) {
   if (parallel == 0) parallel = 1;
   std::vector<std::unique_ptr<Running>> running;
   std::size_t next = 0;
-  while (next < jobs.size() || !running.empty()) {
-    while (next < jobs.size() && running.size() < parallel) {
+  bool stopped = false;
+  while ((next < jobs.size() && !stopped) || !running.empty()) {
+    if (!stopped && stopping()) {
+      stopped = true;
+      for (const auto& run : running) run->child->send_signal(SIGTERM);
+    }
+    while (!stopped && next < jobs.size() && running.size() < parallel) {
       auto run = std::make_unique<Running>();
       run->index = next;
       run->log.open(jobs[next].log_path);
@@ -65,6 +73,7 @@ void run_jobs(const std::string& executable, const std::vector<Job>& jobs, std::
       ended(end);
     }
   }
+  return jobs.size() - next;
 }
 
 }  // namespace ddsbot::launcher

@@ -23,7 +23,11 @@ struct JobEnd {
 
 // Starts jobs in order, keeping `parallel` (>= 1) running until all have
 // ended. A job that cannot start (no such program) ends with exit code 127.
-void run_jobs(const std::string& executable, const std::vector<Job>& jobs, std::size_t parallel,
-              const std::function<void(const JobEnd&)>& ended);
+// Once `stopping` says so, no job starts any more and each running one is
+// sent SIGTERM (a launch then stops its graph and writes its summary); the
+// call returns when they have ended. Returns how many jobs never started.
+std::size_t run_jobs(const std::string& executable, const std::vector<Job>& jobs,
+                     std::size_t parallel, const std::function<void(const JobEnd&)>& ended,
+                     const std::function<bool()>& stopping);
 
 }  // namespace ddsbot::launcher

@@ -45,6 +45,8 @@ std::string cell(double value) {
 }
 
 std::string status(const SweepRunResult& r) {
+  if (r.exit_code < 0) return "not-run";
+  if (r.stopped && r.exit_code != 0) return "stopped";
   if (r.exit_code != 0) return "failed";
   return r.metrics ? "ok" : "no-metrics";
 }

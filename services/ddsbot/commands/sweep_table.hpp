@@ -17,7 +17,8 @@ namespace ddsbot::launcher {
 struct SweepRunResult {
   SweepPoint point;
   double duration_s = 0.0;  // simulated
-  int exit_code = -1;
+  int exit_code = -1;       // -1: never started (the sweep was interrupted first)
+  bool stopped = false;     // ended by the sweep's interruption
   double wall_s = 0.0;
   std::optional<RunMetrics> metrics;    // the graph's, from its traces
   std::optional<RunMetrics> predicted;  // predict_closed_loop's, same config
