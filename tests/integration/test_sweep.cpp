@@ -208,9 +208,10 @@ TEST(Sweep, AnInterruptedSweepStopsItsRunsAndWritesWhatEnded) {
        "--domain", "221", "--out", out},
       std::chrono::seconds(180), [&](const std::string&, pid_t sweep_pid, const auto&) {
         if (interrupted) return;
-        // Once run 1's graph is up: Ctrl-C, as a user would.
+        // Once run 1's graph is up (its plant has opened its trace): Ctrl-C,
+        // as a user would.
         for (int i = 0; i < 400; ++i) {
-          if (find_process({std::string("launch") + '\0', out + "/runs/0001/config.yaml"}) != 0) {
+          if (fs::exists(out + "/runs/0001/traces/plant.csv")) {
             ASSERT_EQ(kill(sweep_pid, SIGINT), 0);
             interrupted = true;
             return;
