@@ -1,10 +1,7 @@
 #include "commands/sweep.hpp"
 
-#include <signal.h>
-
 #include <algorithm>
 #include <chrono>
-#include <csignal>
 #include <cstring>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +18,7 @@
 #include "ddsbot_config/config_loader.hpp"
 #include "ddsbot_config/effective_config.hpp"
 #include "ddsbot_config/tables.hpp"
+#include "ddsbot_dds/shutdown_signal.hpp"
 #include "ddsbot_identification/predict.hpp"
 #include "launch/child_process.hpp"
 
@@ -83,34 +81,6 @@ std::string short_metrics(const RunMetrics& m) {
   }
   return text;
 }
-
-// SIGINT and SIGTERM while the runs go: no run starts any more, the running
-// ones stop as a launch does, and the table is written of what ended.
-volatile std::sig_atomic_t interrupted_by = 0;
-void on_interrupt(int signal_number) { interrupted_by = signal_number; }
-
-class InterruptGuard {
- public:
-  InterruptGuard() {
-    interrupted_by = 0;
-    struct sigaction action {};
-    action.sa_handler = on_interrupt;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-  }
-  ~InterruptGuard() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-  int signal() const { return interrupted_by; }
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
 
 sysid::Prediction predict(const config::Config& config, double duration_s) {
   return sysid::predict_closed_loop(
@@ -275,12 +245,14 @@ int run_sweep(const SweepRequest& request) {
   } while (totals.prediction_wall_s < kBoundTiming_s);
   std::size_t finished = 0;
   const auto started = Clock::now();
-  const InterruptGuard interrupt;
+  // SIGINT and SIGTERM while the runs go: no run starts any more, the
+  // running ones stop as a launch does, and the table is written of what ended.
+  const dds::ShutdownSignal interrupt;
   const std::size_t not_run = run_jobs(*self, work, jobs, [&](const JobEnd& end) {
     SweepRunResult& r = results[end.index];
     r.exit_code = end.exit_code;
     r.wall_s = end.wall_s;
-    r.stopped = interrupt.signal() != 0;
+    r.stopped = interrupt.signal_number() != 0;
     const config::Config& config = configs[end.index];
     const fs::path dir = out / "runs" / run_name(end.index);
     r.predicted = metrics_from_prediction(predict(config, r.duration_s));
@@ -307,12 +279,12 @@ int run_sweep(const SweepRequest& request) {
                             : ("FAILED: " + r.problem).c_str(),
                 r.wall_s);
     std::fflush(stdout);
-  }, [&] { return interrupt.signal() != 0; });
+  }, [&] { return interrupt.signal_number() != 0; });
   totals.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
-  if (interrupt.signal() != 0) {
+  if (interrupt.signal_number() != 0) {
     std::printf("%s: the running runs were stopped, %zu never started; the table holds what "
                 "ended\n",
-                strsignal(interrupt.signal()), not_run);
+                strsignal(interrupt.signal_number()), not_run);
   }
 
   write_sweep_tsv((out / "sweep.tsv").string(), plan, results);
@@ -339,7 +311,7 @@ int run_sweep(const SweepRequest& request) {
       summary["throughput_sim_s_per_s"].get<double>(), jobs, jobs == 1 ? "" : "s", cores,
       cores == 1 ? "" : "s", summary["prediction_throughput_sim_s_per_s_per_core"].get<double>(),
       100.0 * summary["share_of_prediction_bound"].get<double>());
-  if (interrupt.signal() != 0) return 128 + interrupt.signal();
+  if (interrupt.signal_number() != 0) return 128 + interrupt.signal_number();
   return totals.succeeded == points.size() ? 0 : 1;
 }
 

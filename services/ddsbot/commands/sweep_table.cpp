@@ -6,6 +6,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "ddsbot_figures/gnuplot.hpp"
 #include "ddsbot_figures/sweep_figure.hpp"
 
 namespace ddsbot::launcher {
@@ -35,13 +36,6 @@ constexpr Column kColumns[] = {
 double metric(const std::optional<RunMetrics>& m, Side side, const Column& column) {
   if (!m || !m->wheels[side].found) return kNaN;
   return m->wheels[side].*column.field * column.scale;
-}
-
-std::string cell(double value) {
-  if (std::isnan(value)) return "NaN";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.9g", value);
-  return text;
 }
 
 std::string status(const SweepRunResult& r) {
@@ -108,10 +102,10 @@ void write_sweep_tsv(const std::string& path, const SweepPlan& plan,
     }
     out << '\t' << r.point.seed << '\t' << status(r) << '\t' << r.exit_code;
     for (Side side : core::kSides) {
-      for (const Column& column : kColumns) out << '\t' << cell(metric(r.metrics, side, column));
+      for (const Column& column : kColumns) out << '\t' << plot::number(metric(r.metrics, side, column));
     }
-    out << '\t' << cell(r.metrics ? r.metrics->pose_error_m : kNaN) << '\t'
-        << cell(r.metrics ? r.metrics->heading_error_rad : kNaN) << '\t' << cell(r.wall_s) << '\n';
+    out << '\t' << plot::number(r.metrics ? r.metrics->pose_error_m : kNaN) << '\t'
+        << plot::number(r.metrics ? r.metrics->heading_error_rad : kNaN) << '\t' << plot::number(r.wall_s) << '\n';
   }
   out.close();
   if (!out) throw std::runtime_error("cannot write " + temporary);

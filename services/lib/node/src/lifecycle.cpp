@@ -196,14 +196,16 @@ void Lifecycle::report_detail(std::string detail) {
 
 int Lifecycle::end(Node& node, const Verdict& verdict) {
   node.shutdown();
-  participant_.deliver_written(kFinalDelivery);
   if (verdict.kind == Verdict::Kind::finished) {
     node.finish();
+    // After finish(), which may write the run's last samples itself.
+    participant_.deliver_written(kFinalDelivery);
     log_report(node);
     status_.report(msg::SERVICE_FINISHED);
     status_.flush();
     return 0;
   }
+  participant_.deliver_written(kFinalDelivery);
   log_report(node);
   return fail(verdict.why);
 }
