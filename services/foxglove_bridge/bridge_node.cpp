@@ -82,8 +82,10 @@ BridgeNode::BridgeNode(BridgeParams params, NodeIo& io) : params_(std::move(para
                         .count();
   // Best effort: a live view may lose a sample on the wire, and a reliable
   // reader would cost every writer acknowledgements and wake-ups on the
-  // graph's side (dds::Channel::latest).
-  tap_ = std::make_unique<TopicTap>(io, topics::recorded_topics(), nullptr, dds::Channel::latest);
+  // graph's side (dds::Channel::latest). In lockstep the per-tick topics
+  // come a batch at a time, which halves what the bridge costs the graph.
+  tap_ = std::make_unique<TopicTap>(io, topics::recorded_topics(), nullptr, dds::Channel::latest,
+                                    params_.from_batches ? std::optional<int>(0) : std::nullopt);
   for (std::size_t i = 0; i < tap_->topics().size(); ++i) {
     const topics::RecordedTopic& t = tap_->topics()[i];
     channels_.push_back({static_cast<std::uint32_t>(i + 1), t.topic, topics::kMessageEncoding,

@@ -32,6 +32,9 @@ struct BridgeParams {
   std::vector<foxglove::Parameter> parameters;  // the effective config, key by key
   RobotOutline robot;
   bool lockstep = false;  // the clock's message time is the run's time (capability "time")
+  // Part of a lockstep graph: the per-tick topics come in the services'
+  // batches (SampleBatcher), as the recorder takes them.
+  bool from_batches = false;
   std::string page_html;
 };
 

@@ -50,6 +50,7 @@ PlantNode::PlantNode(const PlantParams& params, NodeIo& io)
       truth_writer_(
           io.writer<msg::Pose2DPubSubType>(topics::kGroundTruth, dds::Writers::exclusive)),
       digest_(io),
+      batcher_(io.batcher()),
       trace_(io.trace(kTraceHeader)) {
   for (Side side : core::kSides) {
     state_writers_[side] =
@@ -105,7 +106,11 @@ Verdict PlantNode::react_lockstep(Clock::time_point now) {
   // the same tick in every run.
   while (barrier_.complete()) {
     if (at_end()) return Verdict::finished();
-    if (!recorder_keeps_up()) break;
+    if (!recorder_keeps_up()) {
+      // What the recorder waits for may be in this service's batch.
+      if (batcher_ != nullptr) batcher_->flush();
+      break;
+    }
     step(barrier_.voltages());
     barrier_.expect(plant_.tick());
     publish_tick(now);

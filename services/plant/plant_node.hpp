@@ -41,7 +41,9 @@ struct PlantParams {
 // writers keep their last dds::kStreamDepth samples for a reader's repair,
 // so the recorder misses nothing while it is no further behind than that;
 // half of it leaves room for the progress's own cadence
-// (recorder::kProgressEveryTicks) and the samples in flight.
+// (recorder::kProgressEveryTicks) and the samples in flight: the states'
+// batch (SampleBatcher: 64 samples, three a tick), which the clock sends on
+// at once when it waits for the recorder.
 inline constexpr std::uint64_t kRecorderWindowTicks = 50;
 
 PlantParams plant_params(const config::Config& config, const ServiceContext& context);
@@ -99,6 +101,7 @@ class PlantNode final : public Node {
   Input<msg::RecorderProgressPubSubType> progress_reader_;
   std::optional<std::uint64_t> recorded_through_;
   TickDigestWriter digest_;
+  SampleBatcher* batcher_ = nullptr;  // the recorder's batches, in a lockstep graph
   CsvTrace trace_;
   log::Throttle stale_log_;
 };

@@ -34,11 +34,21 @@ int main(int argc, char** argv) {
         "",
         false,
         false,
-        ddsbot::config::to_string(config.mode)};
+        ddsbot::config::to_string(config.mode),
+        std::nullopt};
     params.effective_config = ddsbot::config::to_yaml(config);
     params.run_id = io.context().run_id;
     params.force = force;
     params.lossless = lossless;
+    // Every other service of a lockstep graph batches (ServiceMain).
+    if (config.recorder_batches() && io.context().in_graph) {
+      params.batch_writers = 0;
+      for (const ddsbot::config::ServiceSpec& spec : config.services) {
+        if (spec.name != io.context().name && ddsbot::config::runs_in_mode(spec, config.mode)) {
+          ++*params.batch_writers;
+        }
+      }
+    }
     return std::make_unique<ddsbot::recorder::RecorderNode>(std::move(params), io);
   });
 }

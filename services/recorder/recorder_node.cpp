@@ -51,7 +51,8 @@ RecorderNode::RecorderNode(RecorderParams params, NodeIo& io)
     }
     return false;
   };
-  tap_ = std::make_unique<TopicTap>(io, recorded_topics(), control_path);
+  tap_ = std::make_unique<TopicTap>(io, recorded_topics(), control_path, dds::Channel::stream,
+                                    params_.batch_writers);
   for (const RecordedTopic& t : tap_->topics()) {
     auto stream = std::make_unique<Stream>();
     stream->per_tick = t.topic == kOdometry || t.topic == kGroundTruth ||

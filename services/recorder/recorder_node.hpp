@@ -37,6 +37,9 @@ struct RecorderParams {
   bool force = false;            // replace another run's recording in out_dir
   bool lossless = false;         // a lost sample fails the run
   std::string mode;              // simulated | hardware, for the recording's metadata
+  // Part of a lockstep graph: the per-tick topics come from its other
+  // services' batches (SampleBatcher), this many, not sample by sample.
+  std::optional<int> batch_writers;
 };
 
 // Progress goes out every this many ticks: a lockstep clock lets the

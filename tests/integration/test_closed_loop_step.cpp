@@ -112,7 +112,8 @@ TEST(Lockstep, OdometryFromTickDigestsEqualsOdometryFromWheelStates) {
       digests, 185, {"--duration", "3", "--trace-dir", digests_dir}, std::chrono::seconds(60));
   ASSERT_EQ(from_digests.exit_code, 0) << from_digests.text();
   EXPECT_TRUE(
-      from_digests.has_line("[odometry] ready: reads ddsbot/monitor/ticks; writes ddsbot/odometry"))
+      from_digests.has_line(
+          "[odometry] ready: reads ddsbot/monitor/ticks; writes ddsbot/recorder/batch, ddsbot/odometry"))
       << from_digests.text();
   const LaunchResult from_states = run_launch(
       states, 185, {"--duration", "3", "--trace-dir", states_dir}, std::chrono::seconds(60));

@@ -73,14 +73,15 @@ TEST(Recorder, SixtySecondsAtOneHundredHertzLoseNothing) {
 }
 
 // The clock starts once every service is READY, and a late-matching reader
-// gets only a writer's last 100 samples: the recorder is READY only once it
-// hears the plant's and the controllers' writers. Without controllers it
-// never is, and says what it waits for.
+// gets only a writer's last 100 samples: in real time the recorder is READY
+// only once it hears the plant's and the controllers' writers. Without
+// controllers it never is, and says what it waits for.
 TEST(Recorder, IsReadyOnlyOnceItHearsTheControlPath) {
   const std::string dir = make_test_dir("recorder_unmatched");
   const std::string config =
       write_graph(dir,
                   "run: { startup_timeout_s: 2.0 }\n"
+                  "plant: { clock: realtime }\n"
                   "services:\n"
                   "  - { name: plant, executable: ddsbot-plant, clock: true }\n"
                   "  - { name: scenario, executable: ddsbot-scenario }\n");

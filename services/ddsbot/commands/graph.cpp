@@ -109,6 +109,7 @@ int run_graph(const GraphCommandRequest& request) {
     recorder.executable = kRecorderProgram;
     // Never written: a recorder asked for its topics leaves its folder alone.
     recorder.args = {"--out", "recording"};
+    graph.config.services.push_back(recorder);  // so that it knows itself part of the graph
     graph.services.push_back(PreparedService{recorder, *path});
   }
   const ConfigHandoff handoff(graph.config);

@@ -4,6 +4,7 @@ add_library(ddsbot_node STATIC
   src/convert.cpp
   src/recorded_topics.cpp
   src/topic_tap.cpp
+  src/sample_batcher.cpp
   src/lifecycle.cpp
   src/reactor.cpp
   src/node_io.cpp

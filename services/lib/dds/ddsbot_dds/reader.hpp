@@ -7,6 +7,8 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include "ddsbot_dds/writer_id.hpp"
+
 namespace ddsbot::dds {
 
 // Whether a writer's samples are to be used.
@@ -54,14 +56,6 @@ class Reader {
     if (!admits_(writer)) return false;
     last_admitted_ = writer;
     return true;
-  }
-  static std::uint64_t writer_id(const eprosima::fastdds::dds::InstanceHandle_t& handle) {
-    // FNV-1a over the writer's GUID (the handle's 16 bytes).
-    std::uint64_t hash = 1469598103934665603ULL;
-    for (std::size_t i = 0; i < 16; ++i) {
-      hash = (hash ^ static_cast<std::uint8_t>(handle.value[i])) * 1099511628211ULL;
-    }
-    return hash;
   }
   using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;

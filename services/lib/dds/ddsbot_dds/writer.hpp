@@ -4,6 +4,7 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 
 #include "ddsbot_dds/duration.hpp"
+#include "ddsbot_dds/writer_id.hpp"
 
 namespace ddsbot::dds {
 
@@ -18,6 +19,9 @@ class Writer {
 
   // False if the middleware refused the sample (the caller throttles its log).
   bool write(Sample& sample) { return writer_ != nullptr && writer_->write(&sample); }
+
+  // The number its readers know it by (dds::writer_id); 0 for no writer.
+  std::uint64_t id() const { return writer_ == nullptr ? 0 : writer_id(writer_->get_instance_handle()); }
 
   // How many readers it has matched now.
   int matched_readers() const {

@@ -46,6 +46,8 @@ class Lifecycle {
   int end(Node& node, const Verdict& verdict);
   int stopped(Node& node);
   void linger_for_conflict();
+  // What the recorder's batches hold goes before the participant does.
+  void flush_batches();
   static constexpr std::chrono::seconds kConflictLinger{2};
   void log_report(const Node& node) const;
   void report_detail(const Node& node);

@@ -14,6 +14,8 @@
 #include "ddsbot_node/csv_trace.hpp"
 #include "ddsbot_node/log.hpp"
 #include "ddsbot_node/ports.hpp"
+#include "ddsbot_node/recorded_topics.hpp"
+#include "ddsbot_node/sample_batcher.hpp"
 #include "ddsbot_node/reactor.hpp"
 #include "ddsbot_node/test_bus.hpp"
 #include "ddsbot_dds/participant.hpp"
@@ -58,13 +60,14 @@ class NodeIo {
 
   // Channel::latest for a reader on the control path (see dds::Channel).
   template <typename PubSubType>
+  // `writers`: how many writers a Match::before_ready reader waits for.
   Input<PubSubType> reader(const std::string& topic, dds::Channel channel = dds::Channel::stream,
-                           Match match = Match::any_time) {
+                           Match match = Match::any_time, int writers = 1) {
     reads_.push_back(topic);
     if (bus_ != nullptr) return Input<PubSubType>(bus_->topic<typename PubSubType::type>(topic));
     auto reader = participant_->make_reader<PubSubType>(topic, channel);
     reactor_->listen(*reader.entity());
-    if (match == Match::before_ready) must_match_.emplace_back(topic, reader.entity());
+    if (match == Match::before_ready) must_match_.push_back({topic, reader.entity(), writers});
     return Input<PubSubType>(reader);
   }
   // A reader of a topic only the services named in `writers` may write in
@@ -79,7 +82,8 @@ class NodeIo {
     reactor_->listen(*reader.entity());
     return Input<PubSubType>(reader);
   }
-  // The topics of Match::before_ready readers that have no writer yet.
+  // The topics of Match::before_ready readers that have not matched their
+  // writers yet ("topic (2 of 4 writers)" when waiting for more than one).
   std::vector<std::string> unmatched() const;
 
   template <typename PubSubType>
@@ -90,8 +94,16 @@ class NodeIo {
     }
     return Output<PubSubType>(
         participant_->make_writer<PubSubType>(topic, dds::Channel::stream, writers), topic,
-        &active_);
+        &active_, batcher_ && topics::batched_in_lockstep(topic) ? batcher_ : nullptr);
   }
+
+  // From now on, the writers made for the per-tick topics repeat their
+  // samples on ddsbot/recorder/batch (SampleBatcher): a lockstep service's,
+  // so that recording it is cheap. On a TestBus (unit tests, --print-io)
+  // the topic is only declared.
+  void batch_for_recorder();
+  // The batcher, if batch_for_recorder() made one: the lifecycle flushes it.
+  SampleBatcher* batcher() const { return batcher_.get(); }
 
   // A condition the node triggers from its own threads to be woken (in a
   // unit test the test wakes it, by calling react()).
@@ -122,8 +134,14 @@ class NodeIo {
   ServiceContext context_;
   std::vector<std::string> reads_;
   std::vector<std::string> writes_;
-  std::vector<std::pair<std::string, eprosima::fastdds::dds::DataReader*>> must_match_;
+  struct MustMatch {
+    std::string topic;
+    eprosima::fastdds::dds::DataReader* reader;
+    int writers;
+  };
+  std::vector<MustMatch> must_match_;
   bool active_ = false;
+  std::shared_ptr<SampleBatcher> batcher_;
 };
 
 }  // namespace ddsbot

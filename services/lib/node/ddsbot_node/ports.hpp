@@ -11,6 +11,7 @@
 #include "ddsbot_dds/reader.hpp"
 #include "ddsbot_dds/writer.hpp"
 #include "ddsbot_node/log.hpp"
+#include "ddsbot_node/sample_batcher.hpp"
 #include "ddsbot_node/test_bus.hpp"
 
 namespace ddsbot {
@@ -48,14 +49,22 @@ class Output {
  public:
   using Sample = typename PubSubType::type;
   Output() = default;
-  Output(dds::Writer<PubSubType> writer, std::string topic, bool* active)
-      : writer_(writer), topic_(std::move(topic)), active_(active) {}
+  // `batch`, if given, repeats every sample written into the recorder's
+  // batches (SampleBatcher).
+  Output(dds::Writer<PubSubType> writer, std::string topic, bool* active,
+         std::shared_ptr<SampleBatcher> batch = nullptr)
+      : writer_(writer),
+        topic_(std::move(topic)),
+        active_(active),
+        batch_(std::move(batch)),
+        writer_id_(batch_ ? writer_.id() : 0) {}
   Output(std::shared_ptr<TestTopic<Sample>> test, std::string topic, bool* active)
       : test_(std::move(test)), topic_(std::move(topic)), active_(active) {}
 
   bool write(Sample& sample) {
     if (test_ || writer_.write(sample)) {
       if (test_) test_->written.push_back(sample);
+      if (batch_) batch_->add<PubSubType>(topic_, writer_id_, sample, wall_ns());
       if (active_ != nullptr) *active_ = true;
       return true;
     }
@@ -72,8 +81,15 @@ class Output {
  private:
   dds::Writer<PubSubType> writer_;
   std::shared_ptr<TestTopic<Sample>> test_;
+  static std::int64_t wall_ns() {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(
+               std::chrono::system_clock::now().time_since_epoch())
+        .count();
+  }
   std::string topic_;
   bool* active_ = nullptr;
+  std::shared_ptr<SampleBatcher> batch_;
+  std::uint64_t writer_id_ = 0;
   log::Throttle throttle_;
 };
 

@@ -25,6 +25,12 @@ struct RecordedTopic {
 // Every topic of a run, in a fixed order (the channels' ids).
 std::vector<RecordedTopic> recorded_topics();
 
+// The topics a lockstep service repeats in its batches for the recorder
+// (SampleBatcher): those written every tick, of small fixed-size types, and
+// only by the graph's own services in a lockstep run (a lockstep graph is
+// closed: its clock and references come from its scenario).
+bool batched_in_lockstep(std::string_view topic);
+
 // The IDL text of a type (includes resolved, no preprocessor lines); throws
 // for a type idl/ does not define.
 std::string_view schema_of(std::string_view type_name);

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,9 +32,13 @@ class TopicTap {
   // A reader on each topic; `before_ready` says which must have matched a
   // writer before the service is READY. `channel`: stream (reliable) for
   // whoever must see every sample, latest (best effort) for a live view.
+  // `batches`, if given: the topics a lockstep graph batches
+  // (topics::batched_in_lockstep) are read from ddsbot/recorder/batch
+  // instead, whose reader must have matched that many writers (every other
+  // service of the graph, for the recorder; 0 for no wait) before READY.
   TopicTap(NodeIo& io, std::vector<topics::RecordedTopic> topics,
            const std::function<bool(const topics::RecordedTopic&)>& before_ready = nullptr,
-           dds::Channel channel = dds::Channel::stream);
+           dds::Channel channel = dds::Channel::stream, std::optional<int> batches = std::nullopt);
   ~TopicTap();
   TopicTap(const TopicTap&) = delete;
   TopicTap& operator=(const TopicTap&) = delete;
@@ -46,7 +51,8 @@ class TopicTap {
 
  private:
   std::vector<topics::RecordedTopic> topics_;
-  std::vector<std::unique_ptr<Tap>> taps_;
+  std::vector<std::unique_ptr<Tap>> taps_;  // null for a topic taken from batches
+  std::unique_ptr<Tap> batches_;
 };
 
 }  // namespace ddsbot

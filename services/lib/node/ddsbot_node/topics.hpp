@@ -32,6 +32,7 @@ inline const char* const kLinkHealth = "ddsbot/gateway/health";
 inline const char* const kTickDigest = "ddsbot/monitor/ticks";
 // How far the graph's recorder has recorded (see Recorder.idl).
 inline const char* const kRecorderProgress = "ddsbot/recorder/progress";
+inline const char* const kRecorderBatch = "ddsbot/recorder/batch";
 inline const char* const kParameterChange = "ddsbot/parameters/change";
 
 }  // namespace ddsbot::topics

@@ -36,13 +36,20 @@ Lifecycle::Lifecycle(const config::Config& config, dds::Participant& participant
       wait_for_(std::move(wait_for)) {}
 
 Lifecycle::Wait Lifecycle::wait_until(std::optional<Clock::time_point> deadline) {
-  const Clock::time_point next_due = reactor_.exclusive([&] { return status_.next_due(); });
+  const Clock::time_point next_due = reactor_.exclusive([&] {
+    const SampleBatcher* batcher = io_.batcher();
+    const auto batch_due = batcher != nullptr ? batcher->due() : std::nullopt;
+    return std::min(status_.next_due(), batch_due.value_or(Clock::time_point::max()));
+  });
   const Clock::time_point wake = std::min(next_due, deadline.value_or(Clock::time_point::max()));
   const auto left = std::max<Clock::duration>(wake - Clock::now(), Clock::duration::zero());
   const dds::WaitResult result = waiter_.wait(left);
   // Before this thread reacts: what arrives from now on triggers it again.
   reactor_.missed().set_trigger_value(false);
-  reactor_.exclusive([&] { status_.heartbeat(); });
+  reactor_.exclusive([&] {
+    status_.heartbeat();
+    if (SampleBatcher* batcher = io_.batcher()) batcher->flush_if_due();
+  });
   if (result == dds::WaitResult::stop) return Wait::stopped;
   return participant_.conflict() ? Wait::conflict : Wait::ok;
 }
@@ -199,12 +206,14 @@ int Lifecycle::end(Node& node, const Verdict& verdict) {
   if (verdict.kind == Verdict::Kind::finished) {
     node.finish();
     // After finish(), which may write the run's last samples itself.
+    flush_batches();
     participant_.deliver_written(kFinalDelivery);
     log_report(node);
     status_.report(msg::SERVICE_FINISHED);
     status_.flush();
     return 0;
   }
+  flush_batches();
   participant_.deliver_written(kFinalDelivery);
   log_report(node);
   return fail(verdict.why);
@@ -219,12 +228,17 @@ int Lifecycle::fail(const std::string& why, int code) {
 
 int Lifecycle::stopped(Node& node) {
   node.shutdown();
+  flush_batches();
   participant_.deliver_written(kFinalDelivery);
   log_report(node);
   status_.report(msg::SERVICE_STOPPING);
   status_.flush();
   const int signal_number = shutdown_.signal_number();
   return signal_number == 0 ? 0 : 128 + signal_number;
+}
+
+void Lifecycle::flush_batches() {
+  if (SampleBatcher* batcher = io_.batcher()) batcher->flush();
 }
 
 void Lifecycle::log_report(const Node& node) const {

@@ -1,17 +1,36 @@
 #include "ddsbot_node/node_io.hpp"
 
+#include <algorithm>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
+
+#include "ddsbot_node/topics.hpp"
+#include "msg/RecorderPubSubTypes.h"
 
 namespace ddsbot {
 
 std::vector<std::string> NodeIo::unmatched() const {
   std::vector<std::string> topics;
-  for (const auto& [topic, reader] : must_match_) {
+  for (const MustMatch& m : must_match_) {
     eprosima::fastdds::dds::SubscriptionMatchedStatus status;
-    reader->get_subscription_matched_status(status);
-    if (status.current_count == 0) topics.push_back(topic);
+    m.reader->get_subscription_matched_status(status);
+    if (status.current_count >= m.writers) continue;
+    topics.push_back(m.writers == 1 ? m.topic
+                                    : m.topic + " (" + std::to_string(status.current_count) +
+                                          " of " + std::to_string(m.writers) + " writers)");
   }
   return topics;
+}
+
+void NodeIo::batch_for_recorder() {
+  if (batcher_ || std::find(writes_.begin(), writes_.end(), topics::kRecorderBatch) != writes_.end()) return;
+  writes_.push_back(topics::kRecorderBatch);  // declared for --print-io and the permissions too
+  if (bus_ != nullptr) return;
+  auto writer = participant_->make_writer<msg::SampleBatchPubSubType>(
+      topics::kRecorderBatch, dds::Channel::stream, dds::Writers::shared);
+  // Only the recorder reads it: a refused batch is the recorder's loss,
+  // which its sequence check reports.
+  batcher_ = std::make_shared<SampleBatcher>(
+      [writer](msg::SampleBatch& batch) mutable { writer.write(batch); });
 }
 
 }  // namespace ddsbot

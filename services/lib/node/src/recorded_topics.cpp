@@ -39,6 +39,16 @@ std::vector<RecordedTopic> recorded_topics() {
   return out;
 }
 
+bool batched_in_lockstep(std::string_view topic) {
+  for (core::Side side : core::kSides) {
+    if (topic == wheel_state(side) || topic == wheel_command(side) ||
+        topic == wheel_setpoint(side)) {
+      return true;
+    }
+  }
+  return topic == kBodyCommand || topic == kOdometry || topic == kGroundTruth;
+}
+
 std::string_view schema_of(std::string_view type_name) {
   for (const msg::SchemaText& s : msg::kSchemaTexts) {
     if (s.type_name == type_name) return s.idl;

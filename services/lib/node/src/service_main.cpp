@@ -55,6 +55,7 @@ int ServiceMain::print_io(const config::Config& config, const ServiceContext& co
   try {
     TestBus bus;
     NodeIo io(bus, context);
+    if (config.recorder_batches() && context.in_graph) io.batch_for_recorder();
     const std::unique_ptr<Node> node = make(config, io);
     const auto list = [](const std::vector<std::string>& topics) {
       std::string out;
@@ -91,6 +92,7 @@ int ServiceMain::run_in_graph(const config::Config& config, const ServiceContext
     StatusReporter status(participant, name_);
     status.report(msg::SERVICE_STARTING);
     NodeIo io(participant, waiter, reactor, context);
+    if (config.recorder_batches() && context.in_graph) io.batch_for_recorder();
     Lifecycle lifecycle(config, participant, shutdown_, waiter, reactor, status, io, wait_for_);
     try {
       const std::unique_ptr<Node> node = make(config, io);

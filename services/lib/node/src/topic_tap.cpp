@@ -1,7 +1,10 @@
 #include "ddsbot_node/topic_tap.hpp"
 
+#include <map>
+#include <string_view>
 #include <stdexcept>
 
+#include "ddsbot_node/topics.hpp"
 #include "msg/BodyPubSubTypes.h"
 #include "msg/LinkPubSubTypes.h"
 #include "msg/MonitorPubSubTypes.h"
@@ -70,22 +73,60 @@ std::unique_ptr<TopicTap::Tap> tap_for(NodeIo& io, const topics::RecordedTopic& 
   throw std::logic_error("topic tap: no reader for " + t.topic + " (" + type + ")");
 }
 
+// The batches of ddsbot/recorder/batch, each sample handed on as if its own
+// topic had brought it; a topic not in `topics` is dropped.
+std::unique_ptr<TopicTap::Tap> batch_tap(NodeIo& io, const std::vector<topics::RecordedTopic>& topics,
+                                         dds::Channel channel, int writers) {
+  auto input = std::make_shared<Input<msg::SampleBatchPubSubType>>(io.reader<msg::SampleBatchPubSubType>(
+      topics::kRecorderBatch, channel, writers > 0 ? Match::before_ready : Match::any_time,
+      writers));
+  auto index_of = std::make_shared<std::map<std::string, std::size_t, std::less<>>>();
+  for (std::size_t i = 0; i < topics.size(); ++i) {
+    if (topics::batched_in_lockstep(topics[i].topic)) (*index_of)[topics[i].topic] = i;
+  }
+  auto tap = std::make_unique<TopicTap::Tap>();
+  tap->drain = [input, index_of](std::size_t, const TopicTap::OnSample& on_sample) {
+    msg::SampleBatch batch;
+    std::size_t n = 0;
+    while (input->take(batch)) {
+      for (const msg::BatchedSample& s : batch.samples()) {
+        const auto found = index_of->find(std::string_view(s.topic().c_str(), s.topic().size()));
+        if (found == index_of->end()) continue;
+        ++n;
+        on_sample(TappedSample{found->second, s.seq(), s.stamp_ns(), s.writer(), s.written_ns(),
+                               &s.cdr()});
+      }
+    }
+    return n;
+  };
+  return tap;
+}
+
 }  // namespace
 
 TopicTap::TopicTap(NodeIo& io, std::vector<topics::RecordedTopic> topics,
                    const std::function<bool(const topics::RecordedTopic&)>& before_ready,
-                   dds::Channel channel)
+                   dds::Channel channel, std::optional<int> batches)
     : topics_(std::move(topics)) {
+  const bool from_batches = batches.has_value();
   for (const topics::RecordedTopic& t : topics_) {
+    if (from_batches && topics::batched_in_lockstep(t.topic)) {
+      taps_.push_back(nullptr);
+      continue;
+    }
     taps_.push_back(tap_for(io, t, before_ready && before_ready(t), channel));
   }
+  if (from_batches) batches_ = batch_tap(io, topics_, channel, *batches);
 }
 
 TopicTap::~TopicTap() = default;
 
 std::size_t TopicTap::drain(const OnSample& on_sample) {
   std::size_t n = 0;
-  for (std::size_t i = 0; i < taps_.size(); ++i) n += taps_[i]->drain(i, on_sample);
+  for (std::size_t i = 0; i < taps_.size(); ++i) {
+    if (taps_[i]) n += taps_[i]->drain(i, on_sample);
+  }
+  if (batches_) n += batches_->drain(0, on_sample);
   return n;
 }
 

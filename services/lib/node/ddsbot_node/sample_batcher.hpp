@@ -1,0 +1,72 @@
+// The writer's side of ddsbot/recorder/batch (idl/Recorder.idl): a service's
+// samples of the per-tick topics, collected and sent on in batches, so that
+// the recorder takes a datagram per batch instead of one per sample. Every
+// sample still goes out on its own topic first; this only repeats it.
+//
+// A batch goes when full, when its oldest sample is kMaxAge old (checked at
+// each add and by the lifecycle's flush_if_due), and at the service's end.
+// Its depth and the lockstep clock's recorder window (PlantNode) bound how
+// far the recorder can fall behind, so none is lost.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include "msg/Recorder.h"
+
+namespace ddsbot {
+
+class SampleBatcher {
+ public:
+  using Clock = std::chrono::steady_clock;
+  using Send = std::function<void(msg::SampleBatch&)>;
+  // A batch's oldest sample waits at most this long: a recording cut by a
+  // crash lacks at most this much (wall time) besides its last chunk.
+  static constexpr std::chrono::milliseconds kMaxAge{200};
+
+  explicit SampleBatcher(Send send) : send_(std::move(send)) {}
+
+  // Adds a sample as PubSubType serializes it (what its own topic carried).
+  template <typename PubSubType>
+  void add(const std::string& topic, std::uint64_t writer, typename PubSubType::type& sample,
+           std::int64_t written_ns, Clock::time_point now = Clock::now()) {
+    PubSubType type;
+    const std::uint32_t size = type.getSerializedSizeProvider(&sample)();
+    if (payload_.max_size < size) payload_.reserve(size);
+    payload_.length = 0;
+    payload_.pos = 0;
+    if (!type.serialize(&sample, &payload_)) {
+      throw std::runtime_error("cannot serialize a sample of " + std::string(type.getName()));
+    }
+    add_bytes(topic, writer, sample.header().seq(), sample.header().stamp_ns(), written_ns,
+              payload_.data, payload_.length, now);
+  }
+  void add_bytes(const std::string& topic, std::uint64_t writer, std::uint64_t seq,
+                 std::int64_t stamp_ns, std::int64_t written_ns, const std::uint8_t* cdr,
+                 std::size_t size, Clock::time_point now = Clock::now());
+
+  // Sends what is pending, if anything.
+  void flush();
+  // Sends what is pending if its oldest sample is kMaxAge old.
+  void flush_if_due(Clock::time_point now = Clock::now());
+  // When flush_if_due would send; nullopt when nothing is pending.
+  std::optional<Clock::time_point> due() const;
+
+  std::uint64_t batches_sent() const { return batch_seq_; }
+  std::size_t pending() const { return batch_.samples().size(); }
+
+ private:
+  Send send_;
+  msg::SampleBatch batch_;
+  std::uint64_t batch_seq_ = 0;
+  Clock::time_point oldest_{};
+  eprosima::fastrtps::rtps::SerializedPayload_t payload_;
+};
+
+}  // namespace ddsbot

@@ -1,0 +1,192 @@
+// The recorder's batches (SampleBatcher, TopicTap's batch side): what goes
+// in comes out as its own topic carried it, a batch goes when full or old,
+// and the recorder's tap hands each batched sample on as if its topic had
+// brought it.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "ddsbot_node/node_io.hpp"
+#include "ddsbot_node/sample_batcher.hpp"
+#include "ddsbot_node/test_bus.hpp"
+#include "ddsbot_node/topic_tap.hpp"
+#include "ddsbot_node/topics.hpp"
+#include "msg/RecorderPubSubTypes.h"
+#include "msg/WheelPubSubTypes.h"
+
+namespace {
+
+using namespace ddsbot;
+using Clock = SampleBatcher::Clock;
+
+msg::WheelState state_at(std::uint64_t seq) {
+  msg::WheelState s;
+  s.header().seq(seq);
+  s.header().stamp_ns(static_cast<std::int64_t>(seq) * 10'000'000);
+  s.counts(-3);
+  s.edges(7);
+  return s;
+}
+
+std::uint64_t le64(const std::vector<std::uint8_t>& b, std::size_t at) {
+  std::uint64_t v = 0;
+  for (std::size_t i = 0; i < 8; ++i) v |= static_cast<std::uint64_t>(b[at + i]) << (8 * i);
+  return v;
+}
+
+TEST(SampleBatcher, ASampleIsBatchedAsItsTopicCarriedIt) {
+  std::vector<msg::SampleBatch> sent;
+  SampleBatcher batcher([&](msg::SampleBatch& b) { sent.push_back(b); });
+  msg::WheelState state = state_at(42);
+  batcher.add<msg::WheelStatePubSubType>("ddsbot/wheel/left/state", 99, state, 123);
+  batcher.flush();
+  ASSERT_EQ(sent.size(), 1u);
+  ASSERT_EQ(sent[0].samples().size(), 1u);
+  const msg::BatchedSample& s = sent[0].samples()[0];
+  EXPECT_EQ(std::string(s.topic().c_str()), "ddsbot/wheel/left/state");
+  EXPECT_EQ(s.writer(), 99u);
+  EXPECT_EQ(s.seq(), 42u);
+  EXPECT_EQ(s.stamp_ns(), 420'000'000);
+  EXPECT_EQ(s.written_ns(), 123);
+  // Plain CDR, little endian: the encapsulation header 00 01 00 00, then
+  // seq, stamp, counts and five more 8-byte fields (8 x 8 = 64 bytes from
+  // offset 4), then `edges` (4 bytes at 68): 72 bytes.
+  const std::vector<std::uint8_t>& cdr = s.cdr();
+  ASSERT_EQ(cdr.size(), 72u);
+  EXPECT_EQ(std::vector<std::uint8_t>(cdr.begin(), cdr.begin() + 4),
+            (std::vector<std::uint8_t>{0x00, 0x01, 0x00, 0x00}));
+  EXPECT_EQ(le64(cdr, 4), 42u);
+  EXPECT_EQ(le64(cdr, 12), 420'000'000u);
+  EXPECT_EQ(static_cast<std::int64_t>(le64(cdr, 20)), -3);
+  EXPECT_EQ(cdr[68], 7);
+  // And the type's own deserializer reads the sample back.
+  msg::WheelStatePubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(cdr.size()));
+  std::memcpy(payload.data, cdr.data(), cdr.size());
+  payload.length = static_cast<std::uint32_t>(cdr.size());
+  msg::WheelState back;
+  ASSERT_TRUE(type.deserialize(&payload, &back));
+  EXPECT_EQ(back, state);
+}
+
+TEST(SampleBatcher, ABatchGoesWhenItHolds64Samples) {
+  std::vector<msg::SampleBatch> sent;
+  SampleBatcher batcher([&](msg::SampleBatch& b) { sent.push_back(b); });
+  const Clock::time_point t0{};
+  for (std::uint64_t i = 0; i < 65; ++i) {
+    msg::WheelState s = state_at(i);
+    batcher.add<msg::WheelStatePubSubType>("ddsbot/wheel/left/state", 1, s, 0, t0);
+  }
+  ASSERT_EQ(sent.size(), 1u);
+  EXPECT_EQ(sent[0].samples().size(), 64u);
+  EXPECT_EQ(sent[0].header().seq(), 0u);
+  EXPECT_EQ(sent[0].header().stamp_ns(), 630'000'000);  // its last sample's: 63 x 10 ms
+  EXPECT_EQ(batcher.pending(), 1u);
+  batcher.flush();
+  ASSERT_EQ(sent.size(), 2u);
+  EXPECT_EQ(sent[1].header().seq(), 1u);
+  EXPECT_EQ(sent[1].samples()[0].seq(), 64u);
+  batcher.flush();  // nothing pending: nothing sent
+  EXPECT_EQ(sent.size(), 2u);
+}
+
+TEST(SampleBatcher, ABatchGoesWhenItsOldestSampleIs200MsOld) {
+  std::vector<msg::SampleBatch> sent;
+  SampleBatcher batcher([&](msg::SampleBatch& b) { sent.push_back(b); });
+  const Clock::time_point t0 = Clock::time_point{} + std::chrono::seconds(5);
+  EXPECT_FALSE(batcher.due());
+  msg::WheelState s = state_at(0);
+  batcher.add<msg::WheelStatePubSubType>("t", 1, s, 0, t0);
+  ASSERT_TRUE(batcher.due());
+  EXPECT_EQ(*batcher.due(), t0 + std::chrono::milliseconds(200));
+  batcher.add<msg::WheelStatePubSubType>("t", 1, s, 0, t0 + std::chrono::milliseconds(199));
+  batcher.flush_if_due(t0 + std::chrono::milliseconds(199));
+  EXPECT_TRUE(sent.empty());
+  // The third sample, 200 ms after the first, sends all three.
+  batcher.add<msg::WheelStatePubSubType>("t", 1, s, 0, t0 + std::chrono::milliseconds(200));
+  ASSERT_EQ(sent.size(), 1u);
+  EXPECT_EQ(sent[0].samples().size(), 3u);
+  // An idle service's lifecycle sends one that waited long enough.
+  batcher.add<msg::WheelStatePubSubType>("t", 1, s, 0, t0 + std::chrono::seconds(1));
+  batcher.flush_if_due(t0 + std::chrono::milliseconds(1199));
+  EXPECT_EQ(sent.size(), 1u);
+  batcher.flush_if_due(t0 + std::chrono::milliseconds(1200));
+  EXPECT_EQ(sent.size(), 2u);
+}
+
+TEST(SampleBatcher, WhatDoesNotFitABatchedSampleIsRefused) {
+  SampleBatcher batcher([](msg::SampleBatch&) {});
+  const std::vector<std::uint8_t> big(257, 0);
+  EXPECT_THROW(batcher.add_bytes("t", 1, 0, 0, 0, big.data(), big.size()), std::logic_error);
+  EXPECT_THROW(batcher.add_bytes(std::string(65, 'x'), 1, 0, 0, 0, big.data(), 1),
+               std::logic_error);
+  EXPECT_EQ(batcher.pending(), 0u);
+}
+
+TEST(TopicTapBatches, ABatchedSampleIsTappedAsItsOwnTopicsAndTheTopicIsNotReadAlone) {
+  TestBus bus;
+  NodeIo io(bus, ServiceContext{});
+  const std::vector<topics::RecordedTopic> recorded = topics::recorded_topics();
+  TopicTap tap(io, recorded, nullptr, ddsbot::dds::Channel::stream, 4);
+  std::size_t state_index = recorded.size();
+  for (std::size_t i = 0; i < recorded.size(); ++i) {
+    if (recorded[i].topic == topics::wheel_state(core::Side::right)) state_index = i;
+  }
+  ASSERT_LT(state_index, recorded.size());
+  // A batch with a wheel state and a topic no recording has.
+  std::vector<msg::SampleBatch> sent;
+  SampleBatcher batcher([&](msg::SampleBatch& b) { sent.push_back(b); });
+  msg::WheelState state = state_at(5);
+  batcher.add<msg::WheelStatePubSubType>(topics::wheel_state(core::Side::right), 77, state, 9);
+  batcher.add<msg::WheelStatePubSubType>("ddsbot/no/such/topic", 77, state, 9);
+  batcher.flush();
+  ASSERT_EQ(sent.size(), 1u);
+  bus.feed(topics::kRecorderBatch, sent[0]);
+  // The same state on its own topic: a lockstep recorder does not read it there.
+  bus.feed(topics::wheel_state(core::Side::right), state);
+  std::vector<TappedSample> got;
+  std::vector<std::vector<std::uint8_t>> bytes;
+  EXPECT_EQ(tap.drain([&](const TappedSample& s) {
+    got.push_back(s);
+    bytes.push_back(*s.cdr);
+  }),
+            1u);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].topic, state_index);
+  EXPECT_EQ(got[0].seq, 5u);
+  EXPECT_EQ(got[0].stamp_ns, 50'000'000);
+  EXPECT_EQ(got[0].writer, 77u);
+  EXPECT_EQ(got[0].written_ns, 9);
+  EXPECT_EQ(bytes[0], sent[0].samples()[0].cdr());
+}
+
+TEST(TopicTapBatches, WithoutBatchesEveryTopicIsReadAlone) {
+  TestBus bus;
+  NodeIo io(bus, ServiceContext{});
+  TopicTap tap(io, topics::recorded_topics());
+  bus.feed(topics::wheel_state(core::Side::left), state_at(3));
+  std::vector<std::uint64_t> seqs;
+  EXPECT_EQ(tap.drain([&](const TappedSample& s) { seqs.push_back(s.seq); }), 1u);
+  EXPECT_EQ(seqs, std::vector<std::uint64_t>{3});
+}
+
+TEST(BatchedInLockstep, ThePerTickTopicsAndNoOthers) {
+  for (core::Side side : core::kSides) {
+    EXPECT_TRUE(topics::batched_in_lockstep(topics::wheel_state(side)));
+    EXPECT_TRUE(topics::batched_in_lockstep(topics::wheel_command(side)));
+    EXPECT_TRUE(topics::batched_in_lockstep(topics::wheel_setpoint(side)));
+  }
+  EXPECT_TRUE(topics::batched_in_lockstep(topics::kBodyCommand));
+  EXPECT_TRUE(topics::batched_in_lockstep(topics::kOdometry));
+  EXPECT_TRUE(topics::batched_in_lockstep(topics::kGroundTruth));
+  // Status, link health, parameter changes: any writer, any time; the
+  // digests are batches already.
+  EXPECT_FALSE(topics::batched_in_lockstep(topics::kStatus));
+  EXPECT_FALSE(topics::batched_in_lockstep(topics::kLinkHealth));
+  EXPECT_FALSE(topics::batched_in_lockstep(topics::kParameterChange));
+  EXPECT_FALSE(topics::batched_in_lockstep(topics::kTickDigest));
+  EXPECT_FALSE(topics::batched_in_lockstep(topics::kOdometryResume));
+}
+
+}  // namespace
