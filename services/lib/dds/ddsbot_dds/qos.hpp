@@ -26,6 +26,10 @@ enum class Channel {
   latest,
   // Status and heartbeats: reliable; a late joiner gets each writer's last few.
   status,
+  // The recorder's batches (ddsbot/recorder/batch): reliable, a few kept, and
+  // memory taken as the batches come rather than for the largest batch in
+  // every slot of the history (64 samples' worth, 22 kB a slot).
+  batch,
 };
 
 // Participants talk over UDP on one interface only (the loopback one unless
@@ -56,6 +60,10 @@ eprosima::fastdds::dds::DataReaderQos ros2_reader_qos(Ros2Profile profile);
 
 // Samples of history a stream writer keeps: 1 s at 100 Hz.
 inline constexpr int kStreamDepth = 100;
+// Batches a batch writer keeps: the lockstep clock lets the recorder fall at
+// most 50 ticks behind, at most three batches of any writer. (Its reader
+// keeps more, for all the writers at once: qos.cpp.)
+inline constexpr int kBatchDepth = 8;
 
 // How long a silent participant is still believed alive. A process stopped
 // for longer (Ctrl-Z) may be dropped by peers that resume before it, while it

@@ -27,6 +27,9 @@ constexpr int kStatusWriterDepth = 8;
 // its writers: the reader must hold a burst from every service at once, or a
 // joiner's backlog pushes an earlier READY out before it is taken.
 constexpr int kStatusReaderDepth = 256;  // within the default 400 samples per instance
+// The batch topic too has one instance for all its writers: the reader holds
+// a few of every service's at once.
+constexpr int kBatchReaderDepth = 64;
 
 Locator_t locator_at(const std::string& address) {
   Locator_t locator;
@@ -36,12 +39,18 @@ Locator_t locator_at(const std::string& address) {
 }
 
 template <typename Qos>
-void apply_channel(Qos& qos, Channel channel, int status_depth) {
+void apply_channel(Qos& qos, Channel channel, int status_depth, int batch_depth) {
   qos.reliability().kind = channel == Channel::latest ? fdds::BEST_EFFORT_RELIABILITY_QOS
                                                       : fdds::RELIABLE_RELIABILITY_QOS;
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
-  qos.history().depth = channel == Channel::status ? status_depth : kStreamDepth;
+  qos.history().depth = channel == Channel::status  ? status_depth
+                        : channel == Channel::batch ? batch_depth
+                                                    : kStreamDepth;
+  if (channel == Channel::batch) {
+    qos.endpoint().history_memory_policy =
+        eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
+  }
 }
 
 // Fast DDS's built-in DDS Security plugins, as the OMG specification names
@@ -133,7 +142,7 @@ fdds::DataWriterQos writer_qos(Channel channel) {
   // Writers are reliable on every channel: a reader chooses.
   if (channel == Channel::latest) channel = Channel::stream;
   fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
-  apply_channel(qos, channel, kStatusWriterDepth);
+  apply_channel(qos, channel, kStatusWriterDepth, kBatchDepth);
   qos.data_sharing().off();  // data sharing would map segments in /dev/shm
   // A reliable writer learns that its samples arrived only from the answer
   // to its heartbeat: the end of every run (the plant's last ticks, each
@@ -147,7 +156,7 @@ fdds::DataWriterQos writer_qos(Channel channel) {
 
 fdds::DataReaderQos reader_qos(Channel channel) {
   fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
-  apply_channel(qos, channel, kStatusReaderDepth);
+  apply_channel(qos, channel, kStatusReaderDepth, kBatchReaderDepth);
   qos.data_sharing().off();
   return qos;
 }

@@ -26,7 +26,7 @@ void NodeIo::batch_for_recorder() {
   writes_.push_back(topics::kRecorderBatch);  // declared for --print-io and the permissions too
   if (bus_ != nullptr) return;
   auto writer = participant_->make_writer<msg::SampleBatchPubSubType>(
-      topics::kRecorderBatch, dds::Channel::stream, dds::Writers::shared);
+      topics::kRecorderBatch, dds::Channel::batch, dds::Writers::shared);
   // Only the recorder reads it: a refused batch is the recorder's loss,
   // which its sequence check reports.
   batcher_ = std::make_shared<SampleBatcher>(

@@ -75,11 +75,14 @@ std::unique_ptr<TopicTap::Tap> tap_for(NodeIo& io, const topics::RecordedTopic& 
 
 // The batches of ddsbot/recorder/batch, each sample handed on as if its own
 // topic had brought it; a topic not in `topics` is dropped.
+// Reliable for a live view too: at a batch per 64 samples its
+// acknowledgements cost the writers little, and a slow reader only misses
+// what the writer's few kept batches no longer hold.
 std::unique_ptr<TopicTap::Tap> batch_tap(NodeIo& io, const std::vector<topics::RecordedTopic>& topics,
-                                         dds::Channel channel, int writers) {
+                                         int writers) {
   auto input = std::make_shared<Input<msg::SampleBatchPubSubType>>(io.reader<msg::SampleBatchPubSubType>(
-      topics::kRecorderBatch, channel, writers > 0 ? Match::before_ready : Match::any_time,
-      writers));
+      topics::kRecorderBatch, dds::Channel::batch,
+      writers > 0 ? Match::before_ready : Match::any_time, writers));
   auto index_of = std::make_shared<std::map<std::string, std::size_t, std::less<>>>();
   for (std::size_t i = 0; i < topics.size(); ++i) {
     if (topics::batched_in_lockstep(topics[i].topic)) (*index_of)[topics[i].topic] = i;
@@ -116,7 +119,7 @@ TopicTap::TopicTap(NodeIo& io, std::vector<topics::RecordedTopic> topics,
     }
     taps_.push_back(tap_for(io, t, before_ready && before_ready(t), channel));
   }
-  if (from_batches) batches_ = batch_tap(io, topics_, channel, *batches);
+  if (from_batches) batches_ = batch_tap(io, topics_, *batches);
 }
 
 TopicTap::~TopicTap() = default;
