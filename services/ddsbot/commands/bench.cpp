@@ -44,6 +44,8 @@ const char* const kHelp = R"(Each figure, and where it comes from:
   lockstep_speed                     simulated s per wall s of that run, launch included
   lockstep_recorded_speed            the same run with the recorder (launch --out), right after
   recorder_cost                      1 - lockstep_recorded_speed / lockstep_speed
+  lockstep_recorded_tick_p50_us      that run's lockstep tick p50: the recorder's cost once
+      running, without the run's start and end
   matched_ms                         launch until the first tick was stepped
   rt10_*                             realtime plant at 10 ms: the state -> command round
       trip p50, p99, max (us), the cyclic clock's overruns and skipped ticks (with --rt:
@@ -305,6 +307,8 @@ int run_bench(const BenchRequest& request) {
                               request.lockstep_s, {"--out", (work / "recording").string()});
   if (recorded.exit_code != 0) throw std::runtime_error("bench: the recorded lockstep run failed");
   const auto recorded_speed = need(recorded, R"(sim/wall ([\d.]+))", "sim/wall figure");
+  const auto recorded_tick = need(recorded, R"(lockstep tick: n=\d+ median (\d+) us, p99 (\d+) us)",
+                                  "lockstep tick figure");
   const double recorder_cost = 1.0 - recorded_speed[0] / speed[0];
   const auto matched = need(lockstep, R"(first tick stepped\) (\d+) ms)", "matching time");
   const auto rss = memory_table(lockstep);
@@ -343,8 +347,9 @@ int run_bench(const BenchRequest& request) {
         "lockstep speed            %.2f simulated s per wall s (launch included), "
         "matched after %.0f ms\n",
         speed[0], matched[0]);
-    std::printf("lockstep with recorder    %.2f simulated s per wall s: %.1f %% slower\n",
-                recorded_speed[0], 100.0 * recorder_cost);
+    std::printf(
+        "lockstep with recorder    %.2f simulated s per wall s: %.1f %% slower; tick p50 %.0f us\n",
+        recorded_speed[0], 100.0 * recorder_cost, recorded_tick[0]);
     for (const auto& [name, rt] : {std::pair<const char*, Realtime>{"realtime 10 ms", rt10},
                                    std::pair<const char*, Realtime>{"realtime 1 ms", rt1}}) {
       std::printf(
@@ -378,13 +383,14 @@ int run_bench(const BenchRequest& request) {
       "\"pingpong_reliable_p99_us\":%.0f,\"lockstep_tick_p50_us\":%.0f,"
       "\"lockstep_tick_p99_us\":%.0f,\"lockstep_round_trips\":%.2f,"
       "\"lockstep_reliable_round_trips\":%.2f,\"lockstep_speed\":%.2f,"
-      "\"lockstep_recorded_speed\":%.2f,\"recorder_cost\":%.3f,\"matched_ms\":%.0f,\"rt10_p50_us\":%.0f,\"rt10_p99_us\":%.0f,\"rt10_max_us\":%.0f,"
+      "\"lockstep_recorded_speed\":%.2f,\"recorder_cost\":%.3f,"
+      "\"lockstep_recorded_tick_p50_us\":%.0f,\"matched_ms\":%.0f,\"rt10_p50_us\":%.0f,\"rt10_p99_us\":%.0f,\"rt10_max_us\":%.0f,"
       "\"rt10_overruns\":%.0f,\"rt10_skipped\":%.0f,\"rt1_p50_us\":%.0f,\"rt1_p99_us\":%.0f,"
       "\"rt1_max_us\":%.0f,\"rt1_overruns\":%.0f,\"rt1_skipped\":%.0f,\"timer_1ms_p99_us\":%.0f,"
       "\"timer_1ms_max_us\":%.0f,\"timer_1ms_overruns\":%.0f,\"timer_1ms_skipped\":%.0f,"
       "\"rt1_skip_ratio\":%s,\"kilohertz_slices\":%d,\"rss_mib\":{%s},\"rt\":%s}\n",
       rtt[0], rtt[1], reliable_rtt[0], reliable_rtt[1], tick[0], tick[1], round_trips,
-      reliable_round_trips, speed[0], recorded_speed[0], recorder_cost, matched[0], rt10.p50_us, rt10.p99_us, rt10.max_us,
+      reliable_round_trips, speed[0], recorded_speed[0], recorder_cost, recorded_tick[0], matched[0], rt10.p50_us, rt10.p99_us, rt10.max_us,
       rt10.overruns, rt10.skipped, rt1.p50_us, rt1.p99_us, rt1.max_us, rt1.overruns, rt1.skipped,
       timer.p99_us, timer.max_us, timer.overruns, timer.skipped, ratio_text, kilohertz.slices,
       rss_json.c_str(),
