@@ -14,7 +14,13 @@ using core::Side;
 ScenarioNode::ScenarioNode(std::vector<core::Segment> segments, std::int64_t period_ns, NodeIo& io)
     : schedule_(std::move(segments)),
       period_ns_(period_ns),
-      clock_reader_(io.reader<msg::WheelStatePubSubType>(topics::wheel_state(Side::left))),
+      // Best effort, as the control path's readers: a reliable reader here
+      // cost the plant's writer acknowledgements and the scenario a
+      // reliable protocol's wake-ups on every tick, a quarter of the
+      // lockstep speed. A state lost on the wire is repaired by the plant's
+      // re-send of the tick left unanswered (see react()).
+      clock_reader_(io.reader<msg::WheelStatePubSubType>(topics::wheel_state(Side::left),
+                                                         dds::Channel::latest)),
       body_writer_(io.writer<msg::BodyCommandPubSubType>(topics::kBodyCommand)) {
   for (Side side : core::kSides) {
     setpoint_writers_[side] = io.writer<msg::WheelSetpointPubSubType>(topics::wheel_setpoint(side));

@@ -29,6 +29,24 @@ recorder::RecorderParams params_for(const std::string& dir, const std::string& r
       "robot: {}\n", run_id, false, false, "simulated", std::nullopt};
 }
 
+// What both tests below feed, three ticks of both wheels, as the TSV has it.
+void expect_three_ticks_in(const std::string& dir) {
+  const recording::Recording tsv = recording::read_recording(dir + "/recording.tsv");
+  ASSERT_EQ(tsv.rows(), 3u);
+  EXPECT_EQ(tsv.at(column::kSeq), (std::vector<double>{0, 1, 2}));
+  EXPECT_EQ(tsv.at(column::kTime), (std::vector<double>{0.0, 0.01, 0.02}));
+  EXPECT_EQ(tsv.at(column::wheel(Side::right, column::kCounts)), (std::vector<double>{0, 10, 20}));
+  EXPECT_EQ(tsv.at(column::wheel(Side::left, column::kCommand)),
+            (std::vector<double>{0.0, 0.5, 1.0}));
+}
+
+// Its progress, for a lockstep clock that must not run ahead of it.
+void expect_progress_through(TestBus& bus, std::uint64_t seq) {
+  const auto progress = bus.written<msg::RecorderProgress>(topics::kRecorderProgress);
+  ASSERT_FALSE(progress.empty());
+  EXPECT_EQ(progress.back().recorded_through(), seq);
+}
+
 TEST(RecorderNode, WritesWhatCameOnItsTopics) {
   const std::string dir = scratch_dir("recorder_node");
   TestBus bus;
@@ -44,10 +62,7 @@ TEST(RecorderNode, WritesWhatCameOnItsTopics) {
   // A lockstep re-send of tick 2: dropped as a duplicate.
   bus.feed(topics::wheel_state(Side::left), wheel_state(2, 20 * kMs, 20));
   node.react(at(0));
-  // Its progress, for a lockstep clock that must not run ahead of it.
-  const auto progress = bus.written<msg::RecorderProgress>(topics::kRecorderProgress);
-  ASSERT_FALSE(progress.empty());
-  EXPECT_EQ(progress.back().recorded_through(), 2u);
+  expect_progress_through(bus, 2);
   node.finish();
   // 3 states and 3 commands of each wheel, and the re-sent state: 13 messages.
   const recorder::ExportedRun run = recorder::export_beside(dir + "/recording.mcap");
@@ -55,13 +70,7 @@ TEST(RecorderNode, WritesWhatCameOnItsTopics) {
   EXPECT_EQ(run.read.messages, 13u);
   EXPECT_EQ(run.run_id, "run-1");
   EXPECT_EQ(run.config_yaml, "robot: {}\n");
-  const recording::Recording tsv = recording::read_recording(dir + "/recording.tsv");
-  ASSERT_EQ(tsv.rows(), 3u);
-  EXPECT_EQ(tsv.at(column::kSeq), (std::vector<double>{0, 1, 2}));
-  EXPECT_EQ(tsv.at(column::kTime), (std::vector<double>{0.0, 0.01, 0.02}));
-  EXPECT_EQ(tsv.at(column::wheel(Side::right, column::kCounts)), (std::vector<double>{0, 10, 20}));
-  EXPECT_EQ(tsv.at(column::wheel(Side::left, column::kCommand)),
-            (std::vector<double>{0.0, 0.5, 1.0}));
+  expect_three_ticks_in(dir);
   const std::string summary = read_text(dir + "/recording_summary.yaml");
   EXPECT_NE(summary.find("run_id: \"run-1\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("duplicates: 1 "), std::string::npos) << summary;
@@ -100,19 +109,13 @@ TEST(RecorderNode, WritesWhatCameInTheServicesBatchesAsIfOnItsTopics) {
   // The same states on their own topic are not read: nothing is doubled.
   bus.feed(topics::wheel_state(Side::left), wheel_state(0, 0, 0));
   node.react(at(0));
-  const auto progress = bus.written<msg::RecorderProgress>(topics::kRecorderProgress);
-  ASSERT_FALSE(progress.empty());
-  EXPECT_EQ(progress.back().recorded_through(), 2u);
+  expect_progress_through(bus, 2);
   node.finish();
   // 3 states and 3 commands of each wheel: 12 messages.
   const recorder::ExportedRun run = recorder::export_beside(dir + "/recording.mcap");
   EXPECT_TRUE(run.read.complete);
   EXPECT_EQ(run.read.messages, 12u);
-  const recording::Recording tsv = recording::read_recording(dir + "/recording.tsv");
-  ASSERT_EQ(tsv.rows(), 3u);
-  EXPECT_EQ(tsv.at(column::wheel(Side::right, column::kCounts)), (std::vector<double>{0, 10, 20}));
-  EXPECT_EQ(tsv.at(column::wheel(Side::left, column::kCommand)),
-            (std::vector<double>{0.0, 0.5, 1.0}));
+  expect_three_ticks_in(dir);
   const std::string summary = read_text(dir + "/recording_summary.yaml");
   EXPECT_NE(summary.find("duplicates: 0 "), std::string::npos) << summary;
   EXPECT_NE(summary.find("states_lost: 0 "), std::string::npos) << summary;

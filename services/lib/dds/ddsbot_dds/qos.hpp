@@ -12,11 +12,12 @@ namespace ddsbot::dds {
 
 enum class Channel {
   // Every topic's writers, and the readers that must see every sample
-  // (odometry, the recorder, the scenario's clock, the launcher): reliable,
+  // (odometry, the recorder, the launcher): reliable,
   // and kept for late joiners.
   stream,
   // Readers on the control path that need only the newest sample: the
-  // controllers' states and references, the plant's or gateway's commands.
+  // controllers' states and references, the plant's or gateway's commands,
+  // the scenario's clock.
   // Best effort: in real time a late sample is worthless, and a reliable
   // reader costs a wake-up of Fast DDS's event thread and acknowledgements
   // per sample (a third of a lockstep tick, measured). A loss on the wire
