@@ -40,13 +40,12 @@ int main(int argc, char** argv) {
     params.run_id = io.context().run_id;
     params.force = force;
     params.lossless = lossless;
-    // Every other service of a lockstep graph batches (ServiceMain).
-    if (config.recorder_batches() && io.context().in_graph) {
+    // Every service of the graph has a batch writer (ServiceMain), this one
+    // too, and its own reader matches it: all of them, itself included.
+    if (io.graph_batches()) {
       params.batch_writers = 0;
       for (const ddsbot::config::ServiceSpec& spec : config.services) {
-        if (spec.name != io.context().name && ddsbot::config::runs_in_mode(spec, config.mode)) {
-          ++*params.batch_writers;
-        }
+        if (ddsbot::config::runs_in_mode(spec, config.mode)) ++*params.batch_writers;
       }
     }
     return std::make_unique<ddsbot::recorder::RecorderNode>(std::move(params), io);

@@ -104,6 +104,9 @@ class NodeIo {
   void batch_for_recorder();
   // The batcher, if batch_for_recorder() made one: the lifecycle flushes it.
   SampleBatcher* batcher() const { return batcher_.get(); }
+  // Whether batch_for_recorder() was called: the graph's services batch
+  // (also on a TestBus, where there is no batcher).
+  bool graph_batches() const { return graph_batches_; }
 
   // A condition the node triggers from its own threads to be woken (in a
   // unit test the test wakes it, by calling react()).
@@ -142,6 +145,7 @@ class NodeIo {
   std::vector<MustMatch> must_match_;
   bool active_ = false;
   std::shared_ptr<SampleBatcher> batcher_;
+  bool graph_batches_ = false;
 };
 
 }  // namespace ddsbot

@@ -13,11 +13,9 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
-#include <stdexcept>
 #include <string>
 
-#include <fastdds/rtps/common/SerializedPayload.h>
-
+#include "ddsbot_node/cdr_bytes.hpp"
 #include "msg/Recorder.h"
 
 namespace ddsbot {
@@ -36,16 +34,9 @@ class SampleBatcher {
   template <typename PubSubType>
   void add(const std::string& topic, std::uint64_t writer, typename PubSubType::type& sample,
            std::int64_t written_ns, Clock::time_point now = Clock::now()) {
-    PubSubType type;
-    const std::uint32_t size = type.getSerializedSizeProvider(&sample)();
-    if (payload_.max_size < size) payload_.reserve(size);
-    payload_.length = 0;
-    payload_.pos = 0;
-    if (!type.serialize(&sample, &payload_)) {
-      throw std::runtime_error("cannot serialize a sample of " + std::string(type.getName()));
-    }
+    cdr_.serialize<PubSubType>(sample);
     add_bytes(topic, writer, sample.header().seq(), sample.header().stamp_ns(), written_ns,
-              payload_.data, payload_.length, now);
+              cdr_.data(), cdr_.size(), now);
   }
   void add_bytes(const std::string& topic, std::uint64_t writer, std::uint64_t seq,
                  std::int64_t stamp_ns, std::int64_t written_ns, const std::uint8_t* cdr,
@@ -58,15 +49,15 @@ class SampleBatcher {
   // When flush_if_due would send; nullopt when nothing is pending.
   std::optional<Clock::time_point> due() const;
 
-  std::uint64_t batches_sent() const { return batch_seq_; }
-  std::size_t pending() const { return batch_.samples().size(); }
+  std::size_t pending() const { return pending_; }
 
  private:
   Send send_;
   msg::SampleBatch batch_;
   std::uint64_t batch_seq_ = 0;
   Clock::time_point oldest_{};
-  eprosima::fastrtps::rtps::SerializedPayload_t payload_;
+  std::size_t pending_ = 0;  // samples()[0, pending_) are this batch's; the rest kept for reuse
+  CdrBytes cdr_;
 };
 
 }  // namespace ddsbot

@@ -1,6 +1,5 @@
 #include "ddsbot_node/node_io.hpp"
 
-#include <algorithm>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 
 #include "ddsbot_node/topics.hpp"
@@ -22,7 +21,8 @@ std::vector<std::string> NodeIo::unmatched() const {
 }
 
 void NodeIo::batch_for_recorder() {
-  if (batcher_ || std::find(writes_.begin(), writes_.end(), topics::kRecorderBatch) != writes_.end()) return;
+  if (graph_batches_) return;
+  graph_batches_ = true;
   writes_.push_back(topics::kRecorderBatch);  // declared for --print-io and the permissions too
   if (bus_ != nullptr) return;
   auto writer = participant_->make_writer<msg::SampleBatchPubSubType>(

@@ -1,5 +1,8 @@
 #include "ddsbot_node/sample_batcher.hpp"
 
+#include <stdexcept>
+#include <vector>
+
 namespace ddsbot {
 
 namespace {
@@ -18,23 +21,30 @@ void SampleBatcher::add_bytes(const std::string& topic, std::uint64_t writer, st
     throw std::logic_error("sample batch: " + topic + " (" + std::to_string(size) +
                            " bytes) does not fit a BatchedSample");
   }
-  if (batch_.samples().empty()) oldest_ = now;
-  msg::BatchedSample& s = batch_.samples().emplace_back();
+  if (pending_ == 0) oldest_ = now;
+  // The entries of earlier batches are overwritten, their byte buffers
+  // reused: no allocation per sample once a full batch has been sent.
+  std::vector<msg::BatchedSample>& samples = batch_.samples();
+  if (pending_ == samples.size()) samples.emplace_back();
+  msg::BatchedSample& s = samples[pending_++];
   s.topic(topic);
   s.writer(writer);
   s.seq(seq);
   s.stamp_ns(stamp_ns);
   s.written_ns(written_ns);
   s.cdr().assign(cdr, cdr + size);
-  if (batch_.samples().size() >= kBatchCapacity || now - oldest_ >= kMaxAge) flush();
+  if (pending_ >= kBatchCapacity || now - oldest_ >= kMaxAge) flush();
 }
 
 void SampleBatcher::flush() {
-  if (batch_.samples().empty()) return;
+  if (pending_ == 0) return;
+  // A batch sent before it is full (by age, at the end) drops the entries kept beyond it.
+  std::vector<msg::BatchedSample>& samples = batch_.samples();
+  if (pending_ < samples.size()) samples.resize(pending_);
   batch_.header().seq(batch_seq_++);
-  batch_.header().stamp_ns(batch_.samples().back().stamp_ns());
+  batch_.header().stamp_ns(samples.back().stamp_ns());
   send_(batch_);
-  batch_.samples().clear();
+  pending_ = 0;
 }
 
 void SampleBatcher::flush_if_due(Clock::time_point now) {
@@ -42,7 +52,7 @@ void SampleBatcher::flush_if_due(Clock::time_point now) {
 }
 
 std::optional<SampleBatcher::Clock::time_point> SampleBatcher::due() const {
-  if (batch_.samples().empty()) return std::nullopt;
+  if (pending_ == 0) return std::nullopt;
   return oldest_ + kMaxAge;
 }
 

@@ -50,12 +50,21 @@ ServiceMain::ServiceMain(const std::string& description, const std::string& defa
                   "itself)");
 }
 
+namespace {
+// Every service of a graph whose recorder takes batches sends them (its
+// own too: a participant's reader matches its writer, which the recorder
+// counts), on the bus of --print-io only declared.
+void batch_if_graph_does(const config::Config& config, NodeIo& io) {
+  if (config.recorder_batches() && io.context().in_graph) io.batch_for_recorder();
+}
+}  // namespace
+
 int ServiceMain::print_io(const config::Config& config, const ServiceContext& context,
                           const MakeNode& make) {
   try {
     TestBus bus;
     NodeIo io(bus, context);
-    if (config.recorder_batches() && context.in_graph) io.batch_for_recorder();
+    batch_if_graph_does(config, io);
     const std::unique_ptr<Node> node = make(config, io);
     const auto list = [](const std::vector<std::string>& topics) {
       std::string out;
@@ -92,7 +101,7 @@ int ServiceMain::run_in_graph(const config::Config& config, const ServiceContext
     StatusReporter status(participant, name_);
     status.report(msg::SERVICE_STARTING);
     NodeIo io(participant, waiter, reactor, context);
-    if (config.recorder_batches() && context.in_graph) io.batch_for_recorder();
+    batch_if_graph_does(config, io);
     Lifecycle lifecycle(config, participant, shutdown_, waiter, reactor, status, io, wait_for_);
     try {
       const std::unique_ptr<Node> node = make(config, io);

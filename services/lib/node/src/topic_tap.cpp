@@ -4,6 +4,7 @@
 #include <string_view>
 #include <stdexcept>
 
+#include "ddsbot_node/cdr_bytes.hpp"
 #include "ddsbot_node/topics.hpp"
 #include "msg/BodyPubSubTypes.h"
 #include "msg/LinkPubSubTypes.h"
@@ -28,25 +29,18 @@ std::unique_ptr<TopicTap::Tap> tap_of(NodeIo& io, const std::string& topic, bool
       io.reader<PubSub>(topic, channel, before_ready ? Match::before_ready : Match::any_time));
   // One payload and one byte buffer per topic, reused: no allocation per
   // sample once they have grown to the type's size.
-  auto payload = std::make_shared<eprosima::fastrtps::rtps::SerializedPayload_t>();
+  auto cdr = std::make_shared<CdrBytes>();
   auto bytes = std::make_shared<std::vector<std::uint8_t>>();
   auto tap = std::make_unique<TopicTap::Tap>();
-  tap->drain = [input, payload, bytes](std::size_t index, const TopicTap::OnSample& on_sample) {
-    PubSub type;
+  tap->drain = [input, cdr, bytes](std::size_t index, const TopicTap::OnSample& on_sample) {
     typename PubSub::type sample;
     std::uint64_t writer = 0;
     std::int64_t written_ns = 0;
     std::size_t n = 0;
     while (input->take(sample, &written_ns, &writer)) {
       ++n;
-      const std::uint32_t size = type.getSerializedSizeProvider(&sample)();
-      if (payload->max_size < size) payload->reserve(size);
-      payload->length = 0;
-      payload->pos = 0;
-      if (!type.serialize(&sample, payload.get())) {
-        throw std::runtime_error("cannot serialize a sample of " + std::string(type.getName()));
-      }
-      bytes->assign(payload->data, payload->data + payload->length);
+      cdr->serialize<PubSub>(sample);
+      bytes->assign(cdr->data(), cdr->data() + cdr->size());
       on_sample(TappedSample{index, sample.header().seq(), sample.header().stamp_ns(), writer,
                              written_ns, bytes.get()});
     }
