@@ -37,14 +37,15 @@ struct PlantParams {
   core::PerWheel<std::set<std::string>> command_writers;
 };
 
-// Lockstep: how far the clock may run ahead of the recorder's progress. The
-// writers keep their last dds::kStreamDepth samples for a reader's repair,
-// so the recorder misses nothing while it is no further behind than that;
-// half of it leaves room for the progress's own cadence
-// (recorder::kProgressEveryTicks) and the samples in flight: the states'
-// batch (SampleBatcher: 64 samples, three a tick), which the clock sends on
-// at once when it waits for the recorder.
-inline constexpr std::uint64_t kRecorderWindowTicks = 50;
+// Lockstep: how far the clock may run ahead of the recorder's progress. In
+// lockstep the per-tick samples reach the recorder in batches, whose
+// writers keep their last dds::kBatchDepth batches for a repair: the
+// plant's, 85 ticks a batch (SampleBatcher: 256 samples, three a tick), the
+// others' more. So the recorder misses nothing while it is fewer than
+// 8 x 85 ticks behind; 150 leaves the clock room for a full batch of its
+// own in flight plus the progress's cadence (recorder::kProgressEveryTicks)
+// before it waits, and it sends its batch on at once when it does.
+inline constexpr std::uint64_t kRecorderWindowTicks = 150;
 
 PlantParams plant_params(const config::Config& config, const ServiceContext& context);
 

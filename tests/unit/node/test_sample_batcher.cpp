@@ -12,6 +12,7 @@
 #include "ddsbot_node/test_bus.hpp"
 #include "ddsbot_node/topic_tap.hpp"
 #include "ddsbot_node/topics.hpp"
+#include "msg/BodyPubSubTypes.h"
 #include "msg/RecorderPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
 
@@ -70,23 +71,23 @@ TEST(SampleBatcher, ASampleIsBatchedAsItsTopicCarriedIt) {
   EXPECT_EQ(back, state);
 }
 
-TEST(SampleBatcher, ABatchGoesWhenItHolds64Samples) {
+TEST(SampleBatcher, ABatchGoesWhenItHolds256Samples) {
   std::vector<msg::SampleBatch> sent;
   SampleBatcher batcher([&](msg::SampleBatch& b) { sent.push_back(b); });
   const Clock::time_point t0{};
-  for (std::uint64_t i = 0; i < 65; ++i) {
+  for (std::uint64_t i = 0; i < 257; ++i) {
     msg::WheelState s = state_at(i);
     batcher.add<msg::WheelStatePubSubType>("ddsbot/wheel/left/state", 1, s, 0, t0);
   }
   ASSERT_EQ(sent.size(), 1u);
-  EXPECT_EQ(sent[0].samples().size(), 64u);
+  EXPECT_EQ(sent[0].samples().size(), 256u);
   EXPECT_EQ(sent[0].header().seq(), 0u);
-  EXPECT_EQ(sent[0].header().stamp_ns(), 630'000'000);  // its last sample's: 63 x 10 ms
+  EXPECT_EQ(sent[0].header().stamp_ns(), 2'550'000'000);  // its last sample's: 255 x 10 ms
   EXPECT_EQ(batcher.pending(), 1u);
   batcher.flush();
   ASSERT_EQ(sent.size(), 2u);
   EXPECT_EQ(sent[1].header().seq(), 1u);
-  EXPECT_EQ(sent[1].samples()[0].seq(), 64u);
+  EXPECT_EQ(sent[1].samples()[0].seq(), 256u);
   batcher.flush();  // nothing pending: nothing sent
   EXPECT_EQ(sent.size(), 2u);
 }
@@ -117,11 +118,32 @@ TEST(SampleBatcher, ABatchGoesWhenItsOldestSampleIs200MsOld) {
 
 TEST(SampleBatcher, WhatDoesNotFitABatchedSampleIsRefused) {
   SampleBatcher batcher([](msg::SampleBatch&) {});
-  const std::vector<std::uint8_t> big(257, 0);
-  EXPECT_THROW(batcher.add_bytes("t", 1, 0, 0, 0, big.data(), big.size()), std::logic_error);
-  EXPECT_THROW(batcher.add_bytes(std::string(65, 'x'), 1, 0, 0, 0, big.data(), 1),
+  // The IDL's bounds, idl/Recorder.idl: string<48> topic, sequence<octet, 128> cdr.
+  const std::vector<std::uint8_t> bytes(129, 0);
+  EXPECT_THROW(batcher.add_bytes("t", 1, 0, 0, 0, bytes.data(), 129), std::logic_error);
+  EXPECT_THROW(batcher.add_bytes(std::string(49, 'x'), 1, 0, 0, 0, bytes.data(), 1),
                std::logic_error);
   EXPECT_EQ(batcher.pending(), 0u);
+  batcher.add_bytes(std::string(48, 'x'), 1, 0, 0, 0, bytes.data(), 128);
+  EXPECT_EQ(batcher.pending(), 1u);
+}
+
+TEST(SampleBatcher, EveryBatchedTypeFitsAndAFullBatchIsOneDatagram) {
+  // Each per-tick type's largest serialization (its encapsulation's 4 bytes
+  // included) fits a BatchedSample's bytes, so a run never meets the refusal above.
+  EXPECT_LE(msg::WheelStatePubSubType().m_typeSize, SampleBatcher::kCdrBound);
+  EXPECT_LE(msg::WheelCommandPubSubType().m_typeSize, SampleBatcher::kCdrBound);
+  EXPECT_LE(msg::WheelSetpointPubSubType().m_typeSize, SampleBatcher::kCdrBound);
+  EXPECT_LE(msg::BodyCommandPubSubType().m_typeSize, SampleBatcher::kCdrBound);
+  EXPECT_LE(msg::OdometryEstimatePubSubType().m_typeSize, SampleBatcher::kCdrBound);
+  EXPECT_LE(msg::Pose2DPubSubType().m_typeSize, SampleBatcher::kCdrBound);
+  // A batch of 256 entries of the largest kind: 256 x (4 + 49 + 3 padding +
+  // 4 x 8 + 4 + 128) = 256 x 220 = 56 320 bytes, plus the header and the
+  // sequence's length; within a UDP datagram of 65 500 with room for RTPS's
+  // headers (a few hundred bytes), so a batch never goes in fragments.
+  const std::size_t max_batch = msg::SampleBatch::getMaxCdrSerializedSize();
+  EXPECT_GE(max_batch, 256u * 220u);
+  EXPECT_LE(max_batch, 65'500u - 1'000u);
 }
 
 TEST(TopicTapBatches, ABatchedSampleIsTappedAsItsOwnTopicsAndTheTopicIsNotReadAlone) {

@@ -29,7 +29,7 @@ enum class Channel {
   status,
   // The recorder's batches (ddsbot/recorder/batch): reliable, a few kept, and
   // memory taken as the batches come rather than for the largest batch in
-  // every slot of the history (64 samples' worth, 22 kB a slot).
+  // every slot of the history (256 samples' worth, 56 kB a slot).
   batch,
 };
 
@@ -62,7 +62,7 @@ eprosima::fastdds::dds::DataReaderQos ros2_reader_qos(Ros2Profile profile);
 // Samples of history a stream writer keeps: 1 s at 100 Hz.
 inline constexpr int kStreamDepth = 100;
 // Batches a batch writer keeps: the lockstep clock lets the recorder fall at
-// most 50 ticks behind, at most three batches of any writer. (Its reader
+// most 150 ticks behind, at most three batches of any writer. (Its reader
 // keeps more, for all the writers at once: qos.cpp.)
 inline constexpr int kBatchDepth = 8;
 

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -27,6 +28,14 @@ class SampleBatcher {
   // A batch's oldest sample waits at most this long: a recording cut by a
   // crash lacks at most this much (wall time) besides its last chunk.
   static constexpr std::chrono::milliseconds kMaxAge{200};
+  // idl/Recorder.idl's bounds: a batch's samples, a topic's name, a sample's
+  // bytes. 256 samples a batch: at three samples a tick (the plant's) a batch
+  // per 85 ticks, which is what brought the recorder's cost to a lockstep
+  // run under 10 % (docs/performance.md). The bounds keep a full batch of
+  // the largest entries in one UDP datagram (65 500 bytes), unfragmented.
+  static constexpr std::size_t kCapacity = 256;
+  static constexpr std::size_t kTopicBound = 48;
+  static constexpr std::size_t kCdrBound = 128;
 
   explicit SampleBatcher(Send send) : send_(std::move(send)) {}
 

@@ -5,13 +5,6 @@
 
 namespace ddsbot {
 
-namespace {
-// The IDL's bounds (idl/Recorder.idl): a batch's samples, a topic's name, a sample's bytes.
-constexpr std::size_t kBatchCapacity = 64;
-constexpr std::size_t kTopicBound = 64;
-constexpr std::size_t kCdrBound = 256;
-}  // namespace
-
 void SampleBatcher::add_bytes(const std::string& topic, std::uint64_t writer, std::uint64_t seq,
                               std::int64_t stamp_ns, std::int64_t written_ns,
                               const std::uint8_t* cdr, std::size_t size, Clock::time_point now) {
@@ -33,7 +26,7 @@ void SampleBatcher::add_bytes(const std::string& topic, std::uint64_t writer, st
   s.stamp_ns(stamp_ns);
   s.written_ns(written_ns);
   s.cdr().assign(cdr, cdr + size);
-  if (pending_ >= kBatchCapacity || now - oldest_ >= kMaxAge) flush();
+  if (pending_ >= kCapacity || now - oldest_ >= kMaxAge) flush();
 }
 
 void SampleBatcher::flush() {

@@ -69,7 +69,7 @@ std::unique_ptr<TopicTap::Tap> tap_for(NodeIo& io, const topics::RecordedTopic& 
 
 // The batches of ddsbot/recorder/batch, each sample handed on as if its own
 // topic had brought it; a topic not in `topics` is dropped.
-// Reliable for a live view too: at a batch per 64 samples its
+// Reliable for a live view too: at a batch per 256 samples its
 // acknowledgements cost the writers little, and a slow reader only misses
 // what the writer's few kept batches no longer hold.
 std::unique_ptr<TopicTap::Tap> batch_tap(NodeIo& io, const std::vector<topics::RecordedTopic>& topics,
