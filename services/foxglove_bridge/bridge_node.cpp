@@ -158,6 +158,13 @@ Verdict BridgeNode::react(Clock::time_point now) {
       publish_scene(log_time);
       next_scene_ = now + kScenePeriod;
     }
+    // Simulated time, once for all this react took: a lockstep batch brings
+    // 85 ticks at once, and the clients need only the newest.
+    if (params_.lockstep && newest_stamp_ns_ > time_sent_ns_) {
+      server_->publish_time(static_cast<std::uint64_t>(newest_stamp_ns_));
+      time_sent_ns_ = newest_stamp_ns_;
+    }
+    server_->send_queued();
   }
   drive();
   io_.mark_active();
@@ -171,12 +178,7 @@ void BridgeNode::forward(const TappedSample& sample, std::uint64_t log_time_ns) 
   server_->publish(channel, log_time_ns, sample.cdr->data(), sample.cdr->size(), sample.written_ns);
   ++forwarded_;
   if (sample.topic == left_state_ || sample.topic == right_state_) {
-    if (sample.stamp_ns > newest_stamp_ns_) {
-      newest_stamp_ns_ = sample.stamp_ns;
-      if (params_.lockstep && sample.topic == left_state_) {
-        server_->publish_time(static_cast<std::uint64_t>(sample.stamp_ns));
-      }
-    }
+    if (sample.stamp_ns > newest_stamp_ns_) newest_stamp_ns_ = sample.stamp_ns;
   } else if (sample.topic == change_) {
     // A change from anyone (ddsbot set, this bridge): what clients read now.
     msg::ParameterChange c;

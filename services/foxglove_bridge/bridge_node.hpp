@@ -84,6 +84,7 @@ class BridgeNode final : public Node, private foxglove::Host {
   std::uint64_t change_seq_ = 0;
   mutable std::mutex parameters_mutex_;  // params_.parameters: the server's thread reads them
   std::int64_t newest_stamp_ns_ = 0;     // message time: the newest wheel state's
+  std::int64_t time_sent_ns_ = 0;        // the newest the clients were sent (lockstep's time)
   std::uint64_t body_seq_ = 0;
   std::uint64_t forwarded_ = 0;
   std::uint64_t driven_ = 0;

@@ -69,6 +69,7 @@ struct WsServer::Impl {
   virtual void publish(std::uint32_t channel_id, std::uint64_t log_time_ns,
                        const std::uint8_t* data, std::size_t size, std::int64_t source_ns) = 0;
   virtual void publish_time(std::uint64_t time_ns) = 0;
+  virtual void send_queued() = 0;
   virtual ServerStats stats() const = 0;
   virtual bool wanted(std::uint32_t channel_id) const = 0;
 };
@@ -170,7 +171,8 @@ struct ServerImpl final : WsServer::Impl {
                 f.binary ? websocketpp::frame::opcode::binary : websocketpp::frame::opcode::text, ec);
   }
 
-  // Wake the server's thread for a client, once per batch of frames.
+  // Wake the server's thread for a client, once per batch of frames: while a
+  // flush is posted or a full socket's retry is pending, nobody posts again.
   void post_flush(const std::shared_ptr<Client>& c) {
     if (c->flush_posted.exchange(true)) return;
     std::weak_ptr<Client> weak = c;
@@ -202,6 +204,10 @@ struct ServerImpl final : WsServer::Impl {
         latency.record(now_ns - f.source_ns);
       }
     }
+    // The socket is full: the retry flushes. Until it does, publishers only
+    // queue (a client that never reads would otherwise wake this thread for
+    // every sample, to find its socket still full).
+    c->flush_posted = true;
     if (c->retry_pending) return;
     c->retry_pending = true;
     auto timer = std::make_shared<asio::steady_timer>(server.get_io_service(), kRetryPeriod);
@@ -350,24 +356,30 @@ struct ServerImpl final : WsServer::Impl {
                std::size_t size, std::int64_t source_ns) override {
     if (open_clients == 0) return;
     for (const auto& c : snapshot()) {
-      {
-        std::lock_guard<std::mutex> lock(c->mutex);
-        const std::optional<std::uint32_t> sub = c->session.subscription_of(channel_id);
-        if (!sub) continue;
-        c->queue.push(Frame{true, foxglove::message_data(*sub, log_time_ns, data, size), source_ns});
-      }
-      post_flush(c);
+      std::lock_guard<std::mutex> lock(c->mutex);
+      const std::optional<std::uint32_t> sub = c->session.subscription_of(channel_id);
+      if (!sub) continue;
+      c->queue.push(Frame{true, foxglove::message_data(*sub, log_time_ns, data, size), source_ns});
     }
   }
 
   void publish_time(std::uint64_t time_ns) override {
     if (open_clients == 0) return;
     for (const auto& c : snapshot()) {
+      std::lock_guard<std::mutex> lock(c->mutex);
+      c->queue.push(Frame{true, foxglove::time_frame(time_ns)});
+    }
+  }
+
+  void send_queued() override {
+    if (open_clients == 0) return;
+    for (const auto& c : snapshot()) {
+      bool queued = false;
       {
         std::lock_guard<std::mutex> lock(c->mutex);
-        c->queue.push(Frame{true, foxglove::time_frame(time_ns)});
+        queued = !c->queue.empty();
       }
-      post_flush(c);
+      if (queued) post_flush(c);
     }
   }
 
@@ -421,6 +433,8 @@ void WsServer::publish(std::uint32_t channel_id, std::uint64_t log_time_ns,
 }
 
 void WsServer::publish_time(std::uint64_t time_ns) { impl_->publish_time(time_ns); }
+
+void WsServer::send_queued() { impl_->send_queued(); }
 
 ServerStats WsServer::stats() const { return impl_->stats(); }
 

@@ -1,7 +1,9 @@
 // The bridge's WebSocket server: Foxglove's protocol over websocketpp (Asio,
 // standalone), on a thread of its own. Whoever publishes (the bridge node,
 // on the graph's side) only puts frames into each subscribed client's
-// bounded queue and wakes the server's thread; that thread alone touches
+// bounded queue and then, once for all it put, wakes the server's thread
+// (send_queued: a wake-up per sample cost a lockstep run as much as the
+// frames themselves, docs/performance.md); that thread alone touches
 // sockets, and sends a client more only while its socket takes it. So a slow
 // client loses its own oldest messages, counted, and slows no one else.
 // GET / on the same port serves the live page. With a certificate it speaks
@@ -67,6 +69,8 @@ class WsServer {
   void publish(std::uint32_t channel_id, std::uint64_t log_time_ns, const std::uint8_t* data,
                std::size_t size, std::int64_t source_ns = 0);
   void publish_time(std::uint64_t time_ns);  // to every client (capability "time")
+  // Hands what publish and publish_time queued to the server's thread.
+  void send_queued();
 
   ServerStats stats() const;
   // Some client is subscribed to the channel (cheap when none is connected).
