@@ -206,7 +206,9 @@ TEST(Security, WithoutSecurityAForeignCommandWriterFailsTheRunAndIsNeverApplied)
   ASSERT_EQ(plain.verdict(), "complete") << plain.text();
   const std::string failed = read_file(dir + "/stranger/plant.csv");
   const std::string whole = read_file(dir + "/plain/plant.csv");
-  ASSERT_GT(std::count(failed.begin(), failed.end(), '\n'), 10) << "the plant ran a while";
+  // The header and at least one tick. How many more depends on how soon the
+  // stranger matched, which a loaded machine decides (it once caught tick 1).
+  ASSERT_GT(std::count(failed.begin(), failed.end(), '\n'), 1) << "the plant stepped";
   EXPECT_LT(failed.size(), whole.size());
   // The first row that differs, if any (not the whole trace in a message).
   const auto [at, _] = std::mismatch(failed.begin(), failed.end(), whole.begin());
