@@ -21,12 +21,12 @@ cp "$root/config/sim.yaml" "$root/config/robot.yaml" "$root/config/services.yaml
 printf '\nbridge: { port: 18890 }\n' >>"$work/sim.yaml"
 echo "== lockstep speed over $sim_s simulated s ($bin)"
 "$bin/ddsbot" launch "$work/sim.yaml" --domain 207 --duration "$sim_s" >"$work/plain.log" 2>&1
-echo "no bridge:                 $(grep -o 'sim/wall [0-9.]*' "$work/plain.log")"
+echo "no bridge:                 $(grep -o 'sim/wall [0-9.]*' "$work/plain.log"), tick p50 $(grep -oP 'lockstep tick: n=\d+ median \K\d+' "$work/plain.log") us"
 for mode in read slow; do
   node "$client" "$mode" --ddsbot "$bin/ddsbot" --config "$work/sim.yaml" --domain 207 --port 18890 \
     --duration "$sim_s" --trace-dir "$work/traces_$mode" --timeout-ms 3600000 >"$work/$mode.json"
   label=$([ "$mode" = read ] && echo "bridge, a reading client:" || echo "bridge, a client never reading:")
-  printf '%-27s sim/wall %s\n' "$label" "$(node -e 'const r=require(process.argv[1]); console.log(r.checks.speed, r.errors.length ? "(errors: " + r.errors.join("; ") + ")" : "")' "$work/$mode.json")"
+  printf '%-27s sim/wall %s\n' "$label" "$(node -e 'const r=require(process.argv[1]); console.log(r.checks.speed + ", tick p50 " + r.checks.tick_p50_us + " us", r.errors.length ? "(errors: " + r.errors.join("; ") + ")" : "")' "$work/$mode.json")"
 done
 
 echo

@@ -251,6 +251,12 @@ function speedOf(output) {
   return m ? Number(m[1]) : null;
 }
 
+// The plant's lockstep tick median, in us (the launcher prints the plant's line).
+function tickOf(output) {
+  const m = /lockstep tick: n=\d+ median (\d+) us/.exec(output);
+  return m ? Number(m[1]) : null;
+}
+
 // Subscribed to everything and reading it all until the run ends.
 async function read() {
   const run = startRun();
@@ -264,6 +270,7 @@ async function read() {
   result.checks.launcher_exit = exit.code;
   result.checks.messages = seen;
   result.checks.speed = speedOf(run.output());
+  result.checks.tick_p50_us = tickOf(run.output());
 }
 
 async function slow() {
@@ -283,6 +290,7 @@ async function slow() {
   const exit = await run.exited;
   result.checks.launcher_exit = exit.code;
   result.checks.speed = speedOf(run.output());
+  result.checks.tick_p50_us = tickOf(run.output());
   ws.terminate();
 }
 
