@@ -113,7 +113,7 @@ TEST(Lockstep, OdometryFromTickDigestsEqualsOdometryFromWheelStates) {
   ASSERT_EQ(from_digests.exit_code, 0) << from_digests.text();
   EXPECT_TRUE(
       from_digests.has_line(
-          "[odometry] ready: reads ddsbot/monitor/ticks; writes ddsbot/recorder/batch, ddsbot/odometry"))
+          "[odometry] ready: reads ddsbot/monitor/ticks; writes ddsbot/odometry"))
       << from_digests.text();
   const LaunchResult from_states = run_launch(
       states, 185, {"--duration", "3", "--trace-dir", states_dir}, std::chrono::seconds(60));

@@ -1,5 +1,6 @@
 // Who the graph's own writers of a wheel's commands are, from the config's
-// services: what the plant and the gateway admit on their command topics.
+// services: what the plant and the gateway admit on their command topics;
+// and whether the graph's services batch their samples for a reader.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -50,6 +51,31 @@ TEST(WheelCommandWriters, AGraphWithoutAControllerHasNone) {
   cfg::Config config;
   config.services = {service("plant", "ddsbot-plant"), service("mine", "my-controller")};
   EXPECT_TRUE(ddsbot::wheel_command_writers(config, Side::left).empty());
+}
+
+TEST(GraphBatches, OnlyInLockstepWithoutSecurityAndWithARecorderOrABridge) {
+  cfg::Config config;
+  config.mode = cfg::Mode::simulated;
+  config.plant.clock = cfg::PlantClock::lockstep;
+  config.services = {service("plant", "ddsbot-plant"), service("odometry", "ddsbot-odometry")};
+  // Nobody reads batches: none are sent.
+  EXPECT_FALSE(ddsbot::graph_batches(config));
+  config.services.push_back(service("recorder", "/opt/ddsbot/bin/ddsbot-recorder"));
+  EXPECT_TRUE(ddsbot::graph_batches(config));
+  EXPECT_TRUE(ddsbot::has_recorder(config));
+  config.services.back() = service("bridge", "ddsbot-foxglove-bridge");
+  EXPECT_TRUE(ddsbot::graph_batches(config));
+  EXPECT_FALSE(ddsbot::has_recorder(config));
+  // A bridge only in hardware mode reads nothing of this graph.
+  config.services.back() = service("bridge", "ddsbot-foxglove-bridge", {}, cfg::Mode::hardware);
+  EXPECT_FALSE(ddsbot::graph_batches(config));
+  config.services.back() = service("recorder", "ddsbot-recorder");
+  // Real time, or DDS Security: never.
+  config.plant.clock = cfg::PlantClock::realtime;
+  EXPECT_FALSE(ddsbot::graph_batches(config));
+  config.plant.clock = cfg::PlantClock::lockstep;
+  config.dds.security.keys = "/keys";
+  EXPECT_FALSE(ddsbot::graph_batches(config));
 }
 
 }  // namespace

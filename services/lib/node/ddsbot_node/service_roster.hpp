@@ -37,6 +37,11 @@ inline constexpr const char* kReplayProgram = "ddsbot-replay";
 std::set<std::string> wheel_command_writers(const config::Config& config, core::Side side);
 // Whether the graph has a recorder in its mode (a lockstep clock waits for it).
 bool has_recorder(const config::Config& config);
+// Whether the graph's services send their per-tick samples again in batches
+// (config::Config::recorder_batches) for a reader of the graph: its recorder
+// or its Foxglove bridge. With neither, batches would cost every tick a
+// second serialization of each sample, for nobody.
+bool graph_batches(const config::Config& config);
 
 class ServiceRoster {
  public:

@@ -14,6 +14,7 @@
 #include "ddsbot_node/log.hpp"
 #include "ddsbot_node/memory_lock.hpp"
 #include "ddsbot_node/run_id.hpp"
+#include "ddsbot_node/service_roster.hpp"
 
 namespace ddsbot {
 
@@ -51,11 +52,11 @@ ServiceMain::ServiceMain(const std::string& description, const std::string& defa
 }
 
 namespace {
-// Every service of a graph whose recorder takes batches sends them (its
-// own too: a participant's reader matches its writer, which the recorder
-// counts), on the bus of --print-io only declared.
+// Every service of a graph whose recorder or bridge takes batches sends
+// them (the recorder its own too: a participant's reader matches its
+// writer, which the recorder counts), on the bus of --print-io only declared.
 void batch_if_graph_does(const config::Config& config, NodeIo& io) {
-  if (config.recorder_batches() && io.context().in_graph) io.batch_for_recorder();
+  if (graph_batches(config) && io.context().in_graph) io.batch_for_recorder();
 }
 }  // namespace
 

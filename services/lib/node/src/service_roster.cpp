@@ -2,6 +2,14 @@
 
 namespace ddsbot {
 
+namespace {
+// The program a service runs, as a path or a name on PATH.
+std::string program_of(const config::ServiceSpec& spec) {
+  const std::size_t slash = spec.executable.rfind('/');
+  return slash == std::string::npos ? spec.executable : spec.executable.substr(slash + 1);
+}
+}  // namespace
+
 std::vector<std::string> active_services(const config::Config& config) {
   std::vector<std::string> names;
   for (const config::ServiceSpec& spec : config.services) {
@@ -12,20 +20,23 @@ std::vector<std::string> active_services(const config::Config& config) {
 
 bool has_recorder(const config::Config& config) {
   for (const config::ServiceSpec& spec : config.services) {
-    if (config::runs_in_mode(spec, config.mode) && spec.executable == kRecorderProgram) return true;
+    if (config::runs_in_mode(spec, config.mode) && program_of(spec) == kRecorderProgram) return true;
   }
   return false;
 }
 
-}  // namespace ddsbot
-
-namespace ddsbot {
-namespace {
-
-std::string program_of(const config::ServiceSpec& spec) {
-  const std::size_t slash = spec.executable.rfind('/');
-  return slash == std::string::npos ? spec.executable : spec.executable.substr(slash + 1);
+bool graph_batches(const config::Config& config) {
+  if (!config.recorder_batches()) return false;
+  for (const config::ServiceSpec& spec : config.services) {
+    if (config::runs_in_mode(spec, config.mode) &&
+        (program_of(spec) == kRecorderProgram || program_of(spec) == kBridgeProgram)) {
+      return true;
+    }
+  }
+  return false;
 }
+
+namespace {
 
 // The wheel a controller's arguments name, as its CLI reads them: "--wheel
 // left", "-w left", "--wheel=left".
