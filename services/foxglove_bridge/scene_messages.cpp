@@ -89,32 +89,46 @@ const std::string& scene_update_schema() {
   return text;
 }
 
-std::string frame_transform(std::int64_t stamp_ns, const std::string& child, const PlanarPose& pose) {
-  const double z = std::sin(pose.phi_rad / 2);
-  const double w = std::cos(pose.phi_rad / 2);
-  // Formatted, not built as a json object: one goes out for every odometry
-  // and ground-truth sample, thousands a second in lockstep, where building
-  // and dumping the object took a tenth of the bridge's time (perf record).
-  // The frames are the bridge's own names (kOdometryFrame, kTruthFrame),
-  // which need no escaping; %.17g gives back every double exactly. A
-  // non-finite pose goes the json way, which writes null as JSON must.
-  if (std::isfinite(pose.x_m) && std::isfinite(pose.y_m) && std::isfinite(z) && std::isfinite(w)) {
-    const std::int64_t ns = stamp_ns < 0 ? 0 : stamp_ns;
-    char text[384];
-    const int n = std::snprintf(
-        text, sizeof text,
-        R"({"child_frame_id":"%s","parent_frame_id":"%s","rotation":{"w":%.17g,"x":0.0,"y":0.0,"z":%.17g},)"
-        R"("timestamp":{"nsec":%lld,"sec":%lld},"translation":{"x":%.17g,"y":%.17g,"z":0.0}})",
-        child.c_str(), kWorldFrame, w, z, static_cast<long long>(ns % 1'000'000'000),
-        static_cast<long long>(ns / 1'000'000'000), pose.x_m, pose.y_m);
-    if (n > 0 && static_cast<std::size_t>(n) < sizeof text) return std::string(text, static_cast<std::size_t>(n));
+namespace {
+// A JSON number as %.17g writes it (which gives every double back
+// exactly), or null for what JSON has no number for, as nlohmann writes it.
+void append_number(std::string& out, double v) {
+  if (!std::isfinite(v)) {
+    out += "null";
+    return;
   }
-  return json{{"timestamp", time_of(stamp_ns)},
-              {"parent_frame_id", kWorldFrame},
-              {"child_frame_id", child},
-              {"translation", vector3(pose.x_m, pose.y_m, 0.0)},
-              {"rotation", {{"x", 0.0}, {"y", 0.0}, {"z", z}, {"w", w}}}}
-      .dump();
+  char text[32];
+  const int n = std::snprintf(text, sizeof text, "%.17g", v);
+  out.append(text, static_cast<std::size_t>(n));
+}
+}  // namespace
+
+std::string frame_transform(std::int64_t stamp_ns, const std::string& child, const PlanarPose& pose) {
+  // Written out, not built as a json object: one goes out for every
+  // odometry and ground-truth sample, thousands a second in lockstep, where
+  // building and dumping the object took a tenth of the bridge's time (perf
+  // record). The frames are the bridge's own names (kOdometryFrame,
+  // kTruthFrame), which need no escaping.
+  const std::int64_t ns = stamp_ns < 0 ? 0 : stamp_ns;
+  std::string out = R"({"child_frame_id":")";
+  out.reserve(256);
+  out += child;
+  out += R"(","parent_frame_id":")";
+  out += kWorldFrame;
+  out += R"(","rotation":{"w":)";
+  append_number(out, std::cos(pose.phi_rad / 2));
+  out += R"(,"x":0.0,"y":0.0,"z":)";
+  append_number(out, std::sin(pose.phi_rad / 2));
+  out += R"(},"timestamp":{"nsec":)";
+  out += std::to_string(ns % 1'000'000'000);
+  out += R"(,"sec":)";
+  out += std::to_string(ns / 1'000'000'000);
+  out += R"(},"translation":{"x":)";
+  append_number(out, pose.x_m);
+  out += R"(,"y":)";
+  append_number(out, pose.y_m);
+  out += R"(,"z":0.0}})";
+  return out;
 }
 
 std::string scene_update(std::int64_t stamp_ns, const std::string& frame, const RobotOutline& robot,

@@ -2,6 +2,7 @@
 #include "ddsbot_config/config_enums.hpp"
 #include "ddsbot_config/config_loader.hpp"
 #include "ddsbot_node/service_main.hpp"
+#include "ddsbot_node/service_roster.hpp"
 #include "recorder_node.hpp"
 
 int main(int argc, char** argv) {
@@ -43,10 +44,7 @@ int main(int argc, char** argv) {
     // Every service of the graph has a batch writer (ServiceMain), this one
     // too, and its own reader matches it: all of them, itself included.
     if (io.graph_batches()) {
-      params.batch_writers = 0;
-      for (const ddsbot::config::ServiceSpec& spec : config.services) {
-        if (ddsbot::config::runs_in_mode(spec, config.mode)) ++*params.batch_writers;
-      }
+      params.batch_writers = static_cast<int>(ddsbot::active_services(config).size());
     }
     return std::make_unique<ddsbot::recorder::RecorderNode>(std::move(params), io);
   });

@@ -24,7 +24,7 @@ TEST(FrameTransform, AFrameAtAPoseAndTimeParsesBackExactly) {
       {"translation", {{"x", 0.1}, {"y", -0.25}, {"z", 0.0}}},
       {"rotation", {{"x", 0.0}, {"y", 0.0}, {"z", std::sin(M_PI / 4)}, {"w", std::cos(M_PI / 4)}}}};
   EXPECT_EQ(t, expected) << t.dump();
-  // Bit for bit: 0.1 is not 0.10000000000000001 rounded some other way.
+  // Bit for bit: the text says 0.10000000000000001, which reads back as 0.1.
   EXPECT_EQ(t["translation"]["x"].get<double>(), 0.1);
   // and sin(pi/4) in doubles is sqrt(2)/2 within an ulp (1.1e-16 here).
   EXPECT_NEAR(t["rotation"]["z"].get<double>(), std::sqrt(2.0) / 2, 2.3e-16);
@@ -44,6 +44,7 @@ TEST(FrameTransform, ANonFinitePoseIsStillJson) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const json t = json::parse(frame_transform(1'000'000'000, kOdometryFrame, {nan, 0.0, 0.0}));
   EXPECT_TRUE(t["translation"]["x"].is_null());
+  EXPECT_EQ(t["rotation"]["w"].get<double>(), 1.0);
   EXPECT_EQ(t["timestamp"]["sec"], 1);
 }
 

@@ -199,12 +199,6 @@ struct Config {
   std::vector<ServiceSpec> services;
 
   bool lockstep() const { return mode == Mode::simulated && plant.clock == PlantClock::lockstep; }
-  // Whether the graph's services send the recorder their per-tick samples in
-  // batches (ddsbot/recorder/batch, SampleBatcher). Lockstep only: there the
-  // recorder's datagram per sample halved the run's speed. Not with DDS
-  // Security: a batch names the topics of its samples, and the recorder
-  // could not hold each service to the topics its grant allows.
-  bool recorder_batches() const { return lockstep() && dds.security.keys.empty(); }
 };
 
 // A service without only_in_mode runs in every mode.

@@ -38,9 +38,12 @@ std::set<std::string> wheel_command_writers(const config::Config& config, core::
 // Whether the graph has a recorder in its mode (a lockstep clock waits for it).
 bool has_recorder(const config::Config& config);
 // Whether the graph's services send their per-tick samples again in batches
-// (config::Config::recorder_batches) for a reader of the graph: its recorder
-// or its Foxglove bridge. With neither, batches would cost every tick a
-// second serialization of each sample, for nobody.
+// (ddsbot/recorder/batch, SampleBatcher) for a reader of the graph: its
+// recorder or its Foxglove bridge. Lockstep only: there a datagram per
+// sample to the recorder halved the run's speed. Not with DDS Security: a
+// batch names the topics of its samples, and the recorder could not hold
+// each service to the topics its grant allows. Not without a reader: each
+// sample would be serialized a second time, every tick, for nobody.
 bool graph_batches(const config::Config& config);
 
 class ServiceRoster {

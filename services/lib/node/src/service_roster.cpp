@@ -26,7 +26,7 @@ bool has_recorder(const config::Config& config) {
 }
 
 bool graph_batches(const config::Config& config) {
-  if (!config.recorder_batches()) return false;
+  if (!config.lockstep() || !config.dds.security.keys.empty()) return false;
   for (const config::ServiceSpec& spec : config.services) {
     if (config::runs_in_mode(spec, config.mode) &&
         (program_of(spec) == kRecorderProgram || program_of(spec) == kBridgeProgram)) {
