@@ -2,7 +2,7 @@
 # the build tree. Nothing generated is committed.
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-set(DDSBOT_IDL_FILES Header Wheel Body Status Link Monitor Recorder Parameter)
+set(DDSBOT_IDL_FILES Header Wheel Body Status Link Monitor Recorder Parameter Scenario)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/msg)
 file(MAKE_DIRECTORY ${gen_dir})
 

@@ -16,6 +16,7 @@ constexpr auto kResumeWait = std::chrono::seconds(1);
 OdometryNode::OdometryNode(const OdometryParams& params, NodeIo& io)
     : odometry_(params.robot, params.method),
       odometry_writer_(io.writer<msg::OdometryEstimatePubSubType>(topics::kOdometry)),
+      monitor_writer_(io.writer<msg::OdometryEstimatePubSubType>(topics::kMonitorOdometry)),
       trace_(io.trace("seq,t_s,x_m,y_m,phi_rad,linear_m_s,angular_rad_s")) {
   if (params.from_tick_digests) {
     digest_reader_ = io.reader<msg::TickDigestBatchPubSubType>(
@@ -80,6 +81,7 @@ Verdict OdometryNode::react(Clock::time_point) {
 }
 
 void OdometryNode::process_pairs() {
+  std::optional<msg::OdometryEstimate> newest;
   while (auto pair = pairer_.next()) {
     if (last_seq_ && pair->seq > *last_seq_ + 1 && gap_log_.allow()) {
       // Counts are absolute, so no distance is lost; only the path's shape
@@ -97,7 +99,9 @@ void OdometryNode::process_pairs() {
     const core::Pose2D& pose = odometry_.pose();
     trace_.row({static_cast<double>(pair->seq), core::to_s(stamp_ns), pose.x_m, pose.y_m,
                 pose.phi_rad, odometry_.linear_m_s(), odometry_.angular_rad_s()});
+    newest = std::move(out);
   }
+  if (newest) monitor_writer_.write(*newest);
 }
 
 }  // namespace ddsbot::odometry

@@ -2,7 +2,8 @@
 // their states, or in lockstep from the clock's tick digests) and integrates
 // the pose. A restarted estimator first takes its predecessor's
 // last estimate (pose and the counts it came from) from the launcher, and
-// continues from there rather than from pose 0.
+// continues from there rather than from pose 0. The launcher follows the
+// estimator on the monitor topic: the newest estimate once per react.
 #pragma once
 
 #include <optional>
@@ -54,6 +55,8 @@ class OdometryNode final : public Node {
   core::PerWheel<Input<msg::WheelStatePubSubType>> state_readers_;
   Input<msg::TickDigestBatchPubSubType> digest_reader_;
   Output<msg::OdometryEstimatePubSubType> odometry_writer_;
+  // The newest estimate once per react, for the launcher (topics::kMonitorOdometry).
+  Output<msg::OdometryEstimatePubSubType> monitor_writer_;
   Input<msg::OdometryEstimatePubSubType> resume_reader_;
   std::optional<Clock::time_point> resume_deadline_;  // set while waiting for it
   CsvTrace trace_;

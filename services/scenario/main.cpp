@@ -6,7 +6,9 @@ int main(int argc, char** argv) {
   ddsbot::ServiceMain service("ddsbot-scenario: setpoints and body commands on a schedule",
                               "scenario");
   return service.run(argc, argv, [](const ddsbot::config::Config& config, ddsbot::NodeIo& io) {
-    return std::make_unique<ddsbot::scenario::ScenarioNode>(config.scenario.segments,
-                                                            config.robot.sample_period_ns(), io);
+    return std::make_unique<ddsbot::scenario::ScenarioNode>(
+        ddsbot::scenario::ScenarioParams{config.scenario.segments,
+                                         config.robot.sample_period_ns(), config.lockstep()},
+        io);
   });
 }

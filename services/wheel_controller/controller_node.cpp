@@ -22,6 +22,10 @@ ControllerNode::ControllerNode(const ControllerParams& params, NodeIo& io)
       body_reader_(
           io.reader<msg::BodyCommandPubSubType>(topics::kBodyCommand, dds::Channel::latest)),
       change_reader_(io.reader<msg::ParameterChangePubSubType>(topics::kParameterChange)),
+      // Reliable: a batch lost would stall the graph until the next.
+      ahead_reader_(params.references_ahead ? io.reader<msg::ReferencesAheadPubSubType>(
+                                                  topics::kScenarioAhead, dds::Channel::batch)
+                                            : Input<msg::ReferencesAheadPubSubType>()),
       settings_(params.settings),
       command_writer_(io.writer<msg::WheelCommandPubSubType>(topics::wheel_command(params.side))),
       trace_(io.trace("state_seq,t_s,reference_rad_s,measured_rad_s,voltage_v,reason")) {}
@@ -42,18 +46,30 @@ void ControllerNode::drain_inputs() {
               change.value(), core::to_s(change.header().stamp_ns()), change.source().c_str());
   }
   // References first: in lockstep the state they answer may be in this batch.
-  msg::WheelSetpoint setpoint;
-  while (setpoint_reader_.take(setpoint)) {
+  const auto on_setpoint = [this](const msg::WheelSetpoint& setpoint) {
     if (setpoint.open_loop()) {
       loop_.on_wheel_voltage(setpoint.header().stamp_ns(), setpoint.voltage_v());
     } else {
       loop_.on_wheel_setpoint(setpoint.header().stamp_ns(), setpoint.velocity_rad_s());
     }
-  }
-  msg::BodyCommand body;
-  while (body_reader_.take(body)) {
+  };
+  const auto on_body = [this](const msg::BodyCommand& body) {
     loop_.on_body_command(body.header().stamp_ns(), convert::to_core(body));
+  };
+  msg::ReferencesAhead ahead;
+  while (ahead_reader_.take(ahead)) {
+    for (const msg::TickReference& tick : ahead.references()) {
+      if (tick.is_body()) {
+        on_body(tick.body());
+      } else {
+        on_setpoint(side_ == core::Side::left ? tick.left() : tick.right());
+      }
+    }
   }
+  msg::WheelSetpoint setpoint;
+  while (setpoint_reader_.take(setpoint)) on_setpoint(setpoint);
+  msg::BodyCommand body;
+  while (body_reader_.take(body)) on_body(body);
   msg::WheelState state;
   while (state_reader_.take(state)) loop_.on_state(convert::to_core(state));
 }

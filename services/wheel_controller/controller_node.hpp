@@ -1,4 +1,6 @@
-// One wheel's velocity controller: event-driven on that wheel's state.
+// One wheel's velocity controller: event-driven on that wheel's state. Its
+// references: the wheel's setpoints and the body commands, and in lockstep
+// the scenario's references ahead (Scenario.idl), all into one tracker.
 #pragma once
 
 #include "ddsbot_config/config.hpp"
@@ -9,6 +11,7 @@
 #include "ddsbot_core/wheel_control_loop.hpp"
 #include "msg/BodyPubSubTypes.h"
 #include "msg/ParameterPubSubTypes.h"
+#include "msg/ScenarioPubSubTypes.h"
 #include "msg/WheelPubSubTypes.h"
 
 namespace ddsbot::controller {
@@ -19,6 +22,7 @@ struct ControllerParams {
   core::ControllerSettings settings;
   core::Side side = core::Side::left;
   bool wait_for_reference = false;  // lockstep: answer only once the reference is in
+  bool references_ahead = false;    // lockstep: also read the scenario's references ahead
 };
 
 class ControllerNode final : public Node {
@@ -38,6 +42,7 @@ class ControllerNode final : public Node {
   // Live tuning: every change, reliably (a lost one would leave the wheels
   // tuned apart).
   Input<msg::ParameterChangePubSubType> change_reader_;
+  Input<msg::ReferencesAheadPubSubType> ahead_reader_;
   core::ControllerSettings settings_;  // as the newest change left them
   Output<msg::WheelCommandPubSubType> command_writer_;
   CsvTrace trace_;

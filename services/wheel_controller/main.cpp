@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
     params.side = wheel == "left" ? ddsbot::core::Side::left : ddsbot::core::Side::right;
     // Only the lockstep plant waits for every answer; real hardware never does.
     params.wait_for_reference = config.lockstep();
+    // The lockstep scenario sends its references ahead (Scenario.idl).
+    params.references_ahead = config.lockstep();
     return std::make_unique<ddsbot::controller::ControllerNode>(params, io);
   });
 }

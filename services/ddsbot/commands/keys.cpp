@@ -98,7 +98,7 @@ Grants graph_grants(const std::string& config_path) {
   grants[kBridgeService].publish.insert({topics::kBodyCommand, topics::kParameterChange});
   // The launcher: the monitor's readers; its status (the clock waits for its READY), the resume and --set writers.
   Topics& launcher = grants[kLauncherIdentity];
-  launcher.subscribe.insert({topics::kStatus, topics::kTickDigest, topics::kOdometry,
+  launcher.subscribe.insert({topics::kStatus, topics::kTickDigest, topics::kMonitorOdometry,
                              topics::kGroundTruth, topics::kLinkHealth});
   launcher.publish.insert({topics::kStatus, topics::kOdometryResume, topics::kParameterChange});
   // ddsbot set: the newest wheel state's stamp in, the change out.

@@ -28,7 +28,7 @@ Monitor::Monitor(dds::Participant& participant, dds::ShutdownSignal& shutdown,
       tick_reader_(participant.make_reader<msg::TickDigestBatchPubSubType>(topics::kTickDigest,
                                                                            dds::Channel::stream)),
       odometry_reader_(participant.make_reader<msg::OdometryEstimatePubSubType>(
-          topics::kOdometry, dds::Channel::stream)),
+          topics::kMonitorOdometry, dds::Channel::stream)),
       truth_reader_(config.mode == config::Mode::hardware
                         ? participant.make_reader<msg::Pose2DPubSubType>(topics::kGroundTruth,
                                                                          dds::Channel::stream)

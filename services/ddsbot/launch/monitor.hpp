@@ -1,5 +1,6 @@
 // The launcher's window on the graph: a thread that listens to status, the
-// clock's ticks (in batches, off the critical path), odometry and, on
+// clock's ticks (in batches, off the critical path), the estimator's newest
+// odometry (its monitor topic, once per batch of ticks it integrated) and, on
 // hardware, ground truth, and feeds the run summary. It also keeps
 // the graph's last odometry estimate, for a restarted estimator to resume from.
 #pragma once

@@ -332,6 +332,28 @@ TEST(WheelControlLoop, AReferenceAheadOfTheStateWaitsForItsTick) {
   EXPECT_DOUBLE_EQ(first->reference_rad_s, 1.0);  // not the later 3.0
 }
 
+TEST(WheelControlLoop, HoldsTheLockstepScenariosLeadOfReferences) {
+  // In lockstep the scenario sends up to 192 ticks ahead of the digest it
+  // answers, which is itself up to 64 ticks old: 256 references ahead, each
+  // kept for its own tick. Tick k's setpoint is k/100 rad/s; with every
+  // state at position 0 the measured speed is 0, so u = 2*(k/100) V.
+  WheelControlLoop loop = make_loop(loop_params(Side::left, ReferenceSource::any, true));
+  for (std::uint64_t k = 0; k < 256; ++k) {
+    loop.on_wheel_setpoint(static_cast<std::int64_t>(k) * kTick, static_cast<double>(k) / 100.0);
+  }
+  // One late and out of order (a replay of tick 7's): it replaces it in place.
+  loop.on_wheel_setpoint(7 * kTick, 0.07);
+  for (std::uint64_t k = 0; k < 256; ++k) {
+    loop.on_state(state(k, 0.0));
+    const std::optional<VoltageCommand> c = loop.next_command();
+    ASSERT_TRUE(c.has_value()) << "tick " << k;
+    EXPECT_DOUBLE_EQ(c->reference_rad_s, static_cast<double>(k) / 100.0) << "tick " << k;
+    if (k > 0) {  // tick 0 has no speed estimate yet
+      EXPECT_NEAR(c->voltage_v, 2.0 * static_cast<double>(k) / 100.0, 1e-12) << "tick " << k;
+    }
+  }
+}
+
 TEST(WheelControlLoop, OnlyAReferenceAheadIsNoReferenceYet) {
   WheelControlLoop loop = make_loop(loop_params(Side::left));
   loop.on_wheel_setpoint(50 * kMs, 1.0);

@@ -53,6 +53,47 @@ TEST(ControllerNode, AnswersEachStateWithThePLawOnTheDifferenceQuotient) {
   EXPECT_NEAR(out[0].voltage_v(), 2.0 * (1.0 - 5.0 * kTwoPi / 3200.0 / 0.01), 1e-12);
 }
 
+TEST(ControllerNode, InLockstepTakesItsWheelsReferencesFromTheScenariosBatchAhead) {
+  TestBus bus;
+  NodeIo io = test_io(bus, "controller_right");
+  controller::ControllerParams params = p_controller();
+  params.side = Side::right;
+  params.wait_for_reference = true;
+  params.references_ahead = true;
+  controller::ControllerNode node(params, io);
+  const std::string states = topics::wheel_state(Side::right);
+  const std::string commands = topics::wheel_command(Side::right);
+  // Ticks 0 and 1: left 5 rad/s and right 1 rad/s; tick 2: a body command
+  // of 0.035 m/s straight ahead, 0.035 / 0.035 = 1 rad/s on each wheel.
+  msg::ReferencesAhead ahead;
+  for (std::int64_t k = 0; k < 2; ++k) {
+    msg::TickReference tick;
+    tick.is_body(false);
+    tick.left(wheel_setpoint(5.0, k * 10 * kMs));
+    tick.right(wheel_setpoint(1.0, k * 10 * kMs));
+    ahead.references().push_back(tick);
+  }
+  msg::TickReference body;
+  body.is_body(true);
+  body.body().header().stamp_ns(20 * kMs);
+  body.body().linear_m_s(0.035);
+  ahead.references().push_back(body);
+  bus.feed(topics::kScenarioAhead, ahead);
+  bus.feed(states, wheel_state(0, 0, 0));
+  bus.feed(states, wheel_state(1, 10 * kMs, 20));
+  bus.feed(states, wheel_state(2, 20 * kMs, 25));
+  bus.feed(states, wheel_state(3, 30 * kMs, 30));
+  node.react(at(0));
+  const auto out = bus.written<msg::WheelCommand>(commands, true);
+  // Tick 3 has no reference yet: it waits.
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[0].voltage_v(), 0.0);  // no speed yet
+  // The right wheel's 1 rad/s, not the left's 5: 2.0 * (1 - 3.92699) V.
+  EXPECT_NEAR(out[1].voltage_v(), 2.0 * (1.0 - 20.0 * kTwoPi / 3200.0 / 0.01), 1e-12);
+  // The body's 1 rad/s: 2.0 * (1 - 0.98175) V.
+  EXPECT_NEAR(out[2].voltage_v(), 2.0 * (1.0 - 5.0 * kTwoPi / 3200.0 / 0.01), 1e-12);
+}
+
 TEST(ControllerNode, AStaleSetpointCommandsZeroAndTheBatteryBoundsTheVoltage) {
   TestBus bus;
   NodeIo io = test_io(bus, "controller_left");

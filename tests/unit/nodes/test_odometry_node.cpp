@@ -58,5 +58,49 @@ TEST(OdometryNode, PairsTheWheelsBySeqAndIntegratesTheArc) {
   EXPECT_EQ(out[0].right_counts(), 200);
 }
 
+msg::TickDigest digest_tick(std::uint64_t seq, std::int64_t left_counts, std::int64_t right_counts) {
+  msg::TickDigest tick;
+  tick.seq(seq);
+  tick.stamp_ns(static_cast<std::int64_t>(seq) * 10 * kMs);
+  tick.left_counts(left_counts);
+  tick.right_counts(right_counts);
+  return tick;
+}
+
+TEST(OdometryNode, TellsTheLauncherItsNewestEstimateOncePerBatchOfTicks) {
+  TestBus bus;
+  NodeIo io = test_io(bus, "odometry");
+  odometry::OdometryNode node(
+      odometry::OdometryParams{seed_robot(), core::IntegrationMethod::exact, true}, io);
+  // Ticks 0..4 in one digest, both wheels 100 counts a tick.
+  msg::TickDigestBatch batch;
+  for (std::uint64_t seq = 0; seq <= 4; ++seq) {
+    const auto counts = static_cast<std::int64_t>(seq) * 100;
+    batch.ticks().push_back(digest_tick(seq, counts, counts));
+  }
+  bus.feed(topics::kTickDigest, batch);
+  node.react(at(0));
+  // Every tick on the estimate topic; only the newest on the monitor's.
+  EXPECT_EQ(bus.written<msg::OdometryEstimate>(topics::kOdometry, true).size(), 5u);
+  auto monitor = bus.written<msg::OdometryEstimate>(topics::kMonitorOdometry, true);
+  ASSERT_EQ(monitor.size(), 1u);
+  // 400 counts straight ahead: 400 * 2*pi/3200 * 0.035 = 0.0274889 m.
+  EXPECT_EQ(monitor[0].header().seq(), 4u);
+  EXPECT_EQ(monitor[0].header().stamp_ns(), 40 * kMs);
+  EXPECT_NEAR(monitor[0].x_m(), 400.0 * kTwoPi / 3200.0 * 0.035, 1e-15);
+  EXPECT_EQ(monitor[0].left_counts(), 400);
+  // A react with nothing new says nothing.
+  node.react(at(0));
+  EXPECT_TRUE(bus.written<msg::OdometryEstimate>(topics::kMonitorOdometry, true).empty());
+  // Tick 5 alone: the monitor has it.
+  msg::TickDigestBatch next;
+  next.ticks().push_back(digest_tick(5, 500, 500));
+  bus.feed(topics::kTickDigest, next);
+  node.react(at(0));
+  monitor = bus.written<msg::OdometryEstimate>(topics::kMonitorOdometry, true);
+  ASSERT_EQ(monitor.size(), 1u);
+  EXPECT_EQ(monitor[0].header().seq(), 5u);
+}
+
 }  // namespace
 }  // namespace ddsbot::testing

@@ -1,9 +1,10 @@
 // Which wheel speed a controller should follow at a given instant: the newest
 // of its wheel setpoints and body commands (through diff-drive kinematics)
 // stamped at or before that instant, judged by message stamps, never by wall
-// time. References may arrive ahead of time: the scenario publishes the one for
-// the next tick as soon as it sees the current one, which takes it off the
-// lockstep critical path.
+// time. References may arrive ahead of time: in real time the scenario
+// publishes the one for the next tick as soon as it sees the current one, and
+// in lockstep those of a few batches of ticks ahead (Scenario.idl), which
+// takes it off the critical path.
 #pragma once
 
 #include <cstddef>
@@ -54,10 +55,14 @@ class ReferenceTracker {
     BodyTwist body{};
   };
   void insert(const Entry& entry);
+  // The first kept reference stamped after stamp_ns.
+  std::deque<Entry>::const_iterator after(std::int64_t stamp_ns) const;
 
-  // A few ticks of references, oldest first; enough for a lead of one tick
-  // plus samples that arrive out of order between the two topics.
-  static constexpr std::size_t kHistory = 16;
+  // References, oldest first: enough for the lockstep scenario's lead
+  // (scenario::kAheadTicks, 192 ticks, plus the 64 of the digest it answers)
+  // and a few ticks behind, for samples that arrive out of order between the
+  // topics.
+  static constexpr std::size_t kHistory = 512;
 
   Side side_;
   DiffDriveKinematics kinematics_;

@@ -1,5 +1,6 @@
 #include "ddsbot_core/reference_tracker.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 
@@ -25,10 +26,19 @@ void ReferenceTracker::on_body_command(std::int64_t stamp_ns, const BodyTwist& t
   }
 }
 
+std::deque<ReferenceTracker::Entry>::const_iterator ReferenceTracker::after(
+    std::int64_t stamp_ns) const {
+  return std::upper_bound(history_.begin(), history_.end(), stamp_ns,
+                          [](std::int64_t s, const Entry& e) { return s < e.stamp_ns; });
+}
+
 void ReferenceTracker::insert(const Entry& entry) {
   // Kept sorted by stamp; the same stamp again replaces the earlier value.
+  // Most come in stamp order: then it goes at the end without a search.
   auto it = history_.end();
-  while (it != history_.begin() && std::prev(it)->stamp_ns > entry.stamp_ns) --it;
+  if (!history_.empty() && history_.back().stamp_ns > entry.stamp_ns) {
+    it = history_.begin() + (after(entry.stamp_ns) - history_.cbegin());
+  }
   if (it != history_.begin() && std::prev(it)->stamp_ns == entry.stamp_ns) {
     *std::prev(it) = entry;
     return;
@@ -39,23 +49,23 @@ void ReferenceTracker::insert(const Entry& entry) {
 
 Reference ReferenceTracker::at(std::int64_t now_ns) const {
   Reference r;
-  for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
-    if (it->stamp_ns > now_ns) continue;
-    if (!std::isfinite(it->value)) return r;
-    if (now_ns - it->stamp_ns > timeout_ns_) {
-      r.status = ReferenceStatus::stale;
-      return r;
-    }
-    r.status = ReferenceStatus::ok;
-    if (it->open_loop) {
-      r.open_loop = true;
-      r.voltage_v = it->value;
-    } else {
-      r.velocity_rad_s = it->value;
-      r.from_body = it->from_body;
-      r.body = it->body;
-    }
+  // The newest stamped at or before now_ns decides.
+  const auto next = after(now_ns);
+  if (next == history_.begin()) return r;
+  const Entry& e = *std::prev(next);
+  if (!std::isfinite(e.value)) return r;
+  if (now_ns - e.stamp_ns > timeout_ns_) {
+    r.status = ReferenceStatus::stale;
     return r;
+  }
+  r.status = ReferenceStatus::ok;
+  if (e.open_loop) {
+    r.open_loop = true;
+    r.voltage_v = e.value;
+  } else {
+    r.velocity_rad_s = e.value;
+    r.from_body = e.from_body;
+    r.body = e.body;
   }
   return r;
 }
@@ -63,11 +73,8 @@ Reference ReferenceTracker::at(std::int64_t now_ns) const {
 void ReferenceTracker::set_timeout(double timeout_s) { timeout_ns_ = to_ns(timeout_s); }
 
 bool ReferenceTracker::has_stamp(std::int64_t stamp_ns) const {
-  for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
-    if (it->stamp_ns == stamp_ns) return true;
-    if (it->stamp_ns < stamp_ns) return false;
-  }
-  return false;
+  const auto next = after(stamp_ns);
+  return next != history_.begin() && std::prev(next)->stamp_ns == stamp_ns;
 }
 
 }  // namespace ddsbot::core

@@ -86,15 +86,20 @@ class NodeIo {
   // writers yet ("topic (2 of 4 writers)" when waiting for more than one).
   std::vector<std::string> unmatched() const;
 
+  // `delivery`: Delivery::batches_only keeps the samples from the topic's
+  // readers (a TestBus still sees them written).
   template <typename PubSubType>
-  Output<PubSubType> writer(const std::string& topic, dds::Writers writers = dds::Writers::shared) {
+  Output<PubSubType> writer(const std::string& topic, dds::Writers writers = dds::Writers::shared,
+                            dds::Channel channel = dds::Channel::stream,
+                            Delivery delivery = Delivery::readers) {
     writes_.push_back(topic);
     if (bus_ != nullptr) {
       return Output<PubSubType>(bus_->topic<typename PubSubType::type>(topic), topic, &active_);
     }
-    return Output<PubSubType>(
-        participant_->make_writer<PubSubType>(topic, dds::Channel::stream, writers), topic,
-        &active_, batcher_ && topics::batched_in_lockstep(topic) ? batcher_ : nullptr);
+    return Output<PubSubType>(participant_->make_writer<PubSubType>(topic, channel, writers), topic,
+                              &active_,
+                              batcher_ && topics::batched_in_lockstep(topic) ? batcher_ : nullptr,
+                              delivery);
   }
 
   // From now on, the writers made for the per-tick topics repeat their

@@ -42,6 +42,13 @@ class Input {
   std::shared_ptr<TestTopic<Sample>> test_;
 };
 
+// Where an Output's samples go: to the topic's readers (and the recorder's
+// batches, in a graph that batches), or only to the batches. The latter is
+// for samples the graph's readers get another way (the scenario's
+// references in lockstep, see Scenario.idl) but a recording still has on
+// their own topics.
+enum class Delivery { readers, batches_only };
+
 // A writer that counts as the node's output: its first successful write makes
 // the service RUNNING, and a refused sample is logged, at most once a second.
 template <typename PubSubType>
@@ -52,17 +59,18 @@ class Output {
   // `batch`, if given, repeats every sample written into the recorder's
   // batches (SampleBatcher).
   Output(dds::Writer<PubSubType> writer, std::string topic, bool* active,
-         std::shared_ptr<SampleBatcher> batch = nullptr)
+         std::shared_ptr<SampleBatcher> batch = nullptr, Delivery delivery = Delivery::readers)
       : writer_(writer),
         topic_(std::move(topic)),
         active_(active),
         batch_(std::move(batch)),
-        writer_id_(batch_ ? writer_.id() : 0) {}
+        writer_id_(batch_ ? writer_.id() : 0),
+        to_readers_(delivery == Delivery::readers) {}
   Output(std::shared_ptr<TestTopic<Sample>> test, std::string topic, bool* active)
       : test_(std::move(test)), topic_(std::move(topic)), active_(active) {}
 
   bool write(Sample& sample) {
-    if (test_ || writer_.write(sample)) {
+    if (test_ || !to_readers_ || writer_.write(sample)) {
       if (test_) test_->written.push_back(sample);
       if (batch_) batch_->add<PubSubType>(topic_, writer_id_, sample, wall_ns());
       if (active_ != nullptr) *active_ = true;
@@ -90,6 +98,7 @@ class Output {
   bool* active_ = nullptr;
   std::shared_ptr<SampleBatcher> batch_;
   std::uint64_t writer_id_ = 0;
+  bool to_readers_ = true;
   log::Throttle throttle_;
 };
 

@@ -30,9 +30,17 @@ inline std::string bench_topic(const char* direction, bool reliable) {
 inline const char* const kLinkHealth = "ddsbot/gateway/health";
 // The clock's ticks in batches, for the launcher's summary (see Monitor.idl).
 inline const char* const kTickDigest = "ddsbot/monitor/ticks";
+// The estimator's newest estimate, once for all the ticks it integrated in
+// one go (a tick digest's batch in lockstep, a tick in real time): what the
+// launcher's summary and a restarted estimator need, without a reader of
+// every estimate. That reader, reliable, in a process of its own, cost a
+// lockstep graph a third of its speed (docs/performance.md).
+inline const char* const kMonitorOdometry = "ddsbot/monitor/odometry";
 // How far the graph's recorder has recorded (see Recorder.idl).
 inline const char* const kRecorderProgress = "ddsbot/recorder/progress";
 inline const char* const kRecorderBatch = "ddsbot/recorder/batch";
 inline const char* const kParameterChange = "ddsbot/parameters/change";
+// Lockstep: the scenario's references for the ticks ahead (see Scenario.idl).
+inline const char* const kScenarioAhead = "ddsbot/scenario/ahead";
 
 }  // namespace ddsbot::topics
