@@ -97,6 +97,9 @@ BridgeNode::BridgeNode(BridgeParams params, NodeIo& io) : params_(std::move(para
     if (t.topic == topics::kGroundTruth) truth_ = i;
     if (t.topic == topics::kParameterChange) change_ = i;
   }
+  // A tenth of a second's worth at once: a real-time stream's jitter passes.
+  const double burst = params_.bridge.max_rate_hz * 0.1;
+  rates_.assign(tap_->topics().size() + 2, foxglove::RateLimiter(params_.bridge.max_rate_hz, burst));
   channels_.push_back({kFirstJsonChannel, kTransformTopic, "json", kFrameTransformSchemaName,
                        frame_transform_schema(), "jsonschema"});
   channels_.push_back({kFirstJsonChannel + 1, kSceneTopic, "json", kSceneUpdateSchemaName,
@@ -105,7 +108,7 @@ BridgeNode::BridgeNode(BridgeParams params, NodeIo& io) : params_(std::move(para
   changes_ = io.writer<msg::ParameterChangePubSubType>(topics::kParameterChange);
   io.wake_on(wake_);
   trace_ = io.trace(
-      "connections,samples_forwarded,frames_sent,frames_dropped,client_frames_refused,body_commands,"
+      "connections,samples_forwarded,samples_thinned,frames_sent,frames_dropped,client_frames_refused,body_commands,"
       "latency_frames,latency_p50_us,latency_p99_us,latency_max_us");
   if (io.context().describe_only) return;
 
@@ -153,7 +156,8 @@ Verdict BridgeNode::react(Clock::time_point now) {
   wake_.set_trigger_value(false);
   const auto log_time = static_cast<std::uint64_t>(now.time_since_epoch().count() + wall_offset_ns_);
   if (server_) {
-    tap_->drain([&](const TappedSample& sample) { forward(sample, log_time); });
+    const std::int64_t now_ns = now.time_since_epoch().count();
+    tap_->drain([&](const TappedSample& sample) { forward(sample, log_time, now_ns); });
     if (now >= next_scene_) {
       publish_scene(log_time);
       next_scene_ = now + kScenePeriod;
@@ -173,10 +177,17 @@ Verdict BridgeNode::react(Clock::time_point now) {
 
 std::optional<Node::Clock::time_point> BridgeNode::deadline() const { return next_scene_; }
 
-void BridgeNode::forward(const TappedSample& sample, std::uint64_t log_time_ns) {
-  const auto channel = static_cast<std::uint32_t>(sample.topic + 1);
-  server_->publish(channel, log_time_ns, sample.cdr->data(), sample.cdr->size(), sample.written_ns);
-  ++forwarded_;
+void BridgeNode::forward(const TappedSample& sample, std::uint64_t log_time_ns,
+                         std::int64_t now_ns) {
+  if (rates_[sample.topic].admit(now_ns)) {
+    const auto channel = static_cast<std::uint32_t>(sample.topic + 1);
+    server_->publish(channel, log_time_ns, sample.cdr->data(), sample.cdr->size(),
+                     sample.written_ns);
+    ++forwarded_;
+  } else {
+    ++thinned_;
+  }
+  // What the bridge itself follows (time, parameters) takes every sample.
   if (sample.topic == left_state_ || sample.topic == right_state_) {
     if (sample.stamp_ns > newest_stamp_ns_) newest_stamp_ns_ = sample.stamp_ns;
   } else if (sample.topic == change_) {
@@ -188,7 +199,8 @@ void BridgeNode::forward(const TappedSample& sample, std::uint64_t log_time_ns) 
       if (p.name == c.key()) p.value = c.value();
     }
   } else if ((sample.topic == odometry_ || sample.topic == truth_) &&
-             server_->wanted(kFirstJsonChannel)) {
+             server_->wanted(kFirstJsonChannel) &&
+             rates_[tap_->topics().size() + (sample.topic == odometry_ ? 0 : 1)].admit(now_ns)) {
     PlanarPose pose;
     if (sample.topic == odometry_) {
       msg::OdometryEstimate e;
@@ -315,6 +327,7 @@ void BridgeNode::shutdown() {
   server_->stop();
   const ServerStats s = server_->stats();
   trace_.row({static_cast<double>(s.connections), static_cast<double>(forwarded_),
+              static_cast<double>(thinned_),
               static_cast<double>(s.sent), static_cast<double>(s.dropped),
               static_cast<double>(s.refused), static_cast<double>(driven_),
               static_cast<double>(s.latency_count), static_cast<double>(s.latency_p50_ns) * 1e-3,
@@ -334,7 +347,8 @@ std::vector<std::string> BridgeNode::report() const {
   if (!server_) return {};
   const ServerStats s = server_->stats();
   return {"bridge: " + std::to_string(s.connections) + " connection(s), " +
-          std::to_string(forwarded_) + " samples forwarded, " + std::to_string(s.sent) +
+          std::to_string(forwarded_) + " samples forwarded, " + std::to_string(thinned_) +
+          " kept back by bridge.max_rate_hz, " + std::to_string(s.sent) +
           " frames sent, " + std::to_string(s.dropped) + " dropped for slow clients, " +
           std::to_string(s.refused) + " client frames refused, " + std::to_string(driven_) +
           " body commands from clients; sample -> frame p50 " +

@@ -16,6 +16,7 @@
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 
 #include "ddsbot_config/config.hpp"
+#include "ddsbot_foxglove/rate_limiter.hpp"
 #include "ddsbot_foxglove/session.hpp"
 #include "ddsbot_node/node.hpp"
 #include "ddsbot_node/node_io.hpp"
@@ -66,7 +67,8 @@ class BridgeNode final : public Node, private foxglove::Host {
   std::string publish(const std::string& topic, const std::string& encoding,
                       const std::string& payload) override;
 
-  void forward(const TappedSample& sample, std::uint64_t log_time_ns);
+  // now_ns: the steady clock, for bridge.max_rate_hz.
+  void forward(const TappedSample& sample, std::uint64_t log_time_ns, std::int64_t now_ns);
   void publish_scene(std::uint64_t log_time_ns);
   void drive();
 
@@ -87,6 +89,9 @@ class BridgeNode final : public Node, private foxglove::Host {
   std::int64_t time_sent_ns_ = 0;        // the newest the clients were sent (lockstep's time)
   std::uint64_t body_seq_ = 0;
   std::uint64_t forwarded_ = 0;
+  // bridge.max_rate_hz: one per tapped topic, then the two frames' transforms.
+  std::vector<foxglove::RateLimiter> rates_;
+  std::uint64_t thinned_ = 0;  // samples the rate kept from the clients
   std::uint64_t driven_ = 0;
   Clock::time_point next_scene_{};
   CsvTrace trace_;  // one row at the end: what the clients got, and lost

@@ -132,6 +132,7 @@ struct BridgeSection {
   int port{};
   bool allow_drive{};           // clients may publish the body command
   int client_queue_messages{};  // per client, before the oldest are dropped
+  double max_rate_hz{};         // per channel, to the clients; 0: every sample
   std::string tls_certificate;  // PEM; with tls_key: wss:// and https://
   std::string tls_key;          // PEM
   std::string token_file;       // its first line: the token every client must give

@@ -31,6 +31,10 @@ enum class Channel {
   // memory taken as the batches come rather than for the largest batch in
   // every slot of the history (256 samples' worth, 56 kB a slot).
   batch,
+  // The same batches for a reader that may lose one: the Foxglove bridge's
+  // live view. Best effort, so that the batches' writers keep no
+  // acknowledgement traffic with it.
+  batch_best_effort,
 };
 
 // Participants talk over UDP on one interface only (the loopback one unless

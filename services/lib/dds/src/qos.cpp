@@ -40,8 +40,10 @@ Locator_t locator_at(const std::string& address) {
 
 template <typename Qos>
 void apply_channel(Qos& qos, Channel channel, int status_depth, int batch_depth) {
-  qos.reliability().kind = channel == Channel::latest ? fdds::BEST_EFFORT_RELIABILITY_QOS
-                                                      : fdds::RELIABLE_RELIABILITY_QOS;
+  const bool best_effort = channel == Channel::latest || channel == Channel::batch_best_effort;
+  qos.reliability().kind =
+      best_effort ? fdds::BEST_EFFORT_RELIABILITY_QOS : fdds::RELIABLE_RELIABILITY_QOS;
+  if (channel == Channel::batch_best_effort) channel = Channel::batch;
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
   qos.history().depth = channel == Channel::status  ? status_depth

@@ -73,9 +73,10 @@ std::unique_ptr<TopicTap::Tap> tap_for(NodeIo& io, const topics::RecordedTopic& 
 // acknowledgements cost the writers little, and a slow reader only misses
 // what the writer's few kept batches no longer hold.
 std::unique_ptr<TopicTap::Tap> batch_tap(NodeIo& io, const std::vector<topics::RecordedTopic>& topics,
-                                         int writers) {
+                                         int writers, dds::Channel channel) {
   auto input = std::make_shared<Input<msg::SampleBatchPubSubType>>(io.reader<msg::SampleBatchPubSubType>(
-      topics::kRecorderBatch, dds::Channel::batch,
+      topics::kRecorderBatch,
+      channel == dds::Channel::latest ? dds::Channel::batch_best_effort : dds::Channel::batch,
       writers > 0 ? Match::before_ready : Match::any_time, writers));
   auto index_of = std::make_shared<std::map<std::string, std::size_t, std::less<>>>();
   for (std::size_t i = 0; i < topics.size(); ++i) {
@@ -113,7 +114,7 @@ TopicTap::TopicTap(NodeIo& io, std::vector<topics::RecordedTopic> topics,
     }
     taps_.push_back(tap_for(io, t, before_ready && before_ready(t), channel));
   }
-  if (from_batches) batches_ = batch_tap(io, topics_, *batches);
+  if (from_batches) batches_ = batch_tap(io, topics_, *batches, channel);
 }
 
 TopicTap::~TopicTap() = default;
