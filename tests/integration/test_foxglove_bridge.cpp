@@ -65,10 +65,11 @@ TEST(FoxgloveBridge, AFoxgloveClientDecodesEveryTopicAsTheTracesHaveItAndDrives)
   EXPECT_EQ(c["capabilities"], nlohmann::json::array({"parameters", "clientPublish"}));
   // Every recorded topic as cdr + omgidl (the client parsed each schema):
   // each wheel's state, command and setpoint (6), the body command,
-  // odometry, its resume and monitor copies, ground truth, the tick
-  // digests, link health, status and parameter changes (15); and the two
-  // JSON channels Foxglove's 3D panel draws.
-  EXPECT_EQ(c["channels"], 17);
+  // odometry and its resume copy, ground truth, the tick digests, link
+  // health, status and parameter changes (14); and the two JSON channels
+  // Foxglove's 3D panel draws. Not ddsbot/monitor/odometry, a copy of
+  // odometry's for the launcher.
+  EXPECT_EQ(c["channels"], 16);
   EXPECT_EQ(c["json_channels"], 2);
   EXPECT_GT(c["frames"]["base_link"].get<int>(), 0);
   EXPECT_GT(c["frames"]["truth"].get<int>(), 0);

@@ -34,7 +34,8 @@ inline const char* const kTickDigest = "ddsbot/monitor/ticks";
 // one go (a tick digest's batch in lockstep, a tick in real time): what the
 // launcher's summary and a restarted estimator need, without a reader of
 // every estimate. That reader, reliable, in a process of its own, cost a
-// lockstep graph a third of its speed (docs/performance.md).
+// lockstep graph a third of its speed (docs/performance.md). Not recorded:
+// a copy of ddsbot/odometry, which is.
 inline const char* const kMonitorOdometry = "ddsbot/monitor/odometry";
 // How far the graph's recorder has recorded (see Recorder.idl).
 inline const char* const kRecorderProgress = "ddsbot/recorder/progress";

@@ -33,7 +33,6 @@ std::vector<RecordedTopic> recorded_topics() {
   out.push_back({topics::kOdometryResume, type_name<msg::OdometryEstimatePubSubType>()});
   out.push_back({topics::kGroundTruth, type_name<msg::Pose2DPubSubType>()});
   out.push_back({topics::kTickDigest, type_name<msg::TickDigestBatchPubSubType>()});
-  out.push_back({topics::kMonitorOdometry, type_name<msg::OdometryEstimatePubSubType>()});
   out.push_back({topics::kLinkHealth, type_name<msg::LinkHealthPubSubType>()});
   out.push_back({topics::kStatus, type_name<msg::ServiceStatusPubSubType>()});
   out.push_back({topics::kParameterChange, type_name<msg::ParameterChangePubSubType>()});
