@@ -199,8 +199,8 @@ void BridgeNode::forward(const TappedSample& sample, std::uint64_t log_time_ns,
       if (p.name == c.key()) p.value = c.value();
     }
   } else if ((sample.topic == odometry_ || sample.topic == truth_) &&
-             server_->wanted(kFirstJsonChannel) &&
-             rates_[tap_->topics().size() + (sample.topic == odometry_ ? 0 : 1)].admit(now_ns)) {
+             rates_[tap_->topics().size() + (sample.topic == odometry_ ? 0 : 1)].admit(now_ns) &&
+             server_->wanted(kFirstJsonChannel)) {
     PlanarPose pose;
     if (sample.topic == odometry_) {
       msg::OdometryEstimate e;
