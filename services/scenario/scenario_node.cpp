@@ -30,11 +30,10 @@ ScenarioNode::ScenarioNode(const ScenarioParams& params, NodeIo& io)
     ahead_writer_ = io.writer<msg::ReferencesAheadPubSubType>(
         topics::kScenarioAhead, dds::Writers::shared, dds::Channel::batch);
   } else {
-    // Best effort, as the control path's readers: a reliable reader here
-    // cost the plant's writer acknowledgements and the scenario a
-    // reliable protocol's wake-ups on every tick, a quarter of the
-    // lockstep speed. A state lost on the wire is repaired by the plant's
-    // re-send of the tick left unanswered (see react()).
+    // Best effort, as the control path's readers: a late state is worth
+    // nothing, and a reliable reader would cost the gateway's or plant's
+    // writer acknowledgements and the scenario a reliable protocol's
+    // wake-ups on every tick.
     clock_reader_ = io.reader<msg::WheelStatePubSubType>(topics::wheel_state(Side::left),
                                                          dds::Channel::latest);
   }
