@@ -238,7 +238,8 @@ void BridgeNode::drive() {
   for (const foxglove::Parameter& p : changes) {
     msg::ParameterChange change;
     change.header().seq(change_seq_++);
-    change.header().stamp_ns(newest_stamp_ns_ + core::to_ns(config::kLiveChangeLeadS));
+    change.header().stamp_ns(newest_stamp_ns_ +
+                             core::to_ns(config::live_change_lead_s(params_.lockstep)));
     change.key(p.name);
     change.value(p.value.get<double>());
     change.source("bridge");

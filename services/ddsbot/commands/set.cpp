@@ -106,7 +106,8 @@ int run_set(const SetRequest& request) {
     std::this_thread::sleep_for(kPoll);
   }
   const std::int64_t from_ns =
-      request.at_s ? core::to_ns(*request.at_s) : newest_ns + core::to_ns(config::kLiveChangeLeadS);
+      request.at_s ? core::to_ns(*request.at_s)
+                   : newest_ns + core::to_ns(config::live_change_lead_s(config.lockstep()));
   std::uint64_t seq = 0;
   for (const auto& [key, value] : changes) {
     msg::ParameterChange change;

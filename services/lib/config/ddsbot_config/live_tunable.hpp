@@ -14,8 +14,16 @@ namespace ddsbot::config {
 
 // A change asked for now (`ddsbot set` without --at-s, the bridge) applies
 // from this long, in message time, after the newest wheel state the asker
-// has seen: enough to reach every controller before that tick comes.
+// has seen: enough to reach every controller before that tick comes, so
+// that both wheels change at the same tick. In real time 0.2 s. A lockstep
+// run goes 100-150 times faster (0.2 s would be 1.5 ms of wall time), and
+// the bridge sees its wheel states a batch late (up to 85 ticks): 5 s of
+// message time is 30-50 ms of wall time there.
 inline constexpr double kLiveChangeLeadS = 0.2;
+inline constexpr double kLockstepLiveChangeLeadS = 5.0;
+inline double live_change_lead_s(bool lockstep) {
+  return lockstep ? kLockstepLiveChangeLeadS : kLiveChangeLeadS;
+}
 
 const std::vector<std::string>& live_tunable_keys();
 bool is_live_tunable(const std::string& key);
