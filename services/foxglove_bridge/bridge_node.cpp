@@ -99,7 +99,10 @@ BridgeNode::BridgeNode(BridgeParams params, NodeIo& io) : params_(std::move(para
   }
   // A tenth of a second's worth at once: a real-time stream's jitter passes.
   const double burst = params_.bridge.max_rate_hz * 0.1;
-  rates_.assign(tap_->topics().size() + 2, foxglove::RateLimiter(params_.bridge.max_rate_hz, burst));
+  const foxglove::RateLimiter rate(params_.bridge.max_rate_hz, burst);
+  rates_.assign(tap_->topics().size(), rate);
+  odometry_frame_rate_ = rate;
+  truth_frame_rate_ = rate;
   channels_.push_back({kFirstJsonChannel, kTransformTopic, "json", kFrameTransformSchemaName,
                        frame_transform_schema(), "jsonschema"});
   channels_.push_back({kFirstJsonChannel + 1, kSceneTopic, "json", kSceneUpdateSchemaName,
@@ -199,7 +202,7 @@ void BridgeNode::forward(const TappedSample& sample, std::uint64_t log_time_ns,
       if (p.name == c.key()) p.value = c.value();
     }
   } else if ((sample.topic == odometry_ || sample.topic == truth_) &&
-             rates_[tap_->topics().size() + (sample.topic == odometry_ ? 0 : 1)].admit(now_ns) &&
+             (sample.topic == odometry_ ? odometry_frame_rate_ : truth_frame_rate_).admit(now_ns) &&
              server_->wanted(kFirstJsonChannel)) {
     PlanarPose pose;
     if (sample.topic == odometry_) {

@@ -89,8 +89,10 @@ class BridgeNode final : public Node, private foxglove::Host {
   std::int64_t time_sent_ns_ = 0;        // the newest the clients were sent (lockstep's time)
   std::uint64_t body_seq_ = 0;
   std::uint64_t forwarded_ = 0;
-  // bridge.max_rate_hz: one per tapped topic, then the two frames' transforms.
+  // bridge.max_rate_hz: one per tapped topic, and one per frame's transform.
   std::vector<foxglove::RateLimiter> rates_;
+  foxglove::RateLimiter odometry_frame_rate_{0.0, 1.0};
+  foxglove::RateLimiter truth_frame_rate_{0.0, 1.0};
   std::uint64_t thinned_ = 0;  // samples the rate kept from the clients
   std::uint64_t driven_ = 0;
   Clock::time_point next_scene_{};

@@ -35,7 +35,9 @@ class TopicTap {
   // `batches`, if given: the topics a lockstep graph batches
   // (topics::batched_in_lockstep) are read from ddsbot/recorder/batch
   // instead, whose reader must have matched that many writers (every other
-  // service of the graph, for the recorder; 0 for no wait) before READY.
+  // service of the graph, for the recorder; 0 for no wait) before READY;
+  // reliably for stream, best effort for latest (dds::Channel::batch,
+  // batch_best_effort).
   TopicTap(NodeIo& io, std::vector<topics::RecordedTopic> topics,
            const std::function<bool(const topics::RecordedTopic&)>& before_ready = nullptr,
            dds::Channel channel = dds::Channel::stream, std::optional<int> batches = std::nullopt);
