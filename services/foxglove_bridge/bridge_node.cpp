@@ -83,9 +83,13 @@ BridgeNode::BridgeNode(BridgeParams params, NodeIo& io) : params_(std::move(para
   // Best effort: a live view may lose a sample on the wire, and a reliable
   // reader would cost every writer acknowledgements and wake-ups on the
   // graph's side (dds::Channel::latest). In lockstep the per-tick topics
-  // come a batch at a time, which halves what the bridge costs the graph.
+  // come in the live batches, already thinned to bridge.max_rate_hz by
+  // their writers: every sample, a batch at a time, still cost a lockstep
+  // run 12-19 % of its speed with a client (docs/performance.md).
+  std::optional<FromBatches> batches;
+  if (params_.from_batches) batches = FromBatches{topics::kLiveBatch, 0};
   tap_ = std::make_unique<TopicTap>(io, topics::recorded_topics(), nullptr, dds::Channel::latest,
-                                    params_.from_batches ? std::optional<int>(0) : std::nullopt);
+                                    batches);
   for (std::size_t i = 0; i < tap_->topics().size(); ++i) {
     const topics::RecordedTopic& t = tap_->topics()[i];
     channels_.push_back({static_cast<std::uint32_t>(i + 1), t.topic, topics::kMessageEncoding,
@@ -96,10 +100,9 @@ BridgeNode::BridgeNode(BridgeParams params, NodeIo& io) : params_(std::move(para
     if (t.topic == topics::kOdometry) odometry_ = i;
     if (t.topic == topics::kGroundTruth) truth_ = i;
     if (t.topic == topics::kParameterChange) change_ = i;
+    if (t.topic == topics::kTickDigest) digest_ = i;
   }
-  // A tenth of a second's worth at once: a real-time stream's jitter passes.
-  const double burst = params_.bridge.max_rate_hz * 0.1;
-  const foxglove::RateLimiter rate(params_.bridge.max_rate_hz, burst);
+  const core::RateLimiter rate = core::RateLimiter::for_stream(params_.bridge.max_rate_hz);
   rates_.assign(tap_->topics().size(), rate);
   odometry_frame_rate_ = rate;
   truth_frame_rate_ = rate;
@@ -191,7 +194,12 @@ void BridgeNode::forward(const TappedSample& sample, std::uint64_t log_time_ns,
     ++thinned_;
   }
   // What the bridge itself follows (time, parameters) takes every sample.
-  if (sample.topic == left_state_ || sample.topic == right_state_) {
+  // The run's time from the wheel states, and in lockstep from the tick
+  // digests too (a batch's stamp is its last tick's): they come every 64
+  // ticks, the live batches' thinned wheel states up to 50 ms of wall time
+  // late, several seconds of a fast run, more than the lead a client's
+  // parameter change is given (config::live_change_lead_s).
+  if (sample.topic == left_state_ || sample.topic == right_state_ || sample.topic == digest_) {
     if (sample.stamp_ns > newest_stamp_ns_) newest_stamp_ns_ = sample.stamp_ns;
   } else if (sample.topic == change_) {
     // A change from anyone (ddsbot set, this bridge): what clients read now.

@@ -16,7 +16,7 @@
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 
 #include "ddsbot_config/config.hpp"
-#include "ddsbot_foxglove/rate_limiter.hpp"
+#include "ddsbot_core/rate_limiter.hpp"
 #include "ddsbot_foxglove/session.hpp"
 #include "ddsbot_node/node.hpp"
 #include "ddsbot_node/node_io.hpp"
@@ -34,7 +34,7 @@ struct BridgeParams {
   RobotOutline robot;
   bool lockstep = false;  // the clock's message time is the run's time (capability "time")
   // Part of a lockstep graph: the per-tick topics come in the services'
-  // batches (SampleBatcher), as the recorder takes them.
+  // live batches (ddsbot/live/batch, NodeIo::batch_for_live_view).
   bool from_batches = false;
   std::string page_html;
 };
@@ -90,15 +90,16 @@ class BridgeNode final : public Node, private foxglove::Host {
   std::uint64_t body_seq_ = 0;
   std::uint64_t forwarded_ = 0;
   // bridge.max_rate_hz: one per tapped topic, and one per frame's transform.
-  std::vector<foxglove::RateLimiter> rates_;
-  foxglove::RateLimiter odometry_frame_rate_{0.0, 1.0};
-  foxglove::RateLimiter truth_frame_rate_{0.0, 1.0};
+  std::vector<core::RateLimiter> rates_;
+  core::RateLimiter odometry_frame_rate_{0.0, 1.0};
+  core::RateLimiter truth_frame_rate_{0.0, 1.0};
   std::uint64_t thinned_ = 0;  // samples the rate kept from the clients
   std::uint64_t driven_ = 0;
   Clock::time_point next_scene_{};
   CsvTrace trace_;  // one row at the end: what the clients got, and lost
   std::int64_t wall_offset_ns_ = 0;  // steady -> wall clock, for the frames' log times
   std::size_t left_state_ = 0, right_state_ = 0, odometry_ = 0, truth_ = 0, change_ = 0;  // tap indexes
+  std::size_t digest_ = static_cast<std::size_t>(-1);
 };
 
 }  // namespace ddsbot::bridge

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
     params.parameters = ddsbot::bridge::config_parameters(ddsbot::config::to_yaml(config));
     params.robot = {config.robot.wheel_radius_m, config.robot.wheel_base_m};
     params.lockstep = config.lockstep();
-    params.from_batches = io.graph_batches();
+    params.from_batches = io.live_batches();
     params.page_html = ddsbot::bridge::live_page_html();
     return std::make_unique<ddsbot::bridge::BridgeNode>(std::move(params), io);
   });

@@ -51,8 +51,10 @@ RecorderNode::RecorderNode(RecorderParams params, NodeIo& io)
     }
     return false;
   };
+  std::optional<FromBatches> batches;
+  if (params_.batch_writers) batches = FromBatches{kRecorderBatch, *params_.batch_writers};
   tap_ = std::make_unique<TopicTap>(io, recorded_topics(), control_path, dds::Channel::stream,
-                                    params_.batch_writers);
+                                    batches);
   for (const RecordedTopic& t : tap_->topics()) {
     auto stream = std::make_unique<Stream>();
     stream->per_tick = t.topic == kOdometry || t.topic == kGroundTruth ||

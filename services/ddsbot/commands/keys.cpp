@@ -86,10 +86,12 @@ Grants graph_grants(const std::string& config_path) {
       Topics& own = grants[service.spec.name];
       own.publish.insert(topics.writes.begin(), topics.writes.end());
       own.subscribe.insert(topics.reads.begin(), topics.reads.end());
-      // A secured graph sends the recorder no batches (graph_batches):
+      // A secured graph sends the recorder and the bridge no batches (graph_batches):
       // nobody is granted the topic the programs declare for an open one.
-      own.publish.erase(topics::kRecorderBatch);
-      own.subscribe.erase(topics::kRecorderBatch);
+      for (const char* batches : {topics::kRecorderBatch, topics::kLiveBatch}) {
+        own.publish.erase(batches);
+        own.subscribe.erase(batches);
+      }
       both(service.spec.name, topics::kStatus);  // every service's lifecycle
     }
   }

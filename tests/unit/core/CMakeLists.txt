@@ -16,7 +16,8 @@ add_executable(test_core
   test_cyclic_clock.cpp
   test_progress_timeout.cpp
   test_velocity_estimator.cpp
-  test_twist_limiter.cpp)
+  test_twist_limiter.cpp
+  test_rate_limiter.cpp)
 target_link_libraries(test_core PRIVATE ddsbot::core ddsbot_test_support GTest::gtest_main)
 ddsbot_warnings(test_core)
 gtest_discover_tests(test_core)

@@ -11,8 +11,3 @@ target_link_libraries(test_scene_messages PRIVATE ddsbot_bridge_node GTest::gtes
 ddsbot_warnings(test_scene_messages)
 gtest_discover_tests(test_scene_messages)
 target_compile_options(test_scene_messages PRIVATE -Wno-null-dereference)
-
-add_executable(test_rate_limiter test_rate_limiter.cpp)
-target_link_libraries(test_rate_limiter PRIVATE ddsbot::foxglove GTest::gtest_main)
-ddsbot_warnings(test_rate_limiter)
-gtest_discover_tests(test_rate_limiter)

@@ -53,29 +53,41 @@ TEST(WheelCommandWriters, AGraphWithoutAControllerHasNone) {
   EXPECT_TRUE(ddsbot::wheel_command_writers(config, Side::left).empty());
 }
 
-TEST(GraphBatches, OnlyInLockstepWithoutSecurityAndWithARecorderOrABridge) {
+TEST(GraphBatches, OnlyInLockstepWithoutSecurityEachKindForItsReader) {
+  using ddsbot::graph_batches;
   cfg::Config config;
   config.mode = cfg::Mode::simulated;
   config.plant.clock = cfg::PlantClock::lockstep;
   config.services = {service("plant", "ddsbot-plant"), service("odometry", "ddsbot-odometry")};
   // Nobody reads batches: none are sent.
-  EXPECT_FALSE(ddsbot::graph_batches(config));
+  EXPECT_FALSE(graph_batches(config).for_recorder);
+  EXPECT_FALSE(graph_batches(config).for_live_view);
   config.services.push_back(service("recorder", "/opt/ddsbot/bin/ddsbot-recorder"));
-  EXPECT_TRUE(ddsbot::graph_batches(config));
+  EXPECT_TRUE(graph_batches(config).for_recorder);
+  EXPECT_FALSE(graph_batches(config).for_live_view);
   EXPECT_TRUE(ddsbot::has_recorder(config));
+  // A bridge alone: only the thinned live batches.
   config.services.back() = service("bridge", "ddsbot-foxglove-bridge");
-  EXPECT_TRUE(ddsbot::graph_batches(config));
+  EXPECT_FALSE(graph_batches(config).for_recorder);
+  EXPECT_TRUE(graph_batches(config).for_live_view);
   EXPECT_FALSE(ddsbot::has_recorder(config));
+  config.services.push_back(service("recorder", "ddsbot-recorder"));
+  EXPECT_TRUE(graph_batches(config).for_recorder);
+  EXPECT_TRUE(graph_batches(config).for_live_view);
+  config.services.pop_back();
   // A bridge only in hardware mode reads nothing of this graph.
   config.services.back() = service("bridge", "ddsbot-foxglove-bridge", {}, cfg::Mode::hardware);
-  EXPECT_FALSE(ddsbot::graph_batches(config));
+  EXPECT_FALSE(graph_batches(config).for_live_view);
   config.services.back() = service("recorder", "ddsbot-recorder");
+  config.services.push_back(service("bridge", "ddsbot-foxglove-bridge"));
   // Real time, or DDS Security: never.
   config.plant.clock = cfg::PlantClock::realtime;
-  EXPECT_FALSE(ddsbot::graph_batches(config));
+  EXPECT_FALSE(graph_batches(config).for_recorder);
+  EXPECT_FALSE(graph_batches(config).for_live_view);
   config.plant.clock = cfg::PlantClock::lockstep;
   config.dds.security.keys = "/keys";
-  EXPECT_FALSE(ddsbot::graph_batches(config));
+  EXPECT_FALSE(graph_batches(config).for_recorder);
+  EXPECT_FALSE(graph_batches(config).for_live_view);
 }
 
 }  // namespace

@@ -1,10 +1,12 @@
-// The recorder's batches (SampleBatcher, TopicTap's batch side): what goes
-// in comes out as its own topic carried it, a batch goes when full or old,
-// and the recorder's tap hands each batched sample on as if its topic had
-// brought it.
+// The recorder's and the bridge's batches (SampleBatcher, ThinnedBatcher,
+// TopicTap's batch side): what goes in comes out as its own topic carried
+// it, a batch goes when full or old, a live view's copies are thinned to its
+// rate, and a tap hands each batched sample on as if its topic had brought
+// it.
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <memory>
 #include <vector>
 
 #include "ddsbot_node/node_io.hpp"
@@ -116,6 +118,70 @@ TEST(SampleBatcher, ABatchGoesWhenItsOldestSampleIs200MsOld) {
   EXPECT_EQ(sent.size(), 2u);
 }
 
+TEST(SampleBatcher, ALiveBatchGoesWhenItsOldestSampleIs50MsOld) {
+  std::vector<msg::SampleBatch> sent;
+  SampleBatcher batcher([&](msg::SampleBatch& b) { sent.push_back(b); }, SampleBatcher::kLiveMaxAge);
+  const Clock::time_point t0 = Clock::time_point{} + std::chrono::seconds(5);
+  msg::WheelState s = state_at(0);
+  batcher.add<msg::WheelStatePubSubType>("t", 1, s, 0, t0);
+  ASSERT_TRUE(batcher.due());
+  EXPECT_EQ(*batcher.due(), t0 + std::chrono::milliseconds(50));
+  batcher.add<msg::WheelStatePubSubType>("t", 1, s, 0, t0 + std::chrono::milliseconds(49));
+  EXPECT_TRUE(sent.empty());
+  batcher.add<msg::WheelStatePubSubType>("t", 1, s, 0, t0 + std::chrono::milliseconds(50));
+  ASSERT_EQ(sent.size(), 1u);
+  EXPECT_EQ(sent[0].samples().size(), 3u);
+}
+
+// A writer's copies into the live batches: RateLimiter::for_stream(200 Hz)
+// holds 200 x 0.1 = 20 tokens and earns one each 5 ms.
+TEST(ThinnedBatcher, ALockstepPaceIsThinnedToTheRateAndItsBurst) {
+  std::vector<msg::SampleBatch> sent;
+  auto batcher = std::make_shared<SampleBatcher>([&](msg::SampleBatch& b) { sent.push_back(b); });
+  ThinnedBatcher live(batcher, 200.0);
+  const Clock::time_point t0 = Clock::time_point{} + std::chrono::seconds(5);
+  // 1000 ticks 7 us apart (a lockstep run far faster than real time), over
+  // 6.993 ms. Each tick earns 7 us x 200/s = 0.0014 tokens. Ticks 0-19
+  // spend the burst: 20 - 20 + 19 x 0.0014 = 0.0266 left. The next token is
+  // whole after 0.9734 / 0.0014 = 695.3 more ticks: at tick 19 + 696 = 715
+  // (0.0266 + 696 x 0.0014 = 1.001). Another would need 715 ticks more,
+  // past the last: 21 in all.
+  int added = 0;
+  for (int i = 0; i < 1000; ++i) {
+    msg::WheelState s = state_at(static_cast<std::uint64_t>(i));
+    const Clock::time_point at = t0 + std::chrono::microseconds(7 * i);
+    added += live.add<msg::WheelStatePubSubType>("t", 1, s, 0, at) ? 1 : 0;
+  }
+  EXPECT_EQ(added, 21);
+  batcher->flush();
+  ASSERT_EQ(sent.size(), 1u);
+  ASSERT_EQ(sent[0].samples().size(), 21u);
+  // The burst is the first 20 ticks; the 21st is tick 715.
+  EXPECT_EQ(sent[0].samples()[19].seq(), 19u);
+  EXPECT_EQ(sent[0].samples()[20].seq(), 715u);
+}
+
+TEST(ThinnedBatcher, ARealTimeStreamBelowTheRatePassesWholeAndZeroMeansEverySample) {
+  auto batcher = std::make_shared<SampleBatcher>([](msg::SampleBatch&) {});
+  ThinnedBatcher live(batcher, 200.0);
+  ThinnedBatcher every(batcher, 0.0);
+  const Clock::time_point t0 = Clock::time_point{} + std::chrono::seconds(5);
+  int live_added = 0;
+  int every_added = 0;
+  // 100 Hz for 2 s: a token spent each 10 ms, two earned.
+  for (int i = 0; i < 200; ++i) {
+    msg::WheelState s = state_at(static_cast<std::uint64_t>(i));
+    const Clock::time_point at = t0 + std::chrono::milliseconds(10 * i);
+    live_added += live.add<msg::WheelStatePubSubType>("t", 1, s, 0, at) ? 1 : 0;
+    // And 100 more at the same instant for the unlimited one.
+    for (int j = 0; j < 100; ++j) {
+      every_added += every.add<msg::WheelStatePubSubType>("t", 1, s, 0, at) ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(live_added, 200);
+  EXPECT_EQ(every_added, 200 * 100);
+}
+
 TEST(SampleBatcher, WhatDoesNotFitABatchedSampleIsRefused) {
   SampleBatcher batcher([](msg::SampleBatch&) {});
   // The IDL's bounds, idl/Recorder.idl: string<48> topic, sequence<octet, 128> cdr.
@@ -150,7 +216,8 @@ TEST(TopicTapBatches, ABatchedSampleIsTappedAsItsOwnTopicsAndTheTopicIsNotReadAl
   TestBus bus;
   NodeIo io(bus, ServiceContext{});
   const std::vector<topics::RecordedTopic> recorded = topics::recorded_topics();
-  TopicTap tap(io, recorded, nullptr, ddsbot::dds::Channel::stream, 4);
+  TopicTap tap(io, recorded, nullptr, ddsbot::dds::Channel::stream,
+               FromBatches{topics::kRecorderBatch, 4});
   std::size_t state_index = recorded.size();
   for (std::size_t i = 0; i < recorded.size(); ++i) {
     if (recorded[i].topic == topics::wheel_state(core::Side::right)) state_index = i;
@@ -181,6 +248,39 @@ TEST(TopicTapBatches, ABatchedSampleIsTappedAsItsOwnTopicsAndTheTopicIsNotReadAl
   EXPECT_EQ(got[0].writer, 77u);
   EXPECT_EQ(got[0].written_ns, 9);
   EXPECT_EQ(bytes[0], sent[0].samples()[0].cdr());
+}
+
+TEST(TopicTapBatches, ABridgeTapsTheLiveBatchesAndNotTheRecorders) {
+  TestBus bus;
+  NodeIo io(bus, ServiceContext{});
+  TopicTap tap(io, topics::recorded_topics(), nullptr, ddsbot::dds::Channel::latest,
+               FromBatches{topics::kLiveBatch, 0});
+  std::vector<msg::SampleBatch> sent;
+  SampleBatcher batcher([&](msg::SampleBatch& b) { sent.push_back(b); });
+  msg::WheelState state = state_at(8);
+  batcher.add<msg::WheelStatePubSubType>(topics::wheel_state(core::Side::left), 3, state, 9);
+  batcher.flush();
+  ASSERT_EQ(sent.size(), 1u);
+  bus.feed(topics::kRecorderBatch, sent[0]);
+  std::vector<std::uint64_t> seqs;
+  EXPECT_EQ(tap.drain([&](const TappedSample& s) { seqs.push_back(s.seq); }), 0u);
+  bus.feed(topics::kLiveBatch, sent[0]);
+  EXPECT_EQ(tap.drain([&](const TappedSample& s) { seqs.push_back(s.seq); }), 1u);
+  EXPECT_EQ(seqs, std::vector<std::uint64_t>{8});
+}
+
+TEST(NodeIoBatches, EachKindOfBatchIsDeclaredOnceAsAWrite) {
+  TestBus bus;
+  NodeIo io(bus, ServiceContext{});
+  io.batch_for_live_view(200.0);
+  io.batch_for_live_view(200.0);
+  io.batch_for_recorder();
+  EXPECT_TRUE(io.live_batches());
+  EXPECT_TRUE(io.graph_batches());
+  EXPECT_EQ(io.writes(), (std::vector<std::string>{topics::kLiveBatch, topics::kRecorderBatch}));
+  // On a test bus there is nothing to send them with.
+  EXPECT_EQ(io.live_batcher(), nullptr);
+  EXPECT_EQ(io.batcher(), nullptr);
 }
 
 TEST(TopicTapBatches, WithoutBatchesEveryTopicIsReadAlone) {

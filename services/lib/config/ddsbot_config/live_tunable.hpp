@@ -17,8 +17,8 @@ namespace ddsbot::config {
 // has seen: enough to reach every controller before that tick comes, so
 // that both wheels change at the same tick. In real time 0.2 s. A lockstep
 // run goes 100-150 times faster (0.2 s would be 1.5 ms of wall time), and
-// the bridge sees its wheel states a batch late (up to 85 ticks): 5 s of
-// message time is 30-50 ms of wall time there.
+// the bridge sees the run's time a tick digest late (up to 64 ticks): 5 s
+// of message time is 30-50 ms of wall time there.
 inline constexpr double kLiveChangeLeadS = 0.2;
 inline constexpr double kLockstepLiveChangeLeadS = 5.0;
 inline double live_change_lead_s(bool lockstep) {

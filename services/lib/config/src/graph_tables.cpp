@@ -313,7 +313,8 @@ const Table<BridgeSection>& bridge_table() {
           "max_rate_hz", 200.0, Unit{"Hz"}, Range::between(0.0, 1e6),
           "the most messages a second each channel sends the clients (wall clock, in bursts "
           "of a tenth of a second's worth); the rest are skipped and counted. A lockstep run "
-          "goes a hundred times faster than a live view can show; 0: every sample"),
+          "goes a hundred times faster than a live view can show: there each writer sends "
+          "the bridge no more than this (ddsbot/live/batch); 0: every sample"),
       text<&BridgeSection::tls_certificate>(
           "tls_certificate", std::string(), TypeName{"path"},
           "the bridge's TLS certificate (PEM, its chain after it), relative to the working "

@@ -96,10 +96,10 @@ class NodeIo {
     if (bus_ != nullptr) {
       return Output<PubSubType>(bus_->topic<typename PubSubType::type>(topic), topic, &active_);
     }
+    const bool batched = topics::batched_in_lockstep(topic);
     return Output<PubSubType>(participant_->make_writer<PubSubType>(topic, channel, writers), topic,
-                              &active_,
-                              batcher_ && topics::batched_in_lockstep(topic) ? batcher_ : nullptr,
-                              delivery);
+                              &active_, batched ? batcher_ : nullptr, delivery,
+                              batched ? live_batcher_ : nullptr, live_rate_hz_);
   }
 
   // From now on, the writers made for the per-tick topics repeat their
@@ -107,11 +107,20 @@ class NodeIo {
   // so that recording it is cheap. On a TestBus (unit tests, --print-io)
   // the topic is only declared.
   void batch_for_recorder();
-  // The batcher, if batch_for_recorder() made one: the lifecycle flushes it.
+  // The same on ddsbot/live/batch for the graph's Foxglove bridge, but of
+  // each writer at most `rate_hz` samples a second (wall clock, as the
+  // bridge's bridge.max_rate_hz; 0: every one), each batch at most
+  // SampleBatcher::kLiveMaxAge old.
+  void batch_for_live_view(double rate_hz);
+  // The batchers, if batch_for_recorder() or batch_for_live_view() made
+  // them: the lifecycle flushes them.
   SampleBatcher* batcher() const { return batcher_.get(); }
+  SampleBatcher* live_batcher() const { return live_batcher_.get(); }
   // Whether batch_for_recorder() was called: the graph's services batch
   // (also on a TestBus, where there is no batcher).
   bool graph_batches() const { return graph_batches_; }
+  // Whether batch_for_live_view() was called.
+  bool live_batches() const { return live_batches_; }
 
   // A condition the node triggers from its own threads to be woken (in a
   // unit test the test wakes it, by calling react()).
@@ -151,6 +160,9 @@ class NodeIo {
   bool active_ = false;
   std::shared_ptr<SampleBatcher> batcher_;
   bool graph_batches_ = false;
+  std::shared_ptr<SampleBatcher> live_batcher_;
+  double live_rate_hz_ = 0.0;
+  bool live_batches_ = false;
 };
 
 }  // namespace ddsbot

@@ -57,14 +57,17 @@ class Output {
   using Sample = typename PubSubType::type;
   Output() = default;
   // `batch`, if given, repeats every sample written into the recorder's
-  // batches (SampleBatcher).
+  // batches (SampleBatcher); `live`, at most `live_rate_hz` of them a
+  // second (0: all), into the bridge's.
   Output(dds::Writer<PubSubType> writer, std::string topic, bool* active,
-         std::shared_ptr<SampleBatcher> batch = nullptr, Delivery delivery = Delivery::readers)
+         std::shared_ptr<SampleBatcher> batch = nullptr, Delivery delivery = Delivery::readers,
+         std::shared_ptr<SampleBatcher> live = nullptr, double live_rate_hz = 0.0)
       : writer_(writer),
         topic_(std::move(topic)),
         active_(active),
         batch_(std::move(batch)),
-        writer_id_(batch_ ? writer_.id() : 0),
+        live_(std::move(live), live_rate_hz),
+        writer_id_(batch_ || live_.batcher ? writer_.id() : 0),
         to_readers_(delivery == Delivery::readers) {}
   Output(std::shared_ptr<TestTopic<Sample>> test, std::string topic, bool* active)
       : test_(std::move(test)), topic_(std::move(topic)), active_(active) {}
@@ -73,6 +76,7 @@ class Output {
     if (test_ || !to_readers_ || writer_.write(sample)) {
       if (test_) test_->written.push_back(sample);
       if (batch_) batch_->add<PubSubType>(topic_, writer_id_, sample, wall_ns());
+      if (live_.batcher) live_.add<PubSubType>(topic_, writer_id_, sample, wall_ns());
       if (active_ != nullptr) *active_ = true;
       return true;
     }
@@ -97,6 +101,7 @@ class Output {
   std::string topic_;
   bool* active_ = nullptr;
   std::shared_ptr<SampleBatcher> batch_;
+  ThinnedBatcher live_;
   std::uint64_t writer_id_ = 0;
   bool to_readers_ = true;
   log::Throttle throttle_;

@@ -37,14 +37,19 @@ inline constexpr const char* kReplayProgram = "ddsbot-replay";
 std::set<std::string> wheel_command_writers(const config::Config& config, core::Side side);
 // Whether the graph has a recorder in its mode (a lockstep clock waits for it).
 bool has_recorder(const config::Config& config);
-// Whether the graph's services send their per-tick samples again in batches
-// (ddsbot/recorder/batch, SampleBatcher) for a reader of the graph: its
-// recorder or its Foxglove bridge. Lockstep only: there a datagram per
+// Which batches the graph's services send their per-tick samples again in,
+// for a reader of the whole graph: every sample on ddsbot/recorder/batch for
+// its recorder, a few a second of each writer on ddsbot/live/batch for its
+// Foxglove bridge (SampleBatcher). Lockstep only: there a datagram per
 // sample to the recorder halved the run's speed. Not with DDS Security: a
 // batch names the topics of its samples, and the recorder could not hold
 // each service to the topics its grant allows. Not without a reader: each
 // sample would be serialized a second time, every tick, for nobody.
-bool graph_batches(const config::Config& config);
+struct GraphBatches {
+  bool for_recorder = false;
+  bool for_live_view = false;
+};
+GraphBatches graph_batches(const config::Config& config);
 
 class ServiceRoster {
  public:

@@ -26,21 +26,29 @@ struct TappedSample {
   const std::vector<std::uint8_t>* cdr = nullptr;  // valid during the callback
 };
 
+// Where a lockstep graph's per-tick topics (topics::batched_in_lockstep)
+// come from instead of their own readers: a batch topic
+// (ddsbot/recorder/batch or ddsbot/live/batch), whose reader must have
+// matched `writers` writers before READY (0: no wait).
+struct FromBatches {
+  const char* topic = nullptr;
+  int writers = 0;
+};
+
 class TopicTap {
  public:
   using OnSample = std::function<void(const TappedSample&)>;
   // A reader on each topic; `before_ready` says which must have matched a
   // writer before the service is READY. `channel`: stream (reliable) for
   // whoever must see every sample, latest (best effort) for a live view.
-  // `batches`, if given: the topics a lockstep graph batches
-  // (topics::batched_in_lockstep) are read from ddsbot/recorder/batch
-  // instead, whose reader must have matched that many writers (every other
-  // service of the graph, for the recorder; 0 for no wait) before READY;
-  // reliably for stream, best effort for latest (dds::Channel::batch,
-  // batch_best_effort).
+  // `batches`, if given: the topics a lockstep graph batches are read from
+  // there instead (every service of the graph writes its batches, for the
+  // recorder; 0 for no wait); reliably for stream, best effort for latest
+  // (dds::Channel::batch, batch_best_effort).
   TopicTap(NodeIo& io, std::vector<topics::RecordedTopic> topics,
            const std::function<bool(const topics::RecordedTopic&)>& before_ready = nullptr,
-           dds::Channel channel = dds::Channel::stream, std::optional<int> batches = std::nullopt);
+           dds::Channel channel = dds::Channel::stream,
+           std::optional<FromBatches> batches = std::nullopt);
   ~TopicTap();
   TopicTap(const TopicTap&) = delete;
   TopicTap& operator=(const TopicTap&) = delete;

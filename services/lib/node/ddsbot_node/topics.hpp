@@ -39,7 +39,12 @@ inline const char* const kTickDigest = "ddsbot/monitor/ticks";
 inline const char* const kMonitorOdometry = "ddsbot/monitor/odometry";
 // How far the graph's recorder has recorded (see Recorder.idl).
 inline const char* const kRecorderProgress = "ddsbot/recorder/progress";
+// A lockstep graph's per-tick samples again, a batch at a time: every one
+// for its recorder, and, for its Foxglove bridge, at most bridge.max_rate_hz
+// a second of each writer (what a live view can show). Two topics, so that
+// a graph with a bridge but no recorder copies 1 sample in 60, not all.
 inline const char* const kRecorderBatch = "ddsbot/recorder/batch";
+inline const char* const kLiveBatch = "ddsbot/live/batch";
 inline const char* const kParameterChange = "ddsbot/parameters/change";
 // Lockstep: the scenario's references for the ticks ahead (see Scenario.idl).
 inline const char* const kScenarioAhead = "ddsbot/scenario/ahead";

@@ -1,6 +1,7 @@
 #include "ddsbot_node/lifecycle.hpp"
 
 #include <algorithm>
+#include <initializer_list>
 #include <cstdio>
 #include <exception>
 
@@ -37,9 +38,11 @@ Lifecycle::Lifecycle(const config::Config& config, dds::Participant& participant
 
 Lifecycle::Wait Lifecycle::wait_until(std::optional<Clock::time_point> deadline) {
   const Clock::time_point next_due = reactor_.exclusive([&] {
-    const SampleBatcher* batcher = io_.batcher();
-    const auto batch_due = batcher != nullptr ? batcher->due() : std::nullopt;
-    return std::min(status_.next_due(), batch_due.value_or(Clock::time_point::max()));
+    Clock::time_point due = status_.next_due();
+    for (const SampleBatcher* batcher : {io_.batcher(), io_.live_batcher()}) {
+      if (batcher != nullptr) due = std::min(due, batcher->due().value_or(Clock::time_point::max()));
+    }
+    return due;
   });
   const Clock::time_point wake = std::min(next_due, deadline.value_or(Clock::time_point::max()));
   const auto left = std::max<Clock::duration>(wake - Clock::now(), Clock::duration::zero());
@@ -48,7 +51,9 @@ Lifecycle::Wait Lifecycle::wait_until(std::optional<Clock::time_point> deadline)
   reactor_.missed().set_trigger_value(false);
   reactor_.exclusive([&] {
     status_.heartbeat();
-    if (SampleBatcher* batcher = io_.batcher()) batcher->flush_if_due();
+    for (SampleBatcher* batcher : {io_.batcher(), io_.live_batcher()}) {
+      if (batcher != nullptr) batcher->flush_if_due();
+    }
   });
   if (result == dds::WaitResult::stop) return Wait::stopped;
   return participant_.conflict() ? Wait::conflict : Wait::ok;
@@ -238,7 +243,9 @@ int Lifecycle::stopped(Node& node) {
 }
 
 void Lifecycle::flush_batches() {
-  if (SampleBatcher* batcher = io_.batcher()) batcher->flush();
+  for (SampleBatcher* batcher : {io_.batcher(), io_.live_batcher()}) {
+    if (batcher != nullptr) batcher->flush();
+  }
 }
 
 void Lifecycle::log_report(const Node& node) const {

@@ -33,4 +33,18 @@ void NodeIo::batch_for_recorder() {
       [writer](msg::SampleBatch& batch) mutable { writer.write(batch); });
 }
 
+void NodeIo::batch_for_live_view(double rate_hz) {
+  if (live_batches_) return;
+  live_batches_ = true;
+  live_rate_hz_ = rate_hz;
+  writes_.push_back(topics::kLiveBatch);
+  if (bus_ != nullptr) return;
+  // A reliable writer, as the control path's: with only best-effort readers
+  // (the bridge's) it keeps no acknowledgement traffic.
+  auto writer = participant_->make_writer<msg::SampleBatchPubSubType>(
+      topics::kLiveBatch, dds::Channel::batch, dds::Writers::shared);
+  live_batcher_ = std::make_shared<SampleBatcher>(
+      [writer](msg::SampleBatch& batch) mutable { writer.write(batch); }, SampleBatcher::kLiveMaxAge);
+}
+
 }  // namespace ddsbot

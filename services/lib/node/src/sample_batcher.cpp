@@ -26,7 +26,7 @@ void SampleBatcher::add_bytes(const std::string& topic, std::uint64_t writer, st
   s.stamp_ns(stamp_ns);
   s.written_ns(written_ns);
   s.cdr().assign(cdr, cdr + size);
-  if (pending_ >= kCapacity || now - oldest_ >= kMaxAge) flush();
+  if (pending_ >= kCapacity || now - oldest_ >= max_age_) flush();
 }
 
 void SampleBatcher::flush() {
@@ -46,7 +46,7 @@ void SampleBatcher::flush_if_due(Clock::time_point now) {
 
 std::optional<SampleBatcher::Clock::time_point> SampleBatcher::due() const {
   if (pending_ == 0) return std::nullopt;
-  return oldest_ + kMaxAge;
+  return oldest_ + max_age_;
 }
 
 }  // namespace ddsbot

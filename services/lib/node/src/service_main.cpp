@@ -56,7 +56,10 @@ namespace {
 // them (the recorder its own too: a participant's reader matches its
 // writer, which the recorder counts), on the bus of --print-io only declared.
 void batch_if_graph_does(const config::Config& config, NodeIo& io) {
-  if (graph_batches(config) && io.context().in_graph) io.batch_for_recorder();
+  if (!io.context().in_graph) return;
+  const GraphBatches batches = graph_batches(config);
+  if (batches.for_recorder) io.batch_for_recorder();
+  if (batches.for_live_view) io.batch_for_live_view(config.bridge.max_rate_hz);
 }
 }  // namespace
 

@@ -25,15 +25,15 @@ bool has_recorder(const config::Config& config) {
   return false;
 }
 
-bool graph_batches(const config::Config& config) {
-  if (!config.lockstep() || !config.dds.security.keys.empty()) return false;
+GraphBatches graph_batches(const config::Config& config) {
+  GraphBatches batches;
+  if (!config.lockstep() || !config.dds.security.keys.empty()) return batches;
   for (const config::ServiceSpec& spec : config.services) {
-    if (config::runs_in_mode(spec, config.mode) &&
-        (program_of(spec) == kRecorderProgram || program_of(spec) == kBridgeProgram)) {
-      return true;
-    }
+    if (!config::runs_in_mode(spec, config.mode)) continue;
+    if (program_of(spec) == kRecorderProgram) batches.for_recorder = true;
+    if (program_of(spec) == kBridgeProgram) batches.for_live_view = true;
   }
-  return false;
+  return batches;
 }
 
 namespace {

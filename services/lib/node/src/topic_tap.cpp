@@ -67,17 +67,14 @@ std::unique_ptr<TopicTap::Tap> tap_for(NodeIo& io, const topics::RecordedTopic& 
   throw std::logic_error("topic tap: no reader for " + t.topic + " (" + type + ")");
 }
 
-// The batches of ddsbot/recorder/batch, each sample handed on as if its own
-// topic had brought it; a topic not in `topics` is dropped.
-// Reliable for a live view too: at a batch per 256 samples its
-// acknowledgements cost the writers little, and a slow reader only misses
-// what the writer's few kept batches no longer hold.
+// The batches of a batch topic, each sample handed on as if its own topic
+// had brought it; a topic not in `topics` is dropped.
 std::unique_ptr<TopicTap::Tap> batch_tap(NodeIo& io, const std::vector<topics::RecordedTopic>& topics,
-                                         int writers, dds::Channel channel) {
+                                         const FromBatches& from, dds::Channel channel) {
   auto input = std::make_shared<Input<msg::SampleBatchPubSubType>>(io.reader<msg::SampleBatchPubSubType>(
-      topics::kRecorderBatch,
+      from.topic,
       channel == dds::Channel::latest ? dds::Channel::batch_best_effort : dds::Channel::batch,
-      writers > 0 ? Match::before_ready : Match::any_time, writers));
+      from.writers > 0 ? Match::before_ready : Match::any_time, from.writers));
   auto index_of = std::make_shared<std::map<std::string, std::size_t, std::less<>>>();
   for (std::size_t i = 0; i < topics.size(); ++i) {
     if (topics::batched_in_lockstep(topics[i].topic)) (*index_of)[topics[i].topic] = i;
@@ -104,7 +101,7 @@ std::unique_ptr<TopicTap::Tap> batch_tap(NodeIo& io, const std::vector<topics::R
 
 TopicTap::TopicTap(NodeIo& io, std::vector<topics::RecordedTopic> topics,
                    const std::function<bool(const topics::RecordedTopic&)>& before_ready,
-                   dds::Channel channel, std::optional<int> batches)
+                   dds::Channel channel, std::optional<FromBatches> batches)
     : topics_(std::move(topics)) {
   const bool from_batches = batches.has_value();
   for (const topics::RecordedTopic& t : topics_) {

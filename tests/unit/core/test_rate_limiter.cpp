@@ -1,14 +1,14 @@
-// The bridge's per-channel rate: a token bucket checked against counts
-// worked by hand.
+// The bridge's per-channel rate, and a live batch's per-writer one: a
+// token bucket checked against counts worked by hand.
 #include <gtest/gtest.h>
 
 #include <cstdint>
 
-#include "ddsbot_foxglove/rate_limiter.hpp"
+#include "ddsbot_core/rate_limiter.hpp"
 
 namespace {
 
-using ddsbot::foxglove::RateLimiter;
+using ddsbot::core::RateLimiter;
 
 constexpr std::int64_t kMs = 1'000'000;
 
