@@ -2,11 +2,14 @@
 // one host. The lockstep graph gives the traces it gives over UDP, byte for
 // byte, while its segments are in /dev/shm; a clean end removes them; a run
 // killed outright (SIGKILL of the launcher and every service) leaves them,
-// and the next launch removes them; two runs at once stay exact. Its own
+// and the next launch removes them; two runs at once stay exact; `ddsbot
+// bench --transport automatic` measures over it. Its own
 // executable, run alone: the launcher tests check that a UDP run leaves
 // nothing in /dev/shm, and the next launch here cleans what it finds.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/inotify.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <set>
@@ -116,6 +119,58 @@ TEST(SharedMemory, TwoRunsAtOnceOnOneDomainStayIsolatedAndExact) {
     EXPECT_EQ(read_file(dir + "/a/" + trace), expected) << trace;
     EXPECT_EQ(read_file(dir + "/b/" + trace), expected) << trace;
   }
+}
+
+// The names Fast DDS created in /dev/shm while `argv` ran (inotify, read
+// once it has ended: the kernel keeps the events until then).
+std::set<std::string> shm_files_created_by(const std::vector<std::string>& argv, LaunchResult& run) {
+  const int fd = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+  EXPECT_GE(fd, 0);
+  EXPECT_GE(inotify_add_watch(fd, "/dev/shm", IN_CREATE), 0);
+  run = run_program(argv, std::chrono::seconds(110));
+  std::set<std::string> created;
+  alignas(inotify_event) char buffer[64 * 1024];
+  for (ssize_t n; (n = read(fd, buffer, sizeof buffer)) > 0;) {
+    for (char* at = buffer; at < buffer + n;) {
+      const auto* event = reinterpret_cast<const inotify_event*>(at);
+      const std::string name = event->len > 0 ? event->name : "";
+      if (name.rfind("fastrtps_", 0) == 0) created.insert(name);
+      at += sizeof(inotify_event) + event->len;
+    }
+  }
+  close(fd);
+  return created;
+}
+
+// `ddsbot bench --transport`: every run of it (the ping-pong's, the graph's)
+// over the transport asked for. Over shared memory Fast DDS makes its
+// segments in /dev/shm; over UDP it makes none. The round trips it reports
+// are its own two figures divided.
+TEST(SharedMemory, BenchMeasuresOverTheTransportAskedFor) {
+  for (const std::string transport : {"automatic", "udp"}) {
+    LaunchResult run;
+    const std::set<std::string> created = shm_files_created_by(
+        {bin_path("ddsbot"), "bench", "--json", "--transport", transport, "--lockstep-s", "2",
+         "--realtime-s", "1", "--kilohertz-s", "1", "--samples", "200", "--domain", "196"},
+        run);
+    ASSERT_EQ(run.exit_code, 0) << run.text();
+    nlohmann::json figures;
+    for (const std::string& line : run.lines) {
+      if (!line.empty() && line.front() == '{') figures = nlohmann::json::parse(line);
+    }
+    ASSERT_TRUE(figures.is_object()) << run.text();
+    EXPECT_EQ(figures["transport"], transport);
+    EXPECT_EQ(created.empty(), transport == "udp") << transport << ": " << created.size() << " created";
+    const double tick = figures["lockstep_tick_p50_us"].get<double>();
+    const double pingpong = figures["pingpong_p50_us"].get<double>();
+    ASSERT_GT(pingpong, 0.0);
+    EXPECT_NEAR(figures["lockstep_round_trips"].get<double>(), tick / pingpong, 0.006);
+    EXPECT_GT(figures["lockstep_speed"].get<double>(), 0.0);
+  }
+  // Only the config's choices.
+  LaunchResult refused = run_program({bin_path("ddsbot"), "bench", "--transport", "tcp"},
+                                     std::chrono::seconds(30));
+  EXPECT_EQ(refused.exit_code, 2) << refused.text();
 }
 
 }  // namespace

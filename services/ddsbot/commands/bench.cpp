@@ -23,6 +23,7 @@
 #include "launch/child_process.hpp"
 #include "ddsbot_node/lifecycle.hpp"
 #include "ddsbot_core/cyclic_clock.hpp"
+#include "ddsbot_config/config_enums.hpp"
 
 namespace ddsbot::launcher {
 
@@ -33,7 +34,8 @@ namespace {
 const char* const kHelp = R"(Each figure, and where it comes from:
   pingpong_p50_us, pingpong_p99_us   one WheelState there and back between two processes
       (ddsbot-pingpong), with the control path's QoS (a reliable writer, a best-effort
-      reader) and the loopback UDP transport: the bound of a tick
+      reader) and the runs' transport (UDP over loopback, or --transport's): the bound
+      of a tick
   pingpong_reliable_p50_us, _p99_us  the same with a reliable reader: what a reliable
       control path would cost
   lockstep_tick_p50_us, _p99_us      wall time from one tick's wheel states to the next's,
@@ -60,7 +62,9 @@ const char* const kHelp = R"(Each figure, and where it comes from:
       misses in the timer misses at 1 kHz whatever the graph does (a virtual machine's
       vCPU can be descheduled for milliseconds); interleaving puts both under the same
       weather
-  rss_mib                            each process's resident memory at the run's end)";
+  rss_mib                            each process's resident memory at the run's end
+  transport                          the dds.transport of every run: udp, or automatic
+      (Fast DDS's shared memory between the processes of this host))";
 
 struct Run {
   int exit_code = -1;
@@ -143,8 +147,36 @@ struct Realtime {
   double p50_us, p99_us, max_us, overruns, skipped;
 };
 
+// The runs' dds section: --transport's.
+std::string transport_section(const std::string& transport) {
+  return "dds: { transport: " + transport + " }\n";
+}
+
+// config/sim.yaml with --transport's dds.transport, in `work` (its robot
+// and services files named where they are).
+std::string lockstep_graph(const fs::path& work, const fs::path& config,
+                           const std::string& transport) {
+  std::ifstream in(config / "sim.yaml");
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string graph = text.str();
+  for (const char* key : {"robot", "services"}) {
+    graph = std::regex_replace(graph, std::regex("(^|\n)" + std::string(key) + R"(: ([^ \n#]+))"),
+                               "$1" + std::string(key) + ": " + (config / "$2").string());
+  }
+  if (graph.find("\ndds:\n") == std::string::npos) {
+    throw std::runtime_error("bench: config/sim.yaml has no dds section to set the transport in");
+  }
+  // The shipped config's own choice, if it has one, gives way.
+  graph = std::regex_replace(graph, std::regex("\n  transport: [^\n]*"), "");
+  graph = std::regex_replace(graph, std::regex("\ndds:\n"),
+                             "\ndds:\n  transport: " + transport + "\n");
+  return write(work / "sim.yaml", graph);
+}
+
 Realtime realtime_run(const fs::path& work, const fs::path& config, double period_s,
-                      double duration_s, int domain_id, const std::vector<std::string>& options) {
+                      double duration_s, int domain_id, const std::vector<std::string>& options,
+                      const std::string& transport) {
   const std::string tag = std::to_string(static_cast<int>(period_s * 1e3 + 0.5)) + "ms";
   // The robot with this period; the default graph with a realtime plant.
   std::ifstream robot_in(config / "robot.yaml");
@@ -158,7 +190,8 @@ Realtime realtime_run(const fs::path& work, const fs::path& config, double perio
       write(work / ("realtime_" + tag + ".yaml"),
             "robot: " + robot_path + "\nplant: { clock: realtime }\nscenario:\n  segments:\n" +
                 "    - { type: step, duration_s: 1.0e6, velocity_rad_s: 1.0 }\n" +
-                "services: " + (config / "services.yaml").string() + "\n");
+                "services: " + (config / "services.yaml").string() + "\n" +
+                transport_section(transport));
   const Run run = launch(graph, domain_id, duration_s, options);
   if (run.exit_code != 0) throw std::runtime_error("bench: the realtime run at " + tag + " failed");
   const auto rt = need(run, R"(round trip: n=\d+ median (\d+) us, p99 (\d+) us, max (\d+) us)",
@@ -222,6 +255,7 @@ double median(std::vector<double> values) {
 
 Kilohertz compare_kilohertz(const fs::path& work, const fs::path& config, double total_s,
                             int domain_id, const std::vector<std::string>& options,
+                            const std::string& transport,
                             const std::function<void(const std::string&)>& say) {
   Kilohertz k;
   std::vector<double> p50s;
@@ -235,7 +269,8 @@ Kilohertz compare_kilohertz(const fs::path& work, const fs::path& config, double
     k.timer.max_us = std::max(k.timer.max_us, timer.max_us);
     k.timer.overruns += timer.overruns;
     k.timer.skipped += timer.skipped;
-    const Realtime graph = realtime_run(work, config, 0.001, slice_s, domain_id, options);
+    const Realtime graph =
+        realtime_run(work, config, 0.001, slice_s, domain_id, options, transport);
     p50s.push_back(graph.p50_us);
     k.graph.p99_us = std::max(k.graph.p99_us, graph.p99_us);
     k.graph.max_us = std::max(k.graph.max_us, graph.max_us);
@@ -266,6 +301,11 @@ CLI::App* add_bench_command(CLI::App& app, BenchRequest& request) {
   command->add_option("--domain", request.domain_id, "DDS domain of the runs (and the next two)")
       ->check(CLI::Range(0, 230));
   command->add_flag("--json", request.json_only, "print only the JSON line");
+  command
+      ->add_option("--transport", request.transport,
+                   "every run, the ping-pong's too, with this dds.transport: udp (the shipped "
+                   "config's), or automatic (shared memory between the processes)")
+      ->check(CLI::IsMember(config::enum_names<config::DdsTransport>()));
   command->add_flag("--rt", request.realtime_options,
                     "run the realtime graphs with launch's --rt: the control path under SCHED_FIFO "
                     "(a service says in its log when that is not permitted)");
@@ -286,7 +326,8 @@ int run_bench(const BenchRequest& request) {
         "robot: " + (config / "robot.yaml").string() + "\nservices:\n" +
             "  - { name: echo, executable: ddsbot-pingpong, args: [--role, echo" + extra + "] }\n" +
             "  - { name: ping, executable: ddsbot-pingpong, clock: true, args: [--role, ping, " +
-            "--samples, " + std::to_string(request.samples) + extra + "] }\n");
+            "--samples, " + std::to_string(request.samples) + extra + "] }\n" +
+            transport_section(request.transport));
     const Run ping = launch(pingpong, request.domain_id, 0.0);
     return need(ping, R"(ping-pong round trip: n=\d+ median (\d+) us, p99 (\d+) us)",
                 "ping-pong figure");
@@ -296,15 +337,15 @@ int run_bench(const BenchRequest& request) {
   const auto reliable_rtt = ping_pong("pingpong_reliable.yaml", ", --reliable");
 
   say("the default graph in lockstep");
-  const Run lockstep =
-      launch((config / "sim.yaml").string(), request.domain_id, request.lockstep_s);
+  const std::string sim = lockstep_graph(work, config, request.transport);
+  const Run lockstep = launch(sim, request.domain_id, request.lockstep_s);
   if (lockstep.exit_code != 0) throw std::runtime_error("bench: the lockstep run failed");
   const auto tick = need(lockstep, R"(lockstep tick: n=\d+ median (\d+) us, p99 (\d+) us)",
                          "lockstep tick figure");
   const auto speed = need(lockstep, R"(sim/wall ([\d.]+))", "sim/wall figure");
   say("the same with the recorder (launch --out)");
-  const Run recorded = launch((config / "sim.yaml").string(), request.domain_id,
-                              request.lockstep_s, {"--out", (work / "recording").string()});
+  const Run recorded =
+      launch(sim, request.domain_id, request.lockstep_s, {"--out", (work / "recording").string()});
   if (recorded.exit_code != 0) throw std::runtime_error("bench: the recorded lockstep run failed");
   const auto recorded_speed = need(recorded, R"(sim/wall ([\d.]+))", "sim/wall figure");
   const auto recorded_tick = need(recorded, R"(lockstep tick: n=\d+ median (\d+) us, p99 (\d+) us)",
@@ -318,10 +359,11 @@ int run_bench(const BenchRequest& request) {
       request.realtime_options ? std::vector<std::string>{"--rt"}
                                : std::vector<std::string>{};
   const Realtime rt10 =
-      realtime_run(work, config, 0.01, request.realtime_s, request.domain_id - 1, rt_options);
+      realtime_run(work, config, 0.01, request.realtime_s, request.domain_id - 1, rt_options,
+                   request.transport);
   const Kilohertz kilohertz =
       compare_kilohertz(work, config, request.kilohertz_s, request.domain_id - 2, rt_options,
-                        [&](const std::string& text) { say(text.c_str()); });
+                        request.transport, [&](const std::string& text) { say(text.c_str()); });
   const Realtime& rt1 = kilohertz.graph;
   const TimerProbe& timer = kilohertz.timer;
   fs::remove_all(work);
@@ -370,6 +412,7 @@ int run_bench(const BenchRequest& request) {
                    : "no ratio (the timer skipped none)");
     for (const auto& [name, mib] : rss) std::printf("rss %-22s %6.1f MiB\n", name.c_str(), mib);
     if (request.realtime_options) std::printf("(the realtime runs with --rt)\n");
+    std::printf("(dds.transport: %s)\n", request.transport.c_str());
   }
   std::string rss_json;
   for (const auto& [name, mib] : rss) {
@@ -388,13 +431,15 @@ int run_bench(const BenchRequest& request) {
       "\"rt10_overruns\":%.0f,\"rt10_skipped\":%.0f,\"rt1_p50_us\":%.0f,\"rt1_p99_us\":%.0f,"
       "\"rt1_max_us\":%.0f,\"rt1_overruns\":%.0f,\"rt1_skipped\":%.0f,\"timer_1ms_p99_us\":%.0f,"
       "\"timer_1ms_max_us\":%.0f,\"timer_1ms_overruns\":%.0f,\"timer_1ms_skipped\":%.0f,"
-      "\"rt1_skip_ratio\":%s,\"kilohertz_slices\":%d,\"rss_mib\":{%s},\"rt\":%s}\n",
+      "\"rt1_skip_ratio\":%s,\"kilohertz_slices\":%d,\"rss_mib\":{%s},\"rt\":%s,"
+      "\"transport\":\"%s\"}\n",
       rtt[0], rtt[1], reliable_rtt[0], reliable_rtt[1], tick[0], tick[1], round_trips,
       reliable_round_trips, speed[0], recorded_speed[0], recorder_cost, recorded_tick[0], matched[0], rt10.p50_us, rt10.p99_us, rt10.max_us,
       rt10.overruns, rt10.skipped, rt1.p50_us, rt1.p99_us, rt1.max_us, rt1.overruns, rt1.skipped,
       timer.p99_us, timer.max_us, timer.overruns, timer.skipped, ratio_text, kilohertz.slices,
       rss_json.c_str(),
-      request.realtime_options ? "true" : "false");
+      request.realtime_options ? "true" : "false",
+      request.transport.c_str());
   return 0;
 }
 

@@ -25,6 +25,8 @@ struct BenchRequest {
   int domain_id = 230;       // the runs use this domain and the two below it
   bool json_only = false;
   bool realtime_options = false;  // --rt: the realtime runs with launch's --rt
+  // --transport: every run with this dds.transport (udp, automatic).
+  std::string transport = "udp";
 };
 
 CLI::App* add_bench_command(CLI::App& app, BenchRequest& request);
