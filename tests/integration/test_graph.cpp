@@ -2,6 +2,7 @@
 // what they say.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 
 #include "launch_harness.hpp"
@@ -71,6 +72,43 @@ TEST(Graph, EveryModeClosesEachWheelsLoopThroughItsClock) {
     }
     EXPECT_TRUE(odometry_hears_the_clock);
     EXPECT_EQ(writers["ddsbot/odometry"], std::set<std::string>{"odometry"});
+  }
+}
+
+// Which batches a lockstep graph's services send (service_roster's
+// graph_batches), as the programs declare them: with a Foxglove bridge and
+// no recorder only the thinned live batches, which the bridge reads instead
+// of the per-tick topics; with a recorder too, both, each to its reader.
+TEST(Graph, ALockstepGraphSendsEachReaderOfTheWholeGraphItsOwnBatches) {
+  const std::string dir = make_test_dir("graph_batches");
+  const std::string config = write_graph(
+      dir, "plant: { clock: lockstep }\n" + default_services("never", 0.2) +
+               "  - { name: bridge, executable: ddsbot-foxglove-bridge }\n");
+  for (const bool recorder : {false, true}) {
+    SCOPED_TRACE(recorder ? "with the recorder" : "without the recorder");
+    std::vector<std::string> args{"graph", config, "--format", "json"};
+    if (recorder) args.push_back("--with-recorder");
+    const LaunchResult run = ddsbot(args);
+    ASSERT_EQ(run.exit_code, 0) << run.text();
+    std::map<std::string, std::set<std::string>> writes, reads;
+    std::set<std::string> services;
+    for (const nlohmann::json& s : nlohmann::json::parse(output_of(run))) {
+      const std::string name = s.at("service");
+      services.insert(name);
+      for (const std::string t : s.at("writes")) writes[t].insert(name);
+      for (const std::string t : s.at("reads")) reads[t].insert(name);
+    }
+    ASSERT_EQ(services.size(), recorder ? 7u : 6u);
+    // Every service sends live batches, and only the bridge reads them.
+    EXPECT_EQ(writes["ddsbot/live/batch"], services);
+    EXPECT_EQ(reads["ddsbot/live/batch"], std::set<std::string>{"bridge"});
+    EXPECT_EQ(reads["ddsbot/wheel/left/state"].count("bridge"), 0u);
+    if (recorder) {
+      EXPECT_EQ(writes["ddsbot/recorder/batch"], services);
+      EXPECT_EQ(reads["ddsbot/recorder/batch"], std::set<std::string>{"recorder"});
+    } else {
+      EXPECT_TRUE(writes["ddsbot/recorder/batch"].empty());
+    }
   }
 }
 
