@@ -84,8 +84,9 @@ BridgeNode::BridgeNode(BridgeParams params, NodeIo& io) : params_(std::move(para
   // reader would cost every writer acknowledgements and wake-ups on the
   // graph's side (dds::Channel::latest). In lockstep the per-tick topics
   // come in the live batches, already thinned to bridge.max_rate_hz by
-  // their writers: every sample, a batch at a time, still cost a lockstep
-  // run 12-19 % of its speed with a client (docs/performance.md).
+  // their writers: copying every sample for the bridge cost a lockstep run
+  // more than the bridge itself (docs/performance.md, the bridge's own
+  // batches).
   std::optional<FromBatches> batches;
   if (params_.from_batches) batches = FromBatches{topics::kLiveBatch, 0};
   tap_ = std::make_unique<TopicTap>(io, topics::recorded_topics(), nullptr, dds::Channel::latest,
@@ -193,12 +194,12 @@ void BridgeNode::forward(const TappedSample& sample, std::uint64_t log_time_ns,
   } else {
     ++thinned_;
   }
-  // What the bridge itself follows (time, parameters) takes every sample.
-  // The run's time from the wheel states, and in lockstep from the tick
-  // digests too (a batch's stamp is its last tick's): they come every 64
-  // ticks, the live batches' thinned wheel states up to 50 ms of wall time
-  // late, several seconds of a fast run, more than the lead a client's
-  // parameter change is given (config::live_change_lead_s).
+  // What the bridge itself follows (time, parameters) takes every sample
+  // it gets. The run's time from the wheel states, and from the tick
+  // digests too (a batch's stamp is its last tick's): in lockstep they come
+  // every 64 ticks, while the live batches' thinned wheel states may come
+  // 50 ms of wall time late, several seconds of a fast run, more than the
+  // lead a client's parameter change is given (config::live_change_lead_s).
   if (sample.topic == left_state_ || sample.topic == right_state_ || sample.topic == digest_) {
     if (sample.stamp_ns > newest_stamp_ns_) newest_stamp_ns_ = sample.stamp_ns;
   } else if (sample.topic == change_) {

@@ -20,6 +20,8 @@
 #include <thread>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "launch/child_process.hpp"
 #include "ddsbot_node/lifecycle.hpp"
 #include "ddsbot_core/cyclic_clock.hpp"
@@ -152,26 +154,18 @@ std::string transport_section(const std::string& transport) {
   return "dds: { transport: " + transport + " }\n";
 }
 
-// config/sim.yaml with --transport's dds.transport, in `work` (its robot
-// and services files named where they are).
+// config/sim.yaml with --transport's dds.transport, in `work`, its robot and
+// services files named where they are (yaml-cpp, as the config loader reads it).
 std::string lockstep_graph(const fs::path& work, const fs::path& config,
                            const std::string& transport) {
-  std::ifstream in(config / "sim.yaml");
-  std::ostringstream text;
-  text << in.rdbuf();
-  std::string graph = text.str();
+  YAML::Node graph = YAML::LoadFile((config / "sim.yaml").string());
   for (const char* key : {"robot", "services"}) {
-    graph = std::regex_replace(graph, std::regex("(^|\n)" + std::string(key) + R"(: ([^ \n#]+))"),
-                               "$1" + std::string(key) + ": " + (config / "$2").string());
+    if (graph[key].IsScalar()) graph[key] = (config / graph[key].as<std::string>()).string();
   }
-  if (graph.find("\ndds:\n") == std::string::npos) {
-    throw std::runtime_error("bench: config/sim.yaml has no dds section to set the transport in");
-  }
-  // The shipped config's own choice, if it has one, gives way.
-  graph = std::regex_replace(graph, std::regex("\n  transport: [^\n]*"), "");
-  graph = std::regex_replace(graph, std::regex("\ndds:\n"),
-                             "\ndds:\n  transport: " + transport + "\n");
-  return write(work / "sim.yaml", graph);
+  graph["dds"]["transport"] = transport;
+  YAML::Emitter out;
+  out << graph;
+  return write(work / "sim.yaml", std::string(out.c_str()) + "\n");
 }
 
 Realtime realtime_run(const fs::path& work, const fs::path& config, double period_s,

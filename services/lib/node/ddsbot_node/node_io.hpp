@@ -4,6 +4,7 @@
 // outputs, logged at READY.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <set>
@@ -113,9 +114,11 @@ class NodeIo {
   // SampleBatcher::kLiveMaxAge old.
   void batch_for_live_view(double rate_hz);
   // The batchers, if batch_for_recorder() or batch_for_live_view() made
-  // them: the lifecycle flushes them.
+  // them; batchers(): both, null where there is none, for the lifecycle to
+  // flush.
   SampleBatcher* batcher() const { return batcher_.get(); }
   SampleBatcher* live_batcher() const { return live_batcher_.get(); }
+  std::array<SampleBatcher*, 2> batchers() const { return {batcher_.get(), live_batcher_.get()}; }
   // Whether batch_for_recorder() was called: the graph's services batch
   // (also on a TestBus, where there is no batcher).
   bool graph_batches() const { return graph_batches_; }
@@ -144,6 +147,10 @@ class NodeIo {
   void mark_active() { active_ = true; }
 
  private:
+  // A batch topic's writer and its batcher (none on a TestBus), the topic declared.
+  std::shared_ptr<SampleBatcher> batch_writer(const char* topic,
+                                              SampleBatcher::Clock::duration max_age);
+
   dds::Participant* participant_ = nullptr;
   dds::Waiter* waiter_ = nullptr;
   Reactor* reactor_ = nullptr;

@@ -75,8 +75,13 @@ class Output {
   bool write(Sample& sample) {
     if (test_ || !to_readers_ || writer_.write(sample)) {
       if (test_) test_->written.push_back(sample);
-      if (batch_) batch_->add<PubSubType>(topic_, writer_id_, sample, wall_ns());
-      if (live_.batcher) live_.add<PubSubType>(topic_, writer_id_, sample, wall_ns());
+      if (batch_ || live_.batcher) {
+        // One reading of each clock for both batchers, on every tick.
+        const std::int64_t written_ns = wall_ns();
+        const SampleBatcher::Clock::time_point now = SampleBatcher::Clock::now();
+        if (batch_) batch_->add<PubSubType>(topic_, writer_id_, sample, written_ns, now);
+        if (live_.batcher) live_.add<PubSubType>(topic_, writer_id_, sample, written_ns, now);
+      }
       if (active_ != nullptr) *active_ = true;
       return true;
     }

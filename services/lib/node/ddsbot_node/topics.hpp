@@ -42,7 +42,8 @@ inline const char* const kRecorderProgress = "ddsbot/recorder/progress";
 // A lockstep graph's per-tick samples again, a batch at a time: every one
 // for its recorder, and, for its Foxglove bridge, at most bridge.max_rate_hz
 // a second of each writer (what a live view can show). Two topics, so that
-// a graph with a bridge but no recorder copies 1 sample in 60, not all.
+// a graph with a bridge but no recorder copies a few samples a second, not
+// every one.
 inline const char* const kRecorderBatch = "ddsbot/recorder/batch";
 inline const char* const kLiveBatch = "ddsbot/live/batch";
 inline const char* const kParameterChange = "ddsbot/parameters/change";

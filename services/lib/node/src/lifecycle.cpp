@@ -1,7 +1,6 @@
 #include "ddsbot_node/lifecycle.hpp"
 
 #include <algorithm>
-#include <initializer_list>
 #include <cstdio>
 #include <exception>
 
@@ -39,7 +38,7 @@ Lifecycle::Lifecycle(const config::Config& config, dds::Participant& participant
 Lifecycle::Wait Lifecycle::wait_until(std::optional<Clock::time_point> deadline) {
   const Clock::time_point next_due = reactor_.exclusive([&] {
     Clock::time_point due = status_.next_due();
-    for (const SampleBatcher* batcher : {io_.batcher(), io_.live_batcher()}) {
+    for (const SampleBatcher* batcher : io_.batchers()) {
       if (batcher != nullptr) due = std::min(due, batcher->due().value_or(Clock::time_point::max()));
     }
     return due;
@@ -51,7 +50,7 @@ Lifecycle::Wait Lifecycle::wait_until(std::optional<Clock::time_point> deadline)
   reactor_.missed().set_trigger_value(false);
   reactor_.exclusive([&] {
     status_.heartbeat();
-    for (SampleBatcher* batcher : {io_.batcher(), io_.live_batcher()}) {
+    for (SampleBatcher* batcher : io_.batchers()) {
       if (batcher != nullptr) batcher->flush_if_due();
     }
   });
@@ -243,7 +242,7 @@ int Lifecycle::stopped(Node& node) {
 }
 
 void Lifecycle::flush_batches() {
-  for (SampleBatcher* batcher : {io_.batcher(), io_.live_batcher()}) {
+  for (SampleBatcher* batcher : io_.batchers()) {
     if (batcher != nullptr) batcher->flush();
   }
 }

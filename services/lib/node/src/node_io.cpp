@@ -20,31 +20,30 @@ std::vector<std::string> NodeIo::unmatched() const {
   return topics;
 }
 
+std::shared_ptr<SampleBatcher> NodeIo::batch_writer(const char* topic,
+                                                   SampleBatcher::Clock::duration max_age) {
+  writes_.push_back(topic);  // declared for --print-io and the permissions too
+  if (bus_ != nullptr) return nullptr;
+  // Reliable, as the control path's writers: to the bridge's best-effort
+  // reader it keeps no acknowledgement traffic. A refused batch is its
+  // reader's loss, which the recorder's sequence check reports.
+  auto writer = participant_->make_writer<msg::SampleBatchPubSubType>(topic, dds::Channel::batch,
+                                                                      dds::Writers::shared);
+  return std::make_shared<SampleBatcher>(
+      [writer](msg::SampleBatch& batch) mutable { writer.write(batch); }, max_age);
+}
+
 void NodeIo::batch_for_recorder() {
   if (graph_batches_) return;
   graph_batches_ = true;
-  writes_.push_back(topics::kRecorderBatch);  // declared for --print-io and the permissions too
-  if (bus_ != nullptr) return;
-  auto writer = participant_->make_writer<msg::SampleBatchPubSubType>(
-      topics::kRecorderBatch, dds::Channel::batch, dds::Writers::shared);
-  // Only the recorder reads it: a refused batch is the recorder's loss,
-  // which its sequence check reports.
-  batcher_ = std::make_shared<SampleBatcher>(
-      [writer](msg::SampleBatch& batch) mutable { writer.write(batch); });
+  batcher_ = batch_writer(topics::kRecorderBatch, SampleBatcher::kMaxAge);
 }
 
 void NodeIo::batch_for_live_view(double rate_hz) {
   if (live_batches_) return;
   live_batches_ = true;
   live_rate_hz_ = rate_hz;
-  writes_.push_back(topics::kLiveBatch);
-  if (bus_ != nullptr) return;
-  // A reliable writer, as the control path's: with only best-effort readers
-  // (the bridge's) it keeps no acknowledgement traffic.
-  auto writer = participant_->make_writer<msg::SampleBatchPubSubType>(
-      topics::kLiveBatch, dds::Channel::batch, dds::Writers::shared);
-  live_batcher_ = std::make_shared<SampleBatcher>(
-      [writer](msg::SampleBatch& batch) mutable { writer.write(batch); }, SampleBatcher::kLiveMaxAge);
+  live_batcher_ = batch_writer(topics::kLiveBatch, SampleBatcher::kLiveMaxAge);
 }
 
 }  // namespace ddsbot
