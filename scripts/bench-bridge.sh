@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # The Foxglove bridge's cost (docs/performance.md, the bridge): the lockstep
 # speed of the default graph over SIM_S simulated seconds, back to back:
-# without the bridge; with it and a client reading every topic (Foxglove's
-# own client, tests/live_client); with it and a client that subscribes to
-# every topic and then never reads. Then, in real time at 100 Hz and 1 kHz
-# with a reading client, the latency from a sample's writing to its frame
-# handed to the client's socket (the bridge's trace, bridge.csv).
+# without the bridge; with it and no client; with it and a client reading
+# every topic (Foxglove's own client, tests/live_client); with it and a
+# client that subscribes to every topic and then never reads. Every run
+# writes its traces (--trace-dir), which the clients' runs need to check
+# what they decoded: writing them costs a run some 6 % by itself, so the
+# runs without a client write them too. Then, in real time at 100 Hz and
+# 1 kHz with a reading client, the latency from a sample's writing to its
+# frame handed to the client's socket (the bridge's trace, bridge.csv).
 # Usage: ./scripts/bench-bridge.sh [sim_seconds] [BIN]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -20,8 +23,12 @@ client="$root/tests/live_client/check_bridge.mjs"
 cp "$root/config/sim.yaml" "$root/config/robot.yaml" "$root/config/services.yaml" "$work/"
 printf '\nbridge: { port: 18890 }\n' >>"$work/sim.yaml"
 echo "== lockstep speed over $sim_s simulated s ($bin)"
-"$bin/ddsbot" launch "$work/sim.yaml" --domain 207 --duration "$sim_s" >"$work/plain.log" 2>&1
+"$bin/ddsbot" launch "$work/sim.yaml" --domain 207 --duration "$sim_s" \
+  --trace-dir "$work/traces_plain" >"$work/plain.log" 2>&1
 echo "no bridge:                 $(grep -o 'sim/wall [0-9.]*' "$work/plain.log"), tick p50 $(grep -oP 'lockstep tick: n=\d+ median \K\d+' "$work/plain.log") us"
+"$bin/ddsbot" launch "$work/sim.yaml" --live --domain 207 --duration "$sim_s" \
+  --trace-dir "$work/traces_live" >"$work/live.log" 2>&1
+echo "bridge, no client:         $(grep -o 'sim/wall [0-9.]*' "$work/live.log"), tick p50 $(grep -oP 'lockstep tick: n=\d+ median \K\d+' "$work/live.log") us"
 for mode in read slow; do
   node "$client" "$mode" --ddsbot "$bin/ddsbot" --config "$work/sim.yaml" --domain 207 --port 18890 \
     --duration "$sim_s" --trace-dir "$work/traces_$mode" --timeout-ms 3600000 >"$work/$mode.json"

@@ -50,6 +50,15 @@ class BridgeNode final : public Node, private foxglove::Host {
   ~BridgeNode() override;
 
   Wake wake() const override { return Wake::batched; }
+  // In lockstep, samples wake the bridge at most every 20 ms, as often as a
+  // screen shows a new picture: the run goes many times faster than real
+  // time, and the clients get each channel thinned to bridge.max_rate_hz
+  // anyway. A client's command or parameter wakes it at once (wake_). In
+  // real time, every arrival: a frame waits for nothing.
+  Clock::duration react_interval() const override {
+    return params_.lockstep ? kLockstepReactInterval : Clock::duration::zero();
+  }
+  static constexpr std::chrono::milliseconds kLockstepReactInterval{20};
   Verdict start(Clock::time_point now) override;
   Verdict react(Clock::time_point now) override;
   std::optional<Clock::time_point> deadline() const override;

@@ -82,6 +82,36 @@ TEST(Lifecycle, ADeadlineSetOnASampleWakesTheServiceInTime) {
   EXPECT_LT(std::stoi(line.substr(prefix.size())), 400) << line;
 }
 
+// A batched node with a react interval (the bridge in lockstep) is woken by
+// its samples at most once per interval and takes what came in between
+// together. A lockstep run writes thousands of wheel states a second, so
+// without the interval the node would react to nearly every one: gaps far
+// under 20 ms, a state or two a reaction. The gaps can only grow on a
+// loaded machine.
+TEST(Lifecycle, ABatchedNodeWithAReactIntervalIsWokenByItsSamplesAtMostOncePerInterval) {
+  const std::string dir = make_test_dir("lifecycle_react_interval");
+  const std::string config = write_graph(
+      dir, default_services("never", 0.2) +
+               "  - { name: paced, executable: ddsbot-test-node, args: [--react-interval-ms, 20] }\n");
+  const LaunchResult run = run_launch(config, 194, {"-d", "100", "--trace-dir", dir + "/traces"},
+                                      std::chrono::seconds(120));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  ASSERT_EQ(run.exit_code, 0) << run.text();
+  const CsvTable reactions = read_csv(dir + "/traces/paced.csv");
+  ASSERT_GE(reactions.rows.size(), 3u) << run.text();
+  const std::size_t when = reactions.column("react_ns");
+  const std::size_t states = reactions.column("states");
+  double taken = 0;
+  for (std::size_t i = 0; i < reactions.rows.size(); ++i) {
+    taken += reactions.rows[i][states];
+    if (i == 0) continue;
+    EXPECT_GE(reactions.rows[i][when] - reactions.rows[i - 1][when], 20e6) << "reaction " << i;
+  }
+  // Its reader keeps the newest 100 (dds::kStreamDepth), and more than that
+  // may come in 20 ms of a fast run: the interval, not the depth, is tested.
+  EXPECT_GE(taken / static_cast<double>(reactions.rows.size()), 5.0) << reactions.rows.size();
+}
+
 TEST(Lifecycle, ANodeThatNeverBecomesReadyIsNamed) {
   const std::string dir = make_test_dir("lifecycle_never_ready");
   const LaunchResult run =

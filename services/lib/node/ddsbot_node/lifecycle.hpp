@@ -43,6 +43,8 @@ class Lifecycle {
   // escapes anyone.
   Wait wait_for_graph(std::string& failure);
   Wait wait_until(std::optional<Clock::time_point> deadline);
+  // A node's react_interval(): until then only its own conditions wake it.
+  Wait rest_until(Clock::time_point until);
   int end(Node& node, const Verdict& verdict);
   int stopped(Node& node);
   void linger_for_conflict();

@@ -41,6 +41,12 @@ class Node {
   // sample would hold up the receive thread (the recorder).
   enum class Wake { on_arrival, batched };
   virtual Wake wake() const { return Wake::on_arrival; }
+  // A batched node's samples wake it at most once per this interval: what
+  // comes in between waits for its next turn, taken together. Its deadline,
+  // its own conditions (NodeIo::wake_on) and signals still wake it on time.
+  // Zero: every arrival wakes it. Each wake-up of a process beside a
+  // lockstep graph's delays a tick somewhere on the machine's few cores.
+  virtual Clock::duration react_interval() const { return Clock::duration::zero(); }
 
   // READY waits for this; asked again on every wake-up until true. A gateway
   // is ready once its hardware has answered, say.

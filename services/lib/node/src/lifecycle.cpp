@@ -58,6 +58,17 @@ Lifecycle::Wait Lifecycle::wait_until(std::optional<Clock::time_point> deadline)
   return participant_.conflict() ? Wait::conflict : Wait::ok;
 }
 
+Lifecycle::Wait Lifecycle::rest_until(Clock::time_point until) {
+  const auto left = until - Clock::now();
+  if (left <= Clock::duration::zero()) return Wait::ok;
+  // Samples trigger missed() (the reactor is not armed for a batched node):
+  // they wait; the node's own conditions and a signal do not.
+  waiter_.detach(reactor_.missed());
+  const dds::WaitResult result = waiter_.wait(left);
+  waiter_.attach(reactor_.missed());
+  return result == dds::WaitResult::stop ? Wait::stopped : Wait::ok;
+}
+
 Lifecycle::Wait Lifecycle::until_ready(Node& node, std::string& failure) {
   const double limit_s = io_.context().ready_timeout_s;
   core::ProgressTimeout timeout(core::to_ns(limit_s > 0.0 ? limit_s : 3600.0),
@@ -174,9 +185,23 @@ int Lifecycle::run(Node& node) {
   ReactorArmed armed(reactor_, node.wake() == Node::Wake::on_arrival ? step_here : nullptr);
   // Samples may run the node in the receive thread now; this one reacts to
   // deadlines, the node's own conditions and what the reactor left to it.
+  const Clock::duration interval =
+      node.wake() == Node::Wake::batched ? node.react_interval() : Clock::duration::zero();
+  std::optional<Clock::time_point> reacted;
   while (wait == Wait::ok && verdict.kind == Verdict::Kind::carry_on) {
+    if (reacted && interval > Clock::duration::zero()) {
+      Clock::time_point until = *reacted + interval;
+      if (const auto due = reactor_.exclusive([&] { return node.deadline(); })) {
+        until = std::min(until, *due);
+      }
+      wait = rest_until(until);
+    }
+    if (wait != Wait::ok) break;
     wait = wait_until(reactor_.exclusive([&] { return sleeping_until_ = node.deadline(); }));
-    if (wait == Wait::ok) verdict = reactor_.react(step_here);
+    if (wait == Wait::ok) {
+      verdict = reactor_.react(step_here);
+      reacted = Clock::now();
+    }
   }
   armed.disarm();
   if (wait == Wait::stopped) return stopped(node);
