@@ -1,5 +1,5 @@
 // dds.transport: automatic, Fast DDS's shared memory between the processes of
-// one host. The lockstep graph gives the traces it gives over UDP, byte for
+// one host (and shm, shared memory alone, with no UDP socket). The lockstep graph gives the traces it gives over UDP, byte for
 // byte, while its segments are in /dev/shm; a clean end removes them; a run
 // killed outright (SIGKILL of the launcher and every service) leaves them,
 // and the next launch removes them; two runs at once stay exact; `ddsbot
@@ -12,7 +12,9 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <map>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "launch_harness.hpp"
@@ -121,6 +123,67 @@ TEST(SharedMemory, TwoRunsAtOnceOnOneDomainStayIsolatedAndExact) {
   }
 }
 
+// How many UDP sockets (IPv4 or IPv6) process `pid` holds: its socket
+// inodes that /proc/net/udp and udp6 list.
+int udp_sockets_of(pid_t pid) {
+  std::set<std::string> udp_inodes;
+  for (const char* table : {"/proc/net/udp", "/proc/net/udp6"}) {
+    std::istringstream lines(read_file(table));
+    std::string line;
+    std::getline(lines, line);  // the header
+    while (std::getline(lines, line)) {
+      std::istringstream fields(line);
+      std::string field;
+      for (int i = 0; i < 10 && fields >> field; ++i) {
+      }
+      udp_inodes.insert(field);  // the tenth column: the inode
+    }
+  }
+  int count = 0;
+  std::error_code gone;  // the process ended meanwhile: none
+  for (const auto& fd : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd", gone)) {
+    std::error_code ec;
+    const std::string target = fs::read_symlink(fd.path(), ec).string();
+    if (ec || target.rfind("socket:[", 0) != 0) continue;
+    if (udp_inodes.count(target.substr(8, target.size() - 9)) > 0) ++count;
+  }
+  return count;
+}
+
+// dds.transport: shm, shared memory alone: discovery too goes over it, so
+// the services hold no UDP socket at all (over udp the plant holds several),
+// and the lockstep graph still gives the traces of UDP, byte for byte.
+TEST(SharedMemory, OverSharedMemoryAloneNoServiceHoldsAUdpSocketAndTheTracesAreUdps) {
+  const std::string dir = make_test_dir("shm_only");
+  // Long enough (a few wall seconds) that the plant is still there when its
+  // first simulated second is logged.
+  const std::string sections = "run: { duration_s: 300 }\n";
+  std::map<std::string, int> sockets;  // transport -> the plant's UDP sockets at t = 1 s
+  const auto launch = [&](const std::string& transport) {
+    return run_launch(
+        graph_over(dir, transport, transport, sections), 184, {"--trace-dir", dir + "/" + transport},
+        std::chrono::seconds(120),
+        [&, transport](const std::string& line, pid_t, const std::map<std::string, std::vector<pid_t>>& pids) {
+          if (sockets.count(transport) > 0 || line.rfind("[plant] t=1.0 s", 0) != 0) return;
+          const auto plant = pids.find("plant");
+          if (plant != pids.end() && !plant->second.empty()) {
+            sockets[transport] = udp_sockets_of(plant->second.back());
+          }
+        });
+  };
+  const LaunchResult shm = launch("shm");
+  ASSERT_EQ(shm.verdict(), "complete") << shm.text();
+  const LaunchResult udp = launch("udp");
+  ASSERT_EQ(udp.verdict(), "complete") << udp.text();
+  ASSERT_EQ(sockets.count("shm"), 1u) << shm.text();
+  ASSERT_EQ(sockets.count("udp"), 1u) << udp.text();
+  EXPECT_EQ(sockets["shm"], 0);
+  EXPECT_GT(sockets["udp"], 0);
+  for (const char* trace : {"plant.csv", "controller_left.csv", "controller_right.csv", "odometry.csv"}) {
+    EXPECT_EQ(read_file(dir + "/shm/" + trace), read_file(dir + "/udp/" + trace)) << trace;
+  }
+}
+
 // The names Fast DDS created in /dev/shm while `argv` ran (inotify, read
 // once it has ended: the kernel keeps the events until then).
 std::set<std::string> shm_files_created_by(const std::vector<std::string>& argv, LaunchResult& run) {
@@ -147,7 +210,7 @@ std::set<std::string> shm_files_created_by(const std::vector<std::string>& argv,
 // segments in /dev/shm; over UDP it makes none. The round trips it reports
 // are its own two figures divided.
 TEST(SharedMemory, BenchMeasuresOverTheTransportAskedFor) {
-  for (const std::string transport : {"automatic", "udp"}) {
+  for (const std::string transport : {"automatic", "shm", "udp"}) {
     LaunchResult run;
     const std::set<std::string> created = shm_files_created_by(
         {bin_path("ddsbot"), "bench", "--json", "--transport", transport, "--lockstep-s", "2",

@@ -65,8 +65,9 @@ const char* const kHelp = R"(Each figure, and where it comes from:
       vCPU can be descheduled for milliseconds); interleaving puts both under the same
       weather
   rss_mib                            each process's resident memory at the run's end
-  transport                          the dds.transport of every run: udp, or automatic
-      (Fast DDS's shared memory between the processes of this host))";
+  transport                          the dds.transport of every run: udp, automatic
+      (Fast DDS's shared memory between the processes of this host, UDP for discovery), or
+      shm (shared memory only))";
 
 struct Run {
   int exit_code = -1;
@@ -298,7 +299,8 @@ CLI::App* add_bench_command(CLI::App& app, BenchRequest& request) {
   command
       ->add_option("--transport", request.transport,
                    "every run, the ping-pong's too, with this dds.transport: udp (the shipped "
-                   "config's), or automatic (shared memory between the processes)")
+                   "config's), automatic (shared memory between the processes, UDP for "
+                   "discovery) or shm (shared memory only)")
       ->check(CLI::IsMember(config::enum_names<config::DdsTransport>()));
   command->add_flag("--rt", request.realtime_options,
                     "run the realtime graphs with launch's --rt: the control path under SCHED_FIFO "

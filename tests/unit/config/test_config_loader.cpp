@@ -549,6 +549,26 @@ services:
                        "no address to start it on (IPv4:PORT, such as 192.168.1.20:11811)"}));
 }
 
+// Shared memory alone reaches no other host: with peers or a discovery
+// server, dds.transport shm is refused at its own line:column ("transport"
+// at line 3, its value at column 14); on one host it is fine.
+TEST_F(ConfigLoaderTest, SharedMemoryAloneIsForAGraphOnOneHost) {
+  write_robot();
+  const std::string services = "services:\n  - { name: plant, executable: ddsbot-plant, clock: true }\n";
+  const std::string message =
+      ":3:14: dds.transport: shm is shared memory only, which reaches no other host; a graph "
+      "with dds.peers or dds.discovery_server needs udp or automatic";
+  const std::string peers = write(
+      "peers.yaml", "robot: robot.yaml\ndds:\n  transport: shm\n  peers: [10.0.0.1, 10.0.0.2]\n" + services);
+  EXPECT_EQ(errors_of(peers), (std::vector<std::string>{peers + message}));
+  const std::string server = write(
+      "server.yaml",
+      "robot: robot.yaml\ndds:\n  transport: shm\n  discovery_server: 10.0.0.1:11811\n" + services);
+  EXPECT_EQ(errors_of(server), (std::vector<std::string>{server + message}));
+  const std::string one_host = write("one_host.yaml", "robot: robot.yaml\ndds:\n  transport: shm\n" + services);
+  EXPECT_EQ(cfg::load_config(one_host).dds.transport, cfg::DdsTransport::shm);
+}
+
 // A bridge other machines can reach needs TLS and a token; a TLS pair is
 // given whole. Each error points at the key it is about (line:column counted
 // in the text below).

@@ -36,7 +36,7 @@ struct DdsSecurity {
 
 // How a graph's participants talk: UDP only, or shared memory between the
 // processes of one host with UDP to the others (dds.transport).
-enum class DdsTransport { udp, automatic };
+enum class DdsTransport { udp, automatic, shm };
 
 struct DdsSection {
   int domain_id{};

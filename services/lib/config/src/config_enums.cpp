@@ -16,7 +16,7 @@ const std::vector<std::string>& enum_names<Ros2Discovery>() {
 
 template <>
 const std::vector<std::string>& enum_names<DdsTransport>() {
-  static const std::vector<std::string> names{"udp", "automatic"};
+  static const std::vector<std::string> names{"udp", "automatic", "shm"};
   return names;
 }
 

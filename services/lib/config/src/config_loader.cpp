@@ -175,17 +175,28 @@ void check_hardware(const Config& config, std::vector<ConfigError>& errors) {
                                config.baud_place.column, "hardware.baud", problem});
 }
 
-// Across keys: a server to start needs its address.
+// Across keys: a server to start needs its address; shared memory alone
+// reaches no other host.
 void check_dds(const Config& config, const YAML::Node& root, std::vector<ConfigError>& errors) {
-  if (!config.dds.start_discovery_server || !config.dds.discovery_server.empty()) return;
-  YAML::Mark mark = root.Mark();
-  if (root.IsMap() && root["dds"] && root["dds"].IsMap() && root["dds"]["start_discovery_server"]) {
-    mark = root["dds"]["start_discovery_server"].Mark();
+  const auto add = [&](const char* key, std::string message) {
+    YAML::Mark mark = root.Mark();
+    if (root.IsMap() && root["dds"] && root["dds"].IsMap() && root["dds"][key]) {
+      mark = root["dds"][key].Mark();
+    }
+    errors.push_back(ConfigError{config.path, mark.line + 1, mark.column + 1,
+                                 std::string("dds.") + key, std::move(message)});
+  };
+  if (config.dds.start_discovery_server && config.dds.discovery_server.empty()) {
+    add("start_discovery_server",
+        "true, but dds.discovery_server gives no address to start it on "
+        "(IPv4:PORT, such as 192.168.1.20:11811)");
   }
-  errors.push_back(ConfigError{config.path, mark.line + 1, mark.column + 1,
-                               "dds.start_discovery_server",
-                               "true, but dds.discovery_server gives no address to start it on "
-                               "(IPv4:PORT, such as 192.168.1.20:11811)"});
+  if (config.dds.transport == DdsTransport::shm &&
+      (!config.dds.peers.empty() || !config.dds.discovery_server.empty())) {
+    add("transport",
+        "shm is shared memory only, which reaches no other host; a graph with dds.peers or "
+        "dds.discovery_server needs udp or automatic");
+  }
 }
 
 // Across keys: a bridge other machines can reach speaks TLS and asks for a

@@ -105,8 +105,9 @@ const Table<DdsSection>& dds_table() {
       choice<&DdsSection::transport>(
           "transport", DdsTransport::udp,
           "udp: every sample over UDP; automatic: Fast DDS's shared memory between the "
-          "processes of one host (UDP to other hosts and for discovery); a killed run's "
-          "segments are cleaned by the next launch"),
+          "processes of one host (UDP to other hosts and for discovery); shm: shared memory "
+          "only, discovery too, for a graph on one host (no dds.peers, no discovery server); a "
+          "killed run's segments are cleaned by the next launch"),
       text_list<&DdsSection::peers>(
           "peers",
           "a graph over several hosts: every host's IPv4 address, the same list on each; a "

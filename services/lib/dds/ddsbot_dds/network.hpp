@@ -27,6 +27,9 @@ struct Network {
   // (dds.transport: automatic): Fast DDS sends over it to a participant
   // that announces a segment on this host, and over UDP to the others.
   bool shared_memory = false;
+  // Shared memory only (dds.transport: shm), discovery too: no UDP socket
+  // at all; every participant of the graph on this host.
+  bool shared_memory_only = false;
 };
 
 // The network for `peers` (dds.peers): this host's address is the one of

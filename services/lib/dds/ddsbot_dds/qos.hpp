@@ -42,7 +42,9 @@ enum class Channel {
 // machine. With network.shared_memory (dds.transport: automatic) the user
 // data between participants of one host goes over Fast DDS's shared-memory
 // transport instead; a killed process then leaves its segments in /dev/shm,
-// which the next launch cleans (ddsbot launch's shm_cleanup).
+// which the next launch cleans (ddsbot launch's shm_cleanup). With
+// network.shared_memory_only (dds.transport: shm) there is no UDP at all:
+// discovery goes over shared memory too, Fast DDS's own way.
 eprosima::fastdds::dds::DomainParticipantQos participant_qos(const std::string& name,
                                                              const Network& network = {});
 eprosima::fastdds::dds::DataWriterQos writer_qos(Channel channel);

@@ -75,6 +75,17 @@ void add_security(fdds::DomainParticipantQos& qos, const SecurityFiles& files) {
   set("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
 }
 
+// Announce a little faster than the default so a graph matches quickly, and
+// keep announcing every 250 ms (default 3 s): a participant that missed the
+// first announcements, such as a restarted service on a busy machine, then
+// matches within a fraction of a second. The lease: see kDiscoveryLeaseS.
+void apply_discovery_timing(eprosima::fastrtps::rtps::BuiltinAttributes& builtin) {
+  builtin.discovery_config.initial_announcements.count = 5;
+  builtin.discovery_config.initial_announcements.period = {0, 50'000'000};
+  builtin.discovery_config.leaseDuration_announcementperiod = {0, 250'000'000};
+  builtin.discovery_config.leaseDuration = {kDiscoveryLeaseS, 0};
+}
+
 }  // namespace
 
 fdds::DomainParticipantQos participant_qos(const std::string& name, const Network& network) {
@@ -89,7 +100,7 @@ fdds::DomainParticipantQos participant_qos(const std::string& name, const Networ
   // keep-last writer. Linux caps this at net.core.rmem_max (docs/architecture.md).
   udp->receiveBufferSize = kReceiveBufferBytes;
   qos.transport().use_builtin_transports = false;
-  qos.transport().user_transports.push_back(udp);
+  if (!network.shared_memory_only) qos.transport().user_transports.push_back(udp);
   if (network.shared_memory) {
     // Its default segment (512 KiB) holds the graph's small samples many
     // times over; a port queue the kernel's receive buffer's size in
@@ -100,6 +111,13 @@ fdds::DomainParticipantQos participant_qos(const std::string& name, const Networ
   }
 
   auto& builtin = qos.wire_protocol().builtin;
+  // Shared memory alone: Fast DDS's own locators for it, discovery and
+  // data; the UDP locators below would name a transport it does not have.
+  if (network.shared_memory_only) {
+    apply_discovery_timing(builtin);
+    if (network.security) add_security(qos, *network.security);
+    return qos;
+  }
   builtin.metatrafficUnicastLocatorList.clear();
   builtin.metatrafficUnicastLocatorList.push_back(locator_at(network.address));
   builtin.initialPeersList.clear();
@@ -126,14 +144,7 @@ fdds::DomainParticipantQos participant_qos(const std::string& name, const Networ
     builtin.discovery_config.m_DiscoveryServers.push_back(server);
     builtin.initialPeersList.clear();
   }
-  // Announce a little faster than the default so a graph matches quickly, and
-  // keep announcing every 250 ms (default 3 s): a participant that missed the
-  // first announcements, such as a restarted service on a busy machine, then
-  // matches within a fraction of a second. The lease: see kDiscoveryLeaseS.
-  builtin.discovery_config.initial_announcements.count = 5;
-  builtin.discovery_config.initial_announcements.period = {0, 50'000'000};
-  builtin.discovery_config.leaseDuration_announcementperiod = {0, 250'000'000};
-  builtin.discovery_config.leaseDuration = {kDiscoveryLeaseS, 0};
+  apply_discovery_timing(builtin);
   if (network.security) add_security(qos, *network.security);
   return qos;
 }

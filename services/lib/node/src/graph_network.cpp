@@ -10,7 +10,8 @@ namespace ddsbot {
 
 dds::Network graph_network(const config::Config& config, const std::string& identity) {
   dds::Network network = dds::network_for(config.dds.peers, config.dds.discovery_server);
-  network.shared_memory = config.dds.transport == config::DdsTransport::automatic;
+  network.shared_memory = config.dds.transport != config::DdsTransport::udp;
+  network.shared_memory_only = config.dds.transport == config::DdsTransport::shm;
   if (config.dds.security.keys.empty()) return network;
   // Fast DDS reads the files by file:// URIs; a relative keystore is
   // the working folder's, as the launcher's children share it.
