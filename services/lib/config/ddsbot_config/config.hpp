@@ -34,8 +34,9 @@ struct DdsSecurity {
   std::string keys;  // the keystore of `ddsbot keys init`; "": security off
 };
 
-// How a graph's participants talk: UDP only, or shared memory between the
-// processes of one host with UDP to the others (dds.transport).
+// How a graph's participants talk: UDP only, shared memory between the
+// processes of one host with UDP to the others and for discovery, or shared
+// memory alone on one host (dds.transport).
 enum class DdsTransport { udp, automatic, shm };
 
 struct DdsSection {
