@@ -86,11 +86,9 @@ void apply_discovery_timing(eprosima::fastrtps::rtps::BuiltinAttributes& builtin
   builtin.discovery_config.leaseDuration = {kDiscoveryLeaseS, 0};
 }
 
-}  // namespace
-
-fdds::DomainParticipantQos participant_qos(const std::string& name, const Network& network) {
-  fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
-  qos.name(name);
+// UDP on network.address only, with unicast discovery among the peers or
+// through the discovery server.
+void add_udp(fdds::DomainParticipantQos& qos, const Network& network) {
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   udp->interfaceWhiteList.push_back(network.address);
   udp->maxInitialPeersRange = kMaxParticipantsPerHost;
@@ -99,25 +97,9 @@ fdds::DomainParticipantQos participant_qos(const std::string& name, const Networ
   // lockstep run; a reliable reader's repair then comes too late for a
   // keep-last writer. Linux caps this at net.core.rmem_max (docs/architecture.md).
   udp->receiveBufferSize = kReceiveBufferBytes;
-  qos.transport().use_builtin_transports = false;
-  if (!network.shared_memory_only) qos.transport().user_transports.push_back(udp);
-  if (network.shared_memory) {
-    // Its default segment (512 KiB) holds the graph's small samples many
-    // times over; a port queue the kernel's receive buffer's size in
-    // messages rides out a receive thread left unscheduled, as above.
-    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
-    shm->port_queue_capacity(kShmPortQueueMessages);
-    qos.transport().user_transports.push_back(shm);
-  }
+  qos.transport().user_transports.push_back(udp);
 
   auto& builtin = qos.wire_protocol().builtin;
-  // Shared memory alone: Fast DDS's own locators for it, discovery and
-  // data; the UDP locators below would name a transport it does not have.
-  if (network.shared_memory_only) {
-    apply_discovery_timing(builtin);
-    if (network.security) add_security(qos, *network.security);
-    return qos;
-  }
   builtin.metatrafficUnicastLocatorList.clear();
   builtin.metatrafficUnicastLocatorList.push_back(locator_at(network.address));
   builtin.initialPeersList.clear();
@@ -144,7 +126,26 @@ fdds::DomainParticipantQos participant_qos(const std::string& name, const Networ
     builtin.discovery_config.m_DiscoveryServers.push_back(server);
     builtin.initialPeersList.clear();
   }
-  apply_discovery_timing(builtin);
+}
+
+}  // namespace
+
+fdds::DomainParticipantQos participant_qos(const std::string& name, const Network& network) {
+  fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
+  qos.name(name);
+  qos.transport().use_builtin_transports = false;
+  // Shared memory alone keeps Fast DDS's own locators for it, discovery and
+  // data alike.
+  if (!network.shared_memory_only) add_udp(qos, network);
+  if (network.shared_memory) {
+    // Its default segment (512 KiB) holds the graph's small samples many
+    // times over; a port queue the kernel's receive buffer's size in
+    // messages rides out a receive thread left unscheduled, as UDP's buffer does.
+    auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+    shm->port_queue_capacity(kShmPortQueueMessages);
+    qos.transport().user_transports.push_back(shm);
+  }
+  apply_discovery_timing(qos.wire_protocol().builtin);
   if (network.security) add_security(qos, *network.security);
   return qos;
 }
