@@ -49,9 +49,9 @@ ddsbot_warnings(test_integration)
 add_executable(test_hardware_integration test_hardware_mode.cpp)
 target_link_libraries(test_hardware_integration PRIVATE ddsbot_launch_harness GTest::gtest_main)
 ddsbot_warnings(test_hardware_integration)
-# Shared memory (dds.transport: automatic): alone, since the launcher tests
-# check that a UDP run leaves nothing in /dev/shm, and its next launch cleans
-# what it finds there.
+# Shared memory (dds.transport: automatic and shm): alone, since its tests
+# look at the whole of /dev/shm and leave a killed run's files there until
+# their next launch.
 add_executable(test_shared_memory test_shared_memory.cpp)
 target_link_libraries(test_shared_memory PRIVATE ddsbot_launch_harness GTest::gtest_main)
 ddsbot_warnings(test_shared_memory)

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -236,8 +238,8 @@ scenario:
     - { type: spin, duration_s: 1.0, angular_rad_s: 0.5 }
 )";
 
-std::string realtime_graph(const std::string& dir) {
-  return write_graph(dir, R"(
+std::string realtime_graph(const std::string& dir, const std::string& sections) {
+  return write_graph(dir, sections + R"(
 plant: { clock: realtime }
 scenario:
   segments:
@@ -297,6 +299,39 @@ pid_t find_process(const std::vector<std::string>& fragments) {
     if (all) return static_cast<pid_t>(std::stoi(name));
   }
   return 0;
+}
+
+bool wait_until_gone(pid_t pid, std::chrono::milliseconds timeout) {
+  const int fd = static_cast<int>(syscall(SYS_pidfd_open, pid, 0));
+  if (fd < 0) return !process_alive(pid);
+  pollfd pfd{fd, POLLIN, 0};
+  const int ready = poll(&pfd, 1, static_cast<int>(timeout.count()));
+  close(fd);
+  return ready > 0 || !process_alive(pid);
+}
+
+std::vector<std::string> shm_files_of(const std::map<std::string, std::vector<pid_t>>& pids) {
+  const std::string shm = "/dev/shm/";
+  std::set<std::string> names;
+  const auto note = [&](const std::string& path) {
+    if (path.rfind(shm, 0) == 0) names.insert(path.substr(shm.size()));
+  };
+  for (const auto& [service, service_pids] : pids) {
+    for (pid_t pid : service_pids) {
+      const std::string proc = "/proc/" + std::to_string(pid);
+      // A maps line ends in the mapped file's path (" (deleted)" once unlinked).
+      std::ifstream maps(proc + "/maps");
+      for (std::string line; std::getline(maps, line);) {
+        const std::size_t at = line.find(shm);
+        if (at != std::string::npos) note(line.substr(at, line.find(' ', at) - at));
+      }
+      std::error_code ec;
+      for (const auto& fd : std::filesystem::directory_iterator(proc + "/fd", ec)) {
+        note(std::filesystem::read_symlink(fd.path(), ec).string());
+      }
+    }
+  }
+  return {names.begin(), names.end()};
 }
 
 bool process_alive(pid_t pid) {

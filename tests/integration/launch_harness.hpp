@@ -87,7 +87,7 @@ extern const char* const kNoisyLockstepPath;
 
 // The default services with a realtime plant, stepping to 1 rad/s for 600 s:
 // a graph that runs until stopped. Written into `dir`; returns its path.
-std::string realtime_graph(const std::string& dir);
+std::string realtime_graph(const std::string& dir, const std::string& sections = "");
 
 // A hook that sends `signal_number` to the newest process of `service` once a
 // line containing `when` appears (once).
@@ -103,6 +103,11 @@ struct CsvTable {
 CsvTable read_csv(const std::string& path);
 
 bool process_alive(pid_t pid);
+// Waits on the process itself (pidfd), bounded: true once it is gone.
+bool wait_until_gone(pid_t pid, std::chrono::milliseconds timeout);
+// The files in /dev/shm (names) that the processes map or hold open: their
+// shared-memory segments, ports, semaphores and locks, and no other run's.
+std::vector<std::string> shm_files_of(const std::map<std::string, std::vector<pid_t>>& pids);
 // The pid of a process whose command line holds every one of `fragments`
 // (argv joined by NULs, so "launch" + '\0' matches the whole argument), or 0.
 pid_t find_process(const std::vector<std::string>& fragments);

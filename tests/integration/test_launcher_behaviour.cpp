@@ -1,9 +1,7 @@
 // The launcher as a user meets it: stopping on signals without orphans or
 // leftovers, refusing bad configs before starting anything, and --help.
 #include <gtest/gtest.h>
-#include <poll.h>
 #include <signal.h>
-#include <sys/syscall.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -13,39 +11,20 @@
 namespace ddsbot::testing {
 namespace {
 
-std::vector<std::string> fastdds_shm_entries() {
-  std::vector<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator("/dev/shm")) {
-    const std::string name = entry.path().filename().string();
-    if (name.find("fastrtps") != std::string::npos ||
-        name.find("fast_datasharing") != std::string::npos) {
-      names.push_back(name);
-    }
-  }
-  return names;
-}
-
-// Waits on the process itself (pidfd), bounded: true once it is gone.
-bool wait_until_gone(pid_t pid, std::chrono::milliseconds timeout) {
-  const int fd = static_cast<int>(syscall(SYS_pidfd_open, pid, 0));
-  if (fd < 0) return !process_alive(pid);
-  pollfd pfd{fd, POLLIN, 0};
-  const int ready = poll(&pfd, 1, static_cast<int>(timeout.count()));
-  close(fd);
-  return ready > 0 || !process_alive(pid);
-}
-
 class StopSignal : public ::testing::TestWithParam<int> {};
 
 TEST_P(StopSignal, StopsEveryServiceWithinTwoSecondsAndLeavesNothingBehind) {
   const int signal_number = GetParam();
   const std::string dir = make_test_dir("stop_signal_" + std::to_string(signal_number));
   std::chrono::steady_clock::time_point signalled;
-  const LaunchResult run = run_launch(realtime_graph(dir), 140 + signal_number % 10,
+  std::vector<std::string> shm_files;  // the run's own, over shared memory
+  const LaunchResult run = run_launch(realtime_graph(dir, "dds: { transport: automatic }\n"),
+                                      140 + signal_number % 10,
                                       {"--duration", "0"}, std::chrono::seconds(60),
                                       [&](const std::string& line, pid_t launcher,
-                                          const std::map<std::string, std::vector<pid_t>>&) {
+                                          const std::map<std::string, std::vector<pid_t>>& pids) {
                                         if (line.find("[plant] t=1.0 s") != std::string::npos) {
+                                          shm_files = shm_files_of(pids);
                                           signalled = std::chrono::steady_clock::now();
                                           kill(launcher, signal_number);
                                         }
@@ -72,7 +51,13 @@ TEST_P(StopSignal, StopsEveryServiceWithinTwoSecondsAndLeavesNothingBehind) {
   for (const auto& [service, pids] : run.pids) {
     for (pid_t pid : pids) EXPECT_FALSE(process_alive(pid)) << service;
   }
-  EXPECT_EQ(fastdds_shm_entries(), std::vector<std::string>{});
+  // Shared memory between the services, and every segment, port and lock of
+  // theirs gone with them. Other tests' runs may have theirs in /dev/shm
+  // meanwhile.
+  EXPECT_FALSE(shm_files.empty());
+  for (const std::string& name : shm_files) {
+    EXPECT_FALSE(std::filesystem::exists("/dev/shm/" + name)) << name;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(IntAndTerm, StopSignal, ::testing::Values(SIGINT, SIGTERM));

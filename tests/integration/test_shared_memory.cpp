@@ -1,16 +1,17 @@
 // dds.transport: automatic, Fast DDS's shared memory between the processes of
-// one host (and shm, shared memory alone, with no UDP socket). The lockstep graph gives the traces it gives over UDP, byte for
-// byte, while its segments are in /dev/shm; a clean end removes them; a run
-// killed outright (SIGKILL of the launcher and every service) leaves them,
-// and the next launch removes them; two runs at once stay exact; `ddsbot
-// bench --transport automatic` measures over it. Its own
-// executable, run alone: the launcher tests check that a UDP run leaves
-// nothing in /dev/shm, and the next launch here cleans what it finds.
+// one host, and shm, shared memory alone with no UDP socket. The lockstep
+// graph gives the traces it gives over UDP, byte for byte, while its segments
+// are in /dev/shm; a clean end removes them; whatever a kill leaves (of the
+// whole group, of one service, of the launcher alone) the next launch
+// removes; two runs at once stay exact; `ddsbot bench --transport` measures
+// over it. Its own executable, run alone: these tests look at the whole of
+// /dev/shm, and their killed runs leave files there until their next launch.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/inotify.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -24,12 +25,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Fast DDS's files in /dev/shm (segments, ports, their locks).
+// Fast DDS's files in /dev/shm (segments, ports, their locks, the ports'
+// semaphores).
 std::set<std::string> fastdds_shm_files() {
   std::set<std::string> names;
   for (const auto& entry : fs::directory_iterator("/dev/shm")) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind("fastrtps_", 0) == 0) names.insert(name);
+    if (name.rfind("fastrtps_", 0) == 0 || name.rfind("sem.fastrtps_", 0) == 0) names.insert(name);
   }
   return names;
 }
@@ -69,11 +71,18 @@ TEST(SharedMemory, TheLockstepGraphGivesTheTracesOfUdpAndLeavesNothingAtItsEnd) 
   EXPECT_TRUE(left.empty()) << *left.begin();
 }
 
-TEST(SharedMemory, AKilledRunsSegmentsAreRemovedByTheNextLaunch) {
-  const std::string dir = make_test_dir("shm_killed");
+// Killed over automatic (exclusive ports) and over shm (discovery's shared
+// port too, which `fastdds shm clean` 2.9.1 would leave). The next launch is
+// on another domain, so it reuses none of the dead run's ports: what goes,
+// the launcher's cleaner removed.
+class KilledRun : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(KilledRun, LeavesSegmentsAndPortsThatTheNextLaunchRemoves) {
+  const std::string transport = GetParam();
+  const std::string dir = make_test_dir("shm_killed_" + transport);
   std::set<std::string> during;
   const LaunchResult killed = run_launch(
-      graph_over(dir, "killed", "automatic", "plant: { clock: realtime }\nrun: { duration_s: 0 }\n"),
+      graph_over(dir, "killed", transport, "plant: { clock: realtime }\nrun: { duration_s: 0 }\n"),
       182, {}, std::chrono::seconds(60),
       [&](const std::string& line, pid_t launcher, const std::map<std::string, std::vector<pid_t>>& pids) {
         if (!during.empty() || line.rfind("[plant] t=1.0 s", 0) != 0) return;
@@ -90,13 +99,65 @@ TEST(SharedMemory, AKilledRunsSegmentsAreRemovedByTheNextLaunch) {
   for (const std::string& name : during) {
     if (fs::exists("/dev/shm/" + name)) left.insert(name);
   }
-  // Killed, nobody closed them.
+  // Killed, nobody closed them: segments, ports, and their locks.
   ASSERT_FALSE(left.empty());
-  const LaunchResult next = run_launch(graph_over(dir, "next", "automatic", "run: { duration_s: 2 }\n"),
-                                       182, {}, std::chrono::seconds(60));
+  const bool shared_port_left = std::any_of(left.begin(), left.end(), [](const std::string& name) {
+    return name.size() > 3 && name.compare(name.size() - 3, 3, "_sl") == 0;
+  });
+  EXPECT_EQ(shared_port_left, transport == "shm");
+  const LaunchResult next = run_launch(graph_over(dir, "next", transport, "run: { duration_s: 2 }\n"),
+                                       188, {}, std::chrono::seconds(60));
   EXPECT_EQ(next.verdict(), "complete") << next.text();
   for (const std::string& name : left) EXPECT_FALSE(fs::exists("/dev/shm/" + name)) << name;
+  EXPECT_TRUE(fastdds_shm_files().empty());
+  // Five services and the launcher: a segment and a port each, all found dead.
+  const auto& cleanup = next.summary["shm_cleanup"];
+  EXPECT_EQ(cleanup["segments"], 6) << cleanup.dump();
+  EXPECT_GE(cleanup["ports"], 6) << cleanup.dump();
+  EXPECT_EQ(cleanup["in_use"], 0) << cleanup.dump();
+  EXPECT_EQ(cleanup["problem"], "") << cleanup.dump();
 }
+
+INSTANTIATE_TEST_SUITE_P(SharedMemory, KilledRun, ::testing::Values("automatic", "shm"));
+
+// The other kills over automatic: of one service (the scenario, which does
+// not come back), and of the launcher alone (its services then stop on their
+// own). Whatever the run's processes mapped or held in /dev/shm is gone once
+// the next launch, on another domain, has run.
+class AnyKill : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(AnyKill, LeavesNothingOnceTheNextLaunchHasRun) {
+  const std::string victim = GetParam();
+  const std::string dir = make_test_dir("shm_any_kill_" + victim);
+  std::vector<std::string> files;
+  std::vector<pid_t> run_pids;
+  const LaunchResult killed = run_launch(
+      graph_over(dir, "killed", "automatic", "plant: { clock: realtime }\nrun: { duration_s: 3 }\n"),
+      192, {}, std::chrono::seconds(60),
+      [&](const std::string& line, pid_t launcher, const std::map<std::string, std::vector<pid_t>>& pids) {
+        if (!files.empty() || line.rfind("[plant] t=1.0 s", 0) != 0) return;
+        files = shm_files_of(pids);
+        for (const auto& [service, service_pids] : pids) {
+          run_pids.insert(run_pids.end(), service_pids.begin(), service_pids.end());
+        }
+        kill(victim == "launcher" ? launcher : pids.at(victim).back(), SIGKILL);
+      });
+  ASSERT_FALSE(killed.timed_out) << killed.text();
+  ASSERT_FALSE(files.empty()) << killed.text();
+  for (pid_t pid : run_pids) ASSERT_TRUE(wait_until_gone(pid, std::chrono::seconds(10))) << pid;
+  // The killed process's segment and port outlived everyone.
+  ASSERT_TRUE(std::any_of(files.begin(), files.end(),
+                          [](const std::string& name) { return fs::exists("/dev/shm/" + name); }));
+  const LaunchResult next = run_launch(graph_over(dir, "next", "automatic", "run: { duration_s: 1 }\n"),
+                                       193, {}, std::chrono::seconds(60));
+  EXPECT_EQ(next.verdict(), "complete") << next.text();
+  // At least the dead process's own segment and port.
+  EXPECT_GE(next.summary["shm_cleanup"]["segments"], 1) << next.text();
+  EXPECT_GE(next.summary["shm_cleanup"]["ports"], 1) << next.text();
+  for (const std::string& name : files) EXPECT_FALSE(fs::exists("/dev/shm/" + name)) << name;
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedMemory, AnyKill, ::testing::Values("scenario", "launcher"));
 
 // Two runs on one domain at once, both over shared memory, each in its own
 // partition: each gives the solo run's traces. The second launch's cleaner

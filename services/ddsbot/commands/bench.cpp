@@ -26,6 +26,7 @@
 #include "ddsbot_node/lifecycle.hpp"
 #include "ddsbot_core/cyclic_clock.hpp"
 #include "ddsbot_config/config_enums.hpp"
+#include "ddsbot_config/tables.hpp"
 
 namespace ddsbot::launcher {
 
@@ -36,7 +37,7 @@ namespace {
 const char* const kHelp = R"(Each figure, and where it comes from:
   pingpong_p50_us, pingpong_p99_us   one WheelState there and back between two processes
       (ddsbot-pingpong), with the control path's QoS (a reliable writer, a best-effort
-      reader) and the runs' transport (UDP over loopback, or --transport's): the bound
+      reader) and the runs' transport (--transport): the bound
       of a tick
   pingpong_reliable_p50_us, _p99_us  the same with a reliable reader: what a reliable
       control path would cost
@@ -65,9 +66,9 @@ const char* const kHelp = R"(Each figure, and where it comes from:
       vCPU can be descheduled for milliseconds); interleaving puts both under the same
       weather
   rss_mib                            each process's resident memory at the run's end
-  transport                          the dds.transport of every run: udp, automatic
-      (Fast DDS's shared memory between the processes of this host, UDP for discovery), or
-      shm (shared memory only))";
+  transport                          the dds.transport of every run: automatic (Fast DDS's
+      shared memory between the processes of this host, UDP for discovery), udp, or shm
+      (shared memory only))";
 
 struct Run {
   int exit_code = -1;
@@ -296,11 +297,13 @@ CLI::App* add_bench_command(CLI::App& app, BenchRequest& request) {
   command->add_option("--domain", request.domain_id, "DDS domain of the runs (and the next two)")
       ->check(CLI::Range(0, 230));
   command->add_flag("--json", request.json_only, "print only the JSON line");
+  request.transport = config::to_string(config::dds_table().defaults().transport);
   command
       ->add_option("--transport", request.transport,
-                   "every run, the ping-pong's too, with this dds.transport: udp (the shipped "
-                   "config's), automatic (shared memory between the processes, UDP for "
-                   "discovery) or shm (shared memory only)")
+                   "every run, the ping-pong's too, with this dds.transport: automatic (shared "
+                   "memory between the processes, UDP for discovery), udp or shm (shared memory "
+                   "only); default: dds.transport's")
+      ->capture_default_str()
       ->check(CLI::IsMember(config::enum_names<config::DdsTransport>()));
   command->add_flag("--rt", request.realtime_options,
                     "run the realtime graphs with launch's --rt: the control path under SCHED_FIFO "

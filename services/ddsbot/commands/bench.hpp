@@ -25,8 +25,9 @@ struct BenchRequest {
   int domain_id = 230;       // the runs use this domain and the two below it
   bool json_only = false;
   bool realtime_options = false;  // --rt: the realtime runs with launch's --rt
-  // --transport: every run with this dds.transport (udp, automatic).
-  std::string transport = "udp";
+  // --transport: every run with this dds.transport; add_bench_command sets
+  // dds.transport's declared default.
+  std::string transport;
 };
 
 CLI::App* add_bench_command(CLI::App& app, BenchRequest& request);

@@ -365,21 +365,43 @@ void Launcher::stop_discovery_server(ChildProcess& server) {
   }
 }
 
-void Launcher::clean_shared_memory() {
-  const std::optional<ShmCleanup> cleaned = clean_fastdds_shm();
-  if (!cleaned) return;
-  if (!cleaned->problem.empty()) {
-    say("cannot clean /dev/shm of what a killed run left: %s", cleaned->problem.c_str());
-  } else if (cleaned->zombie_segments + cleaned->zombie_ports > 0) {
-    say("cleaned /dev/shm of %d shared-memory segment(s) and %d port(s) a killed run left "
-        "(fastdds shm clean)",
-        cleaned->zombie_segments, cleaned->zombie_ports);
+void Launcher::prepare_shared_memory() {
+  // Fast DDS 2.9.1: a restarted listener takes over its dead predecessor's
+  // port by making it anew, while the processes that outlived it keep
+  // writing into the old one (fixed upstream in eProsima/Fast-DDS#4728).
+  // What they send seldom (a parameter change, odometry's resume) is lost.
+  std::string restarting;
+  for (const Service& service : services_) {
+    if (service.spec.restart == config::RestartPolicy::never) continue;
+    restarting += (restarting.empty() ? "" : ", ") + service.spec.name;
+  }
+  if (config_.dds.transport != config::DdsTransport::udp && !restarting.empty()) {
+    say("warning: over dds.transport: %s a restarted service may miss what the others send it "
+        "(Fast DDS 2.9.1), and these restart on failure: %s; udp has no such gap",
+        config::to_string(config_.dds.transport), restarting.c_str());
+  }
+  const auto cleaning_started = std::chrono::steady_clock::now();
+  const ShmCleanup cleaned = clean_fastdds_shm();
+  shm_cleanup_ = {
+      {"segments", cleaned.zombie_segments},
+      {"ports", cleaned.zombie_ports},
+      {"stray_files", cleaned.stray_files},
+      {"in_use", cleaned.in_use},
+      {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - cleaning_started)
+                     .count()},
+      {"problem", cleaned.problem}};
+  if (!cleaned.problem.empty()) {
+    say("cannot clean /dev/shm of what a killed run left: %s", cleaned.problem.c_str());
+  } else if (cleaned.zombie_segments + cleaned.zombie_ports + cleaned.stray_files > 0) {
+    say("cleaned /dev/shm of %d shared-memory segment(s), %d port(s) and %d stray file(s) a "
+        "killed run left",
+        cleaned.zombie_segments, cleaned.zombie_ports, cleaned.stray_files);
   }
 }
 
 int Launcher::run() {
   dds::ShutdownSignal shutdown;
-  clean_shared_memory();
+  prepare_shared_memory();
   const dds::Network network = graph_network(config_, kLauncherIdentity);
   // First, so that every client (this launcher's participant too) finds it.
   const std::unique_ptr<ChildProcess> discovery_server = start_discovery_server(network);
@@ -480,6 +502,7 @@ int Launcher::run() {
   report_["never_ready"] = never_ready ? before_stop.not_ready : std::vector<std::string>{};
   report_["missed_ticks"] = snap.missed_states;
   report_["services"] = services_json();
+  report_["shm_cleanup"] = shm_cleanup_;
   if (outcome == Outcome::failed) {
     say("run failed");
   } else if (signal_number == 0) {

@@ -68,7 +68,7 @@ class Launcher {
   void stop_all();
   std::unique_ptr<ChildProcess> start_discovery_server(const dds::Network& network);
   // What a killed run left in /dev/shm, removed and said (shm_cleanup.hpp).
-  void clean_shared_memory();
+  void prepare_shared_memory();  // cleans /dev/shm; warns of shared memory's restart gap
   void stop_discovery_server(ChildProcess& server);
   double now_s() const;
 
@@ -90,6 +90,7 @@ class Launcher {
   // What went wrong, as said: the summary's "problems".
   void problem(const char* format, ...) __attribute__((format(printf, 2, 3)));
   std::vector<std::string> problems_;
+  nlohmann::json shm_cleanup_;  // what prepare_shared_memory removed: the summary's
   nlohmann::json report_;
 };
 

@@ -1,56 +1,178 @@
 #include "launch/shm_cleanup.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <filesystem>
-#include <vector>
+#include <fstream>
+#include <set>
+#include <system_error>
 
-#include "launch/child_process.hpp"
+// Fast DDS 2.x names its files in /dev/shm `fastrtps_<16 hex>` (a segment)
+// and `fastrtps_port<N>` (a port). Beside each is a lock file: `_el`, which
+// its owner holds with flock(LOCK_EX) while it lives, or `_sl`, which every
+// reader of a shared port (shm's discovery port) holds with LOCK_SH. A port
+// also has a semaphore, `sem.fastrtps_port<N>_mutex`. A lock that
+// flock(LOCK_EX | LOCK_NB) takes is held by no living process; that is
+// Fast DDS's own test (RobustExclusiveLock::is_locked).
+//
+// That test is not enough, and so this is written here rather than left to
+// `fastdds shm clean` (Fast DDS 2.9.1, Debian 12), which makes only it:
+// - A process that writes to a dead listener's port makes the test and,
+//   finding the lock free, deletes the lock file; the port and its
+//   semaphore are then left with no lock at all, which the tool never sees.
+// - Those writers still map the port. Were it deleted while a restarted
+//   listener (a service the launcher brought back) takes over its number,
+//   they would keep writing into the deleted file. So nothing that a living
+//   process maps is removed, lock or none.
+// - The tool's pattern for `_sl` never matches, so the discovery port a
+//   killed `transport: shm` run leaves would stay for ever.
+// - It costs 0.8 s of Python start-up, too much for every launch of a sweep.
+//
+// A process making a file creates it, then locks it: a file made within the
+// last second may be unlocked only because its maker is between the two, and
+// is left alone. A lock file's time says when it was made (a lock does not
+// touch it); a segment's says when it was last written, so a segment with a
+// lock goes by its lock's. Every file a killed run left was made before its
+// graph started.
 
 namespace ddsbot::launcher {
 namespace {
 
-constexpr auto kCleanerTimeout = std::chrono::seconds(20);
+namespace fs = std::filesystem;
 
-bool fastdds_shm_in_use() {
-  std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator("/dev/shm", ec)) {
-    if (entry.path().filename().string().rfind("fastrtps_", 0) == 0) return true;
-  }
-  return false;
+constexpr std::string_view kPrefix = "fastrtps_";
+constexpr std::string_view kPortPrefix = "fastrtps_port";
+constexpr std::string_view kSemaphorePrefix = "sem.fastrtps_";
+constexpr auto kYoungestZombie = std::chrono::seconds(1);
+
+bool starts_with(const std::string& text, std::string_view start) {
+  return text.compare(0, start.size(), start) == 0;
 }
 
-// "3 zombie segments cleaned" in the cleaner's lines: 3; 0 when absent.
-int count_in(const std::vector<std::string>& lines, const std::string& what) {
-  for (const std::string& line : lines) {
-    const std::size_t at = line.find(" " + what);
-    if (at == std::string::npos) continue;
-    try {
-      return std::stoi(line.substr(0, at));
-    } catch (const std::exception&) {
-      return 0;
+bool ends_with(const std::string& text, std::string_view end) {
+  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
+}
+
+bool is_lock(const std::string& name) { return ends_with(name, "_el") || ends_with(name, "_sl"); }
+
+std::string semaphore_of(const std::string& port) { return "sem." + port + "_mutex"; }
+
+// The names in `dir` that some process maps, from every /proc/PID/maps this
+// process may read (its user's processes; root: all).
+std::set<std::string> mapped_names(const std::string& dir) {
+  const std::string prefix = fs::path(dir).lexically_normal().string() + "/";
+  std::set<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator("/proc", ec)) {
+    const std::string pid = entry.path().filename().string();
+    if (pid.empty() || pid[0] < '0' || pid[0] > '9') continue;
+    std::ifstream maps(entry.path() / "maps");
+    for (std::string line; std::getline(maps, line);) {
+      const std::size_t at = line.find(prefix);
+      if (at == std::string::npos) continue;
+      const std::size_t from = at + prefix.size();
+      names.insert(line.substr(from, line.find(' ', from) - from));
     }
   }
-  return 0;
+  return names;
+}
+
+bool young(const fs::path& path) {
+  std::error_code ec;
+  const auto made = fs::last_write_time(path, ec);
+  return ec || fs::file_time_type::clock::now() - made < kYoungestZombie;
+}
+
+// Held until destroyed: the lock at `path`, if nobody else holds it.
+class FreeLock {
+ public:
+  explicit FreeLock(const fs::path& path)
+      : fd_(open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW)) {
+    if (fd_ >= 0 && flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      close(fd_);
+      fd_ = -1;
+    }
+  }
+  ~FreeLock() {
+    if (fd_ >= 0) close(fd_);
+  }
+  FreeLock(const FreeLock&) = delete;
+  FreeLock& operator=(const FreeLock&) = delete;
+  bool taken() const { return fd_ >= 0; }
+
+ private:
+  int fd_;
+};
+
+void remove_quietly(const fs::path& path) {
+  std::error_code ignored;
+  fs::remove(path, ignored);
 }
 
 }  // namespace
 
-std::optional<ShmCleanup> clean_fastdds_shm() {
-  if (!fastdds_shm_in_use()) return std::nullopt;
+ShmCleanup clean_fastdds_shm(const std::string& dir) {
   ShmCleanup result;
-  const std::optional<std::string> tool = find_executable("fastdds");
-  if (!tool) {
-    result.problem = "fastdds (Debian: fastdds-tools) not found";
+  std::set<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (starts_with(name, kPrefix) || starts_with(name, kSemaphorePrefix)) names.insert(name);
+  }
+  if (ec) {
+    result.problem = "cannot read " + dir + ": " + ec.message();
     return result;
   }
-  const FinishedProgram cleaner = run_to_end(*tool, {"shm", "clean"}, kCleanerTimeout);
-  if (cleaner.timed_out) {
-    result.problem = "fastdds shm clean took longer than 20 s";
-  } else if (cleaner.exit.failed()) {
-    result.problem = "fastdds shm clean " + cleaner.exit.describe();
+  if (names.empty()) return result;
+  const std::set<std::string> mapped = mapped_names(dir);
+  const auto path = [&](const std::string& name) { return fs::path(dir) / name; };
+  const auto removable = [&](const std::string& name) {
+    return mapped.count(name) == 0 && !young(path(name));
+  };
+
+  for (const std::string& object : names) {
+    if (!starts_with(object, kPrefix) || is_lock(object)) continue;
+    const bool port = starts_with(object, kPortPrefix);
+    const std::string semaphore = semaphore_of(object);
+    const std::string lock = names.count(object + "_el")   ? object + "_el"
+                             : names.count(object + "_sl") ? object + "_sl"
+                                                           : std::string();
+    // A segment's time is its last write; its lock's, when it was made.
+    if (mapped.count(object) || mapped.count(semaphore) || young(path(lock.empty() ? object : lock))) {
+      ++result.in_use;
+      continue;
+    }
+    if (!lock.empty()) {
+      FreeLock free(path(lock));
+      if (!free.taken()) {
+        ++result.in_use;
+        continue;
+      }
+      remove_quietly(path(lock));
+    }
+    remove_quietly(path(object));
+    if (port) remove_quietly(path(semaphore));
+    ++(port ? result.zombie_ports : result.zombie_segments);
   }
-  result.zombie_segments = count_in(cleaner.lines, "zombie segments cleaned");
-  result.zombie_ports = count_in(cleaner.lines, "zombie ports cleaned");
+  // What is left of an object already gone: a free lock, an unmapped semaphore.
+  for (const std::string& name : names) {
+    if (!fs::exists(path(name), ec) || !removable(name)) continue;
+    if (is_lock(name)) {
+      if (fs::exists(path(name.substr(0, name.size() - 3)), ec)) continue;
+      FreeLock free(path(name));
+      if (!free.taken()) continue;
+      remove_quietly(path(name));
+      ++result.stray_files;
+    } else if (starts_with(name, kSemaphorePrefix)) {
+      const std::string port = name.substr(4, name.size() - 4 - std::string_view("_mutex").size());
+      if (!ends_with(name, "_mutex") || fs::exists(path(port), ec)) continue;
+      remove_quietly(path(name));
+      ++result.stray_files;
+    }
+  }
   return result;
 }
 

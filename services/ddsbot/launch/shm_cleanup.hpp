@@ -1,25 +1,27 @@
 // What a killed run leaves of Fast DDS's shared-memory transport
-// (dds.transport: automatic): its segments and port files in /dev/shm stay
+// (dds.transport: automatic or shm): its segments and ports stay in /dev/shm
 // when a process dies without closing them (SIGKILL, the OOM killer, a power
 // cut). `ddsbot launch` removes them before it starts a graph.
 #pragma once
 
-#include <optional>
 #include <string>
 
 namespace ddsbot::launcher {
 
+inline constexpr const char* kFastDdsShmDir = "/dev/shm";
+
 struct ShmCleanup {
   int zombie_segments = 0;
   int zombie_ports = 0;
-  std::string problem;  // non-empty: the cleaner could not run, and why
+  int stray_files = 0;  // a lock or a port's semaphore whose segment or port was gone
+  int in_use = 0;       // segments and ports some living process holds or maps
+  std::string problem;  // non-empty: the directory could not be read, and why
 };
 
-// Removes the segments and ports of processes that are gone: Fast DDS's own
-// `fastdds shm clean` (fastdds-tools), which knows them by their free locks,
-// and leaves those of live processes (another run's) alone. It takes most of
-// a second, so it runs only when /dev/shm holds Fast DDS files at all;
-// nullopt when it holds none.
-std::optional<ShmCleanup> clean_fastdds_shm();
+// Removes, from `dir`, the Fast DDS segments and ports that no living process
+// holds or maps, and leaves those of live processes (another run's) alone.
+// It takes a few system calls per file and a read of every process's maps
+// (about 1.5 ms for 70 processes), so every launch runs it.
+ShmCleanup clean_fastdds_shm(const std::string& dir = kFastDdsShmDir);
 
 }  // namespace ddsbot::launcher

@@ -104,10 +104,11 @@ const Table<DdsSection>& dds_table() {
           "DDS domain; --domain, else DDSBOT_DOMAIN_ID in the environment, overrides it"),
       choice<&DdsSection::transport>(
           "transport", DdsTransport::udp,
-          "udp: every sample over UDP; automatic: Fast DDS's shared memory between the "
-          "processes of one host (UDP to other hosts and for discovery); shm: shared memory "
-          "only, discovery too, for a graph on one host (no dds.peers, no discovery server); a "
-          "killed run's segments are cleaned by the next launch"),
+          "udp: every sample over UDP, nothing in /dev/shm; automatic: Fast DDS's shared memory "
+          "between the processes of one host (UDP to other hosts and for discovery), but a "
+          "restarted service may then miss what the others send it (Fast DDS 2.9.1); shm: shared "
+          "memory only, discovery too, for a graph on one host (no dds.peers, no discovery "
+          "server); a killed run's segments are cleaned by the next launch"),
       text_list<&DdsSection::peers>(
           "peers",
           "a graph over several hosts: every host's IPv4 address, the same list on each; a "
