@@ -29,7 +29,8 @@
 //   process maps is removed, lock or none.
 // - The tool's pattern for `_sl` never matches, so the discovery port a
 //   killed `transport: shm` run leaves would stay for ever.
-// - It costs 0.8 s of Python start-up, too much for every launch of a sweep.
+// - It costs a quarter of a second of Python start-up (docs/performance.md),
+//   too much for every launch of a sweep.
 //
 // A process making a file creates it, then locks it: a file made within the
 // last second may be unlocked only because its maker is between the two, and

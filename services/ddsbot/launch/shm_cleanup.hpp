@@ -21,7 +21,7 @@ struct ShmCleanup {
 // Removes, from `dir`, the Fast DDS segments and ports that no living process
 // holds or maps, and leaves those of live processes (another run's) alone.
 // It takes a few system calls per file and a read of every process's maps
-// (about 1.5 ms for 70 processes), so every launch runs it.
+// (about 2 ms for 80 processes), so every launch runs it.
 ShmCleanup clean_fastdds_shm(const std::string& dir = kFastDdsShmDir);
 
 }  // namespace ddsbot::launcher
