@@ -35,7 +35,8 @@ add_library(ddsbot_cli STATIC
   launch/run_summary.cpp
   launch/recording_summary.cpp
   launch/scheduling.cpp
-  launch/shm_cleanup.cpp)
+  launch/shm_cleanup.cpp
+  launch/port_tombstones.cpp)
 add_library(ddsbot::cli ALIAS ddsbot_cli)
 target_include_directories(ddsbot_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The recorder's node library for the recording's export (MCAP -> tables), the

@@ -62,13 +62,19 @@ scenario:
   EXPECT_EQ(run.summary["restarts"][0]["why"], "killed by signal 9 (Killed)");
 }
 
-TEST(Restart, OdometryResumesFromItsLastEstimate) {
+// Over every transport. Over shared memory the restarted odometry must not
+// take its dead predecessor's port, into whose old segment the launcher
+// would go on writing the one resume sample (port_tombstones.hpp).
+class RestartOver : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RestartOver, OdometryResumesFromItsLastEstimate) {
+  const std::string transport = GetParam();
   // Straight ahead at 0.05 m/s for 20 s; odometry is killed at 3 s. Started
   // again from pose 0 it would end 0.15 m short; resumed, it ends where the
   // ground truth is, within the quantization bound of the path test (well
   // under a millimetre for 1 m straight).
-  const std::string dir = make_test_dir("restart_odometry");
-  const std::string config = write_graph(dir, R"(
+  const std::string dir = make_test_dir("restart_odometry_" + transport);
+  const std::string config = write_graph(dir, "dds: { transport: " + transport + " }\n" + R"(
 plant: { clock: lockstep }
 scenario:
   segments:
@@ -81,7 +87,8 @@ services:
   - { name: scenario, executable: ddsbot-scenario }
 )");
   const LaunchResult run =
-      run_launch(config, 161, {"--duration", "20", "--trace-dir", dir}, std::chrono::seconds(60),
+      run_launch(config, transport == "udp" ? 161 : transport == "automatic" ? 163 : 164,
+                 {"--duration", "20", "--trace-dir", dir}, std::chrono::seconds(60),
                  kill_service_at("odometry", "[plant] t=3.0 s"));
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
@@ -90,6 +97,8 @@ services:
   EXPECT_LT(1e3 * run.summary["pose"]["position_error_m"].get<double>(), 1.0) << run.text();
   EXPECT_EQ(count_lines_starting(read_file(dir + "/odometry.csv"), "seq,"), 1u);
 }
+
+INSTANTIATE_TEST_SUITE_P(Restart, RestartOver, ::testing::Values("udp", "automatic", "shm"));
 
 TEST(Restart, NotForAServiceWhoseConfigurationIsBad) {
   // "--wheel middle" is refused with exit code 2: restarting cannot help.

@@ -272,6 +272,7 @@ Launcher::Outcome Launcher::handle_exit(Service& service, double t_s, const Moni
 Launcher::Outcome Launcher::supervise(Monitor& monitor, const dds::ShutdownSignal& shutdown) {
   bool announced_ready = false;
   double next_memory_s = 0.0;
+  const bool shared_memory = config_.dds.transport != config::DdsTransport::udp;
   while (!shutdown.requested()) {
     wait_for_output(20);
     const double t_s = now_s();
@@ -291,9 +292,16 @@ Launcher::Outcome Launcher::supervise(Monitor& monitor, const dds::ShutdownSigna
         monitor.offer_resume();
         start(service);
       }
+      if (shared_memory && service.port_locks.empty() && service.process &&
+          service.process->running()) {
+        service.port_locks = port_locks_held_by(service.process->pid());
+      }
       if (!service.process || !service.process->running() || !service.process->poll_exit()) {
         continue;
       }
+      // Before anything restarts it (port_tombstones.hpp).
+      port_tombstones_.hold(service.port_locks);
+      service.port_locks.clear();
       const Outcome exit_outcome = handle_exit(service, t_s, snap);
       if (exit_outcome != Outcome::running && outcome != Outcome::failed) outcome = exit_outcome;
     }
@@ -365,21 +373,7 @@ void Launcher::stop_discovery_server(ChildProcess& server) {
   }
 }
 
-void Launcher::prepare_shared_memory() {
-  // Fast DDS 2.9.1: a restarted listener takes over its dead predecessor's
-  // port by making it anew, while the processes that outlived it keep
-  // writing into the old one (fixed upstream in eProsima/Fast-DDS#4728).
-  // What they send seldom (a parameter change, odometry's resume) is lost.
-  std::string restarting;
-  for (const Service& service : services_) {
-    if (service.spec.restart == config::RestartPolicy::never) continue;
-    restarting += (restarting.empty() ? "" : ", ") + service.spec.name;
-  }
-  if (config_.dds.transport != config::DdsTransport::udp && !restarting.empty()) {
-    say("warning: over dds.transport: %s a restarted service may miss what the others send it "
-        "(Fast DDS 2.9.1), and these restart on failure: %s; udp has no such gap",
-        config::to_string(config_.dds.transport), restarting.c_str());
-  }
+void Launcher::clean_shared_memory() {
   const auto cleaning_started = std::chrono::steady_clock::now();
   const ShmCleanup cleaned = clean_fastdds_shm();
   shm_cleanup_ = {
@@ -401,7 +395,7 @@ void Launcher::prepare_shared_memory() {
 
 int Launcher::run() {
   dds::ShutdownSignal shutdown;
-  prepare_shared_memory();
+  clean_shared_memory();
   const dds::Network network = graph_network(config_, kLauncherIdentity);
   // First, so that every client (this launcher's participant too) finds it.
   const std::unique_ptr<ChildProcess> discovery_server = start_discovery_server(network);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "launch/child_process.hpp"
+#include "launch/port_tombstones.hpp"
 #include "ddsbot_config/config.hpp"
 #include "launch/config_handoff.hpp"
 #include "ddsbot_dds/network.hpp"
@@ -48,6 +49,7 @@ class Launcher {
     RssHistory rss;  // for the RSS at a tenth of the run
     bool reported_exit = false;  // its exit was already said during the run
     std::vector<int> pids;             // every process it had, in order
+    std::vector<std::string> port_locks;  // its shared-memory ports' (port_tombstones.hpp)
     nlohmann::json exits = nlohmann::json::array();  // how each ended (the summary's)
   };
   void record_exit(Service& service, const ExitInfo& exit, bool while_stopping);
@@ -68,7 +70,7 @@ class Launcher {
   void stop_all();
   std::unique_ptr<ChildProcess> start_discovery_server(const dds::Network& network);
   // What a killed run left in /dev/shm, removed and said (shm_cleanup.hpp).
-  void prepare_shared_memory();  // cleans /dev/shm; warns of shared memory's restart gap
+  void clean_shared_memory();
   void stop_discovery_server(ChildProcess& server);
   double now_s() const;
 
@@ -90,7 +92,8 @@ class Launcher {
   // What went wrong, as said: the summary's "problems".
   void problem(const char* format, ...) __attribute__((format(printf, 2, 3)));
   std::vector<std::string> problems_;
-  nlohmann::json shm_cleanup_;  // what prepare_shared_memory removed: the summary's
+  nlohmann::json shm_cleanup_;  // what clean_shared_memory removed: the summary's
+  PortTombstones port_tombstones_;  // dead services' ports, until the run's end
   nlohmann::json report_;
 };
 

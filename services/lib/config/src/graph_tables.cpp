@@ -103,10 +103,9 @@ const Table<DdsSection>& dds_table() {
           "domain_id", 0, Unit{""}, 0, kMaxDomainId,
           "DDS domain; --domain, else DDSBOT_DOMAIN_ID in the environment, overrides it"),
       choice<&DdsSection::transport>(
-          "transport", DdsTransport::udp,
-          "udp: every sample over UDP, nothing in /dev/shm; automatic: Fast DDS's shared memory "
-          "between the processes of one host (UDP to other hosts and for discovery), but a "
-          "restarted service may then miss what the others send it (Fast DDS 2.9.1); shm: shared "
+          "transport", DdsTransport::automatic,
+          "automatic: Fast DDS's shared memory between the processes of one host, UDP to other "
+          "hosts and for discovery; udp: every sample over UDP, nothing in /dev/shm; shm: shared "
           "memory only, discovery too, for a graph on one host (no dds.peers, no discovery "
           "server); a killed run's segments are cleaned by the next launch"),
       text_list<&DdsSection::peers>(
