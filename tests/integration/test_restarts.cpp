@@ -69,13 +69,15 @@ class RestartOver : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(RestartOver, OdometryResumesFromItsLastEstimate) {
   const std::string transport = GetParam();
-  // Straight ahead at 0.05 m/s for 20 s; odometry is killed at 3 s. Started
-  // again from pose 0 it would end 0.15 m short; resumed, it ends where the
+  // Straight ahead at 0.05 m/s for 4 s; odometry is killed at 1 s. Started
+  // again from pose 0 it would end 0.05 m short; resumed, it ends where the
   // ground truth is, within the quantization bound of the path test (well
-  // under a millimetre for 1 m straight).
+  // under a millimetre for 1 m straight). In real time, so that the restart
+  // (0.1 s of backoff, then the process's start) lands well inside the run
+  // however fast the machine: in lockstep it raced the run's end.
   const std::string dir = make_test_dir("restart_odometry_" + transport);
   const std::string config = write_graph(dir, "dds: { transport: " + transport + " }\n" + R"(
-plant: { clock: lockstep }
+plant: { clock: realtime }
 scenario:
   segments:
     - { type: straight, duration_s: 60.0, speed_m_s: 0.05 }
@@ -88,8 +90,8 @@ services:
 )");
   const LaunchResult run =
       run_launch(config, transport == "udp" ? 161 : transport == "automatic" ? 163 : 164,
-                 {"--duration", "20", "--trace-dir", dir}, std::chrono::seconds(60),
-                 kill_service_at("odometry", "[plant] t=3.0 s"));
+                 {"--duration", "4", "--trace-dir", dir}, std::chrono::seconds(60),
+                 kill_service_at("odometry", "[plant] t=1.0 s"));
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
   EXPECT_TRUE(run.has_line("[odometry] restarted: resuming from the estimate of tick"))

@@ -132,6 +132,7 @@ void Launcher::start(Service& service) {
       handoff_.fd());
   service.restart_at_s.reset();
   service.reported_exit = false;
+  service.started_s = now_s();
   service.pids.push_back(service.process->pid());
   say("started %s (pid %d)", service.spec.name.c_str(), service.process->pid());
 }
@@ -269,6 +270,10 @@ Launcher::Outcome Launcher::handle_exit(Service& service, double t_s, const Moni
   return Outcome::running;
 }
 
+// How long after a service's start its port locks are looked for at every
+// turn of the supervision loop (20 ms).
+constexpr double kPortLookWindowS = 2.0;
+
 Launcher::Outcome Launcher::supervise(Monitor& monitor, const dds::ShutdownSignal& shutdown) {
   bool announced_ready = false;
   double next_memory_s = 0.0;
@@ -292,15 +297,20 @@ Launcher::Outcome Launcher::supervise(Monitor& monitor, const dds::ShutdownSigna
         monitor.offer_resume();
         start(service);
       }
-      if (shared_memory && service.port_locks.empty() && service.process &&
-          service.process->running()) {
-        service.port_locks = port_locks_held_by(service.process->pid());
+      // A participant opens its ports as it is made, in the first moments of
+      // its process: looked for then at every turn, later once a second.
+      if (shared_memory && service.process && service.process->running() &&
+          (t_s < service.started_s + kPortLookWindowS || t_s >= service.next_port_look_s)) {
+        service.next_port_look_s = t_s + 1.0;
+        for (std::string& lock : port_locks_held_by(service.process->pid())) {
+          service.port_locks.insert(std::move(lock));
+        }
       }
       if (!service.process || !service.process->running() || !service.process->poll_exit()) {
         continue;
       }
       // Before anything restarts it (port_tombstones.hpp).
-      port_tombstones_.hold(service.port_locks);
+      port_tombstones_.hold({service.port_locks.begin(), service.port_locks.end()});
       service.port_locks.clear();
       const Outcome exit_outcome = handle_exit(service, t_s, snap);
       if (exit_outcome != Outcome::running && outcome != Outcome::failed) outcome = exit_outcome;

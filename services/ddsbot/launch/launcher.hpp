@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -49,7 +50,9 @@ class Launcher {
     RssHistory rss;  // for the RSS at a tenth of the run
     bool reported_exit = false;  // its exit was already said during the run
     std::vector<int> pids;             // every process it had, in order
-    std::vector<std::string> port_locks;  // its shared-memory ports' (port_tombstones.hpp)
+    std::set<std::string> port_locks;  // its shared-memory ports' (port_tombstones.hpp)
+    double started_s = 0.0;            // when its current process started
+    double next_port_look_s = 0.0;
     nlohmann::json exits = nlohmann::json::array();  // how each ended (the summary's)
   };
   void record_exit(Service& service, const ExitInfo& exit, bool while_stopping);

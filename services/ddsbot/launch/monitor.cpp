@@ -1,5 +1,7 @@
 #include "launch/monitor.hpp"
 
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
+
 #include <algorithm>
 
 #include "ddsbot_node/convert.hpp"
@@ -47,15 +49,37 @@ Monitor::Monitor(dds::Participant& participant, dds::ShutdownSignal& shutdown,
   waiter_.attach(odometry_reader_.condition());
   if (truth_reader_.entity() != nullptr) waiter_.attach(truth_reader_.condition());
   waiter_.attach(health_reader_.condition());
-  // The plant starts its clock only after this, so no tick escapes the summary.
-  status_.report(msg::SERVICE_READY);
+  awaits_odometry_ = runs_program(config, kOdometryProgram);
+  ready_at_latest_ = started_ + std::chrono::duration_cast<Clock::duration>(
+                                    std::chrono::duration<double>(config.run.startup_timeout_s));
+  report_ready_once_heard();
   thread_ = std::thread([this] { loop(); });
+}
+
+// The plant starts its clock only after every READY, this launcher's too, so
+// no tick escapes the summary. Nor may an estimate: odometry on another host
+// can match its status writer here well before its estimates' writer, and a
+// short lockstep run is over by then. So READY waits for that writer, and
+// past the startup timeout goes anyway (the run then fails on what is
+// missing, as it would have).
+void Monitor::report_ready_once_heard() {
+  if (reported_ready_) return;
+  if (awaits_odometry_ && Clock::now() < ready_at_latest_) {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus matched;
+    odometry_reader_.entity()->get_subscription_matched_status(matched);
+    if (matched.current_count == 0) return;
+  }
+  status_.report(msg::SERVICE_READY);
+  reported_ready_ = true;
 }
 
 Monitor::~Monitor() { thread_.join(); }
 
 void Monitor::loop() {
-  while (waiter_.wait(std::chrono::milliseconds(200)) != dds::WaitResult::stop) {
+  constexpr auto kAwaitingMatch = std::chrono::milliseconds(5);
+  constexpr auto kRunning = std::chrono::milliseconds(200);
+  while (waiter_.wait(reported_ready_ ? kRunning : kAwaitingMatch) != dds::WaitResult::stop) {
+    report_ready_once_heard();
     drain();
     // Repeated every second like every service's: a READY that a late-joining
     // plant missed is not lost for good.

@@ -66,6 +66,7 @@ class Monitor {
  private:
   using Clock = std::chrono::steady_clock;
   void loop();
+  void report_ready_once_heard();
   void drain();
   void drain_ticks(Clock::time_point now);
   void on_tick(const msg::TickDigest& tick);
@@ -83,6 +84,10 @@ class Monitor {
   ServiceRoster roster_;
   std::string clock_name_;
   Clock::time_point started_ = Clock::now();
+  // READY waits for odometry's writer (the graph has odometry) until then.
+  bool awaits_odometry_ = false;
+  bool reported_ready_ = false;
+  Clock::time_point ready_at_latest_;
   std::optional<std::int64_t> first_written_ns_;
   std::int64_t last_written_ns_ = 0;
   mutable std::mutex mutex_;

@@ -35,6 +35,9 @@ inline constexpr const char* kReplayProgram = "ddsbot-replay";
 // wheel's commands: its controller (`--wheel SIDE`), and a replay, which
 // plays recorded commands back. Nothing else may write them (WriterWatch).
 std::set<std::string> wheel_command_writers(const config::Config& config, core::Side side);
+inline constexpr const char* kOdometryProgram = "ddsbot-odometry";
+// Whether a service of the config's mode runs `program` (kRecorderProgram ...).
+bool runs_program(const config::Config& config, const char* program);
 // Whether the graph has a recorder in its mode (a lockstep clock waits for it).
 bool has_recorder(const config::Config& config);
 // Which batches the graph's services send their per-tick samples again in,

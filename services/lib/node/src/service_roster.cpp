@@ -18,12 +18,14 @@ std::vector<std::string> active_services(const config::Config& config) {
   return names;
 }
 
-bool has_recorder(const config::Config& config) {
+bool runs_program(const config::Config& config, const char* program) {
   for (const config::ServiceSpec& spec : config.services) {
-    if (config::runs_in_mode(spec, config.mode) && program_of(spec) == kRecorderProgram) return true;
+    if (config::runs_in_mode(spec, config.mode) && program_of(spec) == program) return true;
   }
   return false;
 }
+
+bool has_recorder(const config::Config& config) { return runs_program(config, kRecorderProgram); }
 
 GraphBatches graph_batches(const config::Config& config) {
   GraphBatches batches;
