@@ -310,7 +310,7 @@ Launcher::Outcome Launcher::supervise(Monitor& monitor, const dds::ShutdownSigna
         continue;
       }
       // Before anything restarts it (port_tombstones.hpp).
-      port_tombstones_.hold({service.port_locks.begin(), service.port_locks.end()});
+      port_tombstones_.hold(service.port_locks);
       service.port_locks.clear();
       const Outcome exit_outcome = handle_exit(service, t_s, snap);
       if (exit_outcome != Outcome::running && outcome != Outcome::failed) outcome = exit_outcome;

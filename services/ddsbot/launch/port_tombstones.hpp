@@ -12,6 +12,7 @@
 
 #include <sys/types.h>
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -33,8 +34,7 @@ class PortTombstones {
   // Takes each lock of `lock_paths` (making its file again if a writer
   // deleted it) and holds it until destroyed. A lock someone else holds
   // already (a port taken over meanwhile) is left to them.
-  void hold(const std::vector<std::string>& lock_paths);
-  std::size_t held() const { return held_.size(); }
+  void hold(const std::set<std::string>& lock_paths);
 
  private:
   struct Held {

@@ -10,13 +10,11 @@
 #include <set>
 #include <system_error>
 
-// Fast DDS 2.x names its files in /dev/shm `fastrtps_<16 hex>` (a segment)
-// and `fastrtps_port<N>` (a port). Beside each is a lock file: `_el`, which
-// its owner holds with flock(LOCK_EX) while it lives, or `_sl`, which every
-// reader of a shared port (shm's discovery port) holds with LOCK_SH. A port
-// also has a semaphore, `sem.fastrtps_port<N>_mutex`. A lock that
-// flock(LOCK_EX | LOCK_NB) takes is held by no living process; that is
-// Fast DDS's own test (RobustExclusiveLock::is_locked).
+#include "launch/fastdds_shm_names.hpp"
+
+// Fast DDS's files (fastdds_shm_names.hpp): a lock that flock(LOCK_EX |
+// LOCK_NB) takes is held by no living process; that is Fast DDS's own test
+// (RobustExclusiveLock::is_locked).
 //
 // That test is not enough, and so this is written here rather than left to
 // `fastdds shm clean` (Fast DDS 2.9.1, Debian 12), which makes only it:
@@ -43,23 +41,9 @@ namespace ddsbot::launcher {
 namespace {
 
 namespace fs = std::filesystem;
+using namespace fastdds_shm;
 
-constexpr std::string_view kPrefix = "fastrtps_";
-constexpr std::string_view kPortPrefix = "fastrtps_port";
-constexpr std::string_view kSemaphorePrefix = "sem.fastrtps_";
 constexpr auto kYoungestZombie = std::chrono::seconds(1);
-
-bool starts_with(const std::string& text, std::string_view start) {
-  return text.compare(0, start.size(), start) == 0;
-}
-
-bool ends_with(const std::string& text, std::string_view end) {
-  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
-}
-
-bool is_lock(const std::string& name) { return ends_with(name, "_el") || ends_with(name, "_sl"); }
-
-std::string semaphore_of(const std::string& port) { return "sem." + port + "_mutex"; }
 
 // The names in `dir` that some process maps, from every /proc/PID/maps this
 // process may read (its user's processes; root: all).
@@ -138,9 +122,11 @@ ShmCleanup clean_fastdds_shm(const std::string& dir) {
     if (!starts_with(object, kPrefix) || is_lock(object)) continue;
     const bool port = starts_with(object, kPortPrefix);
     const std::string semaphore = semaphore_of(object);
-    const std::string lock = names.count(object + "_el")   ? object + "_el"
-                             : names.count(object + "_sl") ? object + "_sl"
-                                                           : std::string();
+    const std::string exclusive = object + std::string(kExclusiveLock);
+    const std::string shared = object + std::string(kSharedLock);
+    const std::string lock = names.count(exclusive) ? exclusive
+                             : names.count(shared)  ? shared
+                                                    : std::string();
     // A segment's time is its last write; its lock's, when it was made.
     if (mapped.count(object) || mapped.count(semaphore) || young(path(lock.empty() ? object : lock))) {
       ++result.in_use;
@@ -162,14 +148,13 @@ ShmCleanup clean_fastdds_shm(const std::string& dir) {
   for (const std::string& name : names) {
     if (!fs::exists(path(name), ec) || !removable(name)) continue;
     if (is_lock(name)) {
-      if (fs::exists(path(name.substr(0, name.size() - 3)), ec)) continue;
+      if (fs::exists(path(object_of_lock(name)), ec)) continue;
       FreeLock free(path(name));
       if (!free.taken()) continue;
       remove_quietly(path(name));
       ++result.stray_files;
-    } else if (starts_with(name, kSemaphorePrefix)) {
-      const std::string port = name.substr(4, name.size() - 4 - std::string_view("_mutex").size());
-      if (!ends_with(name, "_mutex") || fs::exists(path(port), ec)) continue;
+    } else if (const std::string port = port_of_semaphore(name); !port.empty()) {
+      if (fs::exists(path(port), ec)) continue;
       remove_quietly(path(name));
       ++result.stray_files;
     }

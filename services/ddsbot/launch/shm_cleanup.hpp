@@ -6,9 +6,9 @@
 
 #include <string>
 
-namespace ddsbot::launcher {
+#include "launch/fastdds_shm_names.hpp"
 
-inline constexpr const char* kFastDdsShmDir = "/dev/shm";
+namespace ddsbot::launcher {
 
 struct ShmCleanup {
   int zombie_segments = 0;
@@ -22,6 +22,6 @@ struct ShmCleanup {
 // holds or maps, and leaves those of live processes (another run's) alone.
 // It takes a few system calls per file and a read of every process's maps
 // (about 2 ms for 80 processes), so every launch runs it.
-ShmCleanup clean_fastdds_shm(const std::string& dir = kFastDdsShmDir);
+ShmCleanup clean_fastdds_shm(const std::string& dir = fastdds_shm::kDir);
 
 }  // namespace ddsbot::launcher
