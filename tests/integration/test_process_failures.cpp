@@ -59,10 +59,13 @@ TEST(KilledController, StopsEverythingUnderPolicyNever) {
   }
 }
 
+// Over UDP: a dead writer holds nothing of the plant's, so the right wheel
+// keeps its voltage throughout (shared memory: the next test).
 TEST(KilledController, RealtimePlantAppliesZeroVoltsOnceTheCommandIsStale) {
   const std::string dir = make_test_dir("kill_realtime");
   const std::string config =
-      write_graph(dir, std::string("plant: { clock: realtime, command_timeout_s: 0.05 }\n") +
+      write_graph(dir, std::string("dds: { transport: udp }\n"
+                                   "plant: { clock: realtime, command_timeout_s: 0.05 }\n") +
                            kLongStep + default_services("on-failure", 0.5));
   const LaunchResult run =
       run_launch(config, 132, {"--duration", "3", "--trace-dir", dir}, std::chrono::seconds(60),
@@ -93,8 +96,40 @@ TEST(KilledController, RealtimePlantAppliesZeroVoltsOnceTheCommandIsStale) {
   }
   // 0.5 s backoff - 0.05 s timeout = 45 ticks at least without voltage.
   EXPECT_GE(longest_zero_run, 45u);
-  EXPECT_TRUE(powered_after_zero_run) << "the restarted controller drives the wheel again\n"
-                                      << run.text();
+  EXPECT_TRUE(powered_after_zero_run) << "the restarted controller drives the wheel again";
+  if (::testing::Test::HasFailure()) ADD_FAILURE() << run.text();
+}
+
+// Over shared memory the controller may die holding the lock of a port, its
+// own or the plant's: Fast DDS 2.9.1's lock does not survive its holder, and
+// whoever uses that port stalls for the lock's timeout (1 s) before making it
+// anew: the plant then hears no wheel (0 V on both) or is itself held up, and
+// skips ticks. So no tick-by-tick voltage here. What must hold: the restarted
+// controller drives its wheel again, and the run completes with every tick in
+// the launcher's summary, which hears the graph over UDP.
+TEST(KilledController, OverSharedMemoryTheRestartedControllerDrivesAgain) {
+  const std::string dir = make_test_dir("kill_realtime_shm");
+  const std::string config =
+      write_graph(dir, std::string("dds: { transport: automatic }\n"
+                                   "plant: { clock: realtime, command_timeout_s: 0.05 }\n") +
+                           kLongStep + default_services("on-failure", 0.5));
+  const LaunchResult run =
+      run_launch(config, 195, {"--duration", "6", "--trace-dir", dir}, std::chrono::seconds(60),
+                 kill_service_at("controller_left", "[plant] t=1.0 s"));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  ASSERT_EQ(run.exit_code, 0) << run.text();
+  EXPECT_EQ(run.verdict(), "complete") << run.text();
+  EXPECT_EQ(run.service("controller_left")["restarts"], 1) << run.text();
+  // The 0.5 s backoff, a start and a lock timeout or two, all well inside the
+  // 5 s after the kill: driven in the last second.
+  const CsvTable plant = read_csv(dir + "/plant.csv");
+  const std::size_t t_col = plant.column("t_s");
+  const std::size_t v_col = plant.column("left_applied_v");
+  std::size_t driven_late = 0;
+  for (const auto& row : plant.rows) {
+    if (row[t_col] >= 5.0 && row[v_col] != 0.0) ++driven_late;
+  }
+  EXPECT_GT(driven_late, 0u) << run.text();
 }
 
 TEST(SilentWheel, LockstepPlantNamesItAndTheRunFails) {

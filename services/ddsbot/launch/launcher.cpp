@@ -51,6 +51,20 @@ void say(const char* format, ...) {
   std::fflush(stdout);
   va_end(args);
 }
+
+// The launcher hears the graph over UDP even where its services share memory
+// (dds.transport: automatic). A Fast DDS 2.9.1 shared-memory port is guarded
+// by an interprocess mutex that does not survive its holder: a service killed
+// while it pushes into a port leaves it locked, and that port's listener and
+// its writers stall for the lock's timeout (1 s) before each makes the port
+// anew. When the port was the launcher's, its monitor stalled with it and once
+// heard no tick again, so that a run that went on was reported failed. Over
+// UDP a dead sender holds nothing of the reader's. dds.transport: shm has no
+// UDP to fall back on.
+dds::Network launcher_network(dds::Network graph) {
+  if (!graph.shared_memory_only) graph.shared_memory = false;
+  return graph;
+}
 }  // namespace
 
 void Launcher::problem(const char* format, ...) {
@@ -410,7 +424,7 @@ int Launcher::run() {
   // First, so that every client (this launcher's participant too) finds it.
   const std::unique_ptr<ChildProcess> discovery_server = start_discovery_server(network);
   dds::Participant participant(config_.dds.domain_id, kLauncherIdentity, partition_of(run_id_),
-                               false, network);
+                               false, launcher_network(network));
   // launch --set: the changes go out before this launcher is READY (so
   // before the clock starts), kept for the services that join (transient local).
   auto changes = participant.make_writer<msg::ParameterChangePubSubType>(topics::kParameterChange,

@@ -103,11 +103,12 @@ const Table<DdsSection>& dds_table() {
           "domain_id", 0, Unit{""}, 0, kMaxDomainId,
           "DDS domain; --domain, else DDSBOT_DOMAIN_ID in the environment, overrides it"),
       choice<&DdsSection::transport>(
-          "transport", DdsTransport::automatic,
-          "automatic: Fast DDS's shared memory between the processes of one host, UDP to other "
-          "hosts and for discovery; udp: every sample over UDP, nothing in /dev/shm; shm: shared "
+          "transport", DdsTransport::udp,
+          "udp: every sample over UDP, nothing in /dev/shm; automatic: Fast DDS's shared memory "
+          "between the processes of one host, UDP to other hosts and for discovery; shm: shared "
           "memory only, discovery too, for a graph on one host (no dds.peers, no discovery "
-          "server); a killed run's segments are cleaned by the next launch"),
+          "server). Over shared memory a service killed mid-send can stall those it talks to "
+          "for 1-2 s (Fast DDS 2.9.1); a killed run's segments are cleaned by the next launch"),
       text_list<&DdsSection::peers>(
           "peers",
           "a graph over several hosts: every host's IPv4 address, the same list on each; a "

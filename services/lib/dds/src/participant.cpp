@@ -1,7 +1,10 @@
 #include "ddsbot_dds/participant.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <cstdlib>
 #include <stdexcept>
+#include <string_view>
 
 #include "ddsbot_dds/writer_watch.hpp"
 
@@ -9,11 +12,28 @@ namespace ddsbot::dds {
 
 namespace fdds = eprosima::fastdds::dds;
 
+namespace {
+
+// DDSBOT_FASTDDS_LOG=warning prints Fast DDS's own warnings, which name the
+// transport's faults (a port not healthy, a lock that timed out). Off by
+// default: each start prints some that are harmless.
+constexpr const char* kFastDdsLogVariable = "DDSBOT_FASTDDS_LOG";
+
+void apply_fastdds_log_level() {
+  const char* level = std::getenv(kFastDdsLogVariable);
+  if (level != nullptr && std::string_view(level) == "warning") {
+    fdds::Log::SetVerbosity(fdds::Log::Warning);
+  }
+}
+
+}  // namespace
+
 Participant::Participant(int domain_id, const std::string& name, const std::string& partition,
                          bool restarted, const Network& network)
     : domain_id_(domain_id),
       partition_(partition),
       watch_(std::make_unique<WriterWatch>(partition, restarted ? name : "")) {
+  apply_fastdds_log_level();
   // The listener only hears discovery; every data event goes to WaitSets.
   participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
       static_cast<fdds::DomainId_t>(domain_id), participant_qos(name, network), watch_.get(),
