@@ -110,10 +110,12 @@ TEST_P(KilledRun, LeavesSegmentsAndPortsThatTheNextLaunchRemoves) {
   EXPECT_EQ(next.verdict(), "complete") << next.text();
   for (const std::string& name : left) EXPECT_FALSE(fs::exists("/dev/shm/" + name)) << name;
   EXPECT_TRUE(fastdds_shm_files().empty());
-  // Five services and the launcher: a segment and a port each, all found dead.
+  // Five services, and under shm the launcher (under automatic its own
+  // participant is on UDP): a segment and a port each, all found dead.
+  const int processes = transport == "shm" ? 6 : 5;
   const auto& cleanup = next.summary["shm_cleanup"];
-  EXPECT_EQ(cleanup["segments"], 6) << cleanup.dump();
-  EXPECT_GE(cleanup["ports"], 6) << cleanup.dump();
+  EXPECT_EQ(cleanup["segments"], processes) << cleanup.dump();
+  EXPECT_GE(cleanup["ports"], processes) << cleanup.dump();
   EXPECT_EQ(cleanup["in_use"], 0) << cleanup.dump();
   EXPECT_EQ(cleanup["problem"], "") << cleanup.dump();
 }
