@@ -127,6 +127,35 @@ TEST(Security, TheSecureGraphGivesTheTracesOfTheGraphWithout) {
   }
 }
 
+// DDS Security over shared memory too: Fast DDS protects the RTPS messages
+// whatever carries them, so the secure graph over automatic and over shm
+// gives the traces of the plain graph over UDP.
+class SecureOver : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SecureOver, SharedMemoryGivesTheTracesOfThePlainGraph) {
+  const std::string transport = GetParam();
+  const std::string dir = make_test_dir("security_over_" + transport);
+  const std::string keys = dir + "/keys";
+  const std::string secure = dir + "/secure.yaml";
+  write_file(secure, graph_config("dds: { transport: " + transport + ", security: { keys: " +
+                                  keys + " } }\n" + default_services("never", 0.2)));
+  ASSERT_EQ(keys_init(keys, secure).exit_code, 0);
+  const int domain = transport == "automatic" ? 190 : 197;
+  const LaunchResult run =
+      run_launch(secure, domain, {"--trace-dir", dir + "/secure"}, std::chrono::seconds(120));
+  ASSERT_EQ(run.verdict(), "complete") << run.text();
+  const LaunchResult plain = run_launch(secure_graph(dir, "plain", ""), domain,
+                                        {"--trace-dir", dir + "/plain"}, std::chrono::seconds(120));
+  ASSERT_EQ(plain.verdict(), "complete") << plain.text();
+  for (const char* trace : {"plant.csv", "controller_left.csv", "controller_right.csv", "odometry.csv"}) {
+    const std::string with_security = read_file(dir + "/secure/" + trace);
+    EXPECT_GT(with_security.size(), 10000u) << trace;
+    EXPECT_EQ(with_security, read_file(dir + "/plain/" + trace)) << trace;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Security, SecureOver, ::testing::Values("automatic", "shm"));
+
 // A participant with no keys, on the graph's domain and partition, with the
 // profile that lets an outside tool read a graph without security
 // (config/fastdds_client.xml; OutsideClient tests read one so): it matches
