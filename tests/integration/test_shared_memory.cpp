@@ -125,10 +125,11 @@ INSTANTIATE_TEST_SUITE_P(SharedMemory, KilledRun, ::testing::Values("automatic",
 // The other kills over automatic: of one service (the scenario, which does
 // not come back), and of the launcher alone (its services then stop on their
 // own). Whatever the run's processes mapped or held in /dev/shm is gone once
-// the next launch, on another domain, has run.
+// the run has ended, if its launcher lived to the end, or else once the next
+// launch, on another domain, has run.
 class AnyKill : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(AnyKill, LeavesNothingOnceTheNextLaunchHasRun) {
+TEST_P(AnyKill, LeavesNothingOnceTheRunOrTheNextLaunchHasEnded) {
   const std::string victim = GetParam();
   const std::string dir = make_test_dir("shm_any_kill_" + victim);
   std::vector<std::string> files;
@@ -147,7 +148,17 @@ TEST_P(AnyKill, LeavesNothingOnceTheNextLaunchHasRun) {
   ASSERT_FALSE(killed.timed_out) << killed.text();
   ASSERT_FALSE(files.empty()) << killed.text();
   for (pid_t pid : run_pids) ASSERT_TRUE(wait_until_gone(pid, std::chrono::seconds(10))) << pid;
-  // The killed process's segment and port outlived everyone.
+  if (victim != "launcher") {
+    // The launcher outlived the scenario (and stopped the run: its policy is
+    // never), and the run's end removed at least the dead process's own
+    // segment and port.
+    ASSERT_TRUE(killed.summary.is_object()) << killed.text();
+    EXPECT_GE(killed.summary["shm_cleanup_at_end"]["segments"], 1) << killed.text();
+    EXPECT_GE(killed.summary["shm_cleanup_at_end"]["ports"], 1) << killed.text();
+    for (const std::string& name : files) EXPECT_FALSE(fs::exists("/dev/shm/" + name)) << name;
+    return;
+  }
+  // Nobody outlived the launcher to clean: its services' files stay.
   ASSERT_TRUE(std::any_of(files.begin(), files.end(),
                           [](const std::string& name) { return fs::exists("/dev/shm/" + name); }));
   const LaunchResult next = run_launch(graph_over(dir, "next", "automatic", "run: { duration_s: 1 }\n"),

@@ -397,10 +397,10 @@ void Launcher::stop_discovery_server(ChildProcess& server) {
   }
 }
 
-void Launcher::clean_shared_memory() {
+nlohmann::json Launcher::clean_shared_memory(const char* left_by) {
   const auto cleaning_started = std::chrono::steady_clock::now();
   const ShmCleanup cleaned = clean_fastdds_shm();
-  shm_cleanup_ = {
+  const nlohmann::json entry = {
       {"segments", cleaned.zombie_segments},
       {"ports", cleaned.zombie_ports},
       {"stray_files", cleaned.stray_files},
@@ -409,17 +409,18 @@ void Launcher::clean_shared_memory() {
                      .count()},
       {"problem", cleaned.problem}};
   if (!cleaned.problem.empty()) {
-    say("cannot clean /dev/shm of what a killed run left: %s", cleaned.problem.c_str());
+    say("cannot clean /dev/shm of what %s left: %s", left_by, cleaned.problem.c_str());
   } else if (cleaned.zombie_segments + cleaned.zombie_ports + cleaned.stray_files > 0) {
-    say("cleaned /dev/shm of %d shared-memory segment(s), %d port(s) and %d stray file(s) a "
-        "killed run left",
-        cleaned.zombie_segments, cleaned.zombie_ports, cleaned.stray_files);
+    say("cleaned /dev/shm of %d shared-memory segment(s), %d port(s) and %d stray file(s) %s "
+        "left",
+        cleaned.zombie_segments, cleaned.zombie_ports, cleaned.stray_files, left_by);
   }
+  return entry;
 }
 
 int Launcher::run() {
   dds::ShutdownSignal shutdown;
-  clean_shared_memory();
+  shm_cleanup_ = clean_shared_memory("a killed run");
   const dds::Network network = graph_network(config_, kLauncherIdentity);
   // First, so that every client (this launcher's participant too) finds it.
   const std::unique_ptr<ChildProcess> discovery_server = start_discovery_server(network);
@@ -473,6 +474,10 @@ int Launcher::run() {
     std::error_code ignored;
     std::filesystem::remove(discovery_profile_, ignored);
   }
+  // Every service is gone: what the killed ones left goes now, not at the
+  // next launch.
+  port_tombstones_.release();
+  shm_cleanup_at_end_ = clean_shared_memory("this run's killed services");
   shutdown.request();
   monitor->drain_now();
   const MonitorSnapshot snap = monitor->snapshot();
@@ -521,6 +526,7 @@ int Launcher::run() {
   report_["missed_ticks"] = snap.missed_states;
   report_["services"] = services_json();
   report_["shm_cleanup"] = shm_cleanup_;
+  report_["shm_cleanup_at_end"] = shm_cleanup_at_end_;
   if (outcome == Outcome::failed) {
     say("run failed");
   } else if (signal_number == 0) {

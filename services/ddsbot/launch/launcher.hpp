@@ -72,8 +72,9 @@ class Launcher {
   void forward_output(Service& service);
   void stop_all();
   std::unique_ptr<ChildProcess> start_discovery_server(const dds::Network& network);
-  // What a killed run left in /dev/shm, removed and said (shm_cleanup.hpp).
-  void clean_shared_memory();
+  // What killed processes (`left_by`) left in /dev/shm, removed and said
+  // (shm_cleanup.hpp): the summary's entry.
+  nlohmann::json clean_shared_memory(const char* left_by);
   void stop_discovery_server(ChildProcess& server);
   double now_s() const;
 
@@ -95,7 +96,8 @@ class Launcher {
   // What went wrong, as said: the summary's "problems".
   void problem(const char* format, ...) __attribute__((format(printf, 2, 3)));
   std::vector<std::string> problems_;
-  nlohmann::json shm_cleanup_;  // what clean_shared_memory removed: the summary's
+  nlohmann::json shm_cleanup_;         // what the cleaner removed before the run started
+  nlohmann::json shm_cleanup_at_end_;  // and once its services were gone
   PortTombstones port_tombstones_;  // dead services' ports, until the run's end
   nlohmann::json report_;
 };

@@ -52,7 +52,9 @@ void PortTombstones::hold(const std::set<std::string>& lock_paths) {
   }
 }
 
-PortTombstones::~PortTombstones() {
+PortTombstones::~PortTombstones() { release(); }
+
+void PortTombstones::release() {
   for (const Held& held : held_) {
     const fs::path port = object_of_lock(held.lock_path);
     std::error_code ignored;
@@ -61,6 +63,7 @@ PortTombstones::~PortTombstones() {
     fs::remove(held.lock_path, ignored);
     close(held.fd);
   }
+  held_.clear();
 }
 
 }  // namespace ddsbot::launcher

@@ -27,9 +27,11 @@ class PortTombstones {
   PortTombstones() = default;
   PortTombstones(const PortTombstones&) = delete;
   PortTombstones& operator=(const PortTombstones&) = delete;
-  // Releases every lock, and first removes the ports (with their locks and
-  // semaphores): once the run's services are gone nobody uses them.
-  ~PortTombstones();
+  ~PortTombstones();  // release()
+
+  // Removes the ports held (with their locks and semaphores), then releases
+  // every lock: for when the run's services are gone and nobody uses them.
+  void release();
 
   // Takes each lock of `lock_paths` (making its file again if a writer
   // deleted it) and holds it until destroyed. A lock someone else holds
