@@ -57,10 +57,9 @@ void say(const char* format, ...) {
 // by an interprocess mutex that does not survive its holder: a service killed
 // while it pushes into a port leaves it locked, and that port's listener and
 // its writers stall for the lock's timeout (1 s) before each makes the port
-// anew. When the port was the launcher's, its monitor stalled with it and once
-// heard no tick again, so that a run that went on was reported failed. Over
-// UDP a dead sender holds nothing of the reader's. dds.transport: shm has no
-// UDP to fall back on.
+// anew. A launcher on shared memory once lost every tick after such a kill,
+// and reported failed a run that went on. Over UDP a dead sender holds
+// nothing of the reader's. dds.transport: shm has no UDP to fall back on.
 dds::Network launcher_network(dds::Network graph) {
   if (!graph.shared_memory_only) graph.shared_memory = false;
   return graph;

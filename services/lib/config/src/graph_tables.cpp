@@ -108,7 +108,8 @@ const Table<DdsSection>& dds_table() {
           "between the processes of one host, UDP to other hosts and for discovery; shm: shared "
           "memory only, discovery too, for a graph on one host (no dds.peers, no discovery "
           "server). Over shared memory a service killed mid-send can stall those it talks to "
-          "for 1-2 s (Fast DDS 2.9.1); a killed run's segments are cleaned by the next launch"),
+          "for 1-2 s (Fast DDS 2.9.1); what a killed process leaves in /dev/shm goes at the "
+          "run's end, or at the next launch"),
       text_list<&DdsSection::peers>(
           "peers",
           "a graph over several hosts: every host's IPv4 address, the same list on each; a "

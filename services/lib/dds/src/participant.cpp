@@ -2,6 +2,7 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 #include <string_view>
@@ -21,8 +22,12 @@ constexpr const char* kFastDdsLogVariable = "DDSBOT_FASTDDS_LOG";
 
 void apply_fastdds_log_level() {
   const char* level = std::getenv(kFastDdsLogVariable);
-  if (level != nullptr && std::string_view(level) == "warning") {
+  if (level == nullptr || std::string_view(level) == "error") return;  // Fast DDS's own default
+  if (std::string_view(level) == "warning") {
     fdds::Log::SetVerbosity(fdds::Log::Warning);
+  } else {
+    std::fprintf(stderr, "%s=%s: expected warning or error; Fast DDS logs its errors only\n",
+                 kFastDdsLogVariable, level);
   }
 }
 
