@@ -28,7 +28,19 @@ ControllerNode::ControllerNode(const ControllerParams& params, NodeIo& io)
                                             : Input<msg::ReferencesAheadPubSubType>()),
       settings_(params.settings),
       command_writer_(io.writer<msg::WheelCommandPubSubType>(topics::wheel_command(params.side))),
-      trace_(io.trace("state_seq,t_s,reference_rad_s,measured_rad_s,voltage_v,reason")) {}
+      trace_(io.trace("state_seq,t_s,reference_rad_s,measured_rad_s,voltage_v,reason")),
+      launch_changes_(params.launch_changes) {}
+
+bool ControllerNode::ready() {
+  take_changes();
+  return launch_changes_taken_ >= launch_changes_;
+}
+
+std::string ControllerNode::status_detail() const {
+  if (launch_changes_taken_ >= launch_changes_) return {};
+  return "waiting for launch --set's changes (" + std::to_string(launch_changes_taken_) + " of " +
+         std::to_string(launch_changes_) + ")";
+}
 
 Verdict ControllerNode::react(Clock::time_point) {
   drain_inputs();
@@ -36,15 +48,20 @@ Verdict ControllerNode::react(Clock::time_point) {
   return Verdict::carry_on();
 }
 
-void ControllerNode::drain_inputs() {
-  // Changes first: one stamped at a state in this batch applies to it.
+void ControllerNode::take_changes() {
   msg::ParameterChange change;
   while (change_reader_.take(change)) {
+    if (change.source() == topics::kLaunchSetSource) ++launch_changes_taken_;
     if (!config::apply_live_value(settings_, change.key(), change.value())) continue;
     loop_.on_settings_change(change.header().stamp_ns(), settings_);
     log::info("wheel %s: %s = %g from t=%.3f s (%s)", core::name(side_), change.key().c_str(),
               change.value(), core::to_s(change.header().stamp_ns()), change.source().c_str());
   }
+}
+
+void ControllerNode::drain_inputs() {
+  // Changes first: one stamped at a state in this batch applies to it.
+  take_changes();
   // References first: in lockstep the state they answer may be in this batch.
   const auto on_setpoint = [this](const msg::WheelSetpoint& setpoint) {
     if (setpoint.open_loop()) {

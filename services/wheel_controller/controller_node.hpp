@@ -23,14 +23,23 @@ struct ControllerParams {
   core::Side side = core::Side::left;
   bool wait_for_reference = false;  // lockstep: answer only once the reference is in
   bool references_ahead = false;    // lockstep: also read the scenario's references ahead
+  // launch --set's changes to have before READY (ServiceContext::launch_changes).
+  int launch_changes = 0;
 };
 
 class ControllerNode final : public Node {
  public:
   ControllerNode(const ControllerParams& params, NodeIo& io);
   Verdict react(Clock::time_point now) override;
+  // Once it has every change `launch --set` wrote: the launcher writes them
+  // before the run, but nothing else makes this reader match its writer
+  // before the clock starts, and a change that came after its tick would
+  // apply late, or, in a lockstep run shorter than the matching, never.
+  bool ready() override;
+  std::string status_detail() const override;
 
  private:
+  void take_changes();
   void drain_inputs();
   void publish_ready_commands();
 
@@ -47,6 +56,8 @@ class ControllerNode final : public Node {
   Output<msg::WheelCommandPubSubType> command_writer_;
   CsvTrace trace_;
   std::uint64_t command_seq_ = 0;
+  int launch_changes_ = 0;  // expected
+  int launch_changes_taken_ = 0;
   log::Throttle zero_log_;
 };
 

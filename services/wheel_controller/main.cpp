@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
     params.wait_for_reference = config.lockstep();
     // The lockstep scenario sends its references ahead (Scenario.idl).
     params.references_ahead = config.lockstep();
+    params.launch_changes = io.context().launch_changes;
     return std::make_unique<ddsbot::controller::ControllerNode>(params, io);
   });
 }

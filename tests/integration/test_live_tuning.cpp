@@ -13,12 +13,14 @@ namespace {
 
 TEST(LiveTuning, AGainSetAtATickAppliesFromThatTickAndTwoRunsAgree) {
   const std::string dir = make_test_dir("live_tuning");
+  std::string texts;
   for (const char* run : {"a", "b"}) {
     const LaunchResult r = run_launch(source_path("config/sim.yaml"), 171,
                                       {"--duration", "12", "--set", "controller.kp_v_s_per_rad=4@5",
                                        "--trace-dir", dir + "/" + run},
                                       std::chrono::seconds(60));
     ASSERT_EQ(r.exit_code, 0) << r.text();
+    texts += "run " + std::string(run) + ":\n" + r.text();
   }
   for (const char* trace : {"plant.csv", "controller_left.csv", "controller_right.csv", "odometry.csv"}) {
     EXPECT_EQ(read_file(dir + "/a/" + trace), read_file(dir + "/b/" + trace)) << trace;
@@ -45,6 +47,7 @@ TEST(LiveTuning, AGainSetAtATickAppliesFromThatTickAndTwoRunsAgree) {
     EXPECT_GT(before, 50) << side;
     EXPECT_GT(after, 50) << side;
   }
+  if (::testing::Test::HasFailure()) ADD_FAILURE() << texts;
 }
 
 TEST(LiveTuning, AValueOutsideItsRangeOrAKeyNotLiveIsRefusedWithChecksMessage) {

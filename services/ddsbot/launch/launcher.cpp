@@ -133,6 +133,10 @@ std::vector<std::string> Launcher::arguments(const Service& service) const {
     }
   }
   if (scheduling_.lock_memory) args.push_back("--lock-memory");
+  if (!changes_.empty()) {
+    args.push_back("--launch-changes");
+    args.push_back(std::to_string(changes_.size()));
+  }
   args.insert(args.end(), service.spec.args.begin(), service.spec.args.end());
   return args;
 }
@@ -436,7 +440,7 @@ int Launcher::run() {
     change.header().stamp_ns(core::to_ns(c.at_s));
     change.key(c.key);
     change.value(c.value);
-    change.source("ddsbot launch --set");
+    change.source(topics::kLaunchSetSource);
     changes.write(change);
     say("%s = %g from t=%.3f s", c.key.c_str(), c.value, c.at_s);
   }

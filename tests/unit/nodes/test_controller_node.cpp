@@ -53,6 +53,56 @@ TEST(ControllerNode, AnswersEachStateWithThePLawOnTheDifferenceQuotient) {
   EXPECT_NEAR(out[0].voltage_v(), 2.0 * (1.0 - 5.0 * kTwoPi / 3200.0 / 0.01), 1e-12);
 }
 
+msg::ParameterChange gain_change(double kp, std::int64_t from_ns, const char* source) {
+  msg::ParameterChange change;
+  change.header().stamp_ns(from_ns);
+  change.key("controller.kp_v_s_per_rad");
+  change.value(kp);
+  change.source(source);
+  return change;
+}
+
+TEST(ControllerNode, IsReadyOnlyOnceItHasLaunchSetsChangesAndAppliesThemFromTheirTick) {
+  TestBus bus;
+  NodeIo io = test_io(bus, "controller_left");
+  controller::ControllerParams params = p_controller();
+  params.launch_changes = 1;
+  controller::ControllerNode node(params, io);
+  EXPECT_FALSE(node.ready());
+  // Another writer's change (ddsbot set) is not the launcher's.
+  bus.feed(topics::kParameterChange, gain_change(3.0, 0, "ddsbot set"));
+  EXPECT_FALSE(node.ready());
+  EXPECT_EQ(node.status_detail(), "waiting for launch --set's changes (0 of 1)");
+  bus.feed(topics::kParameterChange, gain_change(4.0, 10 * kMs, topics::kLaunchSetSource));
+  EXPECT_TRUE(node.ready());
+  EXPECT_EQ(node.status_detail(), "");
+  // Kp 3 from t = 0, 4 from t = 10 ms. At t = 10 ms, 20 counts in 10 ms:
+  // 3.92699 rad/s, so 4 * (1 - 3.92699) = -11.708 V, limited to the 7.8 V
+  // battery; at t = 20 ms, 5 counts: 0.98175 rad/s, 4 * (1 - 0.98175) =
+  // 0.07301 V (Kp 3 would give 0.05476 V, Kp 2 0.03650 V).
+  const std::string states = topics::wheel_state(Side::left);
+  const std::string commands = topics::wheel_command(Side::left);
+  bus.feed(topics::wheel_setpoint(Side::left), wheel_setpoint(1.0, 0));
+  bus.feed(states, wheel_state(0, 0, 0));
+  node.react(at(0));
+  bus.feed(states, wheel_state(1, 10 * kMs, 20));
+  node.react(at(10 * kMs));
+  bus.feed(states, wheel_state(2, 20 * kMs, 25));
+  node.react(at(20 * kMs));
+  const auto out = bus.written<msg::WheelCommand>(commands, true);
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_NEAR(out[1].voltage_v(), -7.8, 1e-12);
+  EXPECT_NEAR(out[2].voltage_v(), 4.0 * (1.0 - 5.0 * kTwoPi / 3200.0 / 0.01), 1e-12);
+}
+
+TEST(ControllerNode, WithoutLaunchSetIsReadyAtOnce) {
+  TestBus bus;
+  NodeIo io = test_io(bus, "controller_left");
+  controller::ControllerNode node(p_controller(), io);
+  EXPECT_TRUE(node.ready());
+  EXPECT_EQ(node.status_detail(), "");
+}
+
 TEST(ControllerNode, InLockstepTakesItsWheelsReferencesFromTheScenariosBatchAhead) {
   TestBus bus;
   NodeIo io = test_io(bus, "controller_right");

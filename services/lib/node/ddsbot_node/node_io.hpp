@@ -34,6 +34,9 @@ struct ServiceContext {
   bool clock = false;     // its end is the run's end
   double duration_s = 0;  // the run's length (run.duration_s); 0: until stopped
   double ready_timeout_s = 0;  // --ready-timeout: not READY by then fails; 0: no limit
+  // --launch-changes: how many `launch --set` changes the launcher wrote
+  // before the run. A node that applies them is READY only once it has them.
+  int launch_changes = 0;
   // --print-io: the node is built to say its topics, never run; a node that
   // would touch hardware (a port, a simulated board) leaves it alone.
   bool describe_only = false;

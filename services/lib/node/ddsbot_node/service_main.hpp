@@ -52,6 +52,7 @@ class ServiceMain {
   std::string run_id_;
   int restart_ = 0;
   double ready_timeout_s_ = 0.0;
+  int launch_changes_ = 0;
   bool print_io_ = false;
   bool lock_memory_ = false;
   std::vector<std::string> wait_for_;

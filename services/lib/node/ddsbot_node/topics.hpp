@@ -47,6 +47,8 @@ inline const char* const kRecorderProgress = "ddsbot/recorder/progress";
 inline const char* const kRecorderBatch = "ddsbot/recorder/batch";
 inline const char* const kLiveBatch = "ddsbot/live/batch";
 inline const char* const kParameterChange = "ddsbot/parameters/change";
+// The `source` of the changes `ddsbot launch --set` writes on it.
+inline const char* const kLaunchSetSource = "ddsbot launch --set";
 // Lockstep: the scenario's references for the ticks ahead (see Scenario.idl).
 inline const char* const kScenarioAhead = "ddsbot/scenario/ahead";
 

@@ -39,6 +39,10 @@ ServiceMain::ServiceMain(const std::string& description, const std::string& defa
                   "how many times the launcher restarted this service: traces are appended to, "
                   "state is resumed")
       ->check(CLI::NonNegativeNumber);
+  app_.add_option("--launch-changes", launch_changes_,
+                  "how many `launch --set` changes the launcher wrote before the run: a service "
+                  "that applies them is READY only once it has them (the launcher passes it)")
+      ->check(CLI::NonNegativeNumber);
   app_.add_option("--ready-timeout", ready_timeout_s_,
                   "fail unless READY within this many seconds, saying what it waits for (0: "
                   "wait as long as it takes)")
@@ -136,6 +140,7 @@ int ServiceMain::run(int argc, char** argv, const MakeNode& make) {
   context.run_id = run_id_;
   context.ready_timeout_s = ready_timeout_s_;
   context.restart = restart_;
+  context.launch_changes = launch_changes_;
   context.trace_dir = trace_dir_.empty() ? config.run.trace_dir : trace_dir_;
   context.duration_s = config.run.duration_s;
   for (const config::ServiceSpec& spec : config.services) {
