@@ -128,19 +128,18 @@ TEST(Security, TheSecureGraphGivesTheTracesOfTheGraphWithout) {
 }
 
 // DDS Security over shared memory too: Fast DDS protects the RTPS messages
-// whatever carries them, so the secure graph over automatic and over shm
-// gives the traces of the plain graph over UDP.
-class SecureOver : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(SecureOver, SharedMemoryGivesTheTracesOfThePlainGraph) {
-  const std::string transport = GetParam();
+// whatever carries them, so the secure graph over automatic gives the
+// traces of the plain graph over UDP. (shm with security is refused by the
+// config: test_config_loader.)
+TEST(Security, OverSharedMemoryTheSecureGraphGivesThePlainGraphsTraces) {
+  const std::string transport = "automatic";
   const std::string dir = make_test_dir("security_over_" + transport);
   const std::string keys = dir + "/keys";
   const std::string secure = dir + "/secure.yaml";
   write_file(secure, graph_config("dds: { transport: " + transport + ", security: { keys: " +
                                   keys + " } }\n" + default_services("never", 0.2)));
   ASSERT_EQ(keys_init(keys, secure).exit_code, 0);
-  const int domain = transport == "automatic" ? 190 : 197;
+  const int domain = 190;
   const LaunchResult run =
       run_launch(secure, domain, {"--trace-dir", dir + "/secure"}, std::chrono::seconds(120));
   ASSERT_EQ(run.verdict(), "complete") << run.text();
@@ -153,8 +152,6 @@ TEST_P(SecureOver, SharedMemoryGivesTheTracesOfThePlainGraph) {
     EXPECT_EQ(with_security, read_file(dir + "/plain/" + trace)) << trace;
   }
 }
-
-INSTANTIATE_TEST_SUITE_P(Security, SecureOver, ::testing::Values("automatic", "shm"));
 
 // A participant with no keys, on the graph's domain and partition, with the
 // profile that lets an outside tool read a graph without security

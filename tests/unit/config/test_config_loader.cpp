@@ -567,6 +567,19 @@ TEST_F(ConfigLoaderTest, SharedMemoryAloneIsForAGraphOnOneHost) {
   EXPECT_EQ(errors_of(server), (std::vector<std::string>{server + message}));
   const std::string one_host = write("one_host.yaml", "robot: robot.yaml\ndds:\n  transport: shm\n" + services);
   EXPECT_EQ(cfg::load_config(one_host).dds.transport, cfg::DdsTransport::shm);
+  // "  transport: " is 13 characters: the value at column 14 of line 3.
+  const std::string secure = write(
+      "secure.yaml", "robot: robot.yaml\ndds:\n  transport: shm\n  security: { keys: k }\n" + services);
+  EXPECT_EQ(errors_of(secure),
+            (std::vector<std::string>{secure +
+                                      ":3:14: dds.transport: shm with dds.security: over shared "
+                                      "memory alone Fast DDS 2.9.1's key exchange fails under "
+                                      "load, and a service never matches the others; use "
+                                      "automatic or udp"}));
+  const std::string secure_automatic = write(
+      "secure_automatic.yaml",
+      "robot: robot.yaml\ndds:\n  transport: automatic\n  security: { keys: k }\n" + services);
+  EXPECT_EQ(cfg::load_config(secure_automatic).dds.transport, cfg::DdsTransport::automatic);
 }
 
 // A bridge other machines can reach needs TLS and a token; a TLS pair is

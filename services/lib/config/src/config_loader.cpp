@@ -197,6 +197,15 @@ void check_dds(const Config& config, const YAML::Node& root, std::vector<ConfigE
         "shm is shared memory only, which reaches no other host; a graph with dds.peers or "
         "dds.discovery_server needs udp or automatic");
   }
+  // Measured, not assumed: the secure default graph over shm alone failed
+  // to start 5 times in 24 under stress-ng --cpu 2 (a service never matched;
+  // Fast DDS warned "No key material yet" thousands of times), and never
+  // over automatic or udp (docs/running.md).
+  if (config.dds.transport == DdsTransport::shm && !config.dds.security.keys.empty()) {
+    add("transport",
+        "shm with dds.security: over shared memory alone Fast DDS 2.9.1's key exchange fails "
+        "under load, and a service never matches the others; use automatic or udp");
+  }
 }
 
 // Across keys: a bridge other machines can reach speaks TLS and asks for a
