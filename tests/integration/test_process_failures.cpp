@@ -59,17 +59,24 @@ TEST(KilledController, StopsEverythingUnderPolicyNever) {
   }
 }
 
+// A realtime run over `transport` whose left controller is SIGKILLed at
+// t = 1.0 s and restarted after 0.5 s; its traces in `dir`.
+LaunchResult kill_left_controller(const std::string& dir, const std::string& transport,
+                                  int domain, const char* duration_s) {
+  const std::string config =
+      write_graph(dir, "dds: { transport: " + transport + " }\n" +
+                           "plant: { clock: realtime, command_timeout_s: 0.05 }\n" + kLongStep +
+                           default_services("on-failure", 0.5));
+  return run_launch(config, domain, {"--duration", duration_s, "--trace-dir", dir},
+                    std::chrono::seconds(60),
+                    kill_service_at("controller_left", "[plant] t=1.0 s"));
+}
+
 // Over UDP: a dead writer holds nothing of the plant's, so the right wheel
 // keeps its voltage throughout (shared memory: the next test).
 TEST(KilledController, RealtimePlantAppliesZeroVoltsOnceTheCommandIsStale) {
   const std::string dir = make_test_dir("kill_realtime");
-  const std::string config =
-      write_graph(dir, std::string("dds: { transport: udp }\n"
-                                   "plant: { clock: realtime, command_timeout_s: 0.05 }\n") +
-                           kLongStep + default_services("on-failure", 0.5));
-  const LaunchResult run =
-      run_launch(config, 132, {"--duration", "3", "--trace-dir", dir}, std::chrono::seconds(60),
-                 kill_service_at("controller_left", "[plant] t=1.0 s"));
+  const LaunchResult run = kill_left_controller(dir, "udp", 132, "3");
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
 
@@ -109,13 +116,7 @@ TEST(KilledController, RealtimePlantAppliesZeroVoltsOnceTheCommandIsStale) {
 // the launcher's summary, which hears the graph over UDP.
 TEST(KilledController, OverSharedMemoryTheRestartedControllerDrivesAgain) {
   const std::string dir = make_test_dir("kill_realtime_shm");
-  const std::string config =
-      write_graph(dir, std::string("dds: { transport: automatic }\n"
-                                   "plant: { clock: realtime, command_timeout_s: 0.05 }\n") +
-                           kLongStep + default_services("on-failure", 0.5));
-  const LaunchResult run =
-      run_launch(config, 195, {"--duration", "6", "--trace-dir", dir}, std::chrono::seconds(60),
-                 kill_service_at("controller_left", "[plant] t=1.0 s"));
+  const LaunchResult run = kill_left_controller(dir, "automatic", 195, "6");
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
   EXPECT_EQ(run.verdict(), "complete") << run.text();

@@ -59,12 +59,16 @@ void expire_certificate(const std::string& keys, const std::string& path) {
   EVP_PKEY_free(ca_key);
 }
 
-// The default graph with the keystore `keys` on (or off, keys "").
+// The default graph with the keystore `keys` on (or off, keys ""), over
+// `transport` (the default's, if "").
 std::string secure_graph(const std::string& dir, const std::string& name, const std::string& keys,
-                         const std::string& sections = "") {
+                         const std::string& sections = "", const std::string& transport = "") {
+  std::string dds;
+  if (!transport.empty()) dds += "transport: " + transport;
+  if (!keys.empty()) dds += (dds.empty() ? "" : ", ") + std::string("security: { keys: ") + keys + " }";
   const std::string path = dir + "/" + name + ".yaml";
-  write_file(path, graph_config((keys.empty() ? "" : "dds: { security: { keys: " + keys + " } }\n") +
-                                sections + default_services("never", 0.2)));
+  write_file(path, graph_config((dds.empty() ? "" : "dds: { " + dds + " }\n") + sections +
+                                default_services("never", 0.2)));
   return path;
 }
 
@@ -110,14 +114,23 @@ TEST(Security, KeysInitMakesAKeystoreOpensslVerifies) {
   EXPECT_EQ(keys_init(keys, dir + "/graph.yaml").exit_code, 2);
 }
 
-TEST(Security, TheSecureGraphGivesTheTracesOfTheGraphWithout) {
-  const std::string dir = make_test_dir("security_traces");
+// Over UDP and over shared memory (automatic): Fast DDS protects the RTPS
+// messages whatever carries them, so the secure graph gives the traces of
+// the plain graph over UDP. (shm with security is refused by the config:
+// test_config_loader.)
+class SecureGraphOver : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SecureGraphOver, GivesTheTracesOfThePlainGraph) {
+  const std::string transport = GetParam();
+  const int domain = transport == "udp" ? 170 : 190;
+  const std::string dir = make_test_dir("security_traces_" + transport);
   const std::string keys = dir + "/keys";
-  ASSERT_EQ(keys_init(keys, secure_graph(dir, "secure", keys)).exit_code, 0);
-  const LaunchResult secure =
-      run_launch(dir + "/secure.yaml", 170, {"--trace-dir", dir + "/secure"}, std::chrono::seconds(120));
-  ASSERT_EQ(secure.verdict(), "complete") << secure.text();
-  const LaunchResult plain = run_launch(secure_graph(dir, "plain", ""), 170,
+  const std::string secure = secure_graph(dir, "secure", keys, "", transport);
+  ASSERT_EQ(keys_init(keys, secure).exit_code, 0);
+  const LaunchResult run =
+      run_launch(secure, domain, {"--trace-dir", dir + "/secure"}, std::chrono::seconds(120));
+  ASSERT_EQ(run.verdict(), "complete") << run.text();
+  const LaunchResult plain = run_launch(secure_graph(dir, "plain", "", "", "udp"), domain,
                                         {"--trace-dir", dir + "/plain"}, std::chrono::seconds(120));
   ASSERT_EQ(plain.verdict(), "complete") << plain.text();
   for (const char* trace : {"plant.csv", "controller_left.csv", "controller_right.csv", "odometry.csv"}) {
@@ -127,31 +140,7 @@ TEST(Security, TheSecureGraphGivesTheTracesOfTheGraphWithout) {
   }
 }
 
-// DDS Security over shared memory too: Fast DDS protects the RTPS messages
-// whatever carries them, so the secure graph over automatic gives the
-// traces of the plain graph over UDP. (shm with security is refused by the
-// config: test_config_loader.)
-TEST(Security, OverSharedMemoryTheSecureGraphGivesThePlainGraphsTraces) {
-  const std::string transport = "automatic";
-  const std::string dir = make_test_dir("security_over_" + transport);
-  const std::string keys = dir + "/keys";
-  const std::string secure = dir + "/secure.yaml";
-  write_file(secure, graph_config("dds: { transport: " + transport + ", security: { keys: " +
-                                  keys + " } }\n" + default_services("never", 0.2)));
-  ASSERT_EQ(keys_init(keys, secure).exit_code, 0);
-  const int domain = 190;
-  const LaunchResult run =
-      run_launch(secure, domain, {"--trace-dir", dir + "/secure"}, std::chrono::seconds(120));
-  ASSERT_EQ(run.verdict(), "complete") << run.text();
-  const LaunchResult plain = run_launch(secure_graph(dir, "plain", ""), domain,
-                                        {"--trace-dir", dir + "/plain"}, std::chrono::seconds(120));
-  ASSERT_EQ(plain.verdict(), "complete") << plain.text();
-  for (const char* trace : {"plant.csv", "controller_left.csv", "controller_right.csv", "odometry.csv"}) {
-    const std::string with_security = read_file(dir + "/secure/" + trace);
-    EXPECT_GT(with_security.size(), 10000u) << trace;
-    EXPECT_EQ(with_security, read_file(dir + "/plain/" + trace)) << trace;
-  }
-}
+INSTANTIATE_TEST_SUITE_P(Security, SecureGraphOver, ::testing::Values("udp", "automatic"));
 
 // A participant with no keys, on the graph's domain and partition, with the
 // profile that lets an outside tool read a graph without security

@@ -423,7 +423,7 @@ nlohmann::json Launcher::clean_shared_memory(const char* left_by) {
 
 int Launcher::run() {
   dds::ShutdownSignal shutdown;
-  shm_cleanup_ = clean_shared_memory("a killed run");
+  const nlohmann::json shm_cleanup = clean_shared_memory("a killed run");
   const dds::Network network = graph_network(config_, kLauncherIdentity);
   // First, so that every client (this launcher's participant too) finds it.
   const std::unique_ptr<ChildProcess> discovery_server = start_discovery_server(network);
@@ -480,7 +480,7 @@ int Launcher::run() {
   // Every service is gone: what the killed ones left goes now, not at the
   // next launch.
   port_tombstones_.release();
-  shm_cleanup_at_end_ = clean_shared_memory("this run's killed services");
+  const nlohmann::json shm_cleanup_at_end = clean_shared_memory("this run's killed services");
   shutdown.request();
   monitor->drain_now();
   const MonitorSnapshot snap = monitor->snapshot();
@@ -528,8 +528,8 @@ int Launcher::run() {
   report_["never_ready"] = never_ready ? before_stop.not_ready : std::vector<std::string>{};
   report_["missed_ticks"] = snap.missed_states;
   report_["services"] = services_json();
-  report_["shm_cleanup"] = shm_cleanup_;
-  report_["shm_cleanup_at_end"] = shm_cleanup_at_end_;
+  report_["shm_cleanup"] = shm_cleanup;
+  report_["shm_cleanup_at_end"] = shm_cleanup_at_end;
   if (outcome == Outcome::failed) {
     say("run failed");
   } else if (signal_number == 0) {

@@ -96,8 +96,6 @@ class Launcher {
   // What went wrong, as said: the summary's "problems".
   void problem(const char* format, ...) __attribute__((format(printf, 2, 3)));
   std::vector<std::string> problems_;
-  nlohmann::json shm_cleanup_;         // what the cleaner removed before the run started
-  nlohmann::json shm_cleanup_at_end_;  // and once its services were gone
   PortTombstones port_tombstones_;  // dead services' ports, until the run's end
   nlohmann::json report_;
 };
