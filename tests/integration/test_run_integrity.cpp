@@ -1,6 +1,6 @@
 // A run's results belong to it alone: two graphs on one domain do not touch
 // each other, a second plant in the same run is caught, a clock that stops
-// early is a failure, and pausing the whole graph is not.
+// early or dies at its end is a failure, and pausing the whole graph is not.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -84,6 +84,51 @@ TEST(ClockStopped, BySomeoneElsesSignalIsAFailedRun) {
       << run.text();
   EXPECT_TRUE(run.has_problem("the run did not reach its end")) << run.text();
   EXPECT_EQ(run.verdict(), "failed") << run.text();
+}
+
+TEST(ClockKilled, AtItsEndIsAFailedRun) {
+  // The plant writes FINISHED, then its report ("finished at ..."), then
+  // waits for FINISHED to be acknowledged. The launcher stops the others on
+  // FINISHED and leaves the clock to end on its own: killed then, it has not
+  // ended well, and the run must not be called complete.
+  const std::string dir = make_test_dir("clock_killed_at_end");
+  const std::string config = write_graph(dir, default_services("never", 0.2));
+  const LaunchResult run = run_launch(config, 214, {"--duration", "2"}, std::chrono::seconds(60),
+                                      kill_service_at("plant", "[plant] finished at t="));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 1) << run.text();
+  EXPECT_EQ(run.verdict(), "failed") << run.text();
+  const nlohmann::json plant = run.service("plant");
+  ASSERT_TRUE(plant.is_object()) << run.text();
+  ASSERT_EQ(plant["exits"].size(), 1u) << run.text();
+  EXPECT_TRUE(plant["exits"][0]["signaled"].get<bool>()) << run.text();
+  EXPECT_EQ(plant["exits"][0]["code"], SIGKILL) << run.text();
+  // The launcher did not stop it: whichever it saw first, FINISHED or the
+  // death, the clock's exit is its own.
+  EXPECT_FALSE(plant["exits"][0]["while_stopping"].get<bool>()) << run.text();
+  EXPECT_FALSE(run.summary["problems"].empty()) << run.text();
+}
+
+TEST(ClockFinished, TheOthersAreStoppedAndTheClockEndsOnItsOwn) {
+  const std::string dir = make_test_dir("clock_finished");
+  const std::string config = write_graph(dir, default_services("never", 0.2));
+  const LaunchResult run = run_launch(config, 215, {"--duration", "2"}, std::chrono::seconds(60));
+  ASSERT_FALSE(run.timed_out) << run.text();
+  EXPECT_EQ(run.exit_code, 0) << run.text();
+  EXPECT_EQ(run.verdict(), "complete") << run.text();
+  for (const auto& service : run.summary["services"]) {
+    ASSERT_EQ(service["exits"].size(), 1u) << service.dump();
+    const auto& exit = service["exits"][0];
+    EXPECT_FALSE(exit["signaled"].get<bool>()) << service.dump();
+    if (service["name"] == "plant") {
+      EXPECT_EQ(exit["code"], 0) << service.dump();
+      EXPECT_FALSE(exit["while_stopping"].get<bool>()) << service.dump();
+    } else {
+      EXPECT_EQ(exit["code"], 128 + SIGTERM) << service.dump();
+      EXPECT_TRUE(exit["while_stopping"].get<bool>()) << service.dump();
+    }
+  }
+  EXPECT_TRUE(run.summary["problems"].empty()) << run.text();
 }
 
 TEST(Pause, OfTheWholeGraphLongerThanTheTimeoutChangesNothing) {

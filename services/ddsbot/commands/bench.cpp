@@ -85,11 +85,11 @@ Run launch(const std::string& config, int domain_id, double duration_s,
   args.insert(args.end(), options.begin(), options.end());
   ChildProcess child(*self, args);
   Run run;
-  while (child.read_output(run.lines)) {
-    pollfd fd{child.output_fd(), POLLIN, 0};
-    poll(&fd, 1, 200);
+  while (child.read_output(run.lines) || !child.poll_exit()) {
+    std::vector<pollfd> fds;
+    child.add_poll_fds(fds);
+    poll(fds.data(), fds.size(), fds.empty() ? 10 : 200);
   }
-  while (!child.poll_exit()) usleep(10'000);  // the pipe closed: it is exiting
   run.exit_code = child.exit_info()->code;
   return run;
 }

@@ -47,12 +47,10 @@ std::size_t run_jobs(const std::string& executable, const std::vector<Job>& jobs
       running.push_back(std::move(run));
       ++next;
     }
-    // Wait for output from any of them; an exit closes its pipe, which
-    // counts as output, so no end is noticed late.
+    // Wait for output or an exit from any of them, so that no end is
+    // noticed late and the next run starts at once.
     std::vector<pollfd> fds;
-    for (const auto& run : running) {
-      if (run->output_open) fds.push_back({run->child->output_fd(), POLLIN, 0});
-    }
+    for (const auto& run : running) run->child->add_poll_fds(fds);
     poll(fds.data(), fds.size(), fds.empty() ? 10 : 200);
     for (std::size_t i = 0; i < running.size();) {
       Running& run = *running[i];

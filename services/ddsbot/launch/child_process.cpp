@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -83,6 +84,9 @@ ChildProcess::ChildProcess(const std::string& executable, const std::vector<std:
   close(fds[1]);
   output_fd_ = fds[0];
   fcntl(output_fd_, F_SETFL, fcntl(output_fd_, F_GETFL) | O_NONBLOCK);
+  // Close-on-exec by itself (pidfd_open(2)); the child is ours to reap, so
+  // its pid cannot have been reused yet. Linux 5.3 and later.
+  exit_fd_ = static_cast<int>(syscall(SYS_pidfd_open, pid_, 0));
 }
 
 ChildProcess::~ChildProcess() {
@@ -92,6 +96,12 @@ ChildProcess::~ChildProcess() {
     waitpid(pid_, &status, 0);
   }
   if (output_fd_ >= 0) close(output_fd_);
+  if (exit_fd_ >= 0) close(exit_fd_);
+}
+
+void ChildProcess::add_poll_fds(std::vector<pollfd>& fds) const {
+  if (output_fd_ >= 0) fds.push_back(pollfd{output_fd_, POLLIN, 0});
+  if (exit_fd() >= 0) fds.push_back(pollfd{exit_fd_, POLLIN, 0});
 }
 
 bool ChildProcess::read_output(std::vector<std::string>& lines) {
@@ -126,6 +136,8 @@ bool ChildProcess::poll_exit() {
   info.signaled = WIFSIGNALED(status);
   info.code = info.signaled ? WTERMSIG(status) : WEXITSTATUS(status);
   exit_ = info;
+  if (exit_fd_ >= 0) close(exit_fd_);  // a reaped child's stays readable
+  exit_fd_ = -1;
   return true;
 }
 
@@ -179,13 +191,11 @@ FinishedProgram run_to_end(const std::string& executable, const std::vector<std:
       child.send_signal(SIGKILL);
       finished.timed_out = true;
     }
-    if (child.output_fd() >= 0) {
-      pollfd fd{child.output_fd(), POLLIN, 0};
-      poll(&fd, 1, 100);
-      child.read_output(finished.lines);
-    } else {
-      poll(nullptr, 0, 5);  // the pipe closed; the exit is a moment away
-    }
+    std::vector<pollfd> fds;
+    child.add_poll_fds(fds);
+    // Without an exit descriptor, the pipe's end leaves the exit to be polled.
+    poll(fds.data(), fds.size(), child.output_fd() >= 0 || child.exit_fd() >= 0 ? 100 : 5);
+    child.read_output(finished.lines);
   }
   finished.exit = *child.exit_info();
   return finished;

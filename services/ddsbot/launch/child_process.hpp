@@ -3,6 +3,7 @@
 // launcher leaves no orphans.
 #pragma once
 
+#include <poll.h>
 #include <sys/types.h>
 
 #include <chrono>
@@ -38,6 +39,14 @@ class ChildProcess {
 
   pid_t pid() const { return pid_; }
   int output_fd() const { return output_fd_; }
+  // Readable once the child has exited, until it is reaped (a pidfd); -1
+  // where the kernel gives none, and poll_exit() must be asked again.
+  int exit_fd() const { return exit_ ? -1 : exit_fd_; }
+  // What to poll() for this child: its output while the pipe is open, and
+  // its exit. A pipe closes a moment before its process can be reaped: the
+  // exit's own descriptor wakes the waiter then, where a timeout would not
+  // until it ran out.
+  void add_poll_fds(std::vector<pollfd>& fds) const;
   bool running() const { return !exit_; }
   const std::optional<ExitInfo>& exit_info() const { return exit_; }
 
@@ -50,6 +59,7 @@ class ChildProcess {
  private:
   pid_t pid_ = -1;
   int output_fd_ = -1;
+  int exit_fd_ = -1;
   LineSplitter splitter_;
   std::optional<ExitInfo> exit_;
 };

@@ -7,8 +7,10 @@
 
 #include <poll.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <cstdarg>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -184,9 +186,14 @@ void Launcher::forward_output(Service& service) {
   if (!lines.empty()) std::fflush(stdout);
 }
 
-void Launcher::stop_all() {
+bool Launcher::stop_all(bool clock_finishing) {
+  const auto spared = [clock_finishing](const Service& service) {
+    return clock_finishing && service.spec.clock;
+  };
   for (Service& service : services_) {
-    if (service.process && service.process->running()) service.process->send_signal(SIGTERM);
+    if (service.process && service.process->running() && !spared(service)) {
+      service.process->send_signal(SIGTERM);
+    }
   }
   const double deadline_s = now_s() + kStopGraceS;
   bool killed = false;
@@ -197,9 +204,7 @@ void Launcher::stop_all() {
       forward_output(service);
       if (!service.process || service.process->poll_exit()) continue;
       any_running = true;
-      if (service.process->output_fd() >= 0) {
-        fds.push_back(pollfd{service.process->output_fd(), POLLIN, 0});
-      }
+      service.process->add_poll_fds(fds);
     }
     if (!any_running) break;
     if (!killed && now_s() >= deadline_s) {
@@ -211,30 +216,44 @@ void Launcher::stop_all() {
         }
       }
     }
-    // A child's pipe closes as it exits; the short timeout covers the moment
-    // between the pipe closing and the process becoming reapable.
+    // Without exit descriptors (add_poll_fds), the short timeout covers the
+    // moment between a pipe closing and its process becoming reapable.
     poll(fds.data(), fds.size(), fds.empty() ? 5 : 50);
   }
+  bool failed = false;
   for (Service& service : services_) {
     forward_output(service);
     if (!service.process || !service.process->exit_info() || service.reported_exit) continue;
     const ExitInfo& exit = *service.process->exit_info();
+    if (spared(service)) {
+      // It ended on its own, unless the grace ran out (then SIGKILL).
+      record_exit(service, exit, false);
+      if (exit.failed()) {
+        problem("%s %s after it finished", service.spec.name.c_str(), exit.describe().c_str());
+        failed = true;
+      }
+      continue;
+    }
     record_exit(service, exit, true);
     // Stopping on the launcher's SIGTERM is the clean answer to it.
     if (exit.failed() && !exit.stopped_by(SIGTERM)) {
       problem("%s %s while stopping", service.spec.name.c_str(), exit.describe().c_str());
     }
   }
+  return failed;
 }
 
-void Launcher::wait_for_output(int timeout_ms) {
+void Launcher::wait_for_output(int timeout_ms, int news_fd) {
   std::vector<pollfd> fds;
   for (Service& service : services_) {
-    if (service.process && service.process->output_fd() >= 0) {
-      fds.push_back(pollfd{service.process->output_fd(), POLLIN, 0});
-    }
+    if (service.process) service.process->add_poll_fds(fds);
   }
+  if (news_fd >= 0) fds.push_back(pollfd{news_fd, POLLIN, 0});
   poll(fds.data(), fds.size(), timeout_ms);
+  if (news_fd >= 0 && (fds.back().revents & POLLIN) != 0) {
+    std::uint64_t count = 0;
+    (void)!read(news_fd, &count, sizeof count);
+  }
   for (Service& service : services_) forward_output(service);
 }
 
@@ -296,7 +315,7 @@ Launcher::Outcome Launcher::supervise(Monitor& monitor, const dds::ShutdownSigna
   double next_memory_s = 0.0;
   const bool shared_memory = config_.dds.transport != config::DdsTransport::udp;
   while (!shutdown.requested()) {
-    wait_for_output(20);
+    wait_for_output(20, monitor.news_fd());
     const double t_s = now_s();
     const MonitorSnapshot snap = monitor.snapshot();
     if (t_s >= next_memory_s) {
@@ -332,13 +351,14 @@ Launcher::Outcome Launcher::supervise(Monitor& monitor, const dds::ShutdownSigna
       const Outcome exit_outcome = handle_exit(service, t_s, snap);
       if (exit_outcome != Outcome::running && outcome != Outcome::failed) outcome = exit_outcome;
     }
-    // The clock on another machine: its end, or a failure there, is this run's.
-    if (!clock_here_ && outcome == Outcome::running) {
-      if (snap.clock_finished) outcome = Outcome::finished;
-      if (!snap.failures.empty()) {
-        problem("on another machine: %s", join(snap.failures).c_str());
-        outcome = Outcome::failed;
-      }
+    // The clock's FINISHED ends the run, here or on another machine. A
+    // clock here is still delivering its last samples and status then: the
+    // others stop meanwhile (stop_all), rather than after it is gone.
+    if (outcome == Outcome::running && snap.clock_finished) outcome = Outcome::finished;
+    // The clock on another machine: a failure there is this run's.
+    if (!clock_here_ && outcome != Outcome::failed && !snap.failures.empty()) {
+      problem("on another machine: %s", join(snap.failures).c_str());
+      outcome = Outcome::failed;
     }
     if (outcome != Outcome::running) return outcome;
   }
@@ -471,7 +491,7 @@ int Launcher::run() {
   const MonitorSnapshot before_stop = monitor->snapshot();
   const bool never_ready = !before_stop.ready_after_s && !before_stop.not_ready.empty() &&
                            now_s() >= config_.run.startup_timeout_s;
-  stop_all();
+  if (stop_all(clock_here_ && outcome == Outcome::finished)) outcome = Outcome::failed;
   if (discovery_server) {
     stop_discovery_server(*discovery_server);
     std::error_code ignored;

@@ -66,11 +66,15 @@ class Launcher {
   Outcome check_startup(const MonitorSnapshot& snap, double t_s);
   Outcome handle_exit(Service& service, double t_s, const MonitorSnapshot& snap);
   Outcome check_summary(Monitor& monitor, Outcome outcome);
-  void wait_for_output(int timeout_ms);
+  // Output or an exit of a service, or `news_fd` readable (the monitor's).
+  void wait_for_output(int timeout_ms, int news_fd = -1);
   void sample_memory(double sim_s);
   void start(Service& service);
   void forward_output(Service& service);
-  void stop_all();
+  // SIGTERM to every service, SIGKILL to any left after the grace; true if
+  // one failed. A clock that said FINISHED (`clock_finishing`) is not
+  // signalled: it is delivering its last samples while the others stop.
+  bool stop_all(bool clock_finishing);
   std::unique_ptr<ChildProcess> start_discovery_server(const dds::Network& network);
   // What killed processes (`left_by`) left in /dev/shm, removed and said
   // (shm_cleanup.hpp): the summary's entry.

@@ -1,6 +1,8 @@
 #include "launch/monitor.hpp"
 
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
+#include <sys/eventfd.h>
+#include <unistd.h>
 
 #include <algorithm>
 
@@ -53,6 +55,7 @@ Monitor::Monitor(dds::Participant& participant, dds::ShutdownSignal& shutdown,
   ready_at_latest_ = started_ + std::chrono::duration_cast<Clock::duration>(
                                     std::chrono::duration<double>(config.run.startup_timeout_s));
   report_ready_once_heard();
+  news_fd_ = eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
   thread_ = std::thread([this] { loop(); });
 }
 
@@ -73,7 +76,10 @@ void Monitor::report_ready_once_heard() {
   reported_ready_ = true;
 }
 
-Monitor::~Monitor() { thread_.join(); }
+Monitor::~Monitor() {
+  thread_.join();
+  if (news_fd_ >= 0) close(news_fd_);
+}
 
 void Monitor::loop() {
   constexpr auto kAwaitingMatch = std::chrono::milliseconds(5);
@@ -92,10 +98,13 @@ void Monitor::drain() {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto now = Clock::now();
   msg::ServiceStatus status;
+  bool news = false;
   while (status_reader_.take(status)) {
     roster_.on_status(status);
-    if (status.state() == msg::SERVICE_FINISHED && status.service() == clock_name_) {
+    if (status.state() == msg::SERVICE_FINISHED && status.service() == clock_name_ &&
+        !snapshot_.clock_finished) {
       snapshot_.clock_finished = true;
+      news = true;
     }
     if (status.state() == msg::SERVICE_FAILED) {
       // Once per failure, however often it is repeated.
@@ -103,8 +112,13 @@ void Monitor::drain() {
       auto& failures = snapshot_.failures;
       if (std::find(failures.begin(), failures.end(), failure) == failures.end()) {
         failures.push_back(failure);
+        news = true;
       }
     }
+  }
+  if (news && news_fd_ >= 0) {
+    const std::uint64_t one = 1;
+    (void)!write(news_fd_, &one, sizeof one);
   }
   snapshot_.not_ready = roster_.missing_described();
   snapshot_.services_heard = roster_.heard();

@@ -47,6 +47,10 @@ class Monitor {
   ~Monitor();
 
   MonitorSnapshot snapshot() const;
+  // Readable (an eventfd) once the clock has said FINISHED or a service
+  // FAILED, so that the launcher's loop, asleep on its children, learns at
+  // once; read it to clear.
+  int news_fd() const { return news_fd_; }
   // Takes what has arrived now: after a signal the monitor's own thread has
   // stopped, and the services' last words (the gateway's final link health,
   // a FAILED) come while they stop.
@@ -95,6 +99,7 @@ class Monitor {
   RunSummary summary_;
   MonitorSnapshot snapshot_;
   std::optional<msg::OdometryEstimate> last_odometry_;
+  int news_fd_ = -1;
   std::thread thread_;
 };
 

@@ -1,6 +1,8 @@
-// A service starts with nothing of the launcher's but its output pipe.
+// A service starts with nothing of the launcher's but its output pipe, and
+// its end is seen when it comes, whoever else holds that pipe.
 #include <gtest/gtest.h>
 #include <poll.h>
+#include <signal.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -35,6 +37,35 @@ TEST(ChildProcess, InheritsNoDescriptorButItsOutput) {
   ASSERT_TRUE(child.exit_info().has_value());
   EXPECT_FALSE(child.exit_info()->failed());
   EXPECT_EQ(lines, (std::vector<std::string>{"0", "1", "2", "3"}));
+}
+
+TEST(ChildProcess, ItsExitWakesAPollWhileItsPipeIsStillOpen) {
+  // The shell exits at once with 3; its background sleep keeps the output
+  // pipe open for 30 s. Only the exit's own descriptor can wake a poll
+  // without a timeout now: the pipe says nothing until the sleep is gone.
+  ChildProcess child("/bin/sh", {"-c", "sleep 30 & echo $!; exit 3"});
+  ASSERT_GE(child.exit_fd(), 0) << "no pidfd: Linux 5.3 or later is needed";
+  std::vector<std::string> lines;
+  while (!child.poll_exit()) {
+    std::vector<pollfd> fds;
+    child.add_poll_fds(fds);
+    ASSERT_GT(poll(fds.data(), fds.size(), -1), 0);
+    ASSERT_TRUE(child.read_output(lines)) << "the pipe closed: the sleep is gone";
+  }
+  EXPECT_EQ(child.exit_info()->code, 3);
+  EXPECT_GE(child.output_fd(), 0);  // the sleep still holds the pipe
+  // Reaped: nothing left to wait for, so a poll set gets only the pipe.
+  EXPECT_EQ(child.exit_fd(), -1);
+  std::vector<pollfd> fds;
+  child.add_poll_fds(fds);
+  ASSERT_EQ(fds.size(), 1u);
+  EXPECT_EQ(fds[0].fd, child.output_fd());
+  while (lines.empty()) {
+    pollfd fd{child.output_fd(), POLLIN, 0};
+    poll(&fd, 1, -1);
+    child.read_output(lines);
+  }
+  kill(static_cast<pid_t>(std::stol(lines.front())), SIGKILL);  // the sleep
 }
 
 }  // namespace

@@ -237,8 +237,10 @@ int Lifecycle::end(Node& node, const Verdict& verdict) {
     // After finish(), which may write the run's last samples itself.
     flush_batches();
     participant_.deliver_written(kFinalDelivery);
-    log_report(node);
+    // FINISHED before the report's lines: the launcher stops the others on
+    // it, while this process waits for its acknowledgement.
     status_.report(msg::SERVICE_FINISHED);
+    log_report(node);
     status_.flush();
     return 0;
   }
