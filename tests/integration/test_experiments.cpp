@@ -35,6 +35,19 @@ scenario:
     - { type: step, duration_s: 60.0, velocity_rad_s: 1.0 }
 )") + default_services("on-failure", 0.2);
 
+TEST(MatFiles, TheCliAndTheRecorderOpenMatioOnlyWhenTheyNeedIt) {
+  // Linked, libmatio would bring some thirty libraries into every `ddsbot`
+  // command and every recorder, MAT files or not. The tests below write and
+  // read MAT files through both programs.
+  for (const char* program : {"ddsbot", "ddsbot-recorder"}) {
+    const LaunchResult dynamic =
+        run_program({"/usr/bin/readelf", "-d", bin_path(program)}, std::chrono::seconds(30));
+    ASSERT_EQ(dynamic.exit_code, 0) << dynamic.text();
+    EXPECT_TRUE(dynamic.has_line("(NEEDED)")) << dynamic.text();  // the listing is there
+    EXPECT_FALSE(dynamic.has_line("libmatio")) << program << " links libmatio";
+  }
+}
+
 TEST(Recorder, SixtySecondsAtOneHundredHertzLoseNothing) {
   const std::string dir = make_test_dir("recorder_60s");
   const std::string out = dir + "/run";

@@ -1,8 +1,6 @@
 // MAT v5 through matio: what MATLAB's load() and Octave read. The layout
 // follows the course's stepData.mat (an N x 3 `data` of t, V, omega) so that a
 // student's scripts from course §3.3 run unchanged on a recording.
-#include <matio.h>
-
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
@@ -14,16 +12,17 @@
 #include "ddsbot_core/side.hpp"
 #include "ddsbot_recording_files/columns.hpp"
 #include "file_forms.hpp"
+#include "matio_library.hpp"
 
 namespace ddsbot::recording {
 
 namespace {
 
 struct MatCloser {
-  void operator()(mat_t* mat) const { Mat_Close(mat); }
+  void operator()(mat_t* mat) const { matio().close(mat); }
 };
 struct VarFreer {
-  void operator()(matvar_t* var) const { Mat_VarFree(var); }
+  void operator()(matvar_t* var) const { matio().var_free(var); }
 };
 using MatFile = std::unique_ptr<mat_t, MatCloser>;
 using MatVar = std::unique_ptr<matvar_t, VarFreer>;
@@ -46,9 +45,9 @@ void write_matrix(mat_t* mat, const std::string& path, const char* name,
                   const std::vector<double>& values, std::size_t rows, std::size_t cols) {
   std::size_t dims[2] = {rows, cols};
   // matio copies the data (no MAT_F_DONT_COPY_DATA), so handing it a const buffer is safe.
-  MatVar var(Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
+  MatVar var(matio().var_create(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
                            const_cast<double*>(values.data()), 0));
-  if (!var || Mat_VarWrite(mat, var.get(), MAT_COMPRESSION_NONE) != 0) {
+  if (!var || matio().var_write(mat, var.get(), MAT_COMPRESSION_NONE) != 0) {
     throw std::runtime_error(path + ": matio could not write variable '" + name + "'");
   }
 }
@@ -119,9 +118,9 @@ const char* const kVoltageAppliedVariable = "voltage_applied";
 
 void write_text(mat_t* mat, const std::string& path, const char* name, const std::string& text) {
   std::size_t dims[2] = {1, text.size()};
-  MatVar var(Mat_VarCreate(name, MAT_C_CHAR, MAT_T_UINT8, 2, dims,
+  MatVar var(matio().var_create(name, MAT_C_CHAR, MAT_T_UINT8, 2, dims,
                            const_cast<char*>(text.data()), 0));
-  if (!var || Mat_VarWrite(mat, var.get(), MAT_COMPRESSION_NONE) != 0) {
+  if (!var || matio().var_write(mat, var.get(), MAT_COMPRESSION_NONE) != 0) {
     throw std::runtime_error(path + ": matio could not write variable '" + name + "'");
   }
 }
@@ -152,7 +151,7 @@ void write_mat(const Recording& recording, const std::string& path) {
   }
   const std::string tmp_path = path + ".tmp";
   {
-    MatFile mat(Mat_CreateVer(tmp_path.c_str(), nullptr, MAT_FT_MAT5));
+    MatFile mat(matio().create_ver(tmp_path.c_str(), nullptr, MAT_FT_MAT5));
     if (!mat) throw std::runtime_error(path + ": cannot create " + tmp_path);
     try {
       for (core::Side side : core::kSides) write_wheel_data(mat.get(), path, recording, side);
@@ -173,10 +172,10 @@ void write_mat(const Recording& recording, const std::string& path) {
 }
 
 Recording read_mat(const std::string& path) {
-  MatFile mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
+  MatFile mat(matio().open(path.c_str(), MAT_ACC_RDONLY));
   if (!mat) throw std::runtime_error(path + ": cannot open it as a MAT file (missing, or not MAT)");
   std::vector<MatVar> vars;
-  while (matvar_t* var = Mat_VarReadNext(mat.get())) vars.emplace_back(var);
+  while (matvar_t* var = matio().var_read_next(mat.get())) vars.emplace_back(var);
 
   const auto named = [&](const std::string& name) -> const matvar_t* {
     for (const MatVar& var : vars) {
