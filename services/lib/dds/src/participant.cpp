@@ -91,7 +91,16 @@ fdds::GuardCondition& Participant::conflict_condition() { return watch_->conditi
 
 fdds::Topic* Participant::create_topic(const std::string& name, const fdds::TypeSupport& type) {
   const std::string& type_name = type.get_type_name();
-  if (participant_->find_type(type_name).empty()) type.register_type(participant_);
+  if (participant_->find_type(type_name).empty()) {
+    // No XTypes information in discovery: our types have no TypeObject
+    // (fastddsgen without -typeobject), every reader is built from the same
+    // IDL, and looking one up builds Fast DDS's TypeObjectFactory, all its
+    // builtin annotation types, in every process (2 ms of CPU and 117 page
+    // faults each, `perf stat` on a program that only calls get_instance()).
+    type->auto_fill_type_information(false);
+    type->auto_fill_type_object(false);
+    type.register_type(participant_);
+  }
   fdds::Topic* topic = participant_->create_topic(name, type_name, fdds::TOPIC_QOS_DEFAULT);
   check(topic, "topic", name);
   topics_.emplace(name, topic);
