@@ -1,8 +1,11 @@
 #include "launch/child_process.hpp"
 
 #include <fcntl.h>
+#include <pthread.h>
 #include <poll.h>
 #include <signal.h>
+#include <sched.h>
+#include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
@@ -46,6 +49,92 @@ std::string LineSplitter::flush() {
   return rest;
 }
 
+namespace {
+
+// What the child needs between its start and exec, all made by the parent.
+struct SpawnPlan {
+  char* const* argv;
+  int output_fd;
+  int inherit_fd;
+  const PreparedScheduling* scheduling;
+  pid_t parent;
+};
+
+// The child until exec. Started with clone(CLONE_VM), it runs in the
+// launcher's memory: system calls only, writing nothing but its own stack.
+// Not instrumented under AddressSanitizer, whose stack bookkeeping would
+// land in the borrowed stack.
+__attribute__((no_sanitize("address"))) int exec_child(void* arg) {
+  const SpawnPlan& plan = *static_cast<const SpawnPlan*>(arg);
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != plan.parent) _exit(1);  // the launcher died before prctl took effect
+  // A handler of the launcher's would run here on the launcher's memory: as
+  // posix_spawn does, every signal it handles goes back to its default
+  // before any is unblocked. The table is the child's own copy (no
+  // CLONE_SIGHAND).
+  for (int number = 1; number < NSIG; ++number) {
+    struct sigaction action {};
+    if (sigaction(number, nullptr, &action) != 0) continue;
+    if (action.sa_handler == SIG_DFL || action.sa_handler == SIG_IGN) continue;
+    action.sa_handler = SIG_DFL;
+    action.sa_flags = 0;
+    sigemptyset(&action.sa_mask);
+    sigaction(number, &action, nullptr);
+  }
+  sigset_t none;
+  sigemptyset(&none);
+  sigprocmask(SIG_SETMASK, &none, nullptr);
+  dup2(plan.output_fd, STDOUT_FILENO);
+  dup2(plan.output_fd, STDERR_FILENO);
+  // Fast DDS opens its sockets without close-on-exec: a service must not
+  // inherit the launcher's (it would keep the launcher's ports open, and
+  // take its datagrams, after the launcher is gone). Only `inherit_fd`, the
+  // run's config, goes across. The descriptor table is the child's own copy
+  // (no CLONE_FILES).
+  const int inherit_fd = plan.inherit_fd;
+  if (inherit_fd > 3) close_range(3, static_cast<unsigned>(inherit_fd) - 1, 0);
+  close_range(inherit_fd >= 3 ? static_cast<unsigned>(inherit_fd) + 1 : 3, ~0U, 0);
+  if (plan.scheduling != nullptr) plan.scheduling->apply_in_child();
+  execv(plan.argv[0], plan.argv);
+  const char message[] = "launcher: exec failed\n";
+  (void)!write(STDERR_FILENO, message, sizeof message - 1);
+  _exit(127);
+}
+
+// Starts exec_child as posix_spawn does, which itself cannot set
+// PR_SET_PDEATHSIG: the child borrows this process's memory on a stack of
+// its own until it execs, and this thread waits that long (CLONE_VFORK). A
+// fork would copy the page tables of a process with a DDS participant and
+// its threads, and every page written afterwards would fault: 39.3 against
+// 33.4 ms of the launcher's own CPU for a run of five services, 1722 against
+// 1332 page faults (perf stat --no-inherit -r 10).
+pid_t spawn(SpawnPlan& plan) {
+#if defined(__SANITIZE_ADDRESS__)
+  const pid_t pid = fork();
+  if (pid == 0) exec_child(&plan);
+  return pid;
+#else
+  constexpr std::size_t kStackBytes = 64 * 1024;
+  void* stack = mmap(nullptr, kStackBytes, PROT_READ | PROT_WRITE,
+                     MAP_PRIVATE | MAP_ANONYMOUS | MAP_STACK, -1, 0);
+  if (stack == MAP_FAILED) return -1;
+  // No signal is taken in this thread while the child shares it.
+  sigset_t all;
+  sigset_t previous;
+  sigfillset(&all);
+  pthread_sigmask(SIG_SETMASK, &all, &previous);
+  const pid_t pid = clone(exec_child, static_cast<char*>(stack) + kStackBytes,
+                          CLONE_VM | CLONE_VFORK | SIGCHLD, &plan);
+  const int clone_errno = errno;
+  pthread_sigmask(SIG_SETMASK, &previous, nullptr);
+  munmap(stack, kStackBytes);
+  errno = clone_errno;
+  return pid;
+#endif
+}
+
+}  // namespace
+
 ChildProcess::ChildProcess(const std::string& executable, const std::vector<std::string>& args,
                            const PreparedScheduling* scheduling, int inherit_fd) {
   int fds[2];
@@ -57,29 +146,13 @@ ChildProcess::ChildProcess(const std::string& executable, const std::vector<std:
   for (std::string& arg : argv_storage) argv.push_back(arg.data());
   argv.push_back(nullptr);
 
-  const pid_t parent = getpid();
-  pid_ = fork();
-  if (pid_ < 0) throw std::runtime_error("fork: " + std::string(strerror(errno)));
-  if (pid_ == 0) {
-    // Child: only async-signal-safe calls until exec.
-    prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (getppid() != parent) _exit(1);  // the launcher died before prctl took effect
-    sigset_t none;
-    sigemptyset(&none);
-    sigprocmask(SIG_SETMASK, &none, nullptr);
-    dup2(fds[1], STDOUT_FILENO);
-    dup2(fds[1], STDERR_FILENO);
-    // Fast DDS opens its sockets without close-on-exec: a service must not
-    // inherit the launcher's (it would keep the launcher's ports open, and
-    // take its datagrams, after the launcher is gone). Only `inherit_fd`, the
-    // run's config, goes across.
-    if (inherit_fd > 3) close_range(3, static_cast<unsigned>(inherit_fd) - 1, 0);
-    close_range(inherit_fd >= 3 ? static_cast<unsigned>(inherit_fd) + 1 : 3, ~0U, 0);
-    if (scheduling != nullptr) scheduling->apply_in_child();
-    execv(argv[0], argv.data());
-    const char* message = "launcher: exec failed\n";
-    (void)!write(STDERR_FILENO, message, std::strlen(message));
-    _exit(127);
+  SpawnPlan plan{argv.data(), fds[1], inherit_fd, scheduling, getpid()};
+  pid_ = spawn(plan);
+  if (pid_ < 0) {
+    const std::string why = strerror(errno);
+    close(fds[0]);
+    close(fds[1]);
+    throw std::runtime_error("cannot start " + executable + ": " + why);
   }
   close(fds[1]);
   output_fd_ = fds[0];

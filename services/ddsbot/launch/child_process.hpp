@@ -28,7 +28,8 @@ class LineSplitter {
 
 class ChildProcess {
  public:
-  // Throws std::runtime_error if fork or pipe fail (exec failure shows as exit 127).
+  // Throws std::runtime_error if the pipe or the child cannot be made (exec
+  // failure shows as exit 127, and says so on the pipe).
   // The child gets stdin, its output pipe as stdout and stderr, and
   // `inherit_fd` if one is given; no other descriptor of this process.
   ChildProcess(const std::string& executable, const std::vector<std::string>& args,

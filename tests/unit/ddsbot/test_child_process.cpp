@@ -2,6 +2,7 @@
 // its end is seen when it comes, whoever else holds that pipe.
 #include <gtest/gtest.h>
 #include <poll.h>
+#include <pthread.h>
 #include <signal.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -37,6 +38,35 @@ TEST(ChildProcess, InheritsNoDescriptorButItsOutput) {
   ASSERT_TRUE(child.exit_info().has_value());
   EXPECT_FALSE(child.exit_info()->failed());
   EXPECT_EQ(lines, (std::vector<std::string>{"0", "1", "2", "3"}));
+}
+
+TEST(ChildProcess, AProgramThatCannotBeRunExits127SayingSo) {
+  ChildProcess child("/nonexistent/ddsbot-service", {"--help"});
+  const std::vector<std::string> lines = run_to_end(child);
+  ASSERT_TRUE(child.exit_info().has_value());
+  EXPECT_FALSE(child.exit_info()->signaled);
+  EXPECT_EQ(child.exit_info()->code, 127);
+  EXPECT_EQ(lines, (std::vector<std::string>{"launcher: exec failed"}));
+}
+
+TEST(ChildProcess, GetsItsArgumentsAndNoneOfTheLaunchersBlockedSignals) {
+  // The launcher blocks SIGTERM for its signal thread (sigwait); a service
+  // must start with nothing blocked, or the launcher's SIGTERM would not
+  // reach it. SigBlk in /proc/self/status is the blocked set in hex.
+  sigset_t term;
+  sigemptyset(&term);
+  sigaddset(&term, SIGTERM);
+  sigset_t previous;
+  pthread_sigmask(SIG_BLOCK, &term, &previous);
+  ChildProcess child("/bin/sh", {"-c", "echo \"$0 $1\"; grep SigBlk /proc/self/status", "a b",
+                                 "c"});
+  const std::vector<std::string> lines = run_to_end(child);
+  pthread_sigmask(SIG_SETMASK, &previous, nullptr);
+  ASSERT_TRUE(child.exit_info().has_value());
+  EXPECT_EQ(child.exit_info()->code, 0);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0], "a b c");
+  EXPECT_EQ(lines[1], "SigBlk:\t0000000000000000");
 }
 
 TEST(ChildProcess, ItsExitWakesAPollWhileItsPipeIsStillOpen) {
