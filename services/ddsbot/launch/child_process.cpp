@@ -105,9 +105,8 @@ __attribute__((no_sanitize("address"))) int exec_child(void* arg) {
 // PR_SET_PDEATHSIG: the child borrows this process's memory on a stack of
 // its own until it execs, and this thread waits that long (CLONE_VFORK). A
 // fork would copy the page tables of a process with a DDS participant and
-// its threads, and every page written afterwards would fault: 39.3 against
-// 33.4 ms of the launcher's own CPU for a run of five services, 1722 against
-// 1332 page faults (perf stat --no-inherit -r 10).
+// its threads, and every page written afterwards would fault: a sixth of
+// the launcher's own CPU per run (docs/performance.md, The start and end of a run).
 pid_t spawn(SpawnPlan& plan) {
 #if defined(__SANITIZE_ADDRESS__)
   const pid_t pid = fork();

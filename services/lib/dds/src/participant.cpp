@@ -95,8 +95,8 @@ fdds::Topic* Participant::create_topic(const std::string& name, const fdds::Type
     // No XTypes information in discovery: our types have no TypeObject
     // (fastddsgen without -typeobject), every reader is built from the same
     // IDL, and looking one up builds Fast DDS's TypeObjectFactory, all its
-    // builtin annotation types, in every process (2 ms of CPU and 117 page
-    // faults each, `perf stat` on a program that only calls get_instance()).
+    // builtin annotation types, in every process at start
+    // (docs/performance.md, The start and end of a run).
     type->auto_fill_type_information(false);
     type->auto_fill_type_object(false);
     type.register_type(participant_);

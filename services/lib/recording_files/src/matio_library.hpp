@@ -1,9 +1,9 @@
 // libmatio, opened on first use instead of linked. Through HDF5 it brings
 // some thirty libraries (curl, GnuTLS, Kerberos, LDAP ...) whose loading and
-// constructors cost every process linked with it about 12 ms of CPU at start
-// on this project's VM (`perf stat -r 30` on an empty main linked with
-// -lmatio: 13.2 ms against 1.1). The launcher (every `ddsbot` command) and
-// the recorder link this library; only MAT import and export need matio.
+// constructors cost every process linked with it about as much CPU at start
+// as Fast DDS does (docs/performance.md, The start and end of a run). The launcher
+// (every `ddsbot` command) and the recorder link this library; only MAT
+// import and export need matio.
 #pragma once
 
 #include <matio.h>
