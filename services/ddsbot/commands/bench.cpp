@@ -1,7 +1,6 @@
 #include "commands/bench.hpp"
 #include "commands/shipped_config.hpp"
 
-#include <poll.h>
 #include <pthread.h>
 #include <sched.h>
 #include <time.h>
@@ -83,15 +82,10 @@ Run launch(const std::string& config, int domain_id, double duration_s,
   std::vector<std::string> args{"launch", config, "--domain", std::to_string(domain_id),
                                 "--duration", std::to_string(duration_s)};
   args.insert(args.end(), options.begin(), options.end());
-  ChildProcess child(*self, args);
-  Run run;
-  while (child.read_output(run.lines) || !child.poll_exit()) {
-    std::vector<pollfd> fds;
-    child.add_poll_fds(fds);
-    poll(fds.data(), fds.size(), fds.empty() ? 10 : 200);
-  }
-  run.exit_code = child.exit_info()->code;
-  return run;
+  // Each run ends by itself (its duration, or the ping-pong's samples);
+  // Ctrl-C ends the bench and, through the launcher, the run.
+  FinishedProgram finished = run_to_end(*self, args, std::chrono::hours(24));
+  return Run{finished.exit.code, std::move(finished.lines)};
 }
 
 // The first match of `pattern` in the run's lines: its captures as numbers.

@@ -266,7 +266,7 @@ FinishedProgram run_to_end(const std::string& executable, const std::vector<std:
     std::vector<pollfd> fds;
     child.add_poll_fds(fds);
     // Without an exit descriptor, the pipe's end leaves the exit to be polled.
-    poll(fds.data(), fds.size(), child.output_fd() >= 0 || child.exit_fd() >= 0 ? 100 : 5);
+    poll(fds.data(), fds.size(), fds.empty() ? 5 : 100);
     child.read_output(finished.lines);
   }
   finished.exit = *child.exit_info();
