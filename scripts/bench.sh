@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Measures what the closing notes report, outside the timed tests:
 #   - core per-tick costs (Google Benchmark)
+#   - Fast DDS's own cost per sample, written and taken in one thread (Google Benchmark)
 #   - sysid: identifying a 3 s step, predicting a closed-loop step (Google Benchmark)
 #   - ddsbot bench: the DDS round trip, the lockstep tick and speed, the
 #     realtime loop at 10 and 1 ms, memory per process (also as a JSON line)
@@ -29,6 +30,10 @@ trap 'rm -rf "$work"' EXIT
 
 echo "== core (Google Benchmark)"
 "$bin/bench_core" --benchmark_min_time=0.2 2>/dev/null | grep -E '^(BM_|Benchmark|-)'
+
+echo
+echo "== Fast DDS per sample, written and taken in one thread (Google Benchmark; the floor under any graph)"
+"$bin/bench_dds_floor" 2>/dev/null | grep -E '^(BM_|Benchmark|-)'
 
 echo
 echo "== sysid and design (Google Benchmark): a 3 s step identified (goal < 50 ms), a step predicted"

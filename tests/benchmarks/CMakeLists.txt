@@ -11,3 +11,7 @@ target_include_directories(bench_identification PRIVATE ${PROJECT_SOURCE_DIR}/te
 target_link_libraries(bench_identification PRIVATE ddsbot::identification benchmark::benchmark
   benchmark::benchmark_main)
 ddsbot_warnings(bench_identification)
+add_executable(bench_dds_floor bench_dds_floor.cpp)
+target_link_libraries(bench_dds_floor PRIVATE ddsbot::dds ddsbot::msgs ddsbot::config benchmark::benchmark
+  benchmark::benchmark_main)
+ddsbot_warnings(bench_dds_floor)
