@@ -1,17 +1,22 @@
 // A restarted service continues the run it is part of: its trace goes on in
 // the same file, it reads the config the run started with (not the file as
-// it is now), odometry resumes from its last estimate, and the summary lists
-// every restart. A service that fails on its configuration is not restarted.
+// it is now), odometry resumes from its last estimate (over shared memory
+// too, leaving nothing in /dev/shm), and the summary lists every restart. A
+// service that fails on its configuration is not restarted.
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <filesystem>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "launch_harness.hpp"
 
 namespace ddsbot::testing {
 namespace {
+
+namespace fs = std::filesystem;
 
 std::size_t count_lines_starting(const std::string& text, const std::string& prefix) {
   std::size_t n = 0;
@@ -88,12 +93,30 @@ services:
   - { name: odometry, executable: ddsbot-odometry, restart: on-failure, backoff_s: 0.1 }
   - { name: scenario, executable: ddsbot-scenario }
 )");
-  const LaunchResult run =
-      run_launch(config, transport == "udp" ? 161 : transport == "automatic" ? 163 : 164,
-                 {"--duration", "4", "--trace-dir", dir}, std::chrono::seconds(60),
-                 kill_service_at("odometry", "[plant] t=1.0 s"));
+  // What the run's processes (the launcher's too) map or hold in /dev/shm,
+  // the killed odometry's before the kill and its successor's later: once
+  // the launcher has ended, none of it may be left, though the dead one's
+  // ports never lose a user and Fast DDS never removes them.
+  std::set<std::string> files;
+  const LineHook kill = kill_service_at("odometry", "[plant] t=1.0 s");
+  const auto note_files = [&](pid_t launcher, const std::map<std::string, std::vector<pid_t>>& pids) {
+    auto all = pids;
+    all["launcher"] = {launcher};
+    for (const std::string& name : shm_files_of(all)) files.insert(name);
+  };
+  const LaunchResult run = run_launch(
+      config, transport == "udp" ? 161 : transport == "automatic" ? 163 : 164,
+      {"--duration", "4", "--trace-dir", dir}, std::chrono::seconds(60),
+      [&](const std::string& line, pid_t launcher, const std::map<std::string, std::vector<pid_t>>& pids) {
+        if (line.rfind("[plant] t=1.0 s", 0) == 0 || line.rfind("[plant] t=3.0 s", 0) == 0) {
+          note_files(launcher, pids);
+        }
+        kill(line, launcher, pids);
+      });
   ASSERT_FALSE(run.timed_out) << run.text();
   ASSERT_EQ(run.exit_code, 0) << run.text();
+  EXPECT_EQ(files.empty(), transport == "udp") << run.text();
+  for (const std::string& name : files) EXPECT_FALSE(fs::exists("/dev/shm/" + name)) << name;
   EXPECT_TRUE(run.has_line("[odometry] restarted: resuming from the estimate of tick"))
       << run.text();
   EXPECT_LT(1e3 * run.summary["pose"]["position_error_m"].get<double>(), 1.0) << run.text();

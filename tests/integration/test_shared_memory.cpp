@@ -51,8 +51,11 @@ TEST(SharedMemory, TheLockstepGraphGivesTheTracesOfUdpAndLeavesNothingAtItsEnd) 
   const LaunchResult shm = run_launch(
       graph_over(dir, "shm", "automatic", sections), 181, {"--trace-dir", dir + "/shm"},
       std::chrono::seconds(120),
-      [&](const std::string& line, pid_t, const std::map<std::string, std::vector<pid_t>>&) {
-        if (during.empty() && line.rfind("[plant] t=1.0 s", 0) == 0) during = fastdds_shm_files();
+      [&](const std::string& line, pid_t, const std::map<std::string, std::vector<pid_t>>& pids) {
+        // This run's files only: a run killed just before leaves files that
+        // are under a second old, which this launch's cleaner rightly leaves.
+        if (!during.empty() || line.rfind("[plant] t=1.0 s", 0) != 0) return;
+        for (const std::string& name : shm_files_of(pids)) during.insert(name);
       });
   ASSERT_EQ(shm.verdict(), "complete") << shm.text();
   // It did run over shared memory: the services' segments were there.

@@ -420,14 +420,15 @@ void Launcher::stop_discovery_server(ChildProcess& server) {
   }
 }
 
-nlohmann::json Launcher::clean_shared_memory(const char* left_by) {
+nlohmann::json Launcher::clean_shared_memory(const char* left_by, bool at_end) {
   const auto cleaning_started = std::chrono::steady_clock::now();
-  const ShmCleanup cleaned = clean_fastdds_shm();
+  const ShmCleanup cleaned = at_end ? clean_fastdds_shm_at_end() : clean_fastdds_shm();
   const nlohmann::json entry = {
       {"segments", cleaned.zombie_segments},
       {"ports", cleaned.zombie_ports},
       {"stray_files", cleaned.stray_files},
       {"in_use", cleaned.in_use},
+      {"young", cleaned.young},
       {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - cleaning_started)
                      .count()},
       {"problem", cleaned.problem}};
@@ -443,16 +444,18 @@ nlohmann::json Launcher::clean_shared_memory(const char* left_by) {
 
 int Launcher::run() {
   dds::ShutdownSignal shutdown;
-  const nlohmann::json shm_cleanup = clean_shared_memory("a killed run");
+  const nlohmann::json shm_cleanup = clean_shared_memory("a killed run", false);
   const dds::Network network = graph_network(config_, kLauncherIdentity);
   // First, so that every client (this launcher's participant too) finds it.
   const std::unique_ptr<ChildProcess> discovery_server = start_discovery_server(network);
-  dds::Participant participant(config_.dds.domain_id, kLauncherIdentity, partition_of(run_id_),
-                               false, launcher_network(network));
+  // Closed before the run's last cleaning of /dev/shm, which its own
+  // segment and ports (under dds.transport: shm) would otherwise be in.
+  auto participant = std::make_unique<dds::Participant>(
+      config_.dds.domain_id, kLauncherIdentity, partition_of(run_id_), false, launcher_network(network));
   // launch --set: the changes go out before this launcher is READY (so
   // before the clock starts), kept for the services that join (transient local).
-  auto changes = participant.make_writer<msg::ParameterChangePubSubType>(topics::kParameterChange,
-                                                                       dds::Channel::stream);
+  auto changes = participant->make_writer<msg::ParameterChangePubSubType>(topics::kParameterChange,
+                                                                        dds::Channel::stream);
   std::uint64_t change_seq = 0;
   for (const LiveChange& c : changes_) {
     msg::ParameterChange change;
@@ -464,7 +467,7 @@ int Launcher::run() {
     changes.write(change);
     say("%s = %g from t=%.3f s", c.key.c_str(), c.value, c.at_s);
   }
-  auto monitor = std::make_unique<Monitor>(participant, shutdown, config_, name_);
+  auto monitor = std::make_unique<Monitor>(*participant, shutdown, config_, name_);
   const double duration_s = config_.run.duration_s;
   char span[64] = "until Ctrl-C";
   if (duration_s > 0.0) std::snprintf(span, sizeof span, "for %.2f simulated s", duration_s);
@@ -497,10 +500,7 @@ int Launcher::run() {
     std::error_code ignored;
     std::filesystem::remove(discovery_profile_, ignored);
   }
-  // Every service is gone: what the killed ones left goes now, not at the
-  // next launch.
   port_tombstones_.release();
-  const nlohmann::json shm_cleanup_at_end = clean_shared_memory("this run's killed services");
   shutdown.request();
   monitor->drain_now();
   const MonitorSnapshot snap = monitor->snapshot();
@@ -514,6 +514,10 @@ int Launcher::run() {
     report_ = summary.to_json();
   });
   monitor.reset();
+  participant.reset();
+  // Every process of the run is gone: what the killed ones left goes now,
+  // not at the next launch.
+  const nlohmann::json shm_cleanup_at_end = clean_shared_memory("this run's killed services", true);
   std::fputs(table.c_str(), stdout);
   for (const std::string& failure : snap.failures) say("reported failure: %s", failure.c_str());
   if (never_ready) {

@@ -78,7 +78,8 @@ class Launcher {
   std::unique_ptr<ChildProcess> start_discovery_server(const dds::Network& network);
   // What killed processes (`left_by`) left in /dev/shm, removed and said
   // (shm_cleanup.hpp): the summary's entry.
-  nlohmann::json clean_shared_memory(const char* left_by);
+  // at_end: once every process of the run is gone (clean_fastdds_shm_at_end).
+  nlohmann::json clean_shared_memory(const char* left_by, bool at_end);
   void stop_discovery_server(ChildProcess& server);
   double now_s() const;
 

@@ -4,11 +4,13 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <system_error>
+#include <thread>
 
 #include "launch/fastdds_shm_names.hpp"
 
@@ -65,10 +67,26 @@ std::set<std::string> mapped_names(const std::string& dir) {
   return names;
 }
 
-bool young(const fs::path& path) {
+// How long until the file at `path` is old enough to be a dead process's;
+// zero if it is. A file that cannot be dated (gone meanwhile) counts as
+// young, and is not waited for.
+std::chrono::nanoseconds youth_left(const fs::path& path, bool* dated = nullptr) {
   std::error_code ec;
   const auto made = fs::last_write_time(path, ec);
-  return ec || fs::file_time_type::clock::now() - made < kYoungestZombie;
+  if (dated != nullptr) *dated = !ec;
+  if (ec) return std::chrono::nanoseconds(1);
+  const auto age = fs::file_time_type::clock::now() - made;
+  return age < kYoungestZombie ? std::chrono::duration_cast<std::chrono::nanoseconds>(kYoungestZombie - age)
+                               : std::chrono::nanoseconds(0);
+}
+
+// A file left only for its age: counted, and how long it must still wait.
+void note_young(ShmCleanup& result, const fs::path& path) {
+  bool dated = false;
+  const auto left = youth_left(path, &dated);
+  if (!dated) return;
+  ++result.young;
+  result.young_for = std::max(result.young_for, std::chrono::ceil<std::chrono::milliseconds>(left));
 }
 
 // Held until destroyed: the lock at `path`, if nobody else holds it.
@@ -114,9 +132,7 @@ ShmCleanup clean_fastdds_shm(const std::string& dir) {
   if (names.empty()) return result;
   const std::set<std::string> mapped = mapped_names(dir);
   const auto path = [&](const std::string& name) { return fs::path(dir) / name; };
-  const auto removable = [&](const std::string& name) {
-    return mapped.count(name) == 0 && !young(path(name));
-  };
+  const auto young = [&](const fs::path& file) { return youth_left(file).count() > 0; };
 
   for (const std::string& object : names) {
     if (!starts_with(object, kPrefix) || is_lock(object)) continue;
@@ -127,9 +143,15 @@ ShmCleanup clean_fastdds_shm(const std::string& dir) {
     const std::string lock = names.count(exclusive) ? exclusive
                              : names.count(shared)  ? shared
                                                     : std::string();
-    // A segment's time is its last write; its lock's, when it was made.
-    if (mapped.count(object) || mapped.count(semaphore) || young(path(lock.empty() ? object : lock))) {
+    if (mapped.count(object) || mapped.count(semaphore)) {
       ++result.in_use;
+      continue;
+    }
+    // A segment's time is its last write; its lock's, when it was made.
+    const fs::path dated = path(lock.empty() ? object : lock);
+    if (young(dated)) {
+      ++result.in_use;
+      note_young(result, dated);
       continue;
     }
     if (!lock.empty()) {
@@ -146,20 +168,34 @@ ShmCleanup clean_fastdds_shm(const std::string& dir) {
   }
   // What is left of an object already gone: a free lock, an unmapped semaphore.
   for (const std::string& name : names) {
-    if (!fs::exists(path(name), ec) || !removable(name)) continue;
+    const std::string port = port_of_semaphore(name);
+    const bool stray = is_lock(name) ? !fs::exists(path(object_of_lock(name)), ec)
+                       : !port.empty() ? !fs::exists(path(port), ec)
+                                       : false;
+    if (!stray || !fs::exists(path(name), ec) || mapped.count(name)) continue;
+    if (young(path(name))) {
+      note_young(result, path(name));
+      continue;
+    }
     if (is_lock(name)) {
-      if (fs::exists(path(object_of_lock(name)), ec)) continue;
       FreeLock free(path(name));
       if (!free.taken()) continue;
-      remove_quietly(path(name));
-      ++result.stray_files;
-    } else if (const std::string port = port_of_semaphore(name); !port.empty()) {
-      if (fs::exists(path(port), ec)) continue;
-      remove_quietly(path(name));
-      ++result.stray_files;
     }
+    remove_quietly(path(name));
+    ++result.stray_files;
   }
   return result;
+}
+
+ShmCleanup clean_fastdds_shm_at_end(const std::string& dir) {
+  const ShmCleanup first = clean_fastdds_shm(dir);
+  if (first.young == 0 || !first.problem.empty()) return first;
+  std::this_thread::sleep_for(first.young_for);
+  ShmCleanup second = clean_fastdds_shm(dir);
+  second.zombie_segments += first.zombie_segments;
+  second.zombie_ports += first.zombie_ports;
+  second.stray_files += first.stray_files;
+  return second;
 }
 
 }  // namespace ddsbot::launcher

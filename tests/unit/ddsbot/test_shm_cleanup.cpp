@@ -142,6 +142,46 @@ TEST_F(ShmCleanup, AFileWrittenJustNowIsAsOldAsItsLock) {
   EXPECT_TRUE(left().empty());
 }
 
+// A port a killed service had open is never removed by Fast DDS (it keeps a
+// user for ever), and the run's end comes right after its last write. The
+// cleaner says how long it must wait; at a run's end it waits that and
+// cleans again. The port below was written 0.7 s ago, so 300 ms are left
+// (ceil'd to whole ms, and the time taken since counts against it).
+TEST_F(ShmCleanup, AtARunsEndWhatWasLeftForItsAgeIsWaitedForAndRemoved) {
+  make("fastrtps_port7411", std::chrono::seconds(0));
+  fs::last_write_time(dir_ / "fastrtps_port7411",
+                      fs::file_time_type::clock::now() - std::chrono::milliseconds(700));
+  make("sem.fastrtps_port7411_mutex");
+  make("fastrtps_0123456789abcdef");  // a dead segment with no lock: gone at once
+  const auto first = clean_fastdds_shm(dir_.string());
+  EXPECT_EQ(first.in_use, 1);
+  EXPECT_EQ(first.young, 1);
+  EXPECT_GT(first.young_for.count(), 0);
+  EXPECT_LE(first.young_for.count(), 300);
+  EXPECT_EQ(first.zombie_segments, 1);
+  EXPECT_EQ(left(), (std::set<std::string>{"fastrtps_port7411", "sem.fastrtps_port7411_mutex"}));
+
+  make("fastrtps_fedcba9876543210");
+  const auto at_end = ddsbot::launcher::clean_fastdds_shm_at_end(dir_.string());
+  EXPECT_EQ(at_end.zombie_ports, 1);
+  EXPECT_EQ(at_end.zombie_segments, 1);  // of both passes
+  EXPECT_EQ(at_end.in_use, 0);
+  EXPECT_EQ(at_end.young, 0);
+  EXPECT_TRUE(left().empty());
+}
+
+// What a living process maps is not waited for, young or not: at the end of
+// one run, another's files are in use, and the run's end does not wait on them.
+TEST_F(ShmCleanup, AtARunsEndWhatALivingProcessMapsIsNotWaitedFor) {
+  make("fastrtps_port7411", std::chrono::seconds(0));
+  map("fastrtps_port7411");
+  const auto at_end = ddsbot::launcher::clean_fastdds_shm_at_end(dir_.string());
+  EXPECT_EQ(at_end.in_use, 1);
+  EXPECT_EQ(at_end.young, 0);
+  EXPECT_EQ(at_end.young_for.count(), 0);
+  EXPECT_EQ(left().size(), 1u);
+}
+
 TEST_F(ShmCleanup, SaysWhyWhenItCannotReadTheDirectory) {
   const auto cleaned = clean_fastdds_shm((dir_ / "absent").string());
   EXPECT_NE(cleaned.problem.find("absent"), std::string::npos) << cleaned.problem;
