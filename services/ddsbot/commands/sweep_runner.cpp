@@ -57,7 +57,11 @@ std::size_t run_jobs(const std::string& executable, const std::vector<Job>& jobs
       std::vector<std::string> lines;
       if (run.output_open) run.output_open = run.child->read_output(lines);
       for (const std::string& line : lines) run.log << line << '\n';
-      if (run.output_open || !run.child->poll_exit()) {
+      // Asked even while its pipe is open: once reaped, its exit descriptor
+      // leaves the poll set, which would otherwise wake at once for as long
+      // as something else held the pipe.
+      const bool exited = run.child->poll_exit();
+      if (run.output_open || !exited) {
         ++i;
         continue;
       }

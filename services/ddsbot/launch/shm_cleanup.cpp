@@ -8,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <system_error>
 #include <thread>
@@ -67,26 +68,28 @@ std::set<std::string> mapped_names(const std::string& dir) {
   return names;
 }
 
-// How long until the file at `path` is old enough to be a dead process's;
-// zero if it is. A file that cannot be dated (gone meanwhile) counts as
-// young, and is not waited for.
-std::chrono::nanoseconds youth_left(const fs::path& path, bool* dated = nullptr) {
+// How long until the file at `path` is old enough to be a dead process's:
+// zero if it is; none if it cannot be dated (gone meanwhile), which counts
+// as young and is not waited for.
+std::optional<std::chrono::nanoseconds> youth_left(const fs::path& path) {
   std::error_code ec;
   const auto made = fs::last_write_time(path, ec);
-  if (dated != nullptr) *dated = !ec;
-  if (ec) return std::chrono::nanoseconds(1);
+  if (ec) return std::nullopt;
   const auto age = fs::file_time_type::clock::now() - made;
-  return age < kYoungestZombie ? std::chrono::duration_cast<std::chrono::nanoseconds>(kYoungestZombie - age)
-                               : std::chrono::nanoseconds(0);
+  if (age >= kYoungestZombie) return std::chrono::nanoseconds(0);
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(kYoungestZombie - age);
 }
 
-// A file left only for its age: counted, and how long it must still wait.
-void note_young(ShmCleanup& result, const fs::path& path) {
-  bool dated = false;
-  const auto left = youth_left(path, &dated);
-  if (!dated) return;
-  ++result.young;
-  result.young_for = std::max(result.young_for, std::chrono::ceil<std::chrono::milliseconds>(left));
+// True if the file at `path` is to be left for its age; one that can be
+// dated is counted, with how long it must still wait.
+bool left_young(ShmCleanup& result, const fs::path& path) {
+  const auto left = youth_left(path);
+  if (left && left->count() == 0) return false;
+  if (left) {
+    ++result.young;
+    result.young_for = std::max(result.young_for, std::chrono::ceil<std::chrono::milliseconds>(*left));
+  }
+  return true;
 }
 
 // Held until destroyed: the lock at `path`, if nobody else holds it.
@@ -132,7 +135,6 @@ ShmCleanup clean_fastdds_shm(const std::string& dir) {
   if (names.empty()) return result;
   const std::set<std::string> mapped = mapped_names(dir);
   const auto path = [&](const std::string& name) { return fs::path(dir) / name; };
-  const auto young = [&](const fs::path& file) { return youth_left(file).count() > 0; };
 
   for (const std::string& object : names) {
     if (!starts_with(object, kPrefix) || is_lock(object)) continue;
@@ -148,10 +150,8 @@ ShmCleanup clean_fastdds_shm(const std::string& dir) {
       continue;
     }
     // A segment's time is its last write; its lock's, when it was made.
-    const fs::path dated = path(lock.empty() ? object : lock);
-    if (young(dated)) {
+    if (left_young(result, path(lock.empty() ? object : lock))) {
       ++result.in_use;
-      note_young(result, dated);
       continue;
     }
     if (!lock.empty()) {
@@ -173,10 +173,7 @@ ShmCleanup clean_fastdds_shm(const std::string& dir) {
                        : !port.empty() ? !fs::exists(path(port), ec)
                                        : false;
     if (!stray || !fs::exists(path(name), ec) || mapped.count(name)) continue;
-    if (young(path(name))) {
-      note_young(result, path(name));
-      continue;
-    }
+    if (left_young(result, path(name))) continue;
     if (is_lock(name)) {
       FreeLock free(path(name));
       if (!free.taken()) continue;

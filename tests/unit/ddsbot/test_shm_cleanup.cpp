@@ -145,19 +145,19 @@ TEST_F(ShmCleanup, AFileWrittenJustNowIsAsOldAsItsLock) {
 // A port a killed service had open is never removed by Fast DDS (it keeps a
 // user for ever), and the run's end comes right after its last write. The
 // cleaner says how long it must wait; at a run's end it waits that and
-// cleans again. The port below was written 0.7 s ago, so 300 ms are left
-// (ceil'd to whole ms, and the time taken since counts against it).
+// cleans again. The port below was written 0.2 s ago, so at most 800 ms are
+// left (ceil'd to whole ms; the time taken since counts against it).
 TEST_F(ShmCleanup, AtARunsEndWhatWasLeftForItsAgeIsWaitedForAndRemoved) {
   make("fastrtps_port7411", std::chrono::seconds(0));
   fs::last_write_time(dir_ / "fastrtps_port7411",
-                      fs::file_time_type::clock::now() - std::chrono::milliseconds(700));
+                      fs::file_time_type::clock::now() - std::chrono::milliseconds(200));
   make("sem.fastrtps_port7411_mutex");
   make("fastrtps_0123456789abcdef");  // a dead segment with no lock: gone at once
   const auto first = clean_fastdds_shm(dir_.string());
   EXPECT_EQ(first.in_use, 1);
   EXPECT_EQ(first.young, 1);
   EXPECT_GT(first.young_for.count(), 0);
-  EXPECT_LE(first.young_for.count(), 300);
+  EXPECT_LE(first.young_for.count(), 800);
   EXPECT_EQ(first.zombie_segments, 1);
   EXPECT_EQ(left(), (std::set<std::string>{"fastrtps_port7411", "sem.fastrtps_port7411_mutex"}));
 
